@@ -5,8 +5,11 @@
 #include <iostream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "actors/register_engine.hpp"
 #include "app/commands.hpp"
+#include "app/progress_bar.hpp"
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
 #include "exporters/report.hpp"
@@ -29,6 +32,7 @@ struct RunOptions {
   int threads = 1;
   std::string policy = "paper";
   std::string easing = "identity";
+  std::string progress = "auto";
 };
 
 double seconds_of(const Rational& t, const Rational& per_unit) {
@@ -170,10 +174,17 @@ int run(const RunOptions& o) {
     options.frame_rate = rate;
   }
   const std::string dir = fs::path(o.score).parent_path().string();
+  ProgressBar bar(std::cerr,
+                  o.progress == "always"  ? ProgressMode::always
+                  : o.progress == "never" ? ProgressMode::never
+                                          : ProgressMode::automatic,
+                  isatty(fileno(stderr)) != 0, monitor::score_end(program.value()));
+  options.progress = [&bar](const Rational& now) { bar.update(now); };
   auto result = monitor::simulate(
       program.value(), dir, options,
       [&] { return std::make_shared<actors::RegisterEngine>(interp, exec); },
       std::shared_ptr<const monitor::PriorityPolicy>(std::move(policy)));
+  bar.finish();
   if (!result) {
     std::cerr << result.error().render();
     return 2;
@@ -241,6 +252,10 @@ void register_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--policy", o->policy, "Priority policy (§5.1)")->check(CLI::IsMember(names));
   cmd->add_option("--easing", o->easing, "§4.2 easing F")
       ->check(CLI::IsMember({"identity", "smoothstep", "smootherstep"}));
+  cmd->add_option("--progress", o->progress,
+                  "Progress bar on stderr: auto (when stderr is a terminal and the run is long), "
+                  "always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}));
   cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 

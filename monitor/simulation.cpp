@@ -23,7 +23,8 @@ double to_double(const Rational& r) {
 // agreement is the same whichever monitor arrives first.
 class Clock {
  public:
-  Clock(std::size_t figures, Rational frame_step) : figures_(figures), frame_step_(frame_step) {}
+  Clock(std::size_t figures, Rational frame_step, std::function<void(const Rational&)> progress)
+      : figures_(figures), frame_step_(frame_step), progress_(std::move(progress)) {}
 
   struct Agreement {
     bool over = true;
@@ -44,6 +45,7 @@ class Clock {
         now_ += a.interval;
         a.frame = now_ == next_frame_;
         if (a.frame) next_frame_ += frame_step_;
+        if (progress_) progress_(now_);
       }
       last_ = a;
       arrived_ = 0;
@@ -60,6 +62,7 @@ class Clock {
  private:
   std::size_t figures_;
   Rational frame_step_;
+  std::function<void(const Rational&)> progress_;
   Rational now_{0};
   Rational next_frame_{frame_step_};
   boost::fibers::mutex mutex_;
@@ -71,6 +74,18 @@ class Clock {
 };
 
 }  // namespace
+
+Rational score_end(const messages::Program& program) {
+  Rational end(0);
+  for (const auto& fig : program.figures) {
+    for (const auto& s : fig.streams) end = std::max(end, total_duration(s.stream).value_or(end));
+    for (const auto& p : fig.progression.instructions) {
+      if (auto d = total_duration(p.action)) end = std::max(end, p.start + *d);
+    }
+    for (const auto& c : fig.contacts.signs) end = std::max(end, c.time);
+  }
+  return end;
+}
 
 Result<body::BodyDataBase> make_body(const messages::FigureProgram& figure,
                                      const std::string& score_dir) {
@@ -131,7 +146,7 @@ Result<SimulationResult> simulate(
     networks.push_back(std::move(n));
   }
 
-  Clock clock(networks.size(), frame_step);
+  Clock clock(networks.size(), frame_step, options.progress);
   std::vector<std::function<void()>> actors;
   std::vector<Rational> end_times(networks.size(), Rational(0));
   std::vector<std::uint64_t> cycles(networks.size(), 0);

@@ -28,6 +28,9 @@ struct SimulationOptions {
   bool record = true;
   /// Upper bound on cycles (a guard against runaway scores), 0: none.
   std::uint64_t max_cycles = 10'000'000;
+  /// Called once per cycle with the clock's new time (for a progress display). Never reaches
+  /// an output; called from whichever fiber completes the clock's agreement, under its lock.
+  std::function<void(const messages::Rational& now)> progress;
 };
 
 struct FigureResult {
@@ -48,6 +51,10 @@ struct SimulationResult {
   messages::Rational end_time{0};
   std::uint64_t cycles = 0;
 };
+
+/// The time at which the last stream, progression instruction or contact sign of the score
+/// ends: the simulation's expected end (the run stops when every processor is dormant).
+messages::Rational score_end(const messages::Program& program);
 
 /// Makes the body of a figure (standard position with its dimensions and body file); errors are
 /// the body file's.
