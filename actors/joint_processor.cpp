@@ -54,8 +54,13 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
   }
   for (const Active& a : active_) {
     if (a.remaining <= kZero) {
-      report.events.push_back(
-          {messages::InstructionEvent::Kind::finished, a.id, joint_, describe(*a.instruction), ""});
+      report.events.push_back({messages::InstructionEvent::Kind::finished,
+                               a.id,
+                               joint_,
+                               describe(*a.instruction),
+                               "",
+                               {},
+                               0});
     }
   }
   std::erase_if(active_, [](const Active& a) { return a.remaining <= kZero; });
@@ -63,7 +68,7 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
   for (const messages::Instruction* i : counters_.fetch()) {
     Active a{next_id_++, i, messages::duration_of(*i), engine_->interpret(*i, joint_, port)};
     report.events.push_back(
-        {messages::InstructionEvent::Kind::started, a.id, joint_, describe(*i), ""});
+        {messages::InstructionEvent::Kind::started, a.id, joint_, describe(*i), "", {}, 0});
     if (a.remaining <= kZero) continue;  // a zero-duration instruction: interpreted, nothing to run
     active_.push_back(std::move(a));
   }

@@ -29,7 +29,7 @@ class RegisterState final : public ExecutionState {
   void step(const messages::Rational& interval, const messages::Rational&, BodyPort& port,
             std::vector<messages::InstructionEvent>& events) override {
     for (const auto& n : notes_) {
-      events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, "note: " + n});
+      events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, "note: " + n, {}, 0});
     }
     notes_.clear();
     for (Registers& r : registers_) {
@@ -37,10 +37,16 @@ class RegisterState final : public ExecutionState {
       if (remaining <= messages::Rational(0)) continue;  // a generated register already done
       const StepReport report = actors::step(r, std::min(interval, remaining), port, options_);
       for (const auto& hit : report.limits) {
-        events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, describe(hit)});
+        events.push_back({messages::InstructionEvent::Kind::limit,
+                          0,
+                          {},
+                          {},
+                          describe(hit),
+                          hit,
+                          report.residual});
       }
       for (const auto& why : report.refusals) {
-        events.push_back({messages::InstructionEvent::Kind::refused, 0, {}, {}, why});
+        events.push_back({messages::InstructionEvent::Kind::refused, 0, {}, {}, why, {}, 0});
       }
     }
   }
@@ -61,7 +67,7 @@ class RefusedState final : public ExecutionState {
   void step(const messages::Rational&, const messages::Rational&, BodyPort&,
             std::vector<messages::InstructionEvent>& events) override {
     if (!why_.empty())
-      events.push_back({messages::InstructionEvent::Kind::refused, 0, {}, {}, why_});
+      events.push_back({messages::InstructionEvent::Kind::refused, 0, {}, {}, why_, {}, 0});
     why_.clear();
   }
 

@@ -83,6 +83,13 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
                          exporters::InstructionFinished{processor, e.event.instruction, "", true}});
           break;
         case K::limit:
+          if (e.event.limit) {
+            out.push_back({e.time, fig.name,
+                           exporters::limit_event_of(*e.event.limit, processor, e.event.instruction,
+                                                     e.event.residual)});
+            break;
+          }
+          [[fallthrough]];
         case K::refused:
           out.push_back({e.time, fig.name,
                          exporters::NoteEvent{(e.event.kind == K::limit ? "limit: " : "refused: ") +

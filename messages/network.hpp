@@ -41,6 +41,10 @@ struct InstructionEvent {
   body::JointName processor = body::JointName::center_hip;
   std::string instruction;  // kind and duration, for the report
   std::string detail;       // the limit or reason
+  /// kind == limit: the limit a primitive met (nullopt for an interpretation note), and what it
+  /// left undone (metres, radians or fraction, as body::PrimitiveResult::residual).
+  std::optional<body::LimitHit> limit;
+  double residual = 0;
   bool operator==(const InstructionEvent&) const = default;
 };
 

@@ -28,7 +28,7 @@ class TurnEngine final : public InstructionEngine {
                            static_cast<double>(interval.denominator());
       const auto r = port.rotate(body::JointName::left_wrist, body::Vec3(0, -1, 0), angle, fixed_);
       if (!r.completed)
-        events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, "limit"});
+        events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, "limit", {}, 0});
     }
     std::vector<Rational> steps;
 

@@ -81,6 +81,20 @@ TEST(RunCommand, AnInvalidScoreExitsOneAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(RunCommand, ALimitIsReportedWithTimeJointSegmentAndWhatWasNotDone) {
+  // The right wrist's last direction sign of the example asks for more than the arm reaches.
+  const fs::path out = fresh_dir("limits");
+  ASSERT_EQ(run("run " + std::string(LABANSIM_SOURCE_DIR) + "/examples/direction_signs.score" +
+                " --out " + out.string()),
+            0);
+  const std::string report = slurp(out / "direction_signs.report.txt");
+  EXPECT_NE(report.find("mover  limit      right_wrist: out of reach at right_wrist "
+                        "(right_forearm), "),
+            std::string::npos);
+  EXPECT_NE(report.find(" not done, in direction 4\n"), std::string::npos);
+  EXPECT_EQ(report.find("note: limit"), std::string::npos);
+}
+
 TEST(RunCommand, BadOptionsExitTwo) {
   EXPECT_EQ(run("run " + kWalk + " --policy nonsense --out " + fresh_dir("opt").string()), 2);
   EXPECT_EQ(run("run " + kWalk + " --threads 0 --out " + fresh_dir("opt").string()), 2);

@@ -32,7 +32,7 @@ class TurnEngine final : public actors::InstructionEngine {
       const body::Vec3 before = port.position(processor_);
       const auto r = port.rotate(processor_, body::Vec3(0, -1, 0), 0.2 * dt, fixed_);
       if (!r.completed)
-        events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, "stop"});
+        events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, "stop", {}, 0});
       (void)before;
     }
 
