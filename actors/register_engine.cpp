@@ -14,16 +14,18 @@ class RegisterState final : public ExecutionState {
   RegisterState(std::vector<Registers> registers, std::vector<std::string> notes,
                 ExecutionOptions options)
       : registers_(std::move(registers)), notes_(std::move(notes)), options_(options) {
+    // The pair's scope is the instruction's own register's (the first), not that of one it
+    // generated (e.g. guidance's facing of the hand, scoped at the wrist itself).
+    fixed_end_ = env_of(registers_.front()).fixed_end;
+    augmented_scope_joint_ = env_of(registers_.front()).augmented_scope_joint;
     std::stable_sort(registers_.begin(), registers_.end(),
                      [](const Registers& a, const Registers& b) {
                        return actors::local_order(a) < actors::local_order(b);
                      });
   }
 
-  body::JointName fixed_end() const override { return env_of(registers_.front()).fixed_end; }
-  body::JointName augmented_scope_joint() const override {
-    return env_of(registers_.front()).augmented_scope_joint;
-  }
+  body::JointName fixed_end() const override { return fixed_end_; }
+  body::JointName augmented_scope_joint() const override { return augmented_scope_joint_; }
   int local_order() const override { return actors::local_order(registers_.front()); }
 
   void step(const messages::Rational& interval, const messages::Rational&, BodyPort& port,
@@ -53,6 +55,8 @@ class RegisterState final : public ExecutionState {
 
  private:
   std::vector<Registers> registers_;
+  body::JointName fixed_end_;
+  body::JointName augmented_scope_joint_;
   std::vector<std::string> notes_;
   ExecutionOptions options_;
 };
@@ -60,10 +64,15 @@ class RegisterState final : public ExecutionState {
 // An instruction that cannot be executed: reported once, then it only takes its time.
 class RefusedState final : public ExecutionState {
  public:
-  RefusedState(body::JointName joint, std::string why) : joint_(joint), why_(std::move(why)) {}
-  body::JointName fixed_end() const override { return joint_; }
-  body::JointName augmented_scope_joint() const override { return joint_; }
-  int local_order() const override { return 8; }
+  // A pair the priorities accept (§5.1: the augmented scope joint is not the processor's own;
+  // §4.3 order within 1..7): scoped at the joint's parent, last in the processor's order.
+  RefusedState(body::JointName joint, body::JointName parent, std::string why)
+      : parent_(parent), why_(std::move(why)) {
+    (void)joint;
+  }
+  body::JointName fixed_end() const override { return parent_; }
+  body::JointName augmented_scope_joint() const override { return parent_; }
+  int local_order() const override { return 7; }
   void step(const messages::Rational&, const messages::Rational&, BodyPort&,
             std::vector<messages::InstructionEvent>& events) override {
     if (!why_.empty())
@@ -72,7 +81,7 @@ class RefusedState final : public ExecutionState {
   }
 
  private:
-  body::JointName joint_;
+  body::JointName parent_;
   std::string why_;
 };
 
@@ -84,7 +93,14 @@ std::unique_ptr<ExecutionState> RegisterEngine::interpret(const messages::Instru
   if (std::holds_alternative<messages::NullInstruction>(instruction)) return nullptr;
   if (!cross_) cross_ = ProcessorCross{default_cross(processor), true};
   Interpretation in = actors::interpret(instruction, processor, *cross_, port, interpret_options_);
-  if (in.refused) return std::make_unique<RefusedState>(processor, *in.refused);
+  if (in.refused) {
+    // The root has no parent: any neighbour serves as the (unused) scope joint.
+    const auto& rooting = port.rooting();
+    const auto& below = rooting.distal_segments(processor);
+    const body::JointName parent = rooting.parent(processor).value_or(
+        below.empty() ? processor : rooting.distal_of(below.front()));
+    return std::make_unique<RefusedState>(processor, parent, *in.refused);
+  }
   if (in.registers.empty()) return nullptr;
   return std::make_unique<RegisterState>(std::move(in.registers), std::move(in.notes),
                                          execution_options_);
