@@ -14,6 +14,7 @@ add_library(labansim_body
   reference.cpp
   skeleton.cpp
   stop_function.cpp
+  two_segment.cpp
 )
 target_include_directories(labansim_body PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(labansim_body PUBLIC labansim_support glm::glm

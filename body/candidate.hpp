@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "body/data_base.hpp"
+#include "body/primitives.hpp"
 
 namespace labansim::body::detail {
 
@@ -38,5 +39,15 @@ double admissible_fraction(const BodyDataBase& db, const std::function<Candidate
 /// The joints from `fixed_end` to `joint` along the tree (fixed end first); empty when
 /// `fixed_end` is not toward the root from `joint`.
 std::vector<JointName> chain_between(const Rooting& r, JointName fixed_end, JointName joint);
+
+/// MOVE's in-place path for the common two-segment linkage (two_segment.cpp): true when it
+/// applied and moved `joint` to `target`; false, with nothing changed, when the general path
+/// must run.
+bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end);
+
+/// MOVE without the in-place path (linkage.cpp): what move() does when that path does not
+/// apply. For tests that compare the two.
+PrimitiveResult move_general(BodyDataBase& db, JointName joint, const Vec3& target,
+                             JointName fixed_end);
 
 }  // namespace labansim::body::detail

@@ -84,9 +84,14 @@ double twist_of(const Mat3& rest_relation, const Mat3& relation, const Vec3& twi
 }
 
 double twist_from_base(const Mat3& base, const Mat3& relation, const Vec3& twist_reference) {
-  const Mat3 swing = minimal_rotation(twist_reference, relation[2], base[1]);
+  return twist_from_base(base, relation[0], relation[2], twist_reference);
+}
+
+double twist_from_base(const Mat3& base, const Vec3& relation_x, const Vec3& relation_z,
+                       const Vec3& twist_reference) {
+  const Mat3 swing = minimal_rotation(twist_reference, relation_z, base[1]);
   // Only the first column of base^T swing^T relation is needed: its angle about Z.
-  const Vec3 x = glm::transpose(swing) * relation[0];
+  const Vec3 x = glm::transpose(swing) * relation_x;
   return std::atan2(glm::dot(base[1], x), glm::dot(base[0], x));
 }
 
@@ -259,6 +264,7 @@ void BodyDataBase::invalidate_all() const {
 void BodyDataBase::reroot(JointName root) {
   const Vec3 p = position(root);
   rooting_ = Rooting(root);
+  plans_.fill(TwoSegmentPlan{});
   pose_.root_position = p;
   for (int i = 0; i < kBodySegmentCount; ++i) {
     Segment& s = segments_[static_cast<std::size_t>(i)];
@@ -347,6 +353,7 @@ void BodyDataBase::begin_cycle() {
 
 void BodyDataBase::set_forbidden(JointName j, std::vector<Vec3> directions) {
   joints_[at(j)].location.forbidden = std::move(directions);
+  plans_.fill(TwoSegmentPlan{});
 }
 
 Vec3 BodyDataBase::center_of_gravity() const {
@@ -364,14 +371,22 @@ BodyDataBase::Relation BodyDataBase::relation_of(const Pose& p, SegmentName s) c
   return {rel[2], twist_from_base(seg.twist_base, rel, seg.twist_reference)};
 }
 
-Mat3 BodyDataBase::frame_for(SegmentName s, const Mat3& reference_frame, const Vec3& v,
-                             double tau) const {
-  const Segment& seg = segment(s);
+Mat3 twisted_base(const Segment& seg, double tau) {
   // base * Rz(tau), column by column: rotating X and Y of the base about its Z.
   const double c = std::cos(tau), sn = std::sin(tau);
   const Mat3& b = seg.twist_base;
-  const Mat3 twisted(c * b[0] + sn * b[1], -sn * b[0] + c * b[1], b[2]);
+  return Mat3(c * b[0] + sn * b[1], -sn * b[0] + c * b[1], b[2]);
+}
+
+Mat3 frame_from_twisted(const Segment& seg, const Mat3& reference_frame, const Vec3& v,
+                        const Mat3& twisted) {
   return reference_frame * minimal_rotation(seg.twist_reference, v, seg.twist_base[1]) * twisted;
+}
+
+Mat3 BodyDataBase::frame_for(SegmentName s, const Mat3& reference_frame, const Vec3& v,
+                             double tau) const {
+  const Segment& seg = segment(s);
+  return frame_from_twisted(seg, reference_frame, v, twisted_base(seg, tau));
 }
 
 void BodyDataBase::check(const Pose& candidate, const std::bitset<kBodySegmentCount>& changed,
@@ -447,7 +462,7 @@ void BodyDataBase::apply_linkage(SegmentName s1, const Mat3& f1, const Relation&
   for (JointName j : rooting_.subtree(end)) {
     if (j == end) continue;
     const auto s = at(*rooting_.proximal_segment(j));
-    pose_.frames[s] = orthonormalized(q * pose_.frames[s]);
+    pose_.frames[s] = orthonormalized_near(q * pose_.frames[s]);
   }
   for (auto [s, r] : {std::pair{s1, r1}, std::pair{s2, r2}}) {
     Segment& seg = segments_[at(s)];
@@ -456,6 +471,15 @@ void BodyDataBase::apply_linkage(SegmentName s1, const Mat3& f1, const Relation&
   }
   for (JointName j : rooting_.subtree(mid)) joints_[at(j)].location.valid = false;
   joints_[at(JointName::center_of_gravity)].location.valid = false;
+  // What position() would compute (both segments are traversed forward): the fixed end has
+  // not moved.
+  const Vec3 fixed = position(rooting_.proximal_of(s1));
+  Location& m = joints_[at(mid)].location;
+  m.new_ = fixed + f1[2] * segments_[at(s1)].distance;
+  m.valid = true;
+  Location& e = joints_[at(end)].location;
+  e.new_ = m.new_ + f2[2] * segments_[at(s2)].distance;
+  e.valid = true;
 }
 
 void BodyDataBase::commit(const Pose& p, const std::bitset<kBodySegmentCount>& changed) {

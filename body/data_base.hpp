@@ -9,6 +9,7 @@
 #include "body/joint.hpp"
 #include "body/segment.hpp"
 #include "body/skeleton.hpp"
+#include "body/two_segment_plan.hpp"
 
 namespace labansim::body {
 
@@ -109,12 +110,18 @@ class BodyDataBase {
   /// Replaces the pose; refreshes derived registers of the segments marked, invalidates joint
   /// positions.
   void commit(const Pose& p, const std::bitset<kBodySegmentCount>& changed_relation);
-  /// MOVE's fast path (linkage.cpp): a two-segment linkage's new frames with their relation
+  /// MOVE's fast path (two_segment.cpp): a two-segment linkage's new frames with their relation
   /// registers, and the rigid motion `q` of every segment beyond the linkage's end `end`;
-  /// only the locations of the subtree of `mid` (the middle joint) become invalid.
+  /// only the locations of the subtree of `mid` (the middle joint) change: those of `mid` and
+  /// `end` are computed at once (as position() would), the others become invalid.
   void apply_linkage(SegmentName s1, const Mat3& f1, const Relation& r1, SegmentName s2,
                      const Mat3& f2, const Relation& r2, const Mat3& q, JointName mid,
                      JointName end);
+  /// MOVE's fast-path plan for a moved joint (two_segment_plan.hpp); cleared by reroot() and
+  /// set_forbidden().
+  TwoSegmentPlan& two_segment_plan(JointName end) {
+    return plans_[static_cast<std::size_t>(index(end))];
+  }
   /// True when a joint has forbidden directions.
   bool has_forbidden(JointName j) const {
     return !joints_[static_cast<std::size_t>(index(j))].location.forbidden.empty();
@@ -134,6 +141,7 @@ class BodyDataBase {
   Rooting rooting_;
   Pose pose_{};
   Mat3 stance_{1.0};
+  std::array<TwoSegmentPlan, kBodyJointCount> plans_{};
 };
 
 /// Twist of a segment's relation: the rotation about the segment's own Z that remains of
@@ -142,6 +150,14 @@ class BodyDataBase {
 double twist_of(const Mat3& rest_relation, const Mat3& relation, const Vec3& twist_reference);
 /// twist_of with the untwisted cross at `twist_reference` already computed.
 double twist_from_base(const Mat3& base, const Mat3& relation, const Vec3& twist_reference);
+/// The same from the relation's X and Z columns only.
+double twist_from_base(const Mat3& base, const Vec3& relation_x, const Vec3& relation_z,
+                       const Vec3& twist_reference);
+/// frame_for's parts: the segment's twist base turned about its Z by `tau`, and the frame with
+/// unit direction `v` (reference cross) from such a turned base.
+Mat3 twisted_base(const Segment& seg, double tau);
+Mat3 frame_from_twisted(const Segment& seg, const Mat3& reference_frame, const Vec3& v,
+                        const Mat3& twisted);
 /// The relation with unit direction `v` and twist `tau` (the inverse of twist_of).
 Mat3 relation_for(const Mat3& rest_relation, const Vec3& v, double tau,
                   const Vec3& twist_reference);

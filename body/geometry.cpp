@@ -54,6 +54,19 @@ Mat3 orthonormalized(const Mat3& m) {
   return Mat3(x, glm::cross(z, x), z);
 }
 
+Mat3 orthonormalized_near(const Mat3& m) {
+  // 1/sqrt(1 + e) = 1 - e/2 + 3e^2/8 - ...: below 4e-17 off for |e| <= 1e-8.
+  constexpr double kNear = 1e-8;
+  const double zz = glm::dot(m[2], m[2]);
+  if (std::abs(zz - 1) > kNear) return orthonormalized(m);
+  const Vec3 z = m[2] * (1.5 - 0.5 * zz);
+  Vec3 x = m[0] - glm::dot(m[0], z) * z;
+  const double xx = glm::dot(x, x);
+  if (std::abs(xx - 1) > kNear) return orthonormalized(m);
+  x *= 1.5 - 0.5 * xx;
+  return Mat3(x, glm::cross(z, x), z);
+}
+
 double axis_angle(const Mat3& r, Vec3& axis) {
   const double trace = r[0][0] + r[1][1] + r[2][2];
   const double cos_angle = std::clamp((trace - 1.0) / 2.0, -1.0, 1.0);

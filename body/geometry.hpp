@@ -21,6 +21,10 @@ Mat3 minimal_rotation(const Vec3& from, const Vec3& to, const Vec3& fallback_axi
 double angle_between(const Vec3& a, const Vec3& b);
 /// Re-orthonormalises a nearly orthonormal rotation (Gram-Schmidt on Z, then X).
 Mat3 orthonormalized(const Mat3& m);
+/// The same for a rotation orthonormal to rounding (a product of such rotations): each
+/// normalisation is one Newton step of 1/sqrt from 1, equal to the square root's to rounding
+/// when a squared length is within 1e-8 of 1; otherwise orthonormalized().
+Mat3 orthonormalized_near(const Mat3& m);
 /// The rotation's axis-angle: returns the angle in [0, pi] and writes the unit axis.
 double axis_angle(const Mat3& r, Vec3& axis);
 /// Interpolates from the identity to `r` by `t` in [0, 1] along the shortest arc.

@@ -344,81 +344,6 @@ void descend(BodyDataBase& db, const Chain& ch, const Vec3& target) {
   }
 }
 
-// The common case of a two-segment MOVE, in place: both segments in their anatomical
-// direction, the first one's reference not moving, nothing else hanging from the middle
-// joint, no forbidden direction beyond the fixed end, the target within reach, and the
-// swivel nearest the current middle joint admissible. It computes exactly what the general
-// path computes for that swivel (chain_candidate), without building a candidate pose; when
-// any condition fails the general path runs.
-bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end) {
-  const Rooting& r = db.rooting();
-  const auto mid = r.parent(joint);
-  if (!mid || r.parent(*mid) != fixed_end || r.distal_segments(*mid).size() != 1) return false;
-  const SegmentName s1 = *r.proximal_segment(*mid), s2 = *r.proximal_segment(joint);
-  if (!r.forward(s1) || !r.forward(s2)) return false;
-  const Segment& g1 = db.segment(s1);
-  const Segment& g2 = db.segment(s2);
-  if (g2.reference != s1 || g1.stop.kind == StopKind::rigid) return false;
-  if (g1.reference != SegmentName::whole_body && r.in_subtree(r.distal_of(g1.reference), *mid)) {
-    return false;
-  }
-  for (JointName j : r.subtree(*mid)) {
-    if (db.has_forbidden(j)) return false;
-  }
-  for (int i = 0; i < kBodySegmentCount; ++i) {  // no other relation to s1 or s2 may change
-    const Segment& x = db.segment(segment_at(i));
-    if ((x.reference == s1 && x.name != s2) ||
-        (x.reference == s2 && !r.in_subtree(r.distal_of(x.name), joint))) {
-      return false;
-    }
-  }
-  const Vec3 a = db.position(fixed_end), m = db.position(*mid);
-  const double l1 = g1.distance, l2 = g2.distance;
-  const Vec3 d = target - a;
-  const double dist = glm::length(d);
-  if (dist < 1e-9 || dist > l1 + l2 || dist < std::abs(l1 - l2)) return false;
-  const Vec3 u = d / dist;
-  const double cos_a = (l1 * l1 + dist * dist - l2 * l2) / (2 * l1 * dist);
-  const Vec3 w = (m - a) - glm::dot(m - a, u) * u;
-  const double wl = glm::length(w);
-  if (wl < 1e-9) return false;
-  const Vec3 m2 = a + l1 * (cos_a * u + std::sqrt(std::max(0.0, 1 - cos_a * cos_a)) * (w / wl));
-  const Vec3 z1 = (m2 - a) / l1, z2 = (target - m2) / l2;
-  const Mat3 ref =
-      g1.reference == SegmentName::whole_body ? db.stance() : db.pose().frames[at(g1.reference)];
-  const Mat3& old1 = db.pose().frames[at(s1)];
-  const Mat3& old2 = db.pose().frames[at(s2)];
-  const bool hinged = g2.stop.kind == StopKind::hinge && glm::length(glm::cross(z1, z2)) > 1e-7;
-  const Mat3 f1 = hinged ? hinge_frame(old1, z1, z2, g2.stop)
-                         : db.frame_for(s1, ref, glm::transpose(ref) * z1, g1.twist.current);
-  // Both are products of rotations built from unit vectors (orthonormal to rounding), made
-  // afresh from the reference each time: no drift to correct.
-  const Mat3 f2 = db.frame_for(s2, f1, glm::transpose(f1) * z2, g2.twist.current);
-  constexpr double kTolerance = 1e-9;
-  auto within_twist = [&](const Segment& g, double tau) {
-    return g.stop.kind == StopKind::free ||
-           (tau <= g.twist.positive_limit + kTolerance && tau >= g.twist.negative_limit - kTolerance);
-  };
-  // The first segment: its direction by its stop function; its twist is kept unless the hinge
-  // set its spin.
-  BodyDataBase::Relation r1{glm::transpose(ref) * z1, g1.twist.current};
-  if (!g1.stop(r1.direction, kTolerance)) return false;
-  if (hinged) {
-    r1.twist = twist_from_base(g1.twist_base, glm::transpose(ref) * f1, g1.twist_reference);
-    if (!within_twist(g1, r1.twist)) return false;
-  }
-  // The second keeps its twist; a hinge holds it in its plane by construction, so only the
-  // flexion range is left to check (by cosines).
-  BodyDataBase::Relation r2{glm::transpose(f1) * z2, g2.twist.current};
-  if (hinged) {
-    if (glm::dot(z1, z2) < std::cos(g2.stop.flexion_max) - kTolerance) return false;
-  } else if (!g2.stop(r2.direction, kTolerance)) {
-    return false;
-  }
-  db.apply_linkage(s1, f1, r1, s2, f2, r2, f2 * glm::transpose(old2), *mid, joint);
-  return true;
-}
-
 PrimitiveResult translate(BodyDataBase& db, const Vec3& target) {
   const Vec3 d = target - db.center_of_gravity();
   auto make = [&](double t) {
@@ -439,8 +364,13 @@ PrimitiveResult translate(BodyDataBase& db, const Vec3& target) {
 }  // namespace
 
 PrimitiveResult move(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end) {
+  if (detail::move_two_in_place(db, joint, target, fixed_end)) return PrimitiveResult{};
+  return detail::move_general(db, joint, target, fixed_end);
+}
+
+PrimitiveResult detail::move_general(BodyDataBase& db, JointName joint, const Vec3& target,
+                                     JointName fixed_end) {
   if (joint == JointName::center_of_gravity) return translate(db, target);
-  if (move_two_in_place(db, joint, target, fixed_end)) return PrimitiveResult{};
   const auto joints = detail::chain_between(db.rooting(), fixed_end, joint);
   if (joints.size() < 2 || joints.size() > 4) {
     PrimitiveResult r;

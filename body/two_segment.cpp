@@ -1,0 +1,164 @@
+// §3.3 MOVE, the common two-segment case in place (docs/body.md, "MOVE"; docs/performance.md):
+// both segments in their anatomical direction, the first one's reference not moving, nothing
+// else hanging from the middle joint, no forbidden direction beyond the fixed end, the target
+// within reach, and the swivel nearest the current middle joint admissible. It computes what
+// the general path (linkage.cpp, chain_candidate) computes for that swivel, without building a
+// candidate pose; when any condition fails the general path runs. What depends only on the
+// rooting, the segments and the forbidden directions is decided once per moved joint
+// (TwoSegmentPlan, two_segment_plan.hpp).
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include "body/candidate.hpp"
+
+namespace labansim::body::detail {
+namespace {
+
+constexpr std::size_t at(SegmentName s) { return static_cast<std::size_t>(index(s)); }
+constexpr double kTolerance = 1e-9;
+// How far inside a ball limit (in cosine) a direction must be to be admitted without the stop
+// function: far above the rounding of a unit vector, so that both always agree.
+constexpr double kCosineGuard = 1e-12;
+
+bool qualifies(const BodyDataBase& db, JointName joint, TwoSegmentPlan& p) {
+  const Rooting& r = db.rooting();
+  const auto mid = r.parent(joint);
+  if (!mid) return false;
+  const auto fixed = r.parent(*mid);
+  if (!fixed || r.distal_segments(*mid).size() != 1) return false;
+  const SegmentName s1 = *r.proximal_segment(*mid), s2 = *r.proximal_segment(joint);
+  if (!r.forward(s1) || !r.forward(s2)) return false;
+  const Segment& g1 = db.segment(s1);
+  const Segment& g2 = db.segment(s2);
+  if (g2.reference != s1 || g1.stop.kind == StopKind::rigid) return false;
+  if (g1.reference != SegmentName::whole_body && r.in_subtree(r.distal_of(g1.reference), *mid)) {
+    return false;
+  }
+  for (JointName j : r.subtree(*mid)) {
+    if (db.has_forbidden(j)) return false;
+  }
+  for (int i = 0; i < kBodySegmentCount; ++i) {  // no other relation to s1 or s2 may change
+    const Segment& x = db.segment(segment_at(i));
+    if ((x.reference == s1 && x.name != s2) ||
+        (x.reference == s2 && !r.in_subtree(r.distal_of(x.name), joint))) {
+      return false;
+    }
+  }
+  p.fixed = *fixed;
+  p.mid = *mid;
+  p.s1 = s1;
+  p.s2 = s2;
+  p.hinge = g2.stop.kind == StopKind::hinge;
+  if (p.hinge) {
+    // What hinge_frame (linkage.cpp) builds its frames from.
+    const Vec3 e3(0, 0, 1), e1 = g2.stop.hinge_axis(), e2 = glm::cross(e3, e1);
+    p.hinge_axis = e1;
+    p.hinge_cross_t = glm::transpose(Mat3(e1, e2, e3));
+    p.hinge_cos_limit = std::cos(g2.stop.flexion_max) - kTolerance;
+  }
+  p.ball = g1.stop.kind == StopKind::ball;
+  if (p.ball) {
+    // The elliptical limit between two axis limits is at least the smaller of them.
+    const StopFunction& st = g1.stop;
+    for (int q = 0; q < 4; ++q) {
+      const double lx = (q & 1) ? st.minus_x : st.plus_x;
+      const double ly = (q & 2) ? st.minus_y : st.plus_y;
+      const double lim = std::min(lx, ly) + kTolerance;
+      p.ball_accept[static_cast<std::size_t>(q)] =
+          lx <= 0 || ly <= 0 ? HUGE_VAL : std::cos(std::min(lim, kPi)) + kCosineGuard;
+    }
+  }
+  return true;
+}
+
+TwoSegmentPlan* plan_for(BodyDataBase& db, JointName joint) {
+  if (index(joint) >= kBodyJointCount) return nullptr;  // center_of_gravity
+  TwoSegmentPlan& p = db.two_segment_plan(joint);
+  if (p.state == TwoSegmentPlan::State::unknown) {
+    p.state =
+        qualifies(db, joint, p) ? TwoSegmentPlan::State::usable : TwoSegmentPlan::State::unusable;
+  }
+  return p.state == TwoSegmentPlan::State::usable ? &p : nullptr;
+}
+
+// twisted_base(g, tau), recomputed only when tau differs from the last one seen.
+const Mat3& twisted(TwoSegmentPlan& p, std::size_t k, const Segment& g, double tau) {
+  if (std::bit_cast<std::uint64_t>(p.twisted_tau[k]) != std::bit_cast<std::uint64_t>(tau)) {
+    p.twisted_tau[k] = tau;
+    p.twisted[k] = twisted_base(g, tau);
+  }
+  return p.twisted[k];
+}
+
+// The ball stop function of s1, admitting without trigonometry what lies well inside the
+// smaller limit of its quadrant.
+bool ball_admits(const TwoSegmentPlan& p, const StopFunction& st, const Vec3& v) {
+  const double px = glm::dot(v, st.x), py = glm::dot(v, st.y);
+  const std::size_t q = (px < 0 ? 1u : 0u) + (py < 0 ? 2u : 0u);
+  if (glm::dot(v, st.rest) >= p.ball_accept[q]) return true;
+  return st(v, kTolerance);
+}
+
+}  // namespace
+
+bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end) {
+  TwoSegmentPlan* const found = plan_for(db, joint);
+  if (!found || found->fixed != fixed_end) return false;
+  TwoSegmentPlan& plan = *found;
+  const Segment& g1 = db.segment(plan.s1);
+  const Segment& g2 = db.segment(plan.s2);
+  const Vec3 a = db.position(fixed_end), m = db.position(plan.mid);
+  const double l1 = g1.distance, l2 = g2.distance;
+  const Vec3 d = target - a;
+  const double dist = std::sqrt(glm::dot(d, d));
+  if (dist < 1e-9 || dist > l1 + l2 || dist < std::abs(l1 - l2)) return false;
+  const Vec3 u = d / dist;
+  const double cos_a = (l1 * l1 + dist * dist - l2 * l2) / (2 * l1 * dist);
+  const Vec3 w = (m - a) - glm::dot(m - a, u) * u;
+  const double wl = std::sqrt(glm::dot(w, w));
+  if (wl < 1e-9) return false;
+  const Vec3 m2 = a + l1 * (cos_a * u + std::sqrt(std::max(0.0, 1 - cos_a * cos_a)) * (w / wl));
+  const Vec3 z1 = (m2 - a) / l1, z2 = (target - m2) / l2;
+  const Mat3& ref =
+      g1.reference == SegmentName::whole_body ? db.stance() : db.pose().frames[at(g1.reference)];
+  const Mat3 ref_t = glm::transpose(ref);
+  const Vec3 v1 = ref_t * z1;
+  // The first segment's direction by its stop function.
+  if (plan.ball ? !ball_admits(plan, g1.stop, v1) : !g1.stop(v1, kTolerance)) return false;
+  const Vec3 n = glm::cross(z1, z2);
+  const double nl = std::sqrt(glm::dot(n, n));
+  const bool hinged = plan.hinge && nl > 1e-7;
+  BodyDataBase::Relation r1{v1, g1.twist.current};
+  Mat3 f1;
+  if (hinged) {
+    // The hinge sets the first segment's spin (hinge_frame in linkage.cpp): its axis is
+    // perpendicular to both segments. Then its twist must be within limits.
+    const Vec3 axis = n * (1.0 / nl);
+    f1 = Mat3(axis, glm::cross(z1, axis), z1) * plan.hinge_cross_t;
+    r1.twist = twist_from_base(g1.twist_base, ref_t * f1[0], ref_t * f1[2], g1.twist_reference);
+    if (g1.stop.kind != StopKind::free && (r1.twist > g1.twist.positive_limit + kTolerance ||
+                                           r1.twist < g1.twist.negative_limit - kTolerance)) {
+      return false;
+    }
+  } else {
+    f1 = frame_from_twisted(g1, ref, v1, twisted(plan, 0, g1, g1.twist.current));
+  }
+  // The second keeps its twist; a hinge holds it in its plane by construction, so only the
+  // flexion range is left to check (by cosines).
+  const BodyDataBase::Relation r2{glm::transpose(f1) * z2, g2.twist.current};
+  if (hinged) {
+    if (glm::dot(z1, z2) < plan.hinge_cos_limit) return false;
+  } else if (!g2.stop(r2.direction, kTolerance)) {
+    return false;
+  }
+  // Both frames are products of rotations built from unit vectors (orthonormal to rounding),
+  // made afresh from the reference each time: no drift to correct.
+  const Mat3 f2 = frame_from_twisted(g2, f1, r2.direction, twisted(plan, 1, g2, r2.twist));
+  const Mat3& old2 = db.pose().frames[at(plan.s2)];
+  db.apply_linkage(plan.s1, f1, r1, plan.s2, f2, r2, f2 * glm::transpose(old2), plan.mid, joint);
+  return true;
+}
+
+}  // namespace labansim::body::detail
