@@ -294,7 +294,7 @@ std::array<Vec3, kBodyJointCount> BodyDataBase::positions_of(const Pose& p) cons
   return out;
 }
 
-Vec3 BodyDataBase::position(JointName j) const {
+Vec3 BodyDataBase::locate(JointName j) const {
   if (j == JointName::center_of_gravity) {
     Joint& cg = joints_[at(j)];
     cg.location.new_ = center_of_gravity();

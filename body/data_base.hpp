@@ -56,7 +56,11 @@ class BodyDataBase {
   /// The joint's registers. `location.new_` is brought up to date first.
   const Joint& joint(JointName j) const;
   /// Room position of a joint (center_of_gravity included), brought up to date (§3.2).
-  Vec3 position(JointName j) const;
+  Vec3 position(JointName j) const {
+    const Location& loc = joints_[static_cast<std::size_t>(index(j))].location;
+    if (loc.valid && j != JointName::center_of_gravity) return loc.new_;
+    return locate(j);
+  }
   /// World rotation of a segment's cross at its anatomical distal end (twist included).
   /// room and whole_body included.
   Mat3 cross(SegmentName s) const;
@@ -132,6 +136,8 @@ class BodyDataBase {
  private:
   BodyDataBase() = default;
   void refresh_relation(SegmentName s);
+  /// position() when the location is not valid (or for center_of_gravity).
+  Vec3 locate(JointName j) const;
   void invalidate_all() const;
 
   double height_ = kDefaultHeight;

@@ -50,6 +50,12 @@ bool qualifies(const BodyDataBase& db, JointName joint, TwoSegmentPlan& p) {
   p.mid = *mid;
   p.s1 = s1;
   p.s2 = s2;
+  p.l1 = g1.distance;
+  p.l2 = g2.distance;
+  if (p.l1 <= 0 || p.l2 <= 0) return false;
+  p.inv_l2 = 1 / p.l2;
+  p.l1l1_less_l2l2 = p.l1 * p.l1 - p.l2 * p.l2;
+  p.inv_2l1 = 1 / (2 * p.l1);
   p.hinge = g2.stop.kind == StopKind::hinge;
   if (p.hinge) {
     // What hinge_frame (linkage.cpp) builds its frames from.
@@ -92,6 +98,20 @@ const Mat3& twisted(TwoSegmentPlan& p, std::size_t k, const Segment& g, double t
   return p.twisted[k];
 }
 
+// twist_from_base (data_base.cpp) for the segment's relation with X and Z columns x, z: the
+// swing's transpose applied to x by Rodrigues' formula instead of as a matrix.
+double twist_of(const Segment& g, const Vec3& x, const Vec3& z) {
+  const Vec3& t = g.twist_reference;
+  const double dz = glm::dot(t, z);
+  if (dz <= -0.9) return twist_from_base(g.twist_base, x, z, t);  // near the opposite of t
+  // The minimal rotation from t to z is I + [c] + [c]^2 / (1 + d), c = t x z; its transpose
+  // I - [c] + [c]^2 / (1 + d).
+  const Vec3 c = glm::cross(t, z);
+  const Vec3 cx = glm::cross(c, x);
+  const Vec3 r = x - cx + glm::cross(c, cx) * (1 / (1 + dz));
+  return std::atan2(glm::dot(g.twist_base[1], r), glm::dot(g.twist_base[0], r));
+}
+
 // The ball stop function of s1, admitting without trigonometry what lies well inside the
 // smaller limit of its quadrant.
 bool ball_admits(const TwoSegmentPlan& p, const StopFunction& st, const Vec3& v) {
@@ -110,17 +130,20 @@ bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, Jo
   const Segment& g1 = db.segment(plan.s1);
   const Segment& g2 = db.segment(plan.s2);
   const Vec3 a = db.position(fixed_end), m = db.position(plan.mid);
-  const double l1 = g1.distance, l2 = g2.distance;
+  const double l1 = plan.l1, l2 = plan.l2;
   const Vec3 d = target - a;
   const double dist = std::sqrt(glm::dot(d, d));
   if (dist < 1e-9 || dist > l1 + l2 || dist < std::abs(l1 - l2)) return false;
-  const Vec3 u = d / dist;
-  const double cos_a = (l1 * l1 + dist * dist - l2 * l2) / (2 * l1 * dist);
+  // The law of cosines: the middle joint on the circle about the line to the target, nearest
+  // its current position (swivel 0); reciprocals instead of divisions.
+  const double inv_dist = 1 / dist;
+  const Vec3 u = d * inv_dist;
+  const double cos_a = (plan.l1l1_less_l2l2 + dist * dist) * plan.inv_2l1 * inv_dist;
   const Vec3 w = (m - a) - glm::dot(m - a, u) * u;
   const double wl = std::sqrt(glm::dot(w, w));
   if (wl < 1e-9) return false;
-  const Vec3 m2 = a + l1 * (cos_a * u + std::sqrt(std::max(0.0, 1 - cos_a * cos_a)) * (w / wl));
-  const Vec3 z1 = (m2 - a) / l1, z2 = (target - m2) / l2;
+  const Vec3 z1 = cos_a * u + std::sqrt(std::max(0.0, 1 - cos_a * cos_a)) * (w * (1 / wl));
+  const Vec3 z2 = (d - l1 * z1) * plan.inv_l2;
   const Mat3& ref =
       g1.reference == SegmentName::whole_body ? db.stance() : db.pose().frames[at(g1.reference)];
   const Mat3 ref_t = glm::transpose(ref);
@@ -137,7 +160,7 @@ bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, Jo
     // perpendicular to both segments. Then its twist must be within limits.
     const Vec3 axis = n * (1.0 / nl);
     f1 = Mat3(axis, glm::cross(z1, axis), z1) * plan.hinge_cross_t;
-    r1.twist = twist_from_base(g1.twist_base, ref_t * f1[0], ref_t * f1[2], g1.twist_reference);
+    r1.twist = twist_of(g1, ref_t * f1[0], ref_t * f1[2]);
     if (g1.stop.kind != StopKind::free && (r1.twist > g1.twist.positive_limit + kTolerance ||
                                            r1.twist < g1.twist.negative_limit - kTolerance)) {
       return false;

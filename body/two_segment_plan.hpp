@@ -21,6 +21,9 @@ struct TwoSegmentPlan {
   JointName mid = JointName::center_hip;
   SegmentName s1 = SegmentName::room;
   SegmentName s2 = SegmentName::room;
+  /// The segments' lengths l1, l2, their reciprocals, l1^2 - l2^2 and 1 / (2 l1) (law of
+  /// cosines).
+  double l1 = 0, l2 = 0, inv_l2 = 0, l1l1_less_l2l2 = 0, inv_2l1 = 0;
   /// s2's stop function is a hinge: its axis (reference cross), the transposed cross
   /// (axis, Z x axis, Z) that hinge frames are built from, and the cosine of the largest
   /// flexion less the tolerance.
