@@ -378,11 +378,6 @@ Mat3 twisted_base(const Segment& seg, double tau) {
   return Mat3(c * b[0] + sn * b[1], -sn * b[0] + c * b[1], b[2]);
 }
 
-Mat3 frame_from_twisted(const Segment& seg, const Mat3& reference_frame, const Vec3& v,
-                        const Mat3& twisted) {
-  return reference_frame * minimal_rotation(seg.twist_reference, v, seg.twist_base[1]) * twisted;
-}
-
 Mat3 BodyDataBase::frame_for(SegmentName s, const Mat3& reference_frame, const Vec3& v,
                              double tau) const {
   const Segment& seg = segment(s);
@@ -454,31 +449,28 @@ void BodyDataBase::refresh_relation(SegmentName s) {
   seg.twist.current = r.twist;
 }
 
-void BodyDataBase::apply_linkage(SegmentName s1, const Mat3& f1, const Relation& r1, SegmentName s2,
-                                 const Mat3& f2, const Relation& r2, const Mat3& q, JointName mid,
-                                 JointName end) {
-  pose_.frames[at(s1)] = f1;
-  pose_.frames[at(s2)] = f2;
-  for (JointName j : rooting_.subtree(end)) {
-    if (j == end) continue;
-    const auto s = at(*rooting_.proximal_segment(j));
-    pose_.frames[s] = orthonormalized_near(q * pose_.frames[s]);
+void BodyDataBase::apply_linkage(const TwoSegmentPlan& plan, JointName end, const Mat3& f1,
+                                 const Relation& r1, const Mat3& f2, const Relation& r2,
+                                 std::span<const Mat3> beyond) {
+  pose_.frames[at(plan.s1)] = f1;
+  pose_.frames[at(plan.s2)] = f2;
+  for (std::size_t k = 0; k < plan.beyond_count; ++k) {
+    pose_.frames[at(plan.beyond[k])] = beyond[k];
+    joints_[at(plan.beyond_joints[k])].location.valid = false;
   }
-  for (auto [s, r] : {std::pair{s1, r1}, std::pair{s2, r2}}) {
+  for (auto [s, r] : {std::pair{plan.s1, r1}, std::pair{plan.s2, r2}}) {
     Segment& seg = segments_[at(s)];
     seg.orientation = r.direction * seg.distance;
     seg.twist.current = r.twist;
   }
-  for (JointName j : rooting_.subtree(mid)) joints_[at(j)].location.valid = false;
   joints_[at(JointName::center_of_gravity)].location.valid = false;
   // What position() would compute (both segments are traversed forward): the fixed end has
   // not moved.
-  const Vec3 fixed = position(rooting_.proximal_of(s1));
-  Location& m = joints_[at(mid)].location;
-  m.new_ = fixed + f1[2] * segments_[at(s1)].distance;
+  Location& m = joints_[at(plan.mid)].location;
+  m.new_ = position(plan.fixed) + f1[2] * plan.l1;
   m.valid = true;
   Location& e = joints_[at(end)].location;
-  e.new_ = m.new_ + f2[2] * segments_[at(s2)].distance;
+  e.new_ = m.new_ + f2[2] * plan.l2;
   e.valid = true;
 }
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <bitset>
 #include <optional>
+#include <span>
 
 #include "body/joint.hpp"
 #include "body/segment.hpp"
@@ -114,13 +115,13 @@ class BodyDataBase {
   /// Replaces the pose; refreshes derived registers of the segments marked, invalidates joint
   /// positions.
   void commit(const Pose& p, const std::bitset<kBodySegmentCount>& changed_relation);
-  /// MOVE's fast path (two_segment.cpp): a two-segment linkage's new frames with their relation
-  /// registers, and the rigid motion `q` of every segment beyond the linkage's end `end`;
-  /// only the locations of the subtree of `mid` (the middle joint) change: those of `mid` and
-  /// `end` are computed at once (as position() would), the others become invalid.
-  void apply_linkage(SegmentName s1, const Mat3& f1, const Relation& r1, SegmentName s2,
-                     const Mat3& f2, const Relation& r2, const Mat3& q, JointName mid,
-                     JointName end);
+  /// MOVE's fast path (two_segment.cpp): the new frames of a two-segment linkage (`plan`,
+  /// ending at `end`) with their relation registers, and the new frames of the segments
+  /// beyond `end` (plan.beyond). Only the locations of the subtree of the middle joint
+  /// change: those of the middle joint and `end` are computed at once (as position() would),
+  /// the others become invalid.
+  void apply_linkage(const TwoSegmentPlan& plan, JointName end, const Mat3& f1, const Relation& r1,
+                     const Mat3& f2, const Relation& r2, std::span<const Mat3> beyond);
   /// MOVE's fast-path plan for a moved joint (two_segment_plan.hpp); cleared by reroot() and
   /// set_forbidden().
   TwoSegmentPlan& two_segment_plan(JointName end) {
@@ -162,8 +163,10 @@ double twist_from_base(const Mat3& base, const Vec3& relation_x, const Vec3& rel
 /// frame_for's parts: the segment's twist base turned about its Z by `tau`, and the frame with
 /// unit direction `v` (reference cross) from such a turned base.
 Mat3 twisted_base(const Segment& seg, double tau);
-Mat3 frame_from_twisted(const Segment& seg, const Mat3& reference_frame, const Vec3& v,
-                        const Mat3& twisted);
+inline Mat3 frame_from_twisted(const Segment& seg, const Mat3& reference_frame, const Vec3& v,
+                               const Mat3& twisted) {
+  return reference_frame * minimal_rotation(seg.twist_reference, v, seg.twist_base[1]) * twisted;
+}
 /// The relation with unit direction `v` and twist `tau` (the inverse of twist_of).
 Mat3 relation_for(const Mat3& rest_relation, const Vec3& v, double tau,
                   const Vec3& twist_reference);

@@ -21,18 +21,9 @@ Vec3 any_perpendicular(const Vec3& v) {
   return glm::normalize(glm::cross(v, a));
 }
 
-Mat3 minimal_rotation(const Vec3& from, const Vec3& to, const Vec3& fallback_axis) {
+Mat3 minimal_rotation_opposite(const Vec3& from, const Vec3& to, const Vec3& fallback_axis) {
   const Vec3 c = glm::cross(from, to);
   const double d = glm::dot(from, to);
-  if (d > -0.9) {
-    // Rodrigues without trigonometry: R = I + [c]x + [c]x^2 / (1 + d).
-    const double k = 1.0 / (1.0 + d);
-    Mat3 m;
-    m[0] = Vec3(d + k * c.x * c.x, k * c.x * c.y + c.z, k * c.x * c.z - c.y);
-    m[1] = Vec3(k * c.x * c.y - c.z, d + k * c.y * c.y, k * c.y * c.z + c.x);
-    m[2] = Vec3(k * c.x * c.z + c.y, k * c.y * c.z - c.x, d + k * c.z * c.z);
-    return m;
-  }
   const double s = glm::length(c);
   if (s < 1e-12) {
     if (d > 0) return Mat3(1.0);

@@ -14,9 +14,22 @@ inline constexpr double kDegree = kPi / 180.0;
 
 /// The rotation by `angle` radians about the unit `axis` (right-hand rule).
 Mat3 rotation_about(const Vec3& axis, double angle);
+/// minimal_rotation for nearly opposite vectors (from . to <= -0.9), by axis and angle.
+Mat3 minimal_rotation_opposite(const Vec3& from, const Vec3& to, const Vec3& fallback_axis);
 /// The minimal rotation taking unit vector `from` to unit vector `to`. For opposite vectors
 /// the axis is `fallback_axis` made perpendicular to `from`.
-Mat3 minimal_rotation(const Vec3& from, const Vec3& to, const Vec3& fallback_axis);
+inline Mat3 minimal_rotation(const Vec3& from, const Vec3& to, const Vec3& fallback_axis) {
+  const double d = glm::dot(from, to);
+  if (!(d > -0.9)) return minimal_rotation_opposite(from, to, fallback_axis);
+  // Rodrigues without trigonometry: R = I + [c]x + [c]x^2 / (1 + d), c = from x to.
+  const Vec3 c = glm::cross(from, to);
+  const double k = 1.0 / (1.0 + d);
+  Mat3 m;
+  m[0] = Vec3(d + k * c.x * c.x, k * c.x * c.y + c.z, k * c.x * c.z - c.y);
+  m[1] = Vec3(k * c.x * c.y - c.z, d + k * c.y * c.y, k * c.y * c.z + c.x);
+  m[2] = Vec3(k * c.x * c.z + c.y, k * c.y * c.z - c.x, d + k * c.z * c.z);
+  return m;
+}
 /// Angle in [0, pi] between two non-zero vectors.
 double angle_between(const Vec3& a, const Vec3& b);
 /// Re-orthonormalises a nearly orthonormal rotation (Gram-Schmidt on Z, then X).

@@ -56,6 +56,11 @@ bool qualifies(const BodyDataBase& db, JointName joint, TwoSegmentPlan& p) {
   p.inv_l2 = 1 / p.l2;
   p.l1l1_less_l2l2 = p.l1 * p.l1 - p.l2 * p.l2;
   p.inv_2l1 = 1 / (2 * p.l1);
+  for (JointName j : r.subtree(joint)) {
+    if (j == joint) continue;
+    p.beyond_joints[p.beyond_count] = j;
+    p.beyond[p.beyond_count++] = *r.proximal_segment(j);
+  }
   p.hinge = g2.stop.kind == StopKind::hinge;
   if (p.hinge) {
     // What hinge_frame (linkage.cpp) builds its frames from.
@@ -89,6 +94,16 @@ TwoSegmentPlan* plan_for(BodyDataBase& db, JointName joint) {
   return p.state == TwoSegmentPlan::State::usable ? &p : nullptr;
 }
 
+bool same_bits(const Mat3& a, const Mat3& b) {
+  std::uint64_t differ = 0;
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) {
+      differ |= std::bit_cast<std::uint64_t>(a[c][r]) ^ std::bit_cast<std::uint64_t>(b[c][r]);
+    }
+  }
+  return differ == 0;
+}
+
 // twisted_base(g, tau), recomputed only when tau differs from the last one seen.
 const Mat3& twisted(TwoSegmentPlan& p, std::size_t k, const Segment& g, double tau) {
   if (std::bit_cast<std::uint64_t>(p.twisted_tau[k]) != std::bit_cast<std::uint64_t>(tau)) {
@@ -103,7 +118,7 @@ const Mat3& twisted(TwoSegmentPlan& p, std::size_t k, const Segment& g, double t
 double twist_of(const Segment& g, const Vec3& x, const Vec3& z) {
   const Vec3& t = g.twist_reference;
   const double dz = glm::dot(t, z);
-  if (dz <= -0.9) return twist_from_base(g.twist_base, x, z, t);  // near the opposite of t
+  if (!(dz > -0.9)) return twist_from_base(g.twist_base, x, z, t);  // near the opposite of t
   // The minimal rotation from t to z is I + [c] + [c]^2 / (1 + d), c = t x z; its transpose
   // I - [c] + [c]^2 / (1 + d).
   const Vec3 c = glm::cross(t, z);
@@ -142,7 +157,9 @@ bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, Jo
   const Vec3 w = (m - a) - glm::dot(m - a, u) * u;
   const double wl = std::sqrt(glm::dot(w, w));
   if (wl < 1e-9) return false;
-  const Vec3 z1 = cos_a * u + std::sqrt(std::max(0.0, 1 - cos_a * cos_a)) * (w * (1 / wl));
+  const Vec3 e1 = w * (1 / wl);
+  const double sin_a = std::sqrt(std::max(0.0, 1 - cos_a * cos_a));
+  const Vec3 z1 = cos_a * u + sin_a * e1;
   const Vec3 z2 = (d - l1 * z1) * plan.inv_l2;
   const Mat3& ref =
       g1.reference == SegmentName::whole_body ? db.stance() : db.pose().frames[at(g1.reference)];
@@ -150,15 +167,14 @@ bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, Jo
   const Vec3 v1 = ref_t * z1;
   // The first segment's direction by its stop function.
   if (plan.ball ? !ball_admits(plan, g1.stop, v1) : !g1.stop(v1, kTolerance)) return false;
-  const Vec3 n = glm::cross(z1, z2);
-  const double nl = std::sqrt(glm::dot(n, n));
-  const bool hinged = plan.hinge && nl > 1e-7;
+  // z1 x z2 = -(sin_a dist / l2) u x e1: the hinge axis without a square root.
+  const bool hinged = plan.hinge && sin_a * dist * plan.inv_l2 > 1e-7;
   BodyDataBase::Relation r1{v1, g1.twist.current};
   Mat3 f1;
   if (hinged) {
     // The hinge sets the first segment's spin (hinge_frame in linkage.cpp): its axis is
     // perpendicular to both segments. Then its twist must be within limits.
-    const Vec3 axis = n * (1.0 / nl);
+    const Vec3 axis = glm::cross(e1, u);
     f1 = Mat3(axis, glm::cross(z1, axis), z1) * plan.hinge_cross_t;
     r1.twist = twist_of(g1, ref_t * f1[0], ref_t * f1[2]);
     if (g1.stop.kind != StopKind::free && (r1.twist > g1.twist.positive_limit + kTolerance ||
@@ -179,8 +195,35 @@ bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, Jo
   // Both frames are products of rotations built from unit vectors (orthonormal to rounding),
   // made afresh from the reference each time: no drift to correct.
   const Mat3 f2 = frame_from_twisted(g2, f1, r2.direction, twisted(plan, 1, g2, r2.twist));
-  const Mat3& old2 = db.pose().frames[at(plan.s2)];
-  db.apply_linkage(plan.s1, f1, r1, plan.s2, f2, r2, f2 * glm::transpose(old2), plan.mid, joint);
+  // The segments beyond move rigidly with the second.
+  const auto& frames = db.pose().frames;
+  const Mat3& old2 = frames[at(plan.s2)];
+  const std::size_t nb = plan.beyond_count;
+  std::array<Mat3, kBodySegmentCount> moved;
+  if (nb > TwoSegmentPlan::kCachedBeyond) {
+    const Mat3 q = f2 * glm::transpose(old2);
+    for (std::size_t i = 0; i < nb; ++i) {
+      moved[i] = orthonormalized_near(q * frames[at(plan.beyond[i])]);
+    }
+  } else if (nb > 0) {
+    bool known = plan.relations_known && same_bits(old2, plan.written[0]);
+    for (std::size_t i = 0; i < nb && known; ++i) {
+      known = same_bits(frames[at(plan.beyond[i])], plan.written[i + 1]);
+    }
+    for (std::size_t i = 0; i < nb; ++i) {
+      if (known) {
+        moved[i] = f2 * plan.relation[i];
+      } else {
+        // Someone else moved them: their relation anew, the frame re-orthonormalised once.
+        plan.relation[i] = glm::transpose(old2) * frames[at(plan.beyond[i])];
+        moved[i] = orthonormalized_near(f2 * plan.relation[i]);
+      }
+    }
+    plan.relations_known = true;
+    plan.written[0] = f2;
+    for (std::size_t i = 0; i < nb; ++i) plan.written[i + 1] = moved[i];
+  }
+  db.apply_linkage(plan, joint, f1, r1, f2, r2, std::span<const Mat3>(moved.data(), nb));
   return true;
 }
 

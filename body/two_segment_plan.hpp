@@ -37,6 +37,19 @@ struct TwoSegmentPlan {
   /// stop function.
   bool ball = false;
   std::array<double, 4> ball_accept{};
+  /// The segments beyond the moved joint (moving rigidly with s2), in preorder, and their
+  /// distal joints (whose locations become invalid).
+  std::size_t beyond_count = 0;
+  std::array<SegmentName, kBodySegmentCount> beyond{};
+  std::array<JointName, kBodySegmentCount> beyond_joints{};
+  /// When there are at most kCachedBeyond of them, their frames in s2's cross. The relations
+  /// hold while s2's frame and theirs are the ones the fast path wrote last (`written`, s2's
+  /// first), so that those frames are remade from a fixed relation instead of turned again
+  /// (no drift to correct). More segments are turned by the rigid motion each time.
+  static constexpr std::size_t kCachedBeyond = 4;
+  bool relations_known = false;
+  std::array<Mat3, kCachedBeyond> relation{};
+  std::array<Mat3, kCachedBeyond + 1> written{};
   /// The last twist seen for s1 and s2 and their twist bases turned by it (frame_for's last
   /// factor), so that an unchanged twist needs no cos/sin.
   std::array<double, 2> twisted_tau{std::numeric_limits<double>::quiet_NaN(),

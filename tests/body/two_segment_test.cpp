@@ -55,18 +55,21 @@ bool same_pose_exactly(const BodyDataBase& a, const BodyDataBase& b) {
 
 struct Linkage {
   J joint, fixed;
+  int min_applied;  // how often the in-place path applies at least (the torso rarely)
 };
 
-// Random targets within and beyond reach of each limb's two-segment linkage, from a state that
-// the previous MOVEs left (so the middle joint, the swivel and the twists vary): wherever the
-// in-place path applies, the general path gives the same pose to 1e-12; where it declines
-// (limits met, out of reach), nothing has changed and move() is the general path.
+// Random targets within and beyond reach of two-segment linkages (limbs, with a hinge or a ball
+// in the middle, with none to a dozen segments beyond), from a state that the previous MOVEs
+// left (so the middle joint, the swivel and the twists vary): wherever the in-place path
+// applies, the general path gives the same pose to 1e-12; where it declines (limits met, out
+// of reach), nothing has changed and move() is the general path.
 TEST(TwoSegmentMove, InPlaceEqualsGeneralPath) {
-  const std::vector<Linkage> linkages{{J::left_wrist, J::left_shoulder},
-                                      {J::right_wrist, J::right_shoulder},
-                                      {J::left_ankle, J::left_hip},
-                                      {J::right_ankle, J::right_hip},
-                                      {J::left_elbow, J::left_clavicle}};
+  // The arms and legs have a hinge in the middle (one segment beyond), the arm from the
+  // clavicle a ball (two beyond), the trunk a dozen segments beyond.
+  const std::vector<Linkage> linkages{
+      {J::left_wrist, J::left_shoulder, 100}, {J::right_wrist, J::right_shoulder, 100},
+      {J::left_ankle, J::left_hip, 50},       {J::right_ankle, J::right_hip, 50},
+      {J::left_elbow, J::left_clavicle, 50},  {J::center_shoulder, J::upper_rim_of_pelvis, 5}};
   std::mt19937_64 rng(20261214);
   std::uniform_real_distribution<double> u(0, 1);
   int applied = 0, declined = 0, declined_limited = 0;
@@ -82,9 +85,11 @@ TEST(TwoSegmentMove, InPlaceEqualsGeneralPath) {
     for (int step = 0; step < 300; ++step) {
       // Mostly small steps from where the joint is (as joint processors move), some anywhere.
       const Vec3 base = db.position(k.fixed);
-      const Vec3 target = step % 3 == 0 ? base + random_unit(rng) * reach * 1.05 * u(rng)
-                                        : db.position(k.joint) + random_unit(rng) * 0.05 * u(rng);
+      const Vec3 target = step % 3 == 0
+                              ? base + random_unit(rng) * reach * 1.05 * u(rng)
+                              : db.position(k.joint) + random_unit(rng) * 0.06 * reach * u(rng);
       BodyDataBase fast = db, general = db;
+      const int applied_then = applied;
       if (detail::move_two_in_place(fast, k.joint, target, k.fixed)) {
         ++applied;
         const PrimitiveResult r = detail::move_general(general, k.joint, target, k.fixed);
@@ -103,10 +108,16 @@ TEST(TwoSegmentMove, InPlaceEqualsGeneralPath) {
         ASSERT_EQ(m.limits, r.limits);
         ASSERT_TRUE(same_pose_exactly(fast, general)) << name(k.joint) << " step " << step;
       }
-      // Walk on along the general path, which may leave the linkage at a limit.
-      db = general;
+      // Walk on along the in-place path where it applied (so that what it keeps from one MOVE
+      // to the next is used), else along the general path, which may leave the linkage at a
+      // limit; now and then another primitive turns the segments beyond the moved joint.
+      db = applied > applied_then ? fast : general;
+      const auto& distal = db.rooting().distal_segments(k.joint);
+      if (step % 7 == 3 && !distal.empty()) {
+        bend(db, k.joint, db.rooting().distal_of(distal.front()), u(rng));
+      }
     }
-    EXPECT_GT(applied - applied_before, 50) << name(k.joint);
+    EXPECT_GE(applied - applied_before, k.min_applied) << name(k.joint);
   }
   // Both paths were exercised, and declining covered targets that limits stop.
   EXPECT_GT(applied, 400);
