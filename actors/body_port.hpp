@@ -6,6 +6,7 @@
 // for the direct-call baseline of the benchmarks.
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "body/primitives.hpp"
 #include "body/reference.hpp"
@@ -28,11 +29,19 @@ class BodyPort {
   virtual const body::Rooting& rooting() = 0;
   /// The relation of a segment to its reference (direction, twist).
   virtual body::BodyDataBase::Relation relation(body::SegmentName s) = 0;
+  /// `resolve(r)` and `position(j)` together: the queries of one §4.2 step of a direction
+  /// sign, batched (one exchange in the network). Queries change nothing, so the pair is what
+  /// the two calls would give.
+  virtual std::pair<std::optional<body::Frame>, body::Vec3> resolve_with_position(
+      const body::Reference& r, body::JointName j) {
+    auto frame = resolve(r);
+    return {std::move(frame), position(j)};
+  }
 
   virtual body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                                      body::JointName fixed_end) = 0;
-  virtual body::PrimitiveResult rotate(body::JointName joint, const body::Vec3& axis,
-                                       double angle, body::JointName fixed_end) = 0;
+  virtual body::PrimitiveResult rotate(body::JointName joint, const body::Vec3& axis, double angle,
+                                       body::JointName fixed_end) = 0;
   virtual body::PrimitiveResult twist(body::JointName joint, double amount,
                                       body::JointName fixed_end) = 0;
   virtual body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint,

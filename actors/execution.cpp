@@ -29,16 +29,18 @@ void end_cycle(Rational& remaining, const Rational& interval, StepReport& report
   report.finished = remaining == Rational{0};
 }
 
+void refuse_degenerate_cross(Rational& remaining, const Rational& interval, StepReport& report) {
+  report.completed = false;
+  report.refusals.push_back("the cross of axes is degenerate");
+  end_cycle(remaining, interval, report);
+}
+
 /// The instruction's cross of axes now; when it is degenerate the cycle is refused (and ends).
 std::optional<body::Frame> resolve_cross(const body::Reference& cross, BodyPort& port,
                                          Rational& remaining, const Rational& interval,
                                          StepReport& report) {
   auto frame = port.resolve(cross);
-  if (!frame) {
-    report.completed = false;
-    report.refusals.push_back("the cross of axes is degenerate");
-    end_cycle(remaining, interval, report);
-  }
+  if (!frame) refuse_degenerate_cross(remaining, interval, report);
   return frame;
 }
 
@@ -120,11 +122,15 @@ StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
   const Cycle c = begin_cycle(r.duration, r.duration_remaining, interval, options.easing);
   // Bends first (docs: so that the position is achieved at the end, §4.3), then the move.
   execute_bends(r.modifiers.bends, c, port, report);
-  const auto frame = resolve_cross(r.env.cross, port, r.duration_remaining, interval, report);
-  if (!frame) return report;
+  // The cross and the joint's position: one batched exchange.
+  const auto [frame, position] = port.resolve_with_position(r.env.cross, r.joint);
+  if (!frame) {
+    refuse_degenerate_cross(r.duration_remaining, interval, report);
+    return report;
+  }
   // §4.2: "the joint determines its current position with respect to the appropriate reference
   // system" (other processors may have moved it); the deviation of the last cycle is removed.
-  r.env.current_position = body::from_room_point(*frame, port.position(r.joint));
+  r.env.current_position = body::from_room_point(*frame, position);
   const Vec3 base = r.env.current_position - r.applied_deviation;
   Vec3 target;
   if (const auto* p = std::get_if<PositionDestination>(&r.goal)) {

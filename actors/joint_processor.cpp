@@ -112,15 +112,12 @@ messages::NetworkMessage JointProcessor::handle(const messages::NetworkMessage& 
 
 void JointProcessor::run(Router& router) {
   MessageBodyPort port(router, id(), messages::kMonitor);
+  Envelope in;
   for (;;) {
-    Envelope in = router.mailbox(id()).pop();
+    router.receive(id(), in);
     if (std::holds_alternative<messages::Stop>(in.message)) return;
     port.set_context(in);
-    Envelope out = in;
-    out.from = id();
-    out.to = in.from;
-    out.message = handle(in.message, port);
-    router.send(std::move(out));
+    router.send(envelope_of(id(), in.from, in.conversation, handle(in.message, port)));
   }
 }
 

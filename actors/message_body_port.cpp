@@ -3,20 +3,26 @@
 namespace labansim::actors {
 
 messages::NetworkMessage MessageBodyPort::ask(messages::NetworkMessage m) {
-  Envelope e = context_;
-  e.from = self_;
-  e.to = monitor_;
-  e.message = std::move(m);
-  router_.send(std::move(e));
-  return router_.mailbox(self_).pop().message;
+  router_.send(envelope_of(self_, monitor_, context_, std::move(m)));
+  router_.receive(self_, reply_);
+  return std::move(reply_.message);
+}
+
+void MessageBodyPort::note_root(body::JointName root) {
+  if (!rooting_ || rooting_->root() != root) rooting_ = std::make_unique<body::Rooting>(root);
+  root_known_ = true;
 }
 
 messages::QueryReply MessageBodyPort::query(messages::Query q) {
-  return std::get<messages::QueryReply>(ask(std::move(q)));
+  auto reply = std::get<messages::QueryReply>(ask(std::move(q)));
+  note_root(reply.root);
+  return reply;
 }
 
 body::PrimitiveResult MessageBodyPort::mutate(messages::Mutation m) {
-  return std::get<messages::MutationReply>(ask(std::move(m))).result;
+  auto reply = std::get<messages::MutationReply>(ask(std::move(m)));
+  note_root(reply.root);
+  return reply.result;
 }
 
 body::Vec3 MessageBodyPort::position(body::JointName j) {
@@ -46,17 +52,27 @@ const body::Segment& MessageBodyPort::segment(body::SegmentName s) {
   q.segment = s;
   auto reply = query(q);
   if (segments_.size() > 64) segments_.erase(segments_.begin(), segments_.begin() + 32);
-  segments_.push_back(std::make_unique<body::Segment>(std::move(*reply.segment)));
+  segments_.push_back(std::move(reply.segment));
   return *segments_.back();
 }
 
 const body::Rooting& MessageBodyPort::rooting() {
-  messages::Query q;
-  q.kind = messages::Query::Kind::rooting;
-  const auto reply = query(q);
-  if (!rooting_ || rooting_->root() != reply.root)
-    rooting_ = std::make_unique<body::Rooting>(reply.root);
+  if (!root_known_) {
+    messages::Query q;
+    q.kind = messages::Query::Kind::rooting;
+    query(q);  // notes the root
+  }
   return *rooting_;
+}
+
+std::pair<std::optional<body::Frame>, body::Vec3> MessageBodyPort::resolve_with_position(
+    const body::Reference& r, body::JointName j) {
+  messages::Query q;
+  q.kind = messages::Query::Kind::resolve_with_position;
+  q.reference = r;
+  q.joint = j;
+  auto reply = query(std::move(q));
+  return {std::move(reply.frame), reply.vector};
 }
 
 body::BodyDataBase::Relation MessageBodyPort::relation(body::SegmentName s) {

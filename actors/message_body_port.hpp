@@ -2,6 +2,12 @@
 // The BodyPort of a joint processor in the network: every call is a typed message to the
 // monitor through the router, and the fiber waits for the reply in its own mailbox (the
 // monitor sends a processor nothing else while it waits).
+//
+// The rooting is the one thing kept between calls, exactly: every reply carries the current
+// root, and within one conversation the monitor does nothing but this processor's queries and
+// primitives (none of which reroots), so the root of the last reply is the root now. A new
+// conversation (set_context) forgets it; the first rooting() of a conversation that has had no
+// reply yet asks.
 #include "actors/body_port.hpp"
 #include "actors/router.hpp"
 
@@ -12,8 +18,11 @@ class MessageBodyPort final : public BodyPort {
   MessageBodyPort(Router& router, messages::ActorId self, messages::ActorId monitor)
       : router_(router), self_(self), monitor_(monitor) {}
 
-  /// The conversation this port speaks in (copied from the monitor's last message).
-  void set_context(const Envelope& from_monitor) { context_ = from_monitor; }
+  /// The conversation this port speaks in (that of the monitor's last message).
+  void set_context(const Envelope& from_monitor) {
+    context_ = from_monitor.conversation;
+    root_known_ = false;
+  }
 
   body::Vec3 position(body::JointName j) override;
   body::Mat3 cross(body::SegmentName s) override;
@@ -21,6 +30,8 @@ class MessageBodyPort final : public BodyPort {
   const body::Segment& segment(body::SegmentName s) override;
   const body::Rooting& rooting() override;
   body::BodyDataBase::Relation relation(body::SegmentName s) override;
+  std::pair<std::optional<body::Frame>, body::Vec3> resolve_with_position(
+      const body::Reference& r, body::JointName j) override;
   body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                              body::JointName fixed_end) override;
   body::PrimitiveResult rotate(body::JointName joint, const body::Vec3& axis, double angle,
@@ -33,15 +44,18 @@ class MessageBodyPort final : public BodyPort {
  private:
   messages::NetworkMessage ask(messages::NetworkMessage m);
   messages::QueryReply query(messages::Query q);
+  void note_root(body::JointName root);
   body::PrimitiveResult mutate(messages::Mutation m);
 
   Router& router_;
   messages::ActorId self_;
   messages::ActorId monitor_;
-  Envelope context_;
+  Conversation context_;
+  Envelope reply_;  // the last reply, its storage reused
   // Segment data and rooting handed out by reference live here until the next call.
-  std::vector<std::unique_ptr<body::Segment>> segments_;
+  std::vector<std::shared_ptr<const body::Segment>> segments_;
   std::unique_ptr<body::Rooting> rooting_;
+  bool root_known_ = false;  // rooting_ is the root of this conversation's last reply
 };
 
 }  // namespace labansim::actors

@@ -4,52 +4,118 @@
 #include <tuple>
 
 namespace labansim::actors {
+namespace {
 
-Router::Router(std::size_t actors, bool record) : record_(record) {
+// A lock only when actors run on several OS threads: on one thread the fibers never preempt
+// one another between the router's statements.
+class MaybeLock {
+ public:
+  MaybeLock(std::mutex& m, bool lock) : m_(lock ? &m : nullptr) {
+    if (m_) m_->lock();
+  }
+  ~MaybeLock() {
+    if (m_) m_->unlock();
+  }
+  MaybeLock(const MaybeLock&) = delete;
+  MaybeLock& operator=(const MaybeLock&) = delete;
+
+ private:
+  std::mutex* m_;
+};
+
+}  // namespace
+
+Router::Router(std::size_t actors, bool record, bool concurrent)
+    : record_(record), concurrent_(concurrent), counters_(8), taken_(actors, 0) {
   for (std::size_t i = 0; i < actors; ++i) mailboxes_.push_back(std::make_unique<Mailbox>());
 }
 
-void Router::send(Envelope e) {
+std::uint32_t Router::next_position(const Conversation& c) {
+  // Within one (cycle, phase, slot) messages strictly alternate, so counting them in arrival
+  // order is deterministic; a counter is valid for the cycle it names.
+  auto& phase = counters_[std::min<std::size_t>(c.phase, counters_.size() - 1)];
+  if (phase.size() <= c.slot) phase.resize(c.slot + 1);
+  Counter& k = phase[c.slot];
+  if (k.cycle != c.cycle) k = Counter{c.cycle, 0};
+  return k.next++;
+}
+
+void Router::send(Envelope&& e) {
   {
-    std::lock_guard<std::mutex> lock(mutex_);
+    MaybeLock lock(mutex_, concurrent_);
     ++count_;
+    e.position = next_position(e.conversation);
     if (record_) {
-      RecordEntry r;
-      r.time = e.time;
-      r.cycle = e.cycle;
-      r.phase = e.phase;
-      r.slot = e.slot;
-      // Within one (cycle, phase, slot) messages strictly alternate, so counting them in
-      // arrival order is deterministic; the counter is keyed by the whole triple.
-      if (e.cycle != positions_cycle_) {
-        positions_.clear();
-        positions_cycle_ = e.cycle;
-      }
-      const std::uint32_t position = positions_[{e.phase, e.slot}]++;
-      r.position = position;
-      r.from = e.from;
-      r.to = e.to;
-      r.type = std::string(messages::type_name(e.message));
-      r.payload = messages::payload_json(e.message);
-      entries_.push_back(std::move(r));
+      record_data_.sent_.push_back(Record::Sent{e.conversation, e.position, e.from, e.to,
+                                                recorded_payload(e.message, record_data_.lists_)});
     }
   }
   mailboxes_[e.to]->push(std::move(e));
 }
 
-std::vector<RecordEntry> Router::record() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  std::vector<RecordEntry> out = entries_;
-  std::stable_sort(out.begin(), out.end(), [](const RecordEntry& a, const RecordEntry& b) {
-    return std::tie(a.cycle, a.phase, a.slot, a.position) <
-           std::tie(b.cycle, b.phase, b.slot, b.position);
-  });
-  for (std::size_t i = 0; i < out.size(); ++i) out[i].sequence = i + 1;
+void Router::receive(messages::ActorId self, Envelope& into) {
+  mailboxes_[self]->pop(into);
+  MaybeLock lock(mutex_, concurrent_);
+  const std::uint64_t order = ++taken_[self];
+  if (record_) {
+    const Conversation& c = into.conversation;
+    record_data_.received_.push_back(
+        Record::Received{c.cycle, c.phase, c.slot, into.position, order});
+  }
+}
+
+Record Router::take_record() {
+  MaybeLock lock(mutex_, concurrent_);
+  return std::move(record_data_);
+}
+
+std::vector<RecordEntry> Record::entries() const {
+  using Key = std::tuple<std::uint64_t, std::uint8_t, std::uint32_t, std::uint32_t>;
+  std::vector<std::size_t> order(sent_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto key = [&](std::size_t i) {
+    const Sent& s = sent_[i];
+    return Key{s.conversation.cycle, s.conversation.phase, s.conversation.slot, s.position};
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  std::vector<std::pair<Key, std::uint64_t>> receipts;
+  receipts.reserve(received_.size());
+  for (std::size_t i = 0; i < received_.size(); ++i) {
+    const Received& r = received_[i];
+    receipts.emplace_back(Key{r.cycle, r.phase, r.slot, r.position}, r.order);
+  }
+  std::sort(receipts.begin(), receipts.end());
+  std::vector<RecordEntry> out;
+  out.reserve(order.size());
+  // Sequences: each send, then its receipt when it was taken.
+  std::uint64_t sequence = 0;
+  for (std::size_t i : order) {
+    const Sent& s = sent_[i];
+    RecordEntry r;
+    r.sequence = ++sequence;
+    r.time = s.conversation.time;
+    r.cycle = s.conversation.cycle;
+    r.phase = s.conversation.phase;
+    r.slot = s.conversation.slot;
+    r.position = s.position;
+    r.from = s.from;
+    r.to = s.to;
+    r.type = std::string(recorded_type(s.payload));
+    r.payload = recorded_json(s.payload, lists_);
+    const auto it = std::lower_bound(receipts.begin(), receipts.end(),
+                                     std::pair<Key, std::uint64_t>{key(i), 0});
+    if (it != receipts.end() && it->first == key(i)) {
+      r.receipt_order = it->second;
+      r.receipt_sequence = ++sequence;
+    }
+    out.push_back(std::move(r));
+  }
   return out;
 }
 
 std::size_t Router::message_count() const {
-  std::lock_guard<std::mutex> lock(mutex_);
+  MaybeLock lock(mutex_, concurrent_);
   return count_;
 }
 

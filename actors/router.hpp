@@ -1,38 +1,57 @@
 #pragma once
 // The one routing point of the network (issue #4): every message between actors passes
 // `Router::send`, which records it (sequence, simulation time, sender, receiver, type,
-// payload) and delivers it to the receiver's mailbox. The record is made deterministic by its
-// key, not by arrival order: (cycle, phase, slot, position within the slot's conversation).
-// A slot is one conversation of the monitor with one processor (step 2: one slot per
-// processor; step 4: one slot per priority group, in execution order); within a slot
+// payload) and delivers it to the receiver's mailbox; the receiver takes it with
+// `Router::receive`, which records the receipt. The record is made deterministic by its key,
+// not by arrival order: (cycle, phase, slot, position within the slot's conversation, send
+// before receipt). A slot is one conversation of the monitor with one processor (step 2: one
+// slot per processor; step 4: one slot per priority group, in execution order); within a slot
 // messages alternate strictly, so their order is fixed whatever the threads do.
+//
+// The record keeps compact typed entries (recorded_payload.hpp); payloads are formatted as
+// JSON only when `record()` is asked for, after the run.
 #include <boost/fiber/buffered_channel.hpp>
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "actors/recorded_payload.hpp"
 #include "messages/network.hpp"
 
 namespace labansim::actors {
 
-/// A message with its routing data.
-struct Envelope {
-  messages::ActorId from = messages::kMonitor;
-  messages::ActorId to = messages::kMonitor;
+/// The conversation a message belongs to (its key without the position).
+struct Conversation {
   messages::Rational time{0};
   std::uint64_t cycle = 0;
   /// §2.3 step of the cycle (1..6) the message belongs to.
   std::uint8_t phase = 0;
   /// The conversation slot (see above).
   std::uint32_t slot = 0;
+};
+
+/// A message with its routing data.
+struct Envelope {
+  messages::ActorId from = messages::kMonitor;
+  messages::ActorId to = messages::kMonitor;
+  Conversation conversation;
+  /// Rank within the conversation, assigned by the router when it accepts the message.
+  std::uint32_t position = 0;
   messages::NetworkMessage message;
 };
 
-/// One recorded message.
+/// `m` from `from` to `to` in `conversation`.
+inline Envelope envelope_of(messages::ActorId from, messages::ActorId to,
+                            const Conversation& conversation, messages::NetworkMessage m) {
+  return Envelope{from, to, conversation, 0, std::move(m)};
+}
+
+/// One recorded message, formatted.
 struct RecordEntry {
-  std::uint64_t sequence = 0;  // rank in the deterministic order
+  std::uint64_t sequence = 0;  // rank in the deterministic order, from 1
   messages::Rational time{0};
   std::uint64_t cycle = 0;
   std::uint8_t phase = 0;
@@ -42,39 +61,117 @@ struct RecordEntry {
   messages::ActorId to = 0;
   std::string type;
   std::string payload;
+  /// The receiver took the message from its mailbox: the rank of that receipt among
+  /// everything the receiver took (its logical order, from 1), and the receipt's own rank in
+  /// the record's order (sequences of sends and receipts interleave: a receipt follows its
+  /// send). nullopt: never taken (e.g. a Stop to a processor that had already returned).
+  std::optional<std::uint64_t> receipt_order;
+  std::optional<std::uint64_t> receipt_sequence;
 };
 
 /// An actor's mailbox: a Boost.Fiber channel (blocks the receiving fiber, not the thread).
 class Mailbox {
  public:
-  Mailbox() : channel_(64) {}
-  void push(Envelope e) { channel_.push(std::move(e)); }
-  Envelope pop() { return channel_.value_pop(); }
-  void close() { channel_.close(); }
+  Mailbox() : channel_(16) {}
+  void push(Envelope&& e) { channel_.push(std::move(e)); }
+  void pop(Envelope& into) { channel_.pop(into); }
 
  private:
   boost::fibers::buffered_channel<Envelope> channel_;
 };
 
+/// An append-only sequence in fixed chunks: growing it never copies what it holds (a vector
+/// of the record's size doubled and copied tens of megabytes, most of recording's cost).
+template <typename T>
+class Chunked {
+ public:
+  Chunked() = default;
+  Chunked(Chunked&&) noexcept = default;
+  Chunked& operator=(Chunked&&) noexcept = default;
+  Chunked(const Chunked& other) { *this = other; }
+  Chunked& operator=(const Chunked& other) {
+    if (this == &other) return *this;
+    chunks_.clear();
+    size_ = 0;
+    for (std::size_t i = 0; i < other.size(); ++i) push_back(T(other[i]));
+    return *this;
+  }
+  void push_back(T&& t) {
+    if (size_ % kChunk == 0) chunks_.push_back(std::make_unique<T[]>(kChunk));
+    chunks_.back()[size_ % kChunk] = std::move(t);
+    ++size_;
+  }
+  const T& operator[](std::size_t i) const { return chunks_[i / kChunk][i % kChunk]; }
+  std::size_t size() const { return size_; }
+
+ private:
+  static constexpr std::size_t kChunk = 4096;
+  std::vector<std::unique_ptr<T[]>> chunks_;
+  std::size_t size_ = 0;
+};
+
+/// The routing point's record: compact typed entries of every send and every receipt,
+/// formatted only when `entries()` is asked for.
+class Record {
+ public:
+  /// The record in its deterministic order, sequence numbers assigned, payloads formatted.
+  std::vector<RecordEntry> entries() const;
+  /// Sends recorded.
+  std::size_t size() const { return sent_.size(); }
+  /// Receipts recorded.
+  std::size_t receipts() const { return received_.size(); }
+
+ private:
+  friend class Router;
+  struct Sent {
+    Conversation conversation;
+    std::uint32_t position = 0;
+    messages::ActorId from = 0;
+    messages::ActorId to = 0;
+    RecordedPayload payload;
+  };
+  struct Received {
+    std::uint64_t cycle = 0;
+    std::uint8_t phase = 0;
+    std::uint32_t slot = 0;
+    std::uint32_t position = 0;
+    std::uint64_t order = 0;  // the receiver's logical order
+  };
+  Chunked<Sent> sent_;
+  Chunked<Received> received_;
+  RecordedLists lists_;
+};
+
 class Router {
  public:
-  /// `actors` mailboxes (ids 0 .. actors-1); `record` keeps the message record.
-  Router(std::size_t actors, bool record);
+  /// `actors` mailboxes (ids 0 .. actors-1); `record` keeps the message record; `concurrent`:
+  /// actors run on more than one OS thread (the router's counters are then locked).
+  Router(std::size_t actors, bool record, bool concurrent = true);
 
-  void send(Envelope e);
-  Mailbox& mailbox(messages::ActorId id) { return *mailboxes_[id]; }
-  /// The record in its deterministic order, sequence numbers assigned.
-  std::vector<RecordEntry> record() const;
+  void send(Envelope&& e);
+  /// The next message of `self`'s mailbox (waits for it), its receipt recorded.
+  void receive(messages::ActorId self, Envelope& into);
+  /// The record so far, moved out (call when the actors are done).
+  Record take_record();
   std::size_t message_count() const;
 
  private:
+  struct Counter {
+    std::uint64_t cycle = ~std::uint64_t{0};
+    std::uint32_t next = 0;
+  };
+
+  std::uint32_t next_position(const Conversation& c);
+
   std::vector<std::unique_ptr<Mailbox>> mailboxes_;
   bool record_;
+  bool concurrent_;
   mutable std::mutex mutex_;
-  std::vector<RecordEntry> entries_;
-  // Next position per (phase, slot) within the cycle `positions_cycle_`.
-  std::map<std::pair<std::uint8_t, std::uint32_t>, std::uint32_t> positions_;
-  std::uint64_t positions_cycle_ = ~std::uint64_t{0};
+  Record record_data_;
+  // Next position per (phase, slot), valid for the cycle it names.
+  std::vector<std::vector<Counter>> counters_;
+  // Messages taken so far, per actor.
+  std::vector<std::uint64_t> taken_;
   std::uint64_t count_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "actors/runtime.hpp"
 
+#include <algorithm>
 #include <boost/fiber/algo/round_robin.hpp>
 #include <boost/fiber/algo/shared_work.hpp>
 #include <boost/fiber/all.hpp>
@@ -23,7 +24,9 @@ void run_fibers(const std::vector<std::function<void()>>& actors, int threads) {
   bool finished = false;
   boost::fibers::barrier ready(static_cast<std::size_t>(threads));
   auto body = [&](int index) {
-    boost::fibers::use_scheduling_algorithm<boost::fibers::algo::shared_work>();
+    // suspend = true: a thread with no ready fiber sleeps on a condition variable instead of
+    // spinning (the spinning thread took the core from the thread with work).
+    boost::fibers::use_scheduling_algorithm<boost::fibers::algo::shared_work>(true);
     ready.wait();
     if (index == 0) {
       std::vector<boost::fibers::fiber> fibers;
@@ -41,6 +44,26 @@ void run_fibers(const std::vector<std::function<void()>>& actors, int threads) {
   };
   std::vector<std::thread> pool;
   for (int i = 0; i < threads; ++i) pool.emplace_back(body, i);
+  for (auto& t : pool) t.join();
+}
+
+void run_fiber_groups(const std::vector<std::vector<std::function<void()>>>& groups, int threads) {
+  const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)),
+                                              std::max<std::size_t>(groups.size(), 1));
+  auto run_share = [&](std::size_t index) {
+    std::vector<boost::fibers::fiber> fibers;
+    for (std::size_t g = index; g < groups.size(); g += n)
+      for (const auto& a : groups[g]) fibers.emplace_back(a);
+    for (auto& f : fibers) f.join();
+  };
+  if (n <= 1) {
+    run_share(0);
+    return;
+  }
+  // Fresh threads (each with its own round_robin scheduler): a fiber joins only fibers of its
+  // own thread; the clock's fiber mutex and condition variable work across threads.
+  std::vector<std::thread> pool;
+  for (std::size_t i = 0; i < n; ++i) pool.emplace_back(run_share, i);
   for (auto& t : pool) t.join();
 }
 

@@ -103,16 +103,19 @@ std::string actor_name(messages::ActorId id) {
                                   : std::string(body::name(body::joint_at(id - 1)));
 }
 
-// The routers' records, figure by figure within each cycle, as sends with their handling.
+// The routers' records, figure by figure within each cycle: every send, and its receipt as
+// the receiver's mailbox gave it (the routing point records both).
 std::vector<exporters::MessageRecord> records_of(const monitor::SimulationResult& r) {
   struct Item {
     std::uint64_t cycle;
     std::size_t figure;
     const actors::RecordEntry* entry;
   };
+  std::vector<std::vector<actors::RecordEntry>> entries;
+  for (const auto& fig : r.figures) entries.push_back(fig.record.entries());
   std::vector<Item> items;
   for (std::size_t f = 0; f < r.figures.size(); ++f) {
-    for (const auto& e : r.figures[f].record) items.push_back({e.cycle, f, &e});
+    for (const auto& e : entries[f]) items.push_back({e.cycle, f, &e});
   }
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
     return std::tie(a.cycle, a.figure, a.entry->sequence) <
@@ -132,11 +135,14 @@ std::vector<exporters::MessageRecord> records_of(const monitor::SimulationResult
     sent.receiver = {r.figures[it.figure].name, actor_name(e.to)};
     sent.type = e.type;
     sent.payload = e.payload;
-    exporters::MessageRecord handled = sent;
-    handled.sequence = seq++;
-    handled.phase = exporters::MessagePhase::handled;
+    const bool taken = e.receipt_order.has_value();
     out.push_back(std::move(sent));
-    out.push_back(std::move(handled));
+    if (!taken) continue;
+    exporters::MessageRecord receipt = out.back();
+    receipt.sequence = seq++;
+    receipt.phase = exporters::MessagePhase::handled;
+    receipt.receipt_order = *e.receipt_order;
+    out.push_back(std::move(receipt));
   }
   return out;
 }

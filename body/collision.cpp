@@ -1,5 +1,7 @@
 #include "body/collision.hpp"
 
+#include <array>
+
 namespace labansim::body {
 namespace {
 
@@ -30,15 +32,30 @@ std::string nearest_feature(const BodyDataBase& db, SegmentName s, std::size_t s
   return best;
 }
 
-}  // namespace
-
-bool adjacent(SegmentName a, SegmentName b) {
+bool adjacent_by_skeleton(SegmentName a, SegmentName b) {
   if (a == b || shares_joint(a, b)) return true;
   for (int i = 0; i < kBodySegmentCount; ++i) {
     const SegmentName l = segment_at(i);
     if (is_rigid_link(l) && shares_joint(a, l) && shares_joint(b, l)) return true;
   }
   return false;
+}
+
+}  // namespace
+
+bool adjacent(SegmentName a, SegmentName b) {
+  // The anatomy does not change: a table of every pair, made once.
+  static const auto table = [] {
+    std::array<std::array<bool, kBodySegmentCount>, kBodySegmentCount> t{};
+    for (int i = 0; i < kBodySegmentCount; ++i)
+      for (int k = 0; k < kBodySegmentCount; ++k)
+        t[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] =
+            adjacent_by_skeleton(segment_at(i), segment_at(k));
+    return t;
+  }();
+  const auto ia = static_cast<std::size_t>(index(a)), ib = static_cast<std::size_t>(index(b));
+  if (ia >= table.size() || ib >= table.size()) return adjacent_by_skeleton(a, b);
+  return table[ia][ib];
 }
 
 std::vector<Collision> find_collisions(const BodyDataBase& db, double tolerance) {

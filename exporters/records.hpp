@@ -139,7 +139,7 @@ struct ActorId {
 /// The two moments of a message that the routing point records.
 enum class MessagePhase : std::uint8_t {
   sent,     // the routing point accepted it from the sender
-  handled,  // the receiver took it from its mailbox and handled it
+  handled,  // the receiver took it from its mailbox (the routing point's receipt)
 };
 
 /// One entry of the routing point's record, in the order recorded.
@@ -159,6 +159,9 @@ struct MessageRecord {
   std::string type;
   /// The message as JSON text (an object); written as is when it parses, else as a string.
   std::string payload;
+  /// A `handled` entry: the receiver's logical order, the rank of this receipt among all the
+  /// messages the receiver took from its mailbox (from 1). 0 for a send.
+  std::uint64_t receipt_order = 0;
 };
 
 }  // namespace labansim::exporters

@@ -165,6 +165,7 @@ void write_trace(std::ostream& out, std::span<const MessageRecord> records,
               {"time", rational_text(r.time)},
               {"from", actor_text(r.sender)},
               {"to", actor_text(r.receiver)}};
+    if (!sent) args["receipt_order"] = r.receipt_order;
     if (!r.payload.empty()) args["payload"] = payload_of(r.payload);
     emit(out, first,
          Json{{"name", sent ? "send " + r.type : r.type},

@@ -56,8 +56,13 @@ std::string payload_json(const NetworkMessage& m) {
                    return "{\"events\":" + std::to_string(d.events.size()) + "}";
                  },
                  [](const Query& x) {
-                   static constexpr std::string_view k[] = {"position", "cross",   "resolve",
-                                                            "segment",  "rooting", "relation"};
+                   static constexpr std::string_view k[] = {"position",
+                                                            "cross",
+                                                            "resolve",
+                                                            "segment",
+                                                            "rooting",
+                                                            "relation",
+                                                            "resolve_with_position"};
                    return "{\"kind\":" + q(k[static_cast<int>(x.kind)]) +
                           ",\"joint\":" + q(body::name(x.joint)) +
                           ",\"segment\":" + q(body::name(x.segment)) + "}";

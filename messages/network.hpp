@@ -3,6 +3,7 @@
 // processor and the monitor is one of these, routed through one recording point
 // (actors/router.hpp). Plain data.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -79,7 +80,8 @@ struct Query {
     resolve,
     segment,
     rooting,
-    relation
+    relation,
+    resolve_with_position  // `reference` resolved and `joint`'s position: one step's queries
   } kind = Kind::position;
   body::JointName joint = body::JointName::center_hip;
   body::SegmentName segment = body::SegmentName::room;
@@ -90,7 +92,9 @@ struct QueryReply {
   body::Vec3 vector{0.0};
   body::Mat3 matrix{1.0};
   std::optional<body::Frame> frame;
-  std::optional<body::Segment> segment;
+  /// A copy of the segment (shared, so that the reply stays small to move).
+  std::shared_ptr<const body::Segment> segment;
+  /// The current root, in every reply (the processor keeps it while its conversation lasts).
   body::JointName root = body::JointName::center_hip;
   double twist = 0;
 };
@@ -106,6 +110,8 @@ struct Mutation {
 };
 struct MutationReply {
   body::PrimitiveResult result;
+  /// The current root, as in QueryReply.
+  body::JointName root = body::JointName::center_hip;
 };
 
 /// Monitor -> processor: the simulation is over.

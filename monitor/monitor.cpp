@@ -20,15 +20,8 @@ Monitor::Monitor(std::string figure, body::BodyDataBase db, std::vector<body::Jo
 
 actors::Envelope Monitor::envelope(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
                                    NetworkMessage m) const {
-  actors::Envelope e;
-  e.from = messages::kMonitor;
-  e.to = to;
-  e.time = time_;
-  e.cycle = cycle_;
-  e.phase = phase;
-  e.slot = slot;
-  e.message = std::move(m);
-  return e;
+  return actors::envelope_of(messages::kMonitor, to,
+                             actors::Conversation{time_, cycle_, phase, slot}, std::move(m));
 }
 
 NetworkMessage Monitor::answer(const NetworkMessage& request) {
@@ -47,10 +40,9 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
         r.frame = body::resolve(*q->reference, db_);
         break;
       case Q::segment:
-        r.segment = db_.segment(q->segment);
+        r.segment = std::make_shared<const body::Segment>(db_.segment(q->segment));
         break;
-      case Q::rooting:
-        r.root = db_.rooting().root();
+      case Q::rooting:  // the root goes with every reply
         break;
       case Q::relation: {
         const auto rel = db_.relation_of(db_.pose(), q->segment);
@@ -58,7 +50,12 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
         r.twist = rel.twist;
         break;
       }
+      case Q::resolve_with_position:
+        r.frame = body::resolve(*q->reference, db_);
+        r.vector = db_.position(q->joint);
+        break;
     }
+    r.root = db_.rooting().root();
     return r;
   }
   const auto& m = std::get<messages::Mutation>(request);
@@ -78,19 +75,18 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
       r.result = body::bend(db_, m.joint, m.other, m.amount, m.toward);
       break;
   }
+  r.root = db_.rooting().root();
   return r;
 }
 
 NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
+  actors::Envelope in;
   for (;;) {
-    actors::Envelope in = router_.mailbox(messages::kMonitor).pop();
+    router_.receive(messages::kMonitor, in);
     if (std::holds_alternative<messages::Query>(in.message) ||
         std::holds_alternative<messages::Mutation>(in.message)) {
-      actors::Envelope out = in;
-      out.from = messages::kMonitor;
-      out.to = in.from;
-      out.message = answer(in.message);
-      router_.send(std::move(out));
+      router_.send(
+          actors::envelope_of(messages::kMonitor, in.from, in.conversation, answer(in.message)));
       continue;
     }
     if (in.from == from) return std::move(in.message);
@@ -146,17 +142,19 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
   if (frame) record_pose(time_ + interval);
 }
 
-void Monitor::record_pose(const Rational& time) {
+PoseRecord pose_of(const body::BodyDataBase& db, const Rational& time) {
   PoseRecord p;
   p.time = time;
   for (int i = 0; i < body::kJointCount; ++i)
-    p.joints[static_cast<std::size_t>(i)] = db_.position(body::joint_at(i));
+    p.joints[static_cast<std::size_t>(i)] = db.position(body::joint_at(i));
   for (int i = 0; i < body::kBodySegmentCount; ++i) {
-    p.crosses[static_cast<std::size_t>(i)] = db_.cross(body::segment_at(i));
+    p.crosses[static_cast<std::size_t>(i)] = db.cross(body::segment_at(i));
   }
-  p.collisions = body::find_collisions(db_);
-  poses_.push_back(std::move(p));
+  p.collisions = body::find_collisions(db);
+  return p;
 }
+
+void Monitor::record_pose(const Rational& time) { poses_.push_back(pose_of(db_, time)); }
 
 void Monitor::stop() {
   for (int i = 0; i < body::kBodyJointCount; ++i) {

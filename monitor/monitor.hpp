@@ -36,6 +36,9 @@ struct PoseRecord {
   std::vector<body::Collision> collisions;
 };
 
+/// Step 6: the figure as the data base holds it at `time`, collisions checked.
+PoseRecord pose_of(const body::BodyDataBase& db, const messages::Rational& time);
+
 /// Something for the report, with its time.
 struct TimedEvent {
   messages::Rational time{0};

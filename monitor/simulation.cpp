@@ -115,7 +115,9 @@ Result<SimulationResult> simulate(
     fr.standard = db.value();
     result.figures.push_back(std::move(fr));
     Network n;
-    n.router = std::make_unique<actors::Router>(1 + body::kBodyJointCount, options.record);
+    // A network's fibers all run on one thread (run_fiber_groups): its router needs no lock.
+    n.router = std::make_unique<actors::Router>(1 + body::kBodyJointCount, options.record,
+                                                /*concurrent=*/false);
     std::vector<body::JointName> joints;
     for (int i = 0; i < body::kBodyJointCount; ++i) {
       const auto j = body::joint_at(i);
@@ -132,18 +134,19 @@ Result<SimulationResult> simulate(
   }
 
   Clock clock(networks.size(), frame_step);
-  std::vector<std::function<void()>> actors;
+  std::vector<std::vector<std::function<void()>>> groups(networks.size());
   std::vector<Rational> end_times(networks.size(), Rational(0));
   std::vector<std::uint64_t> cycles(networks.size(), 0);
   for (std::size_t f = 0; f < networks.size(); ++f) {
     Network& n = networks[f];
+    auto& group = groups[f];
     for (auto& p : n.processors) {
       actors::JointProcessor* proc = p.get();
       actors::Router* router = n.router.get();
-      actors.push_back([proc, router] { proc->run(*router); });
+      group.push_back([proc, router] { proc->run(*router); });
     }
     Monitor* m = n.monitor.get();
-    actors.push_back([m, &clock, &options, &end_times, &cycles, f] {
+    group.push_back([m, &clock, &options, &end_times, &cycles, f] {
       Rational time(0), elapsed(0);
       m->record_pose(time);
       for (std::uint64_t c = 0; options.max_cycles == 0 || c < options.max_cycles; ++c) {
@@ -159,13 +162,13 @@ Result<SimulationResult> simulate(
       m->stop();
     });
   }
-  actors::run_fibers(actors, options.threads);
+  actors::run_fiber_groups(groups, options.threads);
 
   for (std::size_t f = 0; f < networks.size(); ++f) {
     FigureResult& fr = result.figures[f];
     fr.poses = networks[f].monitor->poses();
     fr.events = networks[f].monitor->events();
-    fr.record = networks[f].router->record();
+    fr.record = networks[f].router->take_record();
     fr.messages = networks[f].router->message_count();
     result.end_time = std::max(result.end_time, end_times[f]);
     result.cycles = std::max(result.cycles, cycles[f]);

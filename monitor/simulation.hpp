@@ -36,7 +36,8 @@ struct FigureResult {
   body::BodyDataBase standard;
   std::vector<PoseRecord> poses;
   std::vector<TimedEvent> events;
-  std::vector<actors::RecordEntry> record;
+  /// The routing point's record (formatted by `record.entries()`).
+  actors::Record record;
   std::uint64_t messages = 0;
 };
 

@@ -1,7 +1,7 @@
 // The processor network's cost per cycle (docs/performance.md, "Processor network"): a score in
 // which every joint processor is active in every cycle, run by the fiber network, against the
-// same cycles executed by direct calls (the same JointProcessor, engine, scheduler and data
-// base, no fibers, no router, no messages).
+// same cycles executed by direct calls (the same JointProcessor, engine, scheduler, data base
+// and step 6 pose record, no fibers, no router, no messages).
 #include <benchmark/benchmark.h>
 
 #include "actors/joint_processor.hpp"
@@ -68,11 +68,10 @@ void BM_NetworkCycles(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
   state.counters["messages/cycle"] = static_cast<double>(messages) / static_cast<double>(cycles);
 }
-BENCHMARK(BM_NetworkCycles)
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Args({2, 0})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NetworkCycles)->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
+// Two OS threads: the rate is per wall-clock second (the main thread's CPU time would miss
+// the second thread's).
+BENCHMARK(BM_NetworkCycles)->Args({2, 0})->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // The same cycles by direct calls.
 void BM_DirectCycles(benchmark::State& state) {
@@ -87,6 +86,7 @@ void BM_DirectCycles(benchmark::State& state) {
     }
     auto scheduler = make_scheduler(make_policy("paper"));
     Rational time(0), elapsed(0);
+    std::vector<PoseRecord> poses{pose_of(db, time)};
     const Rational step(1, kRate);
     for (;;) {
       db.begin_cycle();
@@ -103,11 +103,12 @@ void BM_DirectCycles(benchmark::State& state) {
         const auto joint = (group.front() >> 24) - 1;
         processors[joint]->handle(messages::Execute{group, step}, port);
       }
-      benchmark::DoNotOptimize(db.position(body::JointName::left_wrist));
       time += step;
+      poses.push_back(pose_of(db, time));  // step 6: every cycle is a frame here
       elapsed = step;
       ++cycles;
     }
+    benchmark::DoNotOptimize(poses.back().joints[0]);
   }
   state.counters["cycles/s"] =
       benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);

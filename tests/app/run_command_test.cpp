@@ -5,7 +5,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -65,6 +69,53 @@ TEST(RunCommand, ByteIdenticalForOneTwoAndFourThreadsAndReruns) {
         ++k;
       }
     }
+  }
+}
+
+TEST(RunCommand, TheTracesFlowsPairEverySendWithItsRecordedReceipt) {
+  const fs::path out = fresh_dir("flows");
+  ASSERT_EQ(run("run " + kWalk + " --out " + out.string()), 0);
+  const auto trace = nlohmann::json::parse(slurp(out / "walk.trace.json"));
+  std::map<int, std::string> thread_name;         // tid -> actor
+  std::map<std::uint64_t, std::string> sent_to;   // message -> receiver "figure/actor"
+  std::map<std::uint64_t, int> handled_on;        // message -> tid of its receipt slice
+  std::map<std::uint64_t, int> starts, finishes;  // message -> tid of the flow's ends
+  std::map<std::string, std::uint64_t> taken;     // receiver -> receipts seen so far
+  for (const auto& e : trace["traceEvents"]) {
+    const std::string ph = e["ph"].get<std::string>();
+    const int tid = e["tid"].get<int>();
+    if (ph == "M" && e["name"] == "thread_name") thread_name[tid] = e["args"]["name"];
+    if (ph == "X" && e["cat"] == "sent") {
+      const auto m = e["args"]["message"].get<std::uint64_t>();
+      EXPECT_TRUE(sent_to.emplace(m, e["args"]["to"].get<std::string>()).second);
+    }
+    if (ph == "X" && e["cat"] == "handled") {
+      const auto m = e["args"]["message"].get<std::uint64_t>();
+      ASSERT_TRUE(sent_to.count(m)) << "a receipt before its send: " << m;
+      EXPECT_TRUE(handled_on.emplace(m, tid).second) << "two receipts of " << m;
+      // On the receiver's track, in the receiver's logical order.
+      const auto to = e["args"]["to"].get<std::string>();
+      EXPECT_EQ(to, sent_to[m]);
+      EXPECT_EQ(to.substr(to.find('/') + 1), thread_name[tid]);
+      EXPECT_EQ(e["args"]["receipt_order"].get<std::uint64_t>(), ++taken[to]) << m;
+    }
+    if (ph == "s") {
+      EXPECT_TRUE(starts.emplace(e["id"].get<std::uint64_t>(), tid).second);
+    }
+    if (ph == "f") {
+      EXPECT_TRUE(finishes.emplace(e["id"].get<std::uint64_t>(), tid).second);
+    }
+  }
+  ASSERT_GT(sent_to.size(), 500u);
+  // Every message of the walk was taken: one receipt, one arrow from the send to it.
+  EXPECT_EQ(handled_on.size(), sent_to.size());
+  EXPECT_EQ(starts.size(), sent_to.size());
+  EXPECT_EQ(finishes.size(), sent_to.size());
+  for (const auto& [m, tid] : handled_on) {
+    ASSERT_TRUE(finishes.count(m)) << m;
+    EXPECT_EQ(finishes[m], tid) << m;
+    ASSERT_TRUE(starts.count(m)) << m;
+    EXPECT_NE(starts[m], tid) << "an arrow from a send to its receipt crosses tracks: " << m;
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cstdio>
 #include <cstring>
 
@@ -85,11 +87,12 @@ std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t n) {
 std::uint64_t hash_of(const SimulationResult& r) {
   std::uint64_t h = 1469598103934665603ull;
   for (const auto& f : r.figures) {
-    for (const auto& e : f.record) {
-      const std::string line = std::to_string(e.sequence) + e.type + e.payload +
-                               std::to_string(e.from) + std::to_string(e.to) +
-                               std::to_string(e.time.numerator()) + "/" +
-                               std::to_string(e.time.denominator());
+    for (const auto& e : f.record.entries()) {
+      const std::string line =
+          std::to_string(e.sequence) + e.type + e.payload + std::to_string(e.from) +
+          std::to_string(e.to) + std::to_string(e.time.numerator()) + "/" +
+          std::to_string(e.time.denominator()) + "r" + std::to_string(e.receipt_order.value_or(0)) +
+          "@" + std::to_string(e.receipt_sequence.value_or(0));
       h = fnv(h, line.data(), line.size());
     }
     for (const auto& p : f.poses) {
@@ -135,11 +138,12 @@ TEST(Simulation, OneClockForEveryFigureAndFramesAtTheFixedRate) {
   }
   EXPECT_TRUE(head_stopped);
   int executes = 0;
-  for (const auto& e : a.record) executes += e.type == "Execute";
+  const auto record = a.record.entries();
+  for (const auto& e : record) executes += e.type == "Execute";
   EXPECT_GT(executes, 0);
-  ASSERT_FALSE(a.record.empty());
-  EXPECT_EQ(a.record.front().type, "BeginCycle");
-  EXPECT_EQ(a.record.front().sequence, 1u);
+  ASSERT_FALSE(record.empty());
+  EXPECT_EQ(record.front().type, "BeginCycle");
+  EXPECT_EQ(record.front().sequence, 1u);
 }
 
 TEST(Simulation, EveryMessageGoesThroughTheRecordingRouter) {
@@ -147,12 +151,33 @@ TEST(Simulation, EveryMessageGoesThroughTheRecordingRouter) {
   for (const auto& f : r.figures) {
     EXPECT_EQ(f.record.size(), f.messages);
     bool mutation = false, reply = false;
-    for (const auto& e : f.record) {
+    for (const auto& e : f.record.entries()) {
       mutation |= e.type == "Mutation" && e.to == messages::kMonitor;
       reply |= e.type == "MutationReply" && e.from == messages::kMonitor;
     }
     EXPECT_TRUE(mutation);
     EXPECT_TRUE(reply);
+  }
+}
+
+TEST(Simulation, TheRecordHasTheReceiptOfEveryMessageInEachReceiversOrder) {
+  const auto r = run(1);
+  for (const auto& f : r.figures) {
+    const auto record = f.record.entries();
+    EXPECT_EQ(f.record.receipts(), record.size());
+    std::map<messages::ActorId, std::uint64_t> taken;
+    std::uint64_t sequence = 0;
+    for (const auto& e : record) {
+      // Sequences interleave: each send, then its receipt.
+      EXPECT_EQ(e.sequence, sequence + 1);
+      ASSERT_TRUE(e.receipt_order.has_value()) << e.sequence << " " << e.type;
+      ASSERT_TRUE(e.receipt_sequence.has_value());
+      EXPECT_EQ(*e.receipt_sequence, e.sequence + 1);
+      sequence = *e.receipt_sequence;
+      // The receiver took its messages in the record's order, one after the other.
+      EXPECT_EQ(*e.receipt_order, ++taken[e.to]) << e.sequence << " to " << e.to;
+    }
+    EXPECT_GT(taken[messages::kMonitor], 0u);
   }
 }
 
