@@ -2,10 +2,10 @@
 
 namespace labansim::actors {
 
-messages::NetworkMessage MessageBodyPort::ask(messages::NetworkMessage m) {
+messages::NetworkMessage& MessageBodyPort::ask(messages::NetworkMessage m) {
   router_.send(envelope_of(self_, monitor_, context_, std::move(m)));
   router_.receive(self_, reply_);
-  return std::move(reply_.message);
+  return reply_.message;
 }
 
 void MessageBodyPort::note_root(body::JointName root) {
@@ -14,15 +14,15 @@ void MessageBodyPort::note_root(body::JointName root) {
 }
 
 messages::QueryReply MessageBodyPort::query(messages::Query q) {
-  auto reply = std::get<messages::QueryReply>(ask(std::move(q)));
+  auto& reply = std::get<messages::QueryReply>(ask(std::move(q)));
   note_root(reply.root);
-  return reply;
+  return std::move(reply);
 }
 
 body::PrimitiveResult MessageBodyPort::mutate(messages::Mutation m) {
-  auto reply = std::get<messages::MutationReply>(ask(std::move(m)));
+  auto& reply = std::get<messages::MutationReply>(ask(std::move(m)));
   note_root(reply.root);
-  return reply.result;
+  return std::move(reply.result);
 }
 
 body::Vec3 MessageBodyPort::position(body::JointName j) {

@@ -42,7 +42,8 @@ class MessageBodyPort final : public BodyPort {
                              std::optional<body::Vec3> toward) override;
 
  private:
-  messages::NetworkMessage ask(messages::NetworkMessage m);
+  /// Sends `m` and waits for the reply (valid until the next call).
+  messages::NetworkMessage& ask(messages::NetworkMessage m);
   messages::QueryReply query(messages::Query q);
   void note_root(body::JointName root);
   body::PrimitiveResult mutate(messages::Mutation m);

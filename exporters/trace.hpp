@@ -1,8 +1,9 @@
 #pragma once
 // The message timeline as Chrome trace-event JSON (the format Perfetto's UI and
 // chrome://tracing open): one process per network (a figure, or "score" for what all figures
-// share), one thread per actor, a complete slice ("ph":"X") per recorded send and per handled
-// message, and a flow arrow ("ph":"s" -> "ph":"f", bp "e") from each send to its receipt.
+// share), one thread per actor, a complete slice ("ph":"X") per recorded send and per recorded
+// receipt (`handled`: the routing point saw the receiver take it from its mailbox), and a flow
+// arrow ("ph":"s" -> "ph":"f", bp "e") from each send to its receipt.
 //
 // Time axis (choice, docs/outputs.md "Trace"): simulation time, by default 1 time unit = 1 s =
 // 1e6 us. All records of one simulation time (one cycle, or several cycles at the same time)
