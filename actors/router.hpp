@@ -11,6 +11,7 @@
 // The record keeps compact typed entries (recorded_payload.hpp); payloads are formatted as
 // JSON only when `record()` is asked for, after the run.
 #include <boost/fiber/buffered_channel.hpp>
+#include <boost/fiber/context.hpp>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -69,15 +70,24 @@ struct RecordEntry {
   std::optional<std::uint64_t> receipt_sequence;
 };
 
-/// An actor's mailbox: a Boost.Fiber channel (blocks the receiving fiber, not the thread).
+/// An actor's mailbox. Blocks the receiving fiber, not the thread. When every actor of the
+/// router runs on one thread (`concurrent` false), an unbounded ring and the waiting fiber's
+/// context, with no lock or atomic; otherwise a Boost.Fiber channel.
 class Mailbox {
  public:
-  Mailbox() : channel_(16) {}
-  void push(Envelope&& e) { channel_.push(std::move(e)); }
-  void pop(Envelope& into) { channel_.pop(into); }
+  explicit Mailbox(bool concurrent);
+  void push(Envelope&& e);
+  void pop(Envelope& into);
 
  private:
-  boost::fibers::buffered_channel<Envelope> channel_;
+  bool concurrent_;
+  // One thread: a ring that doubles when full (the protocol keeps at most one message waiting).
+  std::vector<Envelope> ring_;
+  std::size_t head_ = 0;
+  std::size_t size_ = 0;
+  boost::fibers::context* waiting_ = nullptr;
+  // Several threads.
+  std::unique_ptr<boost::fibers::buffered_channel<Envelope>> channel_;
 };
 
 /// An append-only sequence in fixed chunks: growing it never copies what it holds (a vector
