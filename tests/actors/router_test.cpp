@@ -1,0 +1,132 @@
+// The routing point alone: mailboxes keep their order on one thread and across threads, and
+// the record holds every send and its receipt in the key's order, payloads as payload_json.
+#include "actors/router.hpp"
+
+#include <gtest/gtest.h>
+
+#include <boost/fiber/all.hpp>
+
+#include "actors/runtime.hpp"
+
+namespace labansim::actors {
+namespace {
+
+using messages::Rational;
+
+Envelope query(messages::ActorId from, std::uint32_t slot, body::JointName j) {
+  messages::Query q;
+  q.kind = messages::Query::Kind::position;
+  q.joint = j;
+  return envelope_of(from, messages::kMonitor, Conversation{Rational(1, 3), 7, 4, slot}, q);
+}
+
+// Actor 1 asks ten queries and actor 0 answers each, on `threads` threads (run_fibers: the
+// fibers may migrate). `burst`: all ten are sent before actor 1 waits (more than a mailbox's
+// ring holds at first; deterministic on one thread only); else one at a time, a conversation.
+void exchange(Router& router, int threads, bool burst) {
+  std::vector<std::function<void()>> actors;
+  actors.push_back([&] {
+    Envelope in;
+    for (int i = 0; i < 10; ++i) {
+      router.receive(messages::kMonitor, in);
+      const auto& q = std::get<messages::Query>(in.message);
+      EXPECT_EQ(q.joint, body::joint_at(i));  // first in, first out
+      messages::QueryReply r;
+      r.vector = body::Vec3(i, 0, 0);
+      router.send(envelope_of(messages::kMonitor, in.from, in.conversation, r));
+    }
+  });
+  actors.push_back([&, burst] {
+    Envelope in;
+    if (burst) {
+      for (int i = 0; i < 10; ++i) router.send(query(1, 0, body::joint_at(i)));
+    }
+    for (int i = 0; i < 10; ++i) {
+      if (!burst) router.send(query(1, 0, body::joint_at(i)));
+      router.receive(1, in);
+      EXPECT_EQ(std::get<messages::QueryReply>(in.message).vector.x, i);
+    }
+  });
+  run_fibers(actors, threads);
+}
+
+TEST(Router, OneThreadMailboxesKeepTheirOrderAndTheRecordHasEveryReceipt) {
+  Router router(2, /*record=*/true, /*concurrent=*/false);
+  exchange(router, 1, /*burst=*/true);
+  EXPECT_EQ(router.message_count(), 20u);
+  const Record record = router.take_record();
+  ASSERT_EQ(record.size(), 20u);
+  EXPECT_EQ(record.receipts(), 20u);
+  const auto entries = record.entries();
+  // One slot: the key is the arrival order, each send followed by its receipt.
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const auto& e = entries[k];
+    EXPECT_EQ(e.position, k);
+    EXPECT_EQ(e.sequence, 2 * k + 1);
+    ASSERT_TRUE(e.receipt_sequence);
+    EXPECT_EQ(*e.receipt_sequence, 2 * k + 2);
+    EXPECT_EQ(e.time, Rational(1, 3));
+    EXPECT_EQ(e.cycle, 7u);
+  }
+  // The ten queries were sent first; each receiver took its messages in order.
+  for (std::size_t k = 0; k < 10; ++k) {
+    EXPECT_EQ(entries[k].type, "Query");
+    EXPECT_EQ(entries[k].to, messages::kMonitor);
+    EXPECT_EQ(*entries[k].receipt_order, k + 1);
+    messages::Query q;
+    q.joint = body::joint_at(static_cast<int>(k));
+    EXPECT_EQ(entries[k].payload, messages::payload_json(q));
+    EXPECT_EQ(entries[10 + k].type, "QueryReply");
+    EXPECT_EQ(*entries[10 + k].receipt_order, k + 1);
+    messages::QueryReply r;
+    r.vector = body::Vec3(static_cast<double>(k), 0, 0);
+    EXPECT_EQ(entries[10 + k].payload, messages::payload_json(r));
+  }
+}
+
+TEST(Router, ChannelMailboxesOnTwoThreadsGiveTheSameRecordAsOneThread) {
+  Router one(2, true, false);
+  exchange(one, 1, /*burst=*/false);
+  Router two(2, true, true);
+  exchange(two, 2, /*burst=*/false);
+  const auto a = one.take_record().entries(), b = two.take_record().entries();
+  ASSERT_EQ(a.size(), 20u);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].type, k % 2 == 0 ? "Query" : "QueryReply");
+    EXPECT_EQ(a[k].payload, b[k].payload);
+    EXPECT_EQ(a[k].receipt_order, b[k].receipt_order);
+    EXPECT_EQ(a[k].receipt_sequence, b[k].receipt_sequence);
+  }
+}
+
+TEST(RecordedPayload, EveryTypeFormatsAsPayloadJson) {
+  RecordedLists lists;
+  messages::CycleReport report;
+  report.active.resize(2);
+  report.active[0].id = 5;
+  report.active[1].id = 9;
+  report.shortest_delay = Rational(1, 50);
+  messages::Execute execute{{3, 4}, Rational(1, 25)};
+  messages::ExecuteDone done;
+  done.events.resize(3);
+  messages::Mutation m;
+  m.kind = messages::Mutation::Kind::bend;
+  m.joint = body::JointName::left_elbow;
+  m.other = body::JointName::left_wrist;
+  m.vector = body::Vec3(0.1, -0.2, 0.3);
+  m.amount = 0.25;
+  messages::MutationReply mr;
+  mr.result.completed = false;
+  mr.result.residual = 0.125;
+  for (const messages::NetworkMessage& msg :
+       std::vector<messages::NetworkMessage>{messages::BeginCycle{Rational(2), Rational(1, 3)},
+                                             report, execute, done, m, mr, messages::Stop{}}) {
+    const RecordedPayload p = recorded_payload(msg, lists);
+    EXPECT_EQ(recorded_type(p), messages::type_name(msg));
+    EXPECT_EQ(recorded_json(p, lists), messages::payload_json(msg));
+  }
+}
+
+}  // namespace
+}  // namespace labansim::actors
