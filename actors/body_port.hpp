@@ -4,11 +4,13 @@
 // §3.3 primitives. In the network every call is a typed message to the monitor actor and a
 // reply (actors/message_body_port); `DirectBodyPort` calls a data base directly, for tests and
 // for the direct-call baseline of the benchmarks.
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "body/primitives.hpp"
 #include "body/reference.hpp"
+#include "messages/network.hpp"
 
 namespace labansim::actors {
 
@@ -37,6 +39,9 @@ class BodyPort {
                                       body::JointName fixed_end) = 0;
   virtual body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint,
                                      double fraction, std::optional<body::Vec3> toward) = 0;
+  /// §5.2.2 step 1: the other virtual contact point of a contact block, from the monitor's
+  /// contact processing.
+  virtual messages::ContactPoint contact_point(const messages::ContactQuery& q) = 0;
 };
 
 /// A BodyPort that calls a data base directly.
@@ -71,7 +76,14 @@ class DirectBodyPort final : public BodyPort {
     return body::bend(db_, joint, distal_joint, fraction, toward);
   }
 
+  /// No monitor here: the answer comes from `contacts` (a test sets it); without it the other
+  /// point is taken to be the asking point itself (distance 0).
+  messages::ContactPoint contact_point(const messages::ContactQuery& q) override {
+    return contacts ? contacts(q) : messages::ContactPoint{q.from, true};
+  }
+
   body::BodyDataBase& data_base() { return db_; }
+  std::function<messages::ContactPoint(const messages::ContactQuery&)> contacts;
 
  private:
   body::BodyDataBase& db_;

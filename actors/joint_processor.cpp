@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "actors/contact_achievement.hpp"
 #include "actors/message_body_port.hpp"
 
 namespace labansim::actors {
@@ -36,6 +37,38 @@ std::string describe(const messages::Instruction& i) {
   return kind_of(i) + " " + rational_text(messages::duration_of(i));
 }
 
+namespace {
+
+// §5.2.1: "a direction instruction is generated" for a contact: it only carries the contact
+// block (the movement of the virtual contact point is the contact step).
+class GeneratedContactState final : public ExecutionState {
+ public:
+  explicit GeneratedContactState(body::JointName fixed_end) : fixed_end_(fixed_end) {}
+  body::JointName fixed_end() const override { return fixed_end_; }
+  body::JointName augmented_scope_joint() const override { return fixed_end_; }
+  int local_order() const override { return 7; }
+  void step(const messages::Rational&, const messages::Rational&, BodyPort&,
+            std::vector<messages::InstructionEvent>&) override {}
+
+ private:
+  body::JointName fixed_end_;
+};
+
+std::string describe_active(const messages::Instruction* i, const messages::Rational& d) {
+  return i != nullptr ? describe(*i) : "direction " + rational_text(d) + " (generated for a contact)";
+}
+
+}  // namespace
+
+messages::ActivePair JointProcessor::pair_of(const Active& a) const {
+  return {a.id,
+          joint_,
+          a.state->fixed_end(),
+          a.state->augmented_scope_joint(),
+          static_cast<std::uint8_t>(a.state->local_order()),
+          a.instruction != nullptr ? kind_of(*a.instruction) : std::string("direction")};
+}
+
 JointProcessor::JointProcessor(body::JointName joint, const messages::Stream& stream,
                                std::shared_ptr<InstructionEngine> engine)
     : joint_(joint),
@@ -48,17 +81,25 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
   messages::CycleReport report;
   // The previous interval has passed: counters and active instructions move on; those whose
   // duration is used up are deleted (§4.2 "delete instruction; (it's completed)").
+  time_ = b.time;
   if (b.elapsed > kZero) {
     counters_.advance(b.elapsed);
     for (Active& a : active_) a.remaining -= b.elapsed;
   }
   for (const Active& a : active_) {
-    if (a.remaining <= kZero) {
+    if (a.remaining <= kZero && a.instruction != nullptr) {
       report.events.push_back(
           {messages::InstructionEvent::Kind::finished, a.id, joint_, describe(*a.instruction), ""});
     }
   }
   std::erase_if(active_, [](const Active& a) { return a.remaining <= kZero; });
+  // §5.2.3: a block modifies its instruction until the instruction's end or `until`.
+  std::erase_if(contacts_, [&](const Attached& c) {
+    const bool alive = std::any_of(active_.begin(), active_.end(),
+                                   [&](const Active& a) { return a.id == c.pair; });
+    const auto end = c.block.until.value_or(c.block.at);
+    return !alive || b.time >= end;
+  });
   // §4.1: fetch and interpret at delay zero.
   for (const messages::Instruction* i : counters_.fetch()) {
     Active a{next_id_++, i, messages::duration_of(*i), engine_->interpret(*i, joint_, port)};
@@ -69,9 +110,7 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
   }
   for (const Active& a : active_) {
     if (!a.state) continue;
-    report.active.push_back({a.id, joint_, a.state->fixed_end(), a.state->augmented_scope_joint(),
-                             static_cast<std::uint8_t>(a.state->local_order()),
-                             kind_of(*a.instruction)});
+    report.active.push_back(pair_of(a));
   }
   // The next time this processor needs the monitor: a counter's delay or an instruction's end.
   report.shortest_delay = counters_.shortest_delay();
@@ -96,9 +135,65 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
     for (auto& ev : events) {
       ev.id = id;
       ev.processor = joint_;
-      if (ev.instruction.empty()) ev.instruction = describe(*it->instruction);
+      if (ev.instruction.empty()) ev.instruction = describe_active(it->instruction, it->remaining);
       done.events.push_back(std::move(ev));
     }
+    // §5.2.2: "The joint is moved according to the direction destination ...; then the
+    // following additional steps are performed".
+    run_contacts(*it, e.interval, false, port, done);
+  }
+  return done;
+}
+
+void JointProcessor::run_contacts(const Active& a, const messages::Rational& interval,
+                                  bool other_figure, BodyPort& port, messages::ExecuteDone& done,
+                                  const std::vector<std::uint32_t>* turn) {
+  for (const Attached& c : contacts_) {
+    if (c.pair != a.id) continue;
+    if (turn != nullptr
+            ? std::find(turn->begin(), turn->end(), c.block.block) == turn->end()
+            : c.block.other_figure != other_figure)
+      continue;
+    ContactCycle cycle{time_ + interval, interval, std::nullopt, turn != nullptr};
+    if (c.generated) cycle.generated_remaining = a.remaining;
+    StepReport report;
+    done.contacts.push_back(
+        contact_step(port, joint_, a.state->fixed_end(), c.block, cycle, report));
+    for (const auto& hit : report.limits) {
+      done.events.push_back({messages::InstructionEvent::Kind::limit, a.id, joint_,
+                             describe_active(a.instruction, a.remaining),
+                             "contact: " + describe(hit)});
+    }
+  }
+}
+
+messages::ContactAck JointProcessor::attach(const messages::AttachContact& in) {
+  messages::ContactAck ack;
+  std::erase_if(contacts_, [&](const Attached& c) {
+    return c.block.block == in.block && c.block.place == in.place;
+  });
+  Attached c{in, in.pair, in.pair == 0};
+  if (c.generated) {
+    Active a{next_id_++, nullptr, in.generated,
+             std::make_unique<GeneratedContactState>(in.fixed_end)};
+    c.pair = a.id;
+    ack.pair = pair_of(a);
+    active_.push_back(std::move(a));
+  } else {
+    const auto it = std::find_if(active_.begin(), active_.end(),
+                                 [&](const Active& a) { return a.id == in.pair && a.state; });
+    if (it == active_.end()) return ack;
+    ack.pair = pair_of(*it);
+  }
+  contacts_.push_back(std::move(c));
+  return ack;
+}
+
+messages::ExecuteDone JointProcessor::achieve_other_figures(const messages::AchieveContacts& e,
+                                                            BodyPort& port) {
+  messages::ExecuteDone done;
+  for (const Active& a : active_) {
+    if (a.state) run_contacts(a, e.interval, true, port, done, e.blocks.empty() ? nullptr : &e.blocks);
   }
   return done;
 }
@@ -107,6 +202,9 @@ messages::NetworkMessage JointProcessor::handle(const messages::NetworkMessage& 
                                                 BodyPort& port) {
   if (const auto* b = std::get_if<messages::BeginCycle>(&in)) return begin_cycle(*b, port);
   if (const auto* e = std::get_if<messages::Execute>(&in)) return execute(*e, port);
+  if (const auto* a = std::get_if<messages::AttachContact>(&in)) return attach(*a);
+  if (const auto* a = std::get_if<messages::AchieveContacts>(&in))
+    return achieve_other_figures(*a, port);
   return messages::Stop{};
 }
 

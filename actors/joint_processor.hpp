@@ -37,18 +37,33 @@ class JointProcessor {
  private:
   struct Active {
     std::uint32_t id;
-    const messages::Instruction* instruction;
+    const messages::Instruction* instruction;  // nullptr: generated for a contact (§5.2.1)
     messages::Rational remaining;
     std::unique_ptr<ExecutionState> state;  // nullptr: null instruction
+  };
+  /// §4.1.1 the "contacts" register of an active direction instruction: one attached block.
+  struct Attached {
+    messages::AttachContact block;
+    std::uint32_t pair = 0;
+    bool generated = false;
   };
 
   messages::CycleReport begin_cycle(const messages::BeginCycle& b, BodyPort& port);
   messages::ExecuteDone execute(const messages::Execute& e, BodyPort& port);
+  messages::ContactAck attach(const messages::AttachContact& a);
+  messages::ExecuteDone achieve_other_figures(const messages::AchieveContacts& a, BodyPort& port);
+  /// §5.2.2 the five steps for the blocks attached to `a` (of this or of other figures).
+  void run_contacts(const Active& a, const messages::Rational& interval, bool other_figure,
+                    BodyPort& port, messages::ExecuteDone& done,
+                    const std::vector<std::uint32_t>* turn = nullptr);
+  messages::ActivePair pair_of(const Active& a) const;
 
   body::JointName joint_;
   ProgramCounters counters_;
   std::shared_ptr<InstructionEngine> engine_;
   std::vector<Active> active_;
+  std::vector<Attached> contacts_;
+  messages::Rational time_{0};
   std::uint32_t next_id_;
 };
 

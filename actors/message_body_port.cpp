@@ -109,4 +109,8 @@ body::PrimitiveResult MessageBodyPort::bend(body::JointName joint, body::JointNa
   return mutate(m);
 }
 
+messages::ContactPoint MessageBodyPort::contact_point(const messages::ContactQuery& q) {
+  return std::get<messages::ContactPoint>(ask(q));
+}
+
 }  // namespace labansim::actors

@@ -29,6 +29,7 @@ class MessageBodyPort final : public BodyPort {
                               body::JointName fixed_end) override;
   body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint, double fraction,
                              std::optional<body::Vec3> toward) override;
+  messages::ContactPoint contact_point(const messages::ContactQuery& q) override;
 
  private:
   messages::NetworkMessage ask(messages::NetworkMessage m);

@@ -48,6 +48,8 @@ std::vector<exporters::Frame> frames_of(const monitor::SimulationResult& r) {
       ff.figure = fig.name;
       ff.joints = fig.poses[k].joints;
       ff.segment_crosses = fig.poses[k].crosses;
+      ff.contacts = fig.poses[k].contacts;
+      ff.supports = fig.poses[k].supports;
       f.figures.push_back(std::move(ff));
     }
     out.push_back(std::move(f));
@@ -91,6 +93,16 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
       for (const auto& c : fig.poses[pose].collisions) {
         out.push_back({fig.poses[pose].time, fig.name, exporters::CollisionEvent{c}});
       }
+    }
+    // §5.2: contacts made, maintained, broken and failed, with their distances.
+    for (const auto& c : fig.contacts) {
+      exporters::ContactEvent ce;
+      ce.point = c.place_1;
+      ce.with = c.place_2;
+      ce.made = c.status != monitor::ContactRecord::Status::failed;
+      ce.status = std::string(monitor::name(c.status));
+      ce.distance = c.distance;
+      out.push_back({c.time, fig.name, ce});
     }
   }
   std::stable_sort(out.begin(), out.end(),

@@ -99,6 +99,10 @@ struct ContactEvent {
   /// What it touches: "floor", or another point "figure:feature".
   std::string with;
   bool made = true;
+  /// §5.2 the monitor's judgement ("made", "failed", "maintained", "broken", "released"; empty:
+  /// the plain touches/leaves line), with the distance between the two points in metres.
+  std::string status;
+  double distance = 0;
 };
 
 /// Anything else the simulator wants in the report, one line of text.

@@ -68,6 +68,10 @@ struct Describe {
            number_text(c.depth * 1000.0, 3) + " mm deep";
   }
   std::string operator()(const ContactEvent& e) const {
+    if (!e.status.empty()) {
+      return e.status + ": " + e.point + " with " + e.with + ", distance " +
+             number_text(e.distance * 1000.0, 3) + " mm";
+    }
     return e.point + (e.made ? " touches " : " leaves ") + e.with;
   }
   std::string operator()(const NoteEvent& e) const { return e.text; }

@@ -30,7 +30,10 @@ std::string q(std::string_view s) { return "\"" + std::string(s) + "\""; }
 std::string_view type_name(const NetworkMessage& m) {
   static constexpr std::string_view names[] = {"BeginCycle",  "CycleReport",   "Execute",
                                                "ExecuteDone", "Query",         "QueryReply",
-                                               "Mutation",    "MutationReply", "Stop"};
+                                               "Mutation",    "MutationReply", "Stop",
+                                               "AttachContact", "ContactAck",
+                                               "ContactQuery", "ContactPoint", "ContactProgress",
+                                               "AchieveContacts"};
   return names[m.index()];
 }
 
@@ -74,7 +77,37 @@ std::string payload_json(const NetworkMessage& m) {
                    return "{\"completed\":" + std::string(r.result.completed ? "true" : "false") +
                           ",\"residual\":" + num(r.result.residual) + "}";
                  },
-                 [](const Stop&) { return std::string("{}"); }},
+                 [](const Stop&) { return std::string("{}"); },
+                 [](const AttachContact& a) {
+                   return "{\"block\":" + std::to_string(a.block) +
+                          ",\"place\":" + std::to_string(a.place) +
+                          ",\"pair\":" + std::to_string(a.pair) + ",\"at\":" + q(rat(a.at)) +
+                          ",\"duration_interval\":" + q(rat(a.duration_interval)) +
+                          ",\"generated\":" + q(rat(a.generated)) + "}";
+                 },
+                 [](const ContactAck& a) {
+                   return "{\"pair\":" + (a.pair ? std::to_string(a.pair->id) : std::string("null")) +
+                          "}";
+                 },
+                 [](const ContactQuery& c) {
+                   return "{\"block\":" + std::to_string(c.block) +
+                          ",\"place\":" + std::to_string(c.place) + ",\"from\":" + vec(c.from) +
+                          "}";
+                 },
+                 [](const ContactPoint& c) {
+                   return "{\"point\":" + vec(c.point) + ",\"last\":" + (c.last ? "true" : "false") +
+                          "}";
+                 },
+                 [](const ContactProgress& c) {
+                   return "{\"block\":" + std::to_string(c.block) +
+                          ",\"place\":" + std::to_string(c.place) +
+                          ",\"current_distance\":" + num(c.current_distance) +
+                          ",\"influence\":" + num(c.influence) + ",\"displacement\":" +
+                          vec(c.displacement) + "}";
+                 },
+                 [](const AchieveContacts& a) {
+                   return "{\"interval\":" + q(rat(a.interval)) + "}";
+                 }},
       m);
 }
 

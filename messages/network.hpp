@@ -10,6 +10,7 @@
 
 #include "body/primitives.hpp"
 #include "body/reference.hpp"
+#include "messages/contact_block.hpp"
 #include "messages/rational.hpp"
 
 namespace labansim::messages {
@@ -65,10 +66,82 @@ struct Execute {
   Rational interval{0};
   bool operator==(const Execute&) const = default;
 };
+/// §5.2.2: what the five achievement steps did to one contact block in one cycle: the block's
+/// relationship registers as the delegate left them, and the displacement it applied.
+struct ContactProgress {
+  std::uint32_t block = 0;
+  /// Which virtual contact of the block the delegate moved (1 or 2).
+  std::uint8_t place = 1;
+  body::Vec3 difference_vector{0.0};
+  double current_distance = 0;
+  double influence = 0;
+  body::Vec3 displacement{0.0};
+  bool operator==(const ContactProgress&) const = default;
+};
 /// Processor -> monitor: done, with what happened.
 struct ExecuteDone {
   std::vector<InstructionEvent> events;
+  /// §5.2.2: the contact blocks this execution modified (their "contacts" registers).
+  std::vector<ContactProgress> contacts;
   bool operator==(const ExecuteDone&) const = default;
+};
+
+/// Monitor -> processor, §5.2.1: set the "contacts" register of the direction instruction
+/// `pair` to refer to a contact block (the processor keeps the registers it needs), or, with
+/// `pair` 0, generate a direction instruction for it lasting `generated` (§5.2.1 "If there are
+/// no such processors"; §5.2.3 the (0, 0, 0) movement that maintains a contact).
+struct AttachContact {
+  std::uint32_t block = 0;
+  /// Which virtual contact of the block the processor is delegate for (1 or 2).
+  std::uint8_t place = 1;
+  std::uint32_t pair = 0;
+  /// The generated instruction's duration and fixed end (pair 0 only).
+  Rational generated{0};
+  body::JointName fixed_end = body::JointName::center_hip;
+  /// The processor's own virtual contact.
+  VirtualContact contact;
+  /// §5.2 timing: the contact time, the end of maintenance (nil: none) and the duration
+  /// interval (contact time minus the start of the direction sign).
+  Rational at{0};
+  std::optional<Rational> until;
+  Rational duration_interval{0};
+  double lower_limit = 0;
+  double initial_distance = 0;
+  /// The other contact is on another figure: achieved after every figure's step 4 (AchieveContacts).
+  bool other_figure = false;
+  bool operator==(const AttachContact&) const = default;
+};
+/// Processor -> monitor: reply to AttachContact: the pair modified (for a
+/// generated instruction, the new pair, to be scheduled this cycle).
+struct ContactAck {
+  std::optional<ActivePair> pair;
+  bool operator==(const ContactAck&) const = default;
+};
+/// Processor -> monitor, §5.2.2 step 1: where is the other virtual contact of `block` now, as
+/// seen from my point `from` (room)?
+struct ContactQuery {
+  std::uint32_t block = 0;
+  std::uint8_t place = 1;
+  body::Vec3 from{0.0};
+  bool operator==(const ContactQuery&) const = default;
+};
+/// Monitor -> processor: the other virtual contact point (room), and whether this processor
+/// moves last in the cycle (the partner has moved already or is passive: §5.2.2 "the
+/// processor moving last has influence = 1").
+struct ContactPoint {
+  body::Vec3 point{0.0};
+  bool last = true;
+  bool operator==(const ContactPoint&) const = default;
+};
+/// Monitor -> processor, after every figure's step 4: achieve the contacts with other
+/// figures (docs/contacts.md, "Two figures"); or, with `blocks`, take another turn at those
+/// blocks with influence 1 (the contact time or maintenance, when the turns of step 4 left
+/// the points apart: "each is given its turn at achieving the relationship", §5.2.1). Reply:
+/// ExecuteDone.
+struct AchieveContacts {
+  Rational interval{0};
+  std::vector<std::uint32_t> blocks;
+  bool operator==(const AchieveContacts&) const = default;
 };
 
 /// Processor -> monitor: a question about the body data base.
@@ -113,8 +186,10 @@ struct Stop {
   bool operator==(const Stop&) const = default;
 };
 
-using NetworkMessage = std::variant<BeginCycle, CycleReport, Execute, ExecuteDone, Query,
-                                    QueryReply, Mutation, MutationReply, Stop>;
+using NetworkMessage =
+    std::variant<BeginCycle, CycleReport, Execute, ExecuteDone, Query, QueryReply, Mutation,
+                 MutationReply, Stop, AttachContact, ContactAck, ContactQuery,
+                 ContactPoint, ContactProgress, AchieveContacts>;
 
 /// The message's type name, for the record ("BeginCycle", ...).
 std::string_view type_name(const NetworkMessage& m);

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include "messages/contact_sign.hpp"
@@ -66,9 +68,33 @@ struct ScoreSettings {
   bool operator==(const ScoreSettings&) const = default;
 };
 
-/// A whole score: settings and the programs of every figure in it.
+/// A box standing in the room (§2.2.4 auxiliary object): centre and edge lengths along the
+/// room's X, Y and Z, metres.
+struct BoxObject {
+  Vector centre;
+  Vector size;
+  bool operator==(const BoxObject&) const = default;
+};
+/// A bar (a barre, a rail): the segment between two room points, with a radius, metres.
+struct BarObject {
+  Vector from;
+  Vector to;
+  double radius = 0;
+  bool operator==(const BarObject&) const = default;
+};
+/// A score-level `object "name" ...`: an auxiliary object that contact signs name.
+struct ObjectDeclaration {
+  std::string name;
+  std::variant<BoxObject, BarObject> shape;
+  bool operator==(const ObjectDeclaration&) const = default;
+};
+/// The floor (the z = 0 plane) always exists; contact signs call it "floor" or "the floor".
+inline bool is_floor_name(std::string_view name) { return name == "floor" || name == "the floor"; }
+
+/// A whole score: settings, the auxiliary objects and the programs of every figure in it.
 struct Program {
   ScoreSettings settings;
+  std::vector<ObjectDeclaration> objects;
   std::vector<FigureProgram> figures;
 
   bool operator==(const Program&) const = default;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "monitor/contact_processor.hpp"
+
 namespace labansim::monitor {
 
 using messages::NetworkMessage;
@@ -85,16 +87,30 @@ NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
   for (;;) {
     actors::Envelope in = router_.mailbox(messages::kMonitor).pop();
     if (std::holds_alternative<messages::Query>(in.message) ||
-        std::holds_alternative<messages::Mutation>(in.message)) {
+        std::holds_alternative<messages::Mutation>(in.message) ||
+        std::holds_alternative<messages::ContactQuery>(in.message)) {
       actors::Envelope out = in;
       out.from = messages::kMonitor;
       out.to = in.from;
-      out.message = answer(in.message);
+      const auto* cq = std::get_if<messages::ContactQuery>(&in.message);
+      out.message = cq == nullptr   ? answer(in.message)
+                    : contacts_ != nullptr ? contacts_->answer(*this, *cq)
+                                           : messages::NetworkMessage(messages::ContactPoint{cq->from, true});
       router_.send(std::move(out));
       continue;
     }
     if (in.from == from) return std::move(in.message);
   }
+}
+
+messages::NetworkMessage Monitor::converse(body::JointName processor, std::uint8_t phase,
+                                          messages::NetworkMessage m) {
+  const auto id = messages::processor_actor(processor);
+  // A dormant processor given an instruction (a generated one, §5.2.1) is live again.
+  const auto at = std::lower_bound(live_.begin(), live_.end(), processor);
+  if (at == live_.end() || *at != processor) live_.insert(at, processor);
+  router_.send(envelope(id, phase, slot_++, std::move(m)));
+  return serve_until_reply(id);
 }
 
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
@@ -125,6 +141,7 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
 }
 
 void Monitor::run_cycle(const Rational& interval, bool frame) {
+  slot_ = 1000;                                              // step 1's conversations
   if (hooks_.contacts) hooks_.contacts(*this, time_);        // step 1
   const auto order = scheduler_(pairs_, db_);                // step 2, second half
   if (hooks_.progression) hooks_.progression(*this, time_);  // step 3
@@ -140,7 +157,10 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
     router_.send(envelope(id, 4, slot++, messages::Execute{group, interval}));
     auto done = std::get<messages::ExecuteDone>(serve_until_reply(id));
     note(done.events, time_);
+    if (contacts_ != nullptr) contacts_->progress(done.contacts);
   }
+  slot_ = 2000;
+  if (contacts_ != nullptr) contacts_->after_execute(*this, time_, interval);
   if (hooks_.balance) hooks_.balance(*this, time_);  // step 5
   // Step 6: final positions for the graphic processor.
   if (frame) record_pose(time_ + interval);
@@ -155,6 +175,10 @@ void Monitor::record_pose(const Rational& time) {
     p.crosses[static_cast<std::size_t>(i)] = db_.cross(body::segment_at(i));
   }
   p.collisions = body::find_collisions(db_);
+  if (contacts_ != nullptr) {
+    p.contacts = contacts_->active_contacts();
+    for (const auto& sp : contacts_->supports()) p.supports.emplace_back(body::name(sp.joint));
+  }
   poses_.push_back(std::move(p));
 }
 

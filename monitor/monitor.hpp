@@ -21,6 +21,7 @@ using Scheduler = std::function<std::vector<std::vector<std::uint32_t>>(
     const std::vector<messages::ActivePair>& pairs, const body::BodyDataBase& db)>;
 
 class Monitor;
+class ContactProcessor;
 /// Steps 1, 3 and 5 of the cycle.
 struct CycleHooks {
   std::function<void(Monitor&, const messages::Rational& time)> contacts;
@@ -34,6 +35,10 @@ struct PoseRecord {
   std::array<body::Vec3, body::kJointCount> joints{};
   std::array<body::Mat3, body::kBodySegmentCount> crosses{};
   std::vector<body::Collision> collisions;
+  /// §5.2 the contacts in force ("place - place") and the support points, when contact
+  /// processing runs.
+  std::vector<std::string> contacts;
+  std::vector<std::string> supports;
 };
 
 /// Something for the report, with its time.
@@ -68,6 +73,19 @@ class Monitor {
   const std::vector<TimedEvent>& events() const { return events_; }
   std::uint64_t cycles() const { return cycle_; }
 
+  /// §5.2: the figure's contact processing; its step 1 runs through `hooks.contacts`, its
+  /// messages (ContactQuery) are answered here, its contacts with other figures after step 4.
+  void set_contact_processor(ContactProcessor* contacts) { contacts_ = contacts; }
+  /// The cycle's active pairs (after step 2's interrogation), and one more (a generated one).
+  const std::vector<messages::ActivePair>& pairs() const { return pairs_; }
+  void add_pair(messages::ActivePair pair) { pairs_.push_back(std::move(pair)); }
+  /// One conversation with a processor in `phase`: sends `m`, serves its requests, returns its
+  /// reply.
+  messages::NetworkMessage converse(body::JointName processor, std::uint8_t phase,
+                                    messages::NetworkMessage m);
+  /// Adds processors' events to the report at the current time.
+  void note_events(const std::vector<messages::InstructionEvent>& events) { note(events, time_); }
+
  private:
   actors::Envelope envelope(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
                             messages::NetworkMessage m) const;
@@ -82,6 +100,8 @@ class Monitor {
   actors::Router& router_;
   Scheduler scheduler_;
   CycleHooks hooks_;
+  ContactProcessor* contacts_ = nullptr;
+  std::uint32_t slot_ = 0;
   std::uint64_t cycle_ = 0;
   messages::Rational time_{0};
   std::vector<messages::ActivePair> pairs_;

@@ -4,20 +4,25 @@
 
 namespace labansim::monitor {
 
-Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy) {
+Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
+                         std::function<ContactContext()> contacts) {
   struct Cache {
     std::vector<messages::ActivePair> pairs;
     body::JointName root = body::JointName::center_hip;
+    ContactContext contacts;
     std::vector<std::vector<std::uint32_t>> order;
     bool valid = false;
   };
   // One cache per scheduler; each figure's monitor gets its own scheduler (a copy of this
   // closure shares the cache pointer, so the simulation makes one scheduler per figure).
   auto cache = std::make_shared<Cache>();
-  return [policy, cache](const std::vector<messages::ActivePair>& pairs,
-                         const body::BodyDataBase& db) {
+  return [policy, cache, contacts](const std::vector<messages::ActivePair>& pairs,
+                                   const body::BodyDataBase& db) {
     const body::JointName root = db.rooting().root();
-    if (cache->valid && cache->root == root && cache->pairs.size() == pairs.size()) {
+    const ContactContext now = contacts ? contacts() : ContactContext{};
+    if (cache->valid && cache->root == root && cache->pairs.size() == pairs.size() &&
+        cache->contacts.supporting_joints == now.supporting_joints &&
+        cache->contacts.passive_contact_points == now.passive_contact_points) {
       bool same = true;
       for (std::size_t i = 0; i < pairs.size() && same; ++i) {
         const auto& a = pairs[i];
@@ -53,7 +58,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy) {
       s.local_order = p.local_order;
       scoped.push_back(s);
     }
-    const PriorityContext context{db.rooting(), {}, {}};
+    const PriorityContext context{db.rooting(), now.supporting_joints, now.passive_contact_points};
     const ExecutionOrder order = policy->order(scoped, context);
     std::vector<std::vector<std::uint32_t>> out;
     for (const auto& g : order.groups) {
@@ -61,7 +66,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy) {
       for (int id : g.ids) ids.push_back(static_cast<std::uint32_t>(id));
       out.push_back(std::move(ids));
     }
-    *cache = {pairs, root, out, true};
+    *cache = {pairs, root, now, out, true};
     return out;
   };
 }

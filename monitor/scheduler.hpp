@@ -10,9 +10,17 @@
 
 namespace labansim::monitor {
 
-/// A Scheduler for one Monitor from a policy (its cache is its own: one per figure). The
-/// supports and passive contact points are empty until contacts and progression (issue #5)
-/// provide them.
-Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy);
+/// What §5.1's heuristics read of the contacts this cycle: the supporting joints (heuristic 1)
+/// and the passive contact points (heuristic 2).
+struct ContactContext {
+  JointSet supporting_joints;
+  JointSet passive_contact_points;
+};
+
+/// A Scheduler for one Monitor from a policy (its cache is its own: one per figure).
+/// `contacts` gives the supports and passive contact points of the cycle (monitor/
+/// contact_processor.hpp); without it both are empty.
+Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
+                         std::function<ContactContext()> contacts = {});
 
 }  // namespace labansim::monitor

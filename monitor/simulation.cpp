@@ -89,6 +89,20 @@ Result<body::BodyDataBase> make_body(const messages::FigureProgram& figure,
   return db;
 }
 
+Rational score_end(const messages::Program& program) {
+  Rational end(0);
+  for (const auto& fig : program.figures) {
+    for (const auto& s : fig.streams) {
+      if (auto t = messages::total_duration(s.stream)) end = std::max(end, *t);
+    }
+    for (const auto& p : fig.progression.instructions) {
+      if (auto t = messages::total_duration(p.action)) end = std::max(end, p.start + *t);
+    }
+    for (const auto& c : fig.contacts.signs) end = std::max(end, c.time);
+  }
+  return end;
+}
+
 Result<SimulationResult> simulate(
     const messages::Program& program, const std::string& score_dir,
     const SimulationOptions& options,
@@ -105,13 +119,39 @@ Result<SimulationResult> simulate(
     std::unique_ptr<actors::Router> router;
     std::vector<std::unique_ptr<actors::JointProcessor>> processors;
     std::unique_ptr<Monitor> monitor;
+    std::unique_ptr<ContactProcessor> contacts;
   };
   static const messages::Stream kEmpty{};
-  std::vector<Network> networks;
+  // §5.2: "Contact signs in the monitor input stream are read and interpreted at the very
+  // beginning of the simulation".
+  std::vector<body::BodyDataBase> bodies;
   for (const auto& fig : program.figures) {
     auto db = make_body(fig, score_dir);
     if (!db) return failure(db.error());
-    FigureResult fr{fig.name, body::BodyDataBase::standard(), {}, {}, {}, 0};
+    bodies.push_back(std::move(db.value()));
+  }
+  const auto objects = objects_of(program);
+  const Rational end = score_end(program);
+  std::vector<body::BodyDataBase> standing = bodies;
+  const auto blocks = compile_contacts(program, standing, objects, end);
+  bool figures_touch = false;
+  for (const auto& b : blocks) {
+    if (b.figure_1 && b.figure_2 && *b.figure_1 != *b.figure_2) figures_touch = true;
+  }
+  auto room = std::make_shared<Room>(objects, program.figures.size(), figures_touch);
+  std::vector<Network> networks;
+  for (std::size_t f = 0; f < program.figures.size(); ++f) {
+    const auto& fig = program.figures[f];
+    Result<body::BodyDataBase> db = bodies[f];
+    {
+      Room::Pose pose;
+      for (int i = 0; i < body::kJointCount; ++i)
+        pose.joints[static_cast<std::size_t>(i)] = bodies[f].position(body::joint_at(i));
+      for (int i = 0; i < body::kBodySegmentCount; ++i)
+        pose.crosses[static_cast<std::size_t>(i)] = bodies[f].cross(body::segment_at(i));
+      room->set_pose(f, pose);
+    }
+    FigureResult fr{fig.name, body::BodyDataBase::standard(), {}, {}, {}, 0, {}};
     fr.standard = db.value();
     result.figures.push_back(std::move(fr));
     Network n;
@@ -126,8 +166,20 @@ Result<SimulationResult> simulate(
       n.processors.push_back(std::make_unique<actors::JointProcessor>(j, *stream, make_engine()));
       joints.push_back(j);
     }
+    // §5.2.1 "the single simulation interval prior to the contact": one frame step (docs).
+    n.contacts = std::make_unique<ContactProcessor>(f, blocks, room, frame_step, end);
+    ContactProcessor* cp = n.contacts.get();
+    CycleHooks hooks;
+    hooks.contacts = [cp](Monitor& m, const Rational& time) { cp->step(m, time); };
+    auto context = [cp] {
+      ContactContext c;
+      for (const auto& s : cp->supports()) c.supporting_joints.set(body::index(s.joint));
+      for (auto j : cp->passive_points()) c.passive_contact_points.set(body::index(j));
+      return c;
+    };
     n.monitor = std::make_unique<Monitor>(fig.name, std::move(db.value()), joints, *n.router,
-                                          make_scheduler(policy));
+                                          make_scheduler(policy, context), hooks);
+    n.monitor->set_contact_processor(cp);
     networks.push_back(std::move(n));
   }
 
@@ -143,11 +195,16 @@ Result<SimulationResult> simulate(
       actors.push_back([proc, router] { proc->run(*router); });
     }
     Monitor* m = n.monitor.get();
-    actors.push_back([m, &clock, &options, &end_times, &cycles, f] {
+    ContactProcessor* cp = n.contacts.get();
+    actors.push_back([m, cp, &clock, &options, &end_times, &cycles, f] {
       Rational time(0), elapsed(0);
       m->record_pose(time);
       for (std::uint64_t c = 0; options.max_cycles == 0 || c < options.max_cycles; ++c) {
-        const auto proposal = m->begin_cycle(time, elapsed);
+        auto proposal = m->begin_cycle(time, elapsed);
+        // §5.2: contact times, the starts of generated approaches and `until`s begin cycles.
+        if (const auto t = cp->next_time(time)) {
+          if (!proposal || *t - time < *proposal) proposal = *t - time;
+        }
         const auto a = clock.agree(proposal);
         if (a.over) break;
         m->run_cycle(a.interval, a.frame);
@@ -167,6 +224,7 @@ Result<SimulationResult> simulate(
     fr.events = networks[f].monitor->events();
     fr.record = networks[f].router->record();
     fr.messages = networks[f].router->message_count();
+    fr.contacts = networks[f].contacts->records();
     result.end_time = std::max(result.end_time, end_times[f]);
     result.cycles = std::max(result.cycles, cycles[f]);
   }

@@ -13,6 +13,7 @@
 #include "actors/engine.hpp"
 #include "actors/router.hpp"
 #include "messages/program.hpp"
+#include "monitor/contact_processor.hpp"
 #include "monitor/monitor.hpp"
 #include "monitor/priority.hpp"
 #include "support/result.hpp"
@@ -38,6 +39,8 @@ struct FigureResult {
   std::vector<TimedEvent> events;
   std::vector<actors::RecordEntry> record;
   std::uint64_t messages = 0;
+  /// §5.2: the contacts this figure's monitor judged (made, maintained, broken, failed).
+  std::vector<ContactRecord> contacts;
 };
 
 struct SimulationResult {
@@ -53,6 +56,10 @@ struct SimulationResult {
 /// the body file's.
 Result<body::BodyDataBase> make_body(const messages::FigureProgram& figure,
                                      const std::string& score_dir);
+
+/// The end of the score: the latest end of any stream or progression instruction, and the
+/// latest contact sign.
+messages::Rational score_end(const messages::Program& program);
 
 /// Runs the program. `make_engine` makes each processor's engine (it interprets and executes
 /// the processor's instructions); `scheduler` orders pairs.

@@ -28,7 +28,7 @@ std::vector<ReportEvent> sample_events() {
                limit_event_of({body::LimitKind::stop, body::SegmentName::right_forearm,
                                body::JointName::right_wrist},
                               "right_wrist", "(place; high; forward)", 0.0123)});
-  e.push_back({Rational(1, 50), "dancer", ContactEvent{"right_end_of_foot", "floor", true}});
+  e.push_back({Rational(1, 50), "dancer", ContactEvent{"right_end_of_foot", "floor", true, "", 0}});
   e.push_back({Rational(9, 25), "dancer",
                InstructionFinished{"right_wrist", "(place; high; forward)", "walk.ls:3:5", false}});
   e.push_back({Rational(1), "", NoteEvent{"end of score"}});

@@ -1,0 +1,103 @@
+#include "actors/contact_achievement.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace labansim::actors {
+
+using body::Vec3;
+using messages::Rational;
+
+Difference difference_of(const Vec3& mine, const Vec3& other) {
+  const Vec3 d = other - mine;
+  return {d, glm::length(d)};
+}
+
+double distance_influence(double initial_distance, double current_distance, double lower_limit,
+                          double minimum) {
+  // §5.2.2 step 2.
+  const double starting = std::abs(initial_distance - lower_limit);
+  const double current = std::abs(current_distance - lower_limit);
+  if (starting <= 1e-12) return 1.0;  // our choice: already in relation when first encountered
+  return std::max(1.0 - std::min(current / starting, 1.0), minimum);
+}
+
+double time_influence(const Rational& duration_remaining, const Rational& duration_interval) {
+  // §5.2.2 step 3.
+  if (duration_interval <= Rational(0)) return 1.0;
+  const double t = 1.0 - boost::rational_cast<double>(duration_remaining / duration_interval);
+  return std::clamp(t, 0.0, 1.0);
+}
+
+double combined_influence(double distance_influence, double time_influence) {
+  // §5.2.2 step 4: "associating half of the resulting weight with each contact".
+  return distance_influence * time_influence * 0.5;
+}
+
+Vec3 contact_displacement(const Vec3& difference, double current_distance, double lower_limit,
+                          double influence) {
+  // §5.2.2 step 5.
+  if (current_distance <= 1e-15) return Vec3(0.0);
+  return difference * ((current_distance - lower_limit) / current_distance) * influence;
+}
+
+Vec3 contact_point(BodyPort& port, const messages::VirtualContact& contact) {
+  const auto* b = std::get_if<messages::VirtualContact::BodySource>(&contact.source);
+  if (b == nullptr) return contact.point;
+  const auto ends = body::anatomical_ends(b->which);
+  return port.position(ends.proximal) + port.cross(b->which) * contact.point;
+}
+
+void move_contact_point(BodyPort& port, body::JointName joint, body::JointName fixed_end,
+                        const messages::VirtualContact& contact, const Vec3& target,
+                        StepReport& report) {
+  // §5.2.2: "as if the joint itself were situated at the virtual contact point".
+  const body::JointName fixed = move_fixed_end(port.rooting(), fixed_end, joint);
+  double last = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 residual = target - contact_point(port, contact);
+    const double r = glm::length(residual);
+    if (r < 1e-11 || r > last * 0.999) break;
+    last = r;
+    report.add(port.move(joint, port.position(joint) + residual, fixed));
+  }
+}
+
+messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
+                                       body::JointName fixed_end,
+                                       const messages::AttachContact& a, const ContactCycle& c,
+                                       StepReport& report) {
+  messages::ContactProgress out;
+  out.block = a.block;
+  out.place = a.place;
+  const Vec3 mine = contact_point(port, a.contact);
+  const messages::ContactPoint other = port.contact_point({a.block, a.place, mine});
+  const Difference d = difference_of(mine, other.point);  // step 1
+  out.difference_vector = d.vector;
+  out.current_distance = d.distance;
+  double influence = 0;
+  if (c.end <= a.at) {
+    if (c.generated_remaining && *c.generated_remaining > Rational(0)) {
+      // §5.2.1: the generated instruction moves the point to the other's lower-limit point.
+      influence = std::min(1.0, boost::rational_cast<double>(c.interval / *c.generated_remaining));
+      if (!other.last) influence *= 0.5;
+    } else {
+      const double di = distance_influence(a.initial_distance, d.distance, a.lower_limit);
+      const double ti = time_influence(a.at - c.end, a.duration_interval);
+      influence = combined_influence(di, ti);  // steps 2-4
+    }
+    // §5.2.2: in the last cycle the processor moving last has influence 1; the first, 1/2
+    // (our choice: "each delegate joint processor is responsible for achieving half").
+    if (c.end == a.at) influence = other.last ? 1.0 : 0.5;
+  } else {
+    influence = other.last ? 1.0 : 0.5;  // §5.2.3 maintenance
+  }
+  if (c.turn) influence = 1.0;
+  out.influence = influence;
+  out.displacement = contact_displacement(d.vector, d.distance, a.lower_limit, influence);  // 5
+  if (glm::length(out.displacement) > 0)
+    move_contact_point(port, joint, fixed_end, a.contact, mine + out.displacement, report);
+  return out;
+}
+
+}  // namespace labansim::actors

@@ -1,0 +1,76 @@
+#pragma once
+// §5.2.2 contact implementation on the joint processor's side: the five steps a delegate
+// performs after its normal step (as pure functions of the block's registers), and the move of
+// the virtual contact point "as if the joint itself were situated at the virtual contact
+// point". docs/contacts.md gives the formulas and every choice.
+#include <cstdint>
+
+#include "actors/body_port.hpp"
+#include "actors/execution.hpp"
+#include "messages/contact_block.hpp"
+#include "messages/network.hpp"
+
+namespace labansim::actors {
+
+/// §5.2.2 step 2's "minimum influence", "some small positive number such as 0.01".
+inline constexpr double kMinimumInfluence = 0.01;
+
+/// §5.2.2 step 1: the difference vector (from my point to the other) and its length.
+struct Difference {
+  body::Vec3 vector{0.0};
+  double distance = 0;
+};
+Difference difference_of(const body::Vec3& mine, const body::Vec3& other);
+
+/// §5.2.2 step 2 (Figure 5.8): max(1 - min(current difference / starting difference, 1),
+/// minimum), the differences being |distance - lower limit|. A starting difference of zero (the
+/// points began in relation) gives 1.
+double distance_influence(double initial_distance, double current_distance, double lower_limit,
+                          double minimum = kMinimumInfluence);
+
+/// §5.2.2 step 3 (Figure 5.9): 1 - duration remaining / duration interval, in [0, 1]; 1 when the
+/// interval is zero.
+double time_influence(const messages::Rational& duration_remaining,
+                      const messages::Rational& duration_interval);
+
+/// §5.2.2 step 4: distance influence x time influence x 1/2 ("associating half of the resulting
+/// weight with each contact"; the scanned formula prints the 1/2 like an exponent).
+double combined_influence(double distance_influence, double time_influence);
+
+/// §5.2.2 step 5: difference vector x (current distance - lower limit) / current distance x
+/// influence; zero when the distance is zero.
+body::Vec3 contact_displacement(const body::Vec3& difference, double current_distance,
+                                double lower_limit, double influence);
+
+/// The room position of a body virtual contact: its segment's anatomical proximal joint plus
+/// the segment's cross times `point`.
+body::Vec3 contact_point(BodyPort& port, const messages::VirtualContact& contact);
+
+/// Moves the virtual contact point to `target` by MOVEs of `joint` from `fixed_end` (the MOVE
+/// fixed end of execution.hpp), repeated while the point approaches (at most 6 times: the
+/// segments beyond the joint turn with it, so one MOVE by the displacement is not exact).
+void move_contact_point(BodyPort& port, body::JointName joint, body::JointName fixed_end,
+                        const messages::VirtualContact& contact, const body::Vec3& target,
+                        StepReport& report);
+
+/// What a delegate needs to run the steps in one cycle.
+struct ContactCycle {
+  /// Simulation time at the end of this cycle.
+  messages::Rational end{0};
+  messages::Rational interval{0};
+  /// For a generated instruction (§5.2.1): its duration remaining before this cycle; nullopt for
+  /// a direction instruction of the score.
+  std::optional<messages::Rational> generated_remaining;
+  /// Another turn after step 4 (AchieveContacts with blocks): influence 1.
+  bool turn = false;
+};
+
+/// §5.2.2 steps 1-5 and the move, for one attached block: approach until the contact time
+/// (influence from steps 2-4; 1 on the last cycle for the processor moving last), then
+/// §5.2.3 maintenance (influence 1 for the last mover, 1/2 for the first).
+messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
+                                       body::JointName fixed_end,
+                                       const messages::AttachContact& attached,
+                                       const ContactCycle& cycle, StepReport& report);
+
+}  // namespace labansim::actors

@@ -1,0 +1,400 @@
+#include "monitor/contact_processor.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "monitor/monitor.hpp"
+
+namespace labansim::monitor {
+
+using body::Vec3;
+using messages::Rational;
+using messages::VirtualContact;
+using Status = ContactRecord::Status;
+
+namespace {
+
+// The segment below a support joint (for an ankle, its foot).
+std::optional<body::SegmentName> segment_below(body::JointName j) {
+  for (auto candidate : body::segments_at(j)) {
+    if (body::anatomical_ends(candidate).proximal == j) return candidate;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view name(Status s) {
+  static constexpr std::string_view names[] = {"made", "failed", "maintained", "broken",
+                                               "released"};
+  return names[static_cast<int>(s)];
+}
+
+ContactProcessor::ContactProcessor(std::size_t figure, const std::vector<CompiledBlock>& blocks,
+                                   std::shared_ptr<Room> room, Rational lead, Rational horizon)
+    : figure_(figure), room_(std::move(room)), lead_(lead), horizon_(horizon) {
+  for (const auto& b : blocks) {
+    if (b.figure_1 != figure && b.figure_2 != figure) continue;
+    State s;
+    s.c = b;
+    s.owner = b.figure_1 == figure;
+    s.mine_1 = s.owner;
+    s.mine_2 = b.block.role == messages::ContactBlock::Role::active && b.figure_2 == figure;
+    states_.push_back(std::move(s));
+  }
+}
+
+Vec3 ContactProcessor::point_of(Monitor& m, const State& s, int place, const Vec3& from,
+                                Room::Moment moment) const {
+  const VirtualContact& v = place == 1 ? s.c.block.place_1 : s.c.block.place_2;
+  if (const auto* o = std::get_if<VirtualContact::ObjectSource>(&v.source)) {
+    // A fixed location keeps the point where the contact was made; sliding follows (§5.2).
+    if (s.held && v.location == VirtualContact::Location::fixed) return *s.held;
+    return closest_point(room_->objects()[o->object], from).point;
+  }
+  const auto& b = std::get<VirtualContact::BodySource>(v.source);
+  const auto proximal = body::anatomical_ends(b.which).proximal;
+  Vec3 origin;
+  body::Mat3 cross;
+  if (b.figure == figure_) {
+    origin = m.data_base().position(proximal);
+    cross = m.data_base().cross(b.which);
+  } else {
+    const auto& pose = room_->pose(b.figure, moment);
+    origin = pose.joints[static_cast<std::size_t>(body::index(proximal))];
+    cross = pose.crosses[static_cast<std::size_t>(body::index(b.which))];
+  }
+  if (s.part && b.using_sphere && b.figure == figure_) {
+    // A support part: the lowest point of its sphere (docs/contacts.md).
+    const auto& sphere = m.data_base().segment(b.which).surface[*b.using_sphere];
+    return origin + cross * sphere.origin - Vec3(0, 0, sphere.radius);
+  }
+  return origin + cross * v.point;
+}
+
+double ContactProcessor::distance_now(Monitor& m, const State& s, Room::Moment moment) const {
+  const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), moment);
+  return glm::length(point_of(m, s, 2, p1, moment) - p1);
+}
+
+void ContactProcessor::record(const State& s, Status status, const Rational& t, double d) {
+  records_.push_back({status, t, s.c.block.id, s.c.name_1, s.c.name_2, d, s.c.block.lower_limit,
+                      s.c.block.upper_limit});
+}
+
+void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& time) {
+  auto& b = s.c.block;
+  const auto& sign = place == 1 ? s.c.sign_1 : s.c.sign_2;
+  const body::JointName delegate = place == 1 ? *b.delegate_1 : *b.delegate_2;
+  messages::AttachContact a;
+  a.block = b.id;
+  a.place = static_cast<std::uint8_t>(place);
+  a.contact = place == 1 ? b.place_1 : b.place_2;
+  a.at = b.at;
+  a.until = b.until;
+  a.lower_limit = b.lower_limit;
+  const auto other = place == 1 ? s.c.figure_2 : s.c.figure_1;
+  a.other_figure = other && *other != figure_;
+  const auto& rooting = m.data_base().rooting();
+  a.fixed_end = sign ? sign->fixed_end : default_fixed_end(rooting, delegate);
+  if (time < b.at) {
+    bool found = false;
+    if (sign && time >= sign->start) {
+      for (const auto& p : m.pairs()) {
+        if (p.processor == delegate && p.kind == "direction") {
+          a.pair = p.id;
+          a.duration_interval = b.at - sign->start;
+          found = true;
+          break;
+        }
+      }
+    }
+    if (!found) {
+      if (time < b.at - lead_) return;
+      // §5.2.1: no delegate instruction: one is generated for the interval before the contact.
+      a.pair = 0;
+      a.generated = b.at - time;
+      a.duration_interval = a.generated;
+    }
+  } else {
+    // §5.2.3: the instruction ended before `until`: a (0, 0, 0) movement holds the contact.
+    a.pair = 0;
+    a.generated = *b.until - time;
+  }
+  a.initial_distance = distance_now(m, s, Room::Moment::settled);
+  if (b.initial_distance == 0.0) b.initial_distance = a.initial_distance;
+  (place == 1 ? b.duration_interval_1 : b.duration_interval_2) = a.duration_interval;
+  const auto ack =
+      std::get<messages::ContactAck>(m.converse(delegate, 1, messages::NetworkMessage(a)));
+  if (!ack.pair) return;
+  (place == 1 ? s.pair_1 : s.pair_2) = ack.pair->id;
+  if (a.pair == 0) m.add_pair(*ack.pair);
+}
+
+void ContactProcessor::step(Monitor& m, const Rational& time) {
+  now_ = time;
+  for (State& s : states_) {
+    s.moved_1 = s.moved_2 = false;
+    if (s.finished) continue;
+    const auto& b = s.c.block;
+    if (s.part && !std::get<VirtualContact::BodySource>(s.c.block.place_1.source).using_sphere) {
+      // The part's sphere: nearest the ankle (heel), the middle (sole) or the end (toe).
+      auto& src = std::get<VirtualContact::BodySource>(s.c.block.place_1.source);
+      const auto& seg = m.data_base().segment(src.which);
+      const double goal = *s.part == messages::SupportPart::heel  ? 0.0
+                          : *s.part == messages::SupportPart::sole ? 0.5 * seg.distance
+                                                                   : seg.distance;
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < seg.surface.size(); ++i) {
+        if (std::abs(seg.surface[i].origin.z - goal) < std::abs(seg.surface[best].origin.z - goal))
+          best = i;
+      }
+      if (!seg.surface.empty()) src.using_sphere = best;
+    }
+    if (!s.passive_joint && b.role == messages::ContactBlock::Role::passive && s.c.figure_2 &&
+        *s.c.figure_2 == figure_) {
+      // The segment end nearer the passive point (the cross's Z runs proximal to distal).
+      const auto which = std::get<VirtualContact::BodySource>(b.place_2.source).which;
+      const auto ends = body::anatomical_ends(which);
+      s.passive_joint = b.place_2.point.z > 0.5 * m.data_base().segment(which).distance
+                            ? ends.distal
+                            : ends.proximal;
+    }
+    for (int place = 1; place <= 2; ++place) {
+      if (!(place == 1 ? s.mine_1 : s.mine_2) || s.generated_support) continue;
+      std::uint32_t& pair = place == 1 ? s.pair_1 : s.pair_2;
+      const bool maintaining = time >= b.at && s.c.maintain && b.until && time < *b.until;
+      if (pair != 0 && maintaining) {
+        const bool alive = std::any_of(m.pairs().begin(), m.pairs().end(),
+                                       [&](const auto& p) { return p.id == pair; });
+        if (!alive) pair = 0;
+      }
+      if (pair == 0 && (time < b.at || maintaining)) attach(m, s, place, time);
+    }
+    if (time == b.at && s.owner) judge(m, s, time);
+  }
+}
+
+std::optional<Rational> ContactProcessor::next_time(const Rational& time) const {
+  std::optional<Rational> best;
+  auto consider = [&](const Rational& t) {
+    if (t > time && t <= horizon_ && (!best || t < *best)) best = t;
+  };
+  for (const State& s : states_) {
+    if (s.finished) continue;
+    const auto& b = s.c.block;
+    consider(b.at);
+    if (b.at > lead_) consider(b.at - lead_);
+    if (b.until) consider(*b.until);
+  }
+  return best;
+}
+
+messages::NetworkMessage ContactProcessor::answer(Monitor& m, const messages::ContactQuery& q) {
+  for (const State& s : states_) {
+    if (s.c.block.id != q.block) continue;
+    const int other = q.place == 1 ? 2 : 1;
+    messages::ContactPoint r;
+    r.point = point_of(m, s, other, q.from, Room::Moment::executed);
+    const bool passive = other == 2 && s.c.block.role == messages::ContactBlock::Role::passive;
+    const bool other_here = other == 1 ? s.mine_1 : s.mine_2;
+    r.last = passive || (other_here && (other == 1 ? s.moved_1 : s.moved_2));
+    return r;
+  }
+  return messages::ContactPoint{q.from, true};
+}
+
+void ContactProcessor::progress(const std::vector<messages::ContactProgress>& reports) {
+  for (const auto& p : reports) {
+    for (State& s : states_) {
+      if (s.c.block.id != p.block) continue;
+      auto& b = s.c.block;
+      b.difference_vector = p.difference_vector;
+      b.current_distance = p.current_distance;
+      (p.place == 1 ? b.influence_1 : b.influence_2) = p.influence;
+      (p.place == 1 ? s.moved_1 : s.moved_2) = true;
+    }
+  }
+}
+
+void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rational& interval) {
+  if (room_->figures_touch() && room_->figures() > 1) {
+    auto pose = [&] {
+      Room::Pose p;
+      for (int i = 0; i < body::kJointCount; ++i)
+        p.joints[static_cast<std::size_t>(i)] = m.data_base().position(body::joint_at(i));
+      for (int i = 0; i < body::kBodySegmentCount; ++i)
+        p.crosses[static_cast<std::size_t>(i)] = m.data_base().cross(body::segment_at(i));
+      return p;
+    };
+    room_->publish_and_wait(figure_, pose(), Room::Moment::executed);
+    // Contacts with other figures: every figure's delegates move at once, against the others'
+    // positions after step 4 (docs/contacts.md, "Two figures").
+    std::set<body::JointName> delegates;
+    for (const State& s : states_) {
+      const bool cross = s.c.figure_1 && s.c.figure_2 && *s.c.figure_1 != *s.c.figure_2;
+      if (!cross || s.finished) continue;
+      if (s.mine_1 && s.pair_1 != 0) delegates.insert(*s.c.block.delegate_1);
+      if (s.mine_2 && s.pair_2 != 0) delegates.insert(*s.c.block.delegate_2);
+    }
+    for (body::JointName j : delegates) {
+      const auto done = std::get<messages::ExecuteDone>(
+          m.converse(j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, {}})));
+      progress(done.contacts);
+      m.note_events(done.events);
+    }
+    room_->publish_and_wait(figure_, pose(), Room::Moment::settled);
+  }
+  now_ = time + interval;
+  // Further turns for the two delegates of one figure while the points stay apart at the
+  // contact time or during maintenance (our choice, docs/contacts.md: alternating turns, each
+  // with influence 1, at most kTurns rounds).
+  constexpr int kTurns = 8;
+  for (State& s : states_) {
+    const auto& b = s.c.block;
+    if (s.finished || !s.mine_1 || !s.mine_2 || s.pair_1 == 0 || s.pair_2 == 0) continue;
+    const bool due = now_ == b.at || (b.until && now_ > b.at && now_ <= *b.until && s.c.maintain);
+    if (!due) continue;
+    for (int k = 0; k < kTurns; ++k) {
+      const double d = distance_now(m, s, Room::Moment::settled);
+      if (d >= b.lower_limit - 0.1 * kAchievedSlack && d <= b.upper_limit + 0.1 * kAchievedSlack)
+        break;
+      for (body::JointName j : {*b.delegate_1, *b.delegate_2}) {
+        const auto done = std::get<messages::ExecuteDone>(m.converse(
+            j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, {b.id}})));
+        progress(done.contacts);
+        m.note_events(done.events);
+      }
+    }
+  }
+  for (State& s : states_) {
+    if (s.owner) judge(m, s, now_);
+  }
+}
+
+void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
+  auto& b = s.c.block;
+  if (s.finished || end < b.at) {
+    if (!s.finished) b.duration_remaining = b.at - end;
+    return;
+  }
+  b.duration_remaining = Rational(0);
+  const double d = distance_now(m, s, Room::Moment::settled);
+  b.current_distance = d;
+  const bool within = d >= b.lower_limit - kAchievedSlack && d <= b.upper_limit + kAchievedSlack;
+  if (!s.judged) {
+    s.judged = true;
+    s.made = within;
+    s.max_distance = d;
+    record(s, within ? Status::made : Status::failed, b.at, d);
+    if (within && std::holds_alternative<VirtualContact::ObjectSource>(b.place_2.source)) {
+      const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
+      s.held = point_of(m, s, 2, p1, Room::Moment::settled);
+    }
+    if (b.until && *b.until == b.at) {
+      if (within) record(s, Status::released, b.at, d);
+      s.finished = true;
+    } else if (!within && !b.until) {
+      s.finished = true;
+    }
+    return;
+  }
+  s.max_distance = std::max(s.max_distance, d);
+  if (b.until) {
+    if (s.made && !within) {
+      record(s, Status::broken, end, d);  // a maintained contact lost: reported, still pursued
+      s.made = false;
+    }
+    if (end >= *b.until) {
+      record(s, Status::maintained, *b.until, s.max_distance);
+      record(s, Status::released, *b.until, d);
+      s.finished = true;
+    }
+  } else if (s.made && !within) {
+    record(s, Status::broken, end, d);  // §5.2.2: "allowed to drift away naturally"
+    s.finished = true;
+  }
+}
+
+bool ContactProcessor::in_force(const State& s) const {
+  if (!s.judged || s.finished) return false;
+  return s.made;
+}
+
+void ContactProcessor::assimilate(const messages::GeneratedContact& g) {
+  if (g.action == messages::GeneratedContact::Action::release) {
+    for (State& s : states_) {
+      if (s.generated_support && !s.finished &&
+          std::get<VirtualContact::BodySource>(s.c.block.place_1.source).which ==
+              segment_below(g.joint) &&
+          s.c.block.until && *s.c.block.until > g.at) {
+        s.c.block.until = std::max(g.at, s.c.block.at);
+      }
+    }
+    return;
+  }
+  State s;
+  s.generated_support = true;
+  s.owner = true;
+  s.part = g.part;
+  auto& b = s.c.block;
+  b.id = next_id_++;
+  b.kind = messages::BlockKind::support;
+  b.at = g.at;
+  b.until = std::max(horizon_, g.at);  // until a release
+  b.weight = 0.0;
+  const auto below = segment_below(g.joint);
+  if (!below) return;
+  const body::SegmentName seg = *below;
+  b.place_1.source = VirtualContact::BodySource{figure_, seg, std::nullopt};
+  b.place_2.source = VirtualContact::ObjectSource{0};
+  b.place_2.location = VirtualContact::Location::sliding;
+  b.role = messages::ContactBlock::Role::passive;
+  s.c.figure_1 = figure_;
+  s.c.name_1 = std::string(body::name(seg));
+  s.c.name_2 = "the floor";
+  states_.push_back(std::move(s));
+}
+
+std::vector<messages::SupportPoint> ContactProcessor::supports() const {
+  std::vector<messages::SupportPoint> out;
+  for (const State& s : states_) {
+    const auto& b = s.c.block;
+    if (b.kind != messages::BlockKind::support || !s.judged || s.finished || !s.made) continue;
+    const auto& src = std::get<VirtualContact::BodySource>(b.place_1.source);
+    const auto joint = body::anatomical_ends(src.which).proximal;
+    out.push_back({joint, s.held.value_or(Vec3(0.0))});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return a.joint < b.joint;
+  });
+  return out;
+}
+
+std::vector<body::JointName> ContactProcessor::passive_points() const {
+  std::set<body::JointName> out;
+  for (const State& s : states_) {
+    const auto& b = s.c.block;
+    if (s.finished || b.role != messages::ContactBlock::Role::passive) continue;
+    if (!(s.c.figure_2 && *s.c.figure_2 == figure_)) continue;
+    if (now_ < (s.c.sign_1 ? s.c.sign_1->start : b.at - lead_)) continue;
+    if (s.passive_joint) out.insert(*s.passive_joint);
+  }
+  return {out.begin(), out.end()};
+}
+
+std::vector<std::string> ContactProcessor::active_contacts() const {
+  std::vector<std::string> out;
+  for (const State& s : states_) {
+    if (in_force(s)) out.push_back(s.c.name_1 + " - " + s.c.name_2);
+  }
+  return out;
+}
+
+std::vector<messages::ContactBlock> ContactProcessor::blocks() const {
+  std::vector<messages::ContactBlock> out;
+  for (const State& s : states_) out.push_back(s.c.block);
+  return out;
+}
+
+}  // namespace labansim::monitor
