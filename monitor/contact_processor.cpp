@@ -60,7 +60,7 @@ Vec3 ContactProcessor::point_of(Monitor& m, const State& s, int place, const Vec
     origin = m.data_base().position(proximal);
     cross = m.data_base().cross(b.which);
   } else {
-    const auto& pose = room_->pose(b.figure, moment);
+    const auto& pose = room_->pose(b.figure, moment, round_);
     origin = pose.joints[static_cast<std::size_t>(body::index(proximal))];
     cross = pose.crosses[static_cast<std::size_t>(body::index(b.which))];
   }
@@ -227,22 +227,38 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
         p.crosses[static_cast<std::size_t>(i)] = m.data_base().cross(body::segment_at(i));
       return p;
     };
-    room_->publish_and_wait(figure_, pose(), Room::Moment::executed);
+    round_ = 0;
+    room_->publish_and_wait(figure_, pose(), Room::Moment::executed, round_);
     // Contacts with other figures: every figure's delegates move at once, against the others'
-    // positions after step 4 (docs/contacts.md, "Two figures").
-    std::set<body::JointName> delegates;
-    for (const State& s : states_) {
-      const bool cross = s.c.figure_1 && s.c.figure_2 && *s.c.figure_1 != *s.c.figure_2;
-      if (!cross || s.finished) continue;
-      if (s.mine_1 && s.pair_1 != 0) delegates.insert(*s.c.block.delegate_1);
-      if (s.mine_2 && s.pair_2 != 0) delegates.insert(*s.c.block.delegate_2);
+    // positions after step 4 (docs/contacts.md, "Two figures"); when one is due, further
+    // rounds in turn (place 1, then place 2), each with influence 1, the same number for every
+    // figure (the barrier counts them).
+    constexpr int kRounds = 8;
+    const int rounds = room_->due(time + interval) ? 1 + kRounds : 1;
+    for (int r = 0; r < rounds; ++r) {
+      std::set<body::JointName> delegates;
+      std::vector<std::uint32_t> turn;
+      for (const State& s : states_) {
+        const bool cross = s.c.figure_1 && s.c.figure_2 && *s.c.figure_1 != *s.c.figure_2;
+        if (!cross || s.finished) continue;
+        const bool one = s.mine_1 && s.pair_1 != 0 && (r == 0 || r % 2 == 1);
+        const bool two = s.mine_2 && s.pair_2 != 0 && (r == 0 || r % 2 == 0);
+        if (one) delegates.insert(*s.c.block.delegate_1);
+        if (two) delegates.insert(*s.c.block.delegate_2);
+        if (r > 0 && (one || two)) turn.push_back(s.c.block.id);
+      }
+      for (body::JointName j : delegates) {
+        const auto done = std::get<messages::ExecuteDone>(
+            m.converse(j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, turn})));
+        progress(done.contacts);
+        m.note_events(done.events);
+      }
+      if (r + 1 < rounds) {
+        room_->publish_and_wait(figure_, pose(), Room::Moment::executed, r + 1);
+        round_ = r + 1;
+      }
     }
-    for (body::JointName j : delegates) {
-      const auto done = std::get<messages::ExecuteDone>(
-          m.converse(j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, {}})));
-      progress(done.contacts);
-      m.note_events(done.events);
-    }
+    round_ = 0;
     room_->publish_and_wait(figure_, pose(), Room::Moment::settled);
   }
   now_ = time + interval;

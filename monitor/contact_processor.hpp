@@ -100,6 +100,8 @@ class ContactProcessor {
   messages::Rational horizon_;
   messages::Rational now_{0};
   std::uint32_t next_id_ = 1'000'000;
+  /// The round of the contacts between figures whose published poses answers read.
+  int round_ = 0;
   std::vector<ContactRecord> records_;
 };
 

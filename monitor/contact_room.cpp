@@ -90,15 +90,22 @@ std::optional<std::size_t> find_object(const std::vector<AuxiliaryObject>& objec
 
 Room::Room(std::vector<AuxiliaryObject> objects, std::size_t figures, bool figures_touch)
     : objects_(std::move(objects)),
-      poses_(figures),
+      poses_{std::vector<Pose>(figures), std::vector<Pose>(figures)},
       settled_(figures),
       figures_touch_(figures_touch) {
   if (figures_touch_ && figures > 1) barrier_ = std::make_unique<boost::fibers::barrier>(figures);
 }
 
-void Room::publish_and_wait(std::size_t f, const Pose& pose, Moment moment) {
-  (moment == Moment::executed ? poses_ : settled_)[f] = pose;
+void Room::publish_and_wait(std::size_t f, const Pose& pose, Moment moment, int round) {
+  (moment == Moment::executed ? poses_[static_cast<std::size_t>(round % 2)] : settled_)[f] = pose;
   if (barrier_) barrier_->wait();
+}
+
+bool Room::due(const messages::Rational& end) const {
+  for (const auto& [at, until] : windows_) {
+    if (end == at || (until && at < end && end <= *until)) return true;
+  }
+  return false;
 }
 
 }  // namespace labansim::monitor

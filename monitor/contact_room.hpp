@@ -50,7 +50,7 @@ class Room {
   Room(std::vector<AuxiliaryObject> objects, std::size_t figures, bool figures_touch);
 
   const std::vector<AuxiliaryObject>& objects() const { return objects_; }
-  std::size_t figures() const { return poses_.size(); }
+  std::size_t figures() const { return settled_.size(); }
   /// True when some contact block joins two figures: then every monitor meets the others at
   /// the barrier once per cycle.
   bool figures_touch() const { return figures_touch_; }
@@ -59,22 +59,32 @@ class Room {
     std::array<body::Vec3, body::kJointCount> joints{};
     std::array<body::Mat3, body::kBodySegmentCount> crosses{};
   };
-  /// Two moments of a cycle: after step 4 (`executed`, read by the contacts between figures)
-  /// and after those contacts (`settled`, read by the contact evaluation).
+  /// Moments of a cycle: after step 4 and after each round of the contacts between figures
+  /// (`executed`, two buffers used in turn: `round` % 2), and after those contacts (`settled`,
+  /// read by the contact evaluation).
   enum class Moment : std::uint8_t { executed, settled };
+  /// The times at which a contact between figures is due (its contact time, or within its
+  /// maintenance), the same for every monitor: then they all take the same further turns.
+  void add_window(const messages::Rational& at, std::optional<messages::Rational> until) {
+    windows_.push_back({at, until});
+  }
+  bool due(const messages::Rational& end) const;
   /// Publishes figure `f`'s pose and waits until every figure has published its own.
-  void publish_and_wait(std::size_t f, const Pose& pose, Moment moment);
+  void publish_and_wait(std::size_t f, const Pose& pose, Moment moment, int round = 0);
   /// Figure `f`'s pose as last published at `moment`.
-  const Pose& pose(std::size_t f, Moment moment) const {
-    return moment == Moment::executed ? poses_[f] : settled_[f];
+  /// `executed` is the buffer published in `round` (round 0: after step 4).
+  const Pose& pose(std::size_t f, Moment moment, int round = 0) const {
+    return moment == Moment::executed ? poses_[static_cast<std::size_t>(round % 2)][f]
+                                      : settled_[f];
   }
   /// Sets figure `f`'s pose without waiting (the standard positions, before the first cycle).
-  void set_pose(std::size_t f, const Pose& pose) { poses_[f] = settled_[f] = pose; }
+  void set_pose(std::size_t f, const Pose& pose) { poses_[0][f] = poses_[1][f] = settled_[f] = pose; }
 
  private:
   std::vector<AuxiliaryObject> objects_;
-  std::vector<Pose> poses_;
+  std::array<std::vector<Pose>, 2> poses_;
   std::vector<Pose> settled_;
+  std::vector<std::pair<messages::Rational, std::optional<messages::Rational>>> windows_;
   bool figures_touch_ = false;
   std::unique_ptr<boost::fibers::barrier> barrier_;
 };

@@ -139,6 +139,10 @@ Result<SimulationResult> simulate(
     if (b.figure_1 && b.figure_2 && *b.figure_1 != *b.figure_2) figures_touch = true;
   }
   auto room = std::make_shared<Room>(objects, program.figures.size(), figures_touch);
+  for (const auto& b : blocks) {
+    if (b.figure_1 && b.figure_2 && *b.figure_1 != *b.figure_2)
+      room->add_window(b.block.at, b.maintain ? b.block.until : std::nullopt);
+  }
   std::vector<Network> networks;
   for (std::size_t f = 0; f < program.figures.size(); ++f) {
     const auto& fig = program.figures[f];

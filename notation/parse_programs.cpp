@@ -97,4 +97,55 @@ m::Contact Parser::contact() {
   return c;
 }
 
+m::Vector Parser::vector3(std::string_view what) {
+  expect(TokenKind::lparen, "expected '(' to open " + std::string(what), "'('");
+  m::Vector v;
+  v.x = real("the x coordinate");
+  expect(TokenKind::comma, "expected ',' between vector coordinates", "','");
+  v.y = real("the y coordinate");
+  expect(TokenKind::comma, "expected ',' between vector coordinates", "','");
+  v.z = real("the z coordinate");
+  expect(TokenKind::rparen, "expected ')' to close a vector", "')'");
+  return v;
+}
+
+// `object "name" bar from (x, y, z) to (x, y, z) radius r` or `object "name" box centre
+// (x, y, z) size (x, y, z)`: an auxiliary object in the room (docs/language.md).
+m::ObjectDeclaration Parser::object_declaration(std::size_t index) {
+  auto scope = enter("object", index);
+  mark(peek().offset);
+  next();  // 'object'
+  m::ObjectDeclaration o;
+  if (peek().kind != TokenKind::string) {
+    fail(peek(), "expected the name of the object as a string", "a string such as \"the barre\"");
+  }
+  mark("name", peek().offset);
+  o.name = unquote(next().text);
+  if (accept("bar")) {
+    m::BarObject bar;
+    expect_word("from", "expected 'from' and the first end of the bar");
+    mark("from", peek().offset);
+    bar.from = vector3("the first end of the bar");
+    expect_word("to", "expected 'to' and the second end of the bar");
+    mark("to", peek().offset);
+    bar.to = vector3("the second end of the bar");
+    expect_word("radius", "expected 'radius' and the radius of the bar");
+    mark("radius", peek().offset);
+    bar.radius = real("the radius of the bar");
+    o.shape = bar;
+  } else if (accept("box")) {
+    m::BoxObject box;
+    expect_word("centre", "expected 'centre' and the centre of the box");
+    mark("centre", peek().offset);
+    box.centre = vector3("the centre of the box");
+    expect_word("size", "expected 'size' and the edge lengths of the box");
+    mark("size", peek().offset);
+    box.size = vector3("the edge lengths of the box");
+    o.shape = box;
+  } else {
+    fail(peek(), "expected the shape of the object", "'bar' or 'box'");
+  }
+  return o;
+}
+
 }  // namespace labansim::notation::detail

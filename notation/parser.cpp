@@ -188,9 +188,11 @@ void Parser::top_level(m::Program& program) {
             words::kConvention, "unknown coordinate convention", "'cube' or 'sphere'");
       } else if (peek_word("figure")) {
         program.figures.push_back(figure(program.figures.size()));
+      } else if (peek_word("object")) {
+        program.objects.push_back(object_declaration(program.objects.size()));
       } else {
-        fail(t, "expected a score setting or a figure",
-             "'seconds per time unit', 'frame rate', 'convention' or 'figure'");
+        fail(t, "expected a score setting, an object or a figure",
+             "'seconds per time unit', 'frame rate', 'convention', 'object' or 'figure'");
       }
     } catch (const ParseError&) {
       synchronize();

@@ -100,6 +100,8 @@ class Parser {
   m::ContactProgram contacts_block();
   m::ContactSign contact_sign();
   m::Contact contact();
+  m::ObjectDeclaration object_declaration(std::size_t index);
+  m::Vector vector3(std::string_view what);
   /// Parses `{` items `}`, calling item() while not at `}`; recovers after errors.
   template <class F>
   void block(std::string_view what, F&& item);

@@ -23,6 +23,21 @@ class Printer {
     if (s.frame_rate) line("frame rate " + print(*s.frame_rate));
     if (s.convention) line("convention " + std::string(word(words::kConvention, *s.convention)));
     bool first = !(s.seconds_per_time_unit || s.frame_rate || s.convention);
+    for (const auto& o : p.objects) {
+      if (!first && &o == &p.objects.front()) out_ += '\n';
+      first = false;
+      auto vec = [](const m::Vector& v) {
+        return "(" + print_real(v.x) + ", " + print_real(v.y) + ", " + print_real(v.z) + ")";
+      };
+      if (const auto* bar = std::get_if<m::BarObject>(&o.shape)) {
+        line("object " + quote(o.name) + " bar from " + vec(bar->from) + " to " + vec(bar->to) +
+             " radius " + print_real(bar->radius));
+      } else {
+        const auto& box = std::get<m::BoxObject>(o.shape);
+        line("object " + quote(o.name) + " box centre " + vec(box.centre) + " size " +
+             vec(box.size));
+      }
+    }
     for (const auto& f : p.figures) {
       if (!first) out_ += '\n';
       first = false;

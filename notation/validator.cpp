@@ -3,6 +3,7 @@
 #include "notation/validator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "notation/printer.hpp"
 #include "notation/validator_impl.hpp"
@@ -61,8 +62,45 @@ void Validator::program(const m::Program& p) {
     }
     figure_names_.push_back(name);
   }
+  objects(p.objects);
   for (std::size_t i = 0; i < p.figures.size(); ++i) {
     figure(p.figures[i], path_index("", "figure", i));
+  }
+}
+
+void Validator::objects(const std::vector<m::ObjectDeclaration>& objects) {
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const auto& o = objects[i];
+    const std::string path = path_index("", "object", i);
+    text_field(o.name, path + "/name", "the object name");
+    if (m::is_floor_name(o.name)) {
+      report(path + "/name", "the floor is always in the room and cannot be declared",
+             "another name", "'" + o.name + "'");
+    } else if (std::find(object_names_.begin(), object_names_.end(), o.name) !=
+               object_names_.end()) {
+      report(path + "/name", "object '" + o.name + "' is declared twice", "one object per name");
+    }
+    object_names_.push_back(o.name);
+    auto finite = [](const m::Vector& v) {
+      return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    };
+    if (const auto* bar = std::get_if<m::BarObject>(&o.shape)) {
+      if (!finite(bar->from) || !finite(bar->to) || !std::isfinite(bar->radius)) {
+        report(path, "an object's coordinates are not finite", "finite numbers");
+      } else if (bar->from == bar->to) {
+        report(path + "/to", "the two ends of a bar must differ", "two different points");
+      }
+      if (!(bar->radius > 0)) {
+        report(path + "/radius", "the radius of a bar must be positive", "a number > 0");
+      }
+    } else {
+      const auto& box = std::get<m::BoxObject>(o.shape);
+      if (!finite(box.centre) || !finite(box.size)) {
+        report(path, "an object's coordinates are not finite", "finite numbers");
+      } else if (!(box.size.x > 0 && box.size.y > 0 && box.size.z > 0)) {
+        report(path + "/size", "the edge lengths of a box must be positive", "three numbers > 0");
+      }
+    }
   }
 }
 
@@ -216,6 +254,14 @@ void Validator::contacts(const m::ContactProgram& c, const std::string& path) {
     if (cs.time.numerator() < 0) {
       report(cp + "/time", "a contact time cannot be negative", "a time >= 0", print(cs.time));
     }
+    const bool active = std::any_of(cs.contacts.begin(), cs.contacts.end(), [](const auto& x) {
+      return std::holds_alternative<m::HumanObject>(x.object) &&
+             x.relation.kind != m::RelationKind::passive;
+    });
+    if (cs.contacts.size() >= 2 && !active) {
+      report(cp, "a contact sign needs a person who is not passive (§5.2.1: contact 1 is active)",
+             "a person with relate, near, touch or support");
+    }
     if (cs.contacts.size() < 2) {
       report(cp, "a contact sign relates at least two objects", "two or more (object; relation)",
              std::to_string(cs.contacts.size()));
@@ -231,8 +277,13 @@ void Validator::contacts(const m::ContactProgram& c, const std::string& path) {
         }
         surface(h->place, pp);
       } else {
-        text_field(std::get<m::AuxiliaryObject>(contact.object).description, pp,
-                   "the object description");
+        const auto& d = std::get<m::AuxiliaryObject>(contact.object).description;
+        text_field(d, pp, "the object description");
+        if (!m::is_floor_name(d) &&
+            std::find(object_names_.begin(), object_names_.end(), d) == object_names_.end()) {
+          report(pp, "contact names an object that is not in the room",
+                 "\"floor\" or the name of an object declared by the score", "'" + d + "'");
+        }
       }
       const auto& mods = contact.relation.modifiers;
       for (std::size_t q = 0; q < mods.size(); ++q) {

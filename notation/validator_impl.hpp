@@ -44,11 +44,13 @@ class Validator {
   void progression(const m::ProgressionStream& p, const std::string& path,
                    const body::Rooting* rooting);
   void contacts(const m::ContactProgram& c, const std::string& path);
+  void objects(const std::vector<m::ObjectDeclaration>& objects);
   void text_field(std::string_view s, const std::string& path, std::string_view what);
 
   ValidateOptions options_;
   Diagnostics diags_;
   std::vector<std::string> figure_names_;
+  std::vector<std::string> object_names_;
 };
 
 /// "'left shoulder'"
