@@ -130,6 +130,16 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
     auto it =
         std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.id == id; });
     if (it == active_.end() || !it->state) continue;
+    // §5.2.2 "the contact will modify the normal path of the joint": last cycle's contact
+    // displacement is taken back before the instruction moves along its path again.
+    for (Attached& c : contacts_) {
+      if (c.pair != id || c.generated || !(time_ < c.block.at) || glm::length(c.applied) == 0.0)
+        continue;
+      StepReport undo;
+      const body::Vec3 p = contact_point(port, c.block.contact);
+      move_contact_point(port, joint_, it->state->fixed_end(), c.block.contact, p - c.applied, undo);
+      c.applied = body::Vec3(0.0);
+    }
     std::vector<messages::InstructionEvent> events;
     it->state->step(e.interval, it->remaining, port, events);
     for (auto& ev : events) {
@@ -148,7 +158,7 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
 void JointProcessor::run_contacts(const Active& a, const messages::Rational& interval,
                                   bool other_figure, BodyPort& port, messages::ExecuteDone& done,
                                   const std::vector<std::uint32_t>* turn) {
-  for (const Attached& c : contacts_) {
+  for (Attached& c : contacts_) {
     if (c.pair != a.id) continue;
     if (turn != nullptr
             ? std::find(turn->begin(), turn->end(), c.block.block) == turn->end()
@@ -159,6 +169,7 @@ void JointProcessor::run_contacts(const Active& a, const messages::Rational& int
     StepReport report;
     done.contacts.push_back(
         contact_step(port, joint_, a.state->fixed_end(), c.block, cycle, report));
+    if (!c.generated && cycle.end < c.block.at) c.applied += done.contacts.back().displacement;
     for (const auto& hit : report.limits) {
       done.events.push_back({messages::InstructionEvent::Kind::limit, a.id, joint_,
                              describe_active(a.instruction, a.remaining),

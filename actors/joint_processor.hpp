@@ -46,6 +46,10 @@ class JointProcessor {
     messages::AttachContact block;
     std::uint32_t pair = 0;
     bool generated = false;
+    /// The contact displacement applied in the last cycle of the approach: taken back before
+    /// the direction instruction's next step, so that the path is the instruction's own plus
+    /// the current contact displacement (docs/contacts.md).
+    body::Vec3 applied{0.0};
   };
 
   messages::CycleReport begin_cycle(const messages::BeginCycle& b, BodyPort& port);

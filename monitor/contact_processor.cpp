@@ -78,6 +78,7 @@ double ContactProcessor::distance_now(Monitor& m, const State& s, Room::Moment m
 }
 
 void ContactProcessor::record(const State& s, Status status, const Rational& t, double d) {
+  if (!s.owner) return;  // judged by every figure it touches, reported by contact 1's
   records_.push_back({status, t, s.c.block.id, s.c.name_1, s.c.name_2, d, s.c.block.lower_limit,
                       s.c.block.upper_limit});
 }
@@ -171,7 +172,7 @@ void ContactProcessor::step(Monitor& m, const Rational& time) {
       }
       if (pair == 0 && (time < b.at || maintaining)) attach(m, s, place, time);
     }
-    if (time == b.at && s.owner) judge(m, s, time);
+    if (time == b.at) judge(m, s, time);
   }
 }
 
@@ -283,9 +284,7 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
       }
     }
   }
-  for (State& s : states_) {
-    if (s.owner) judge(m, s, now_);
-  }
+  for (State& s : states_) judge(m, s, now_);
 }
 
 void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
@@ -310,6 +309,7 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
     if (b.until && *b.until == b.at) {
       if (within) record(s, Status::released, b.at, d);
       s.finished = true;
+      s.finished_at = end;
     } else if (!within && !b.until) {
       s.finished = true;
     }
@@ -325,6 +325,7 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
       record(s, Status::maintained, *b.until, s.max_distance);
       record(s, Status::released, *b.until, d);
       s.finished = true;
+      s.finished_at = end;
     }
   } else if (s.made && !within) {
     record(s, Status::broken, end, d);  // §5.2.2: "allowed to drift away naturally"
@@ -333,8 +334,8 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
 }
 
 bool ContactProcessor::in_force(const State& s) const {
-  if (!s.judged || s.finished) return false;
-  return s.made;
+  // Made, and not yet released or broken (a contact released now is still listed now).
+  return s.judged && s.made && (!s.finished || s.finished_at == now_);
 }
 
 void ContactProcessor::assimilate(const messages::GeneratedContact& g) {

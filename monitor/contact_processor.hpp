@@ -83,6 +83,7 @@ class ContactProcessor {
     double max_distance = 0;
     std::optional<body::Vec3> held;  // a fixed object point once the contact is made
     std::optional<body::JointName> passive_joint;
+    messages::Rational finished_at{-1};
   };
 
   body::Vec3 point_of(Monitor& m, const State& s, int place, const body::Vec3& from,
