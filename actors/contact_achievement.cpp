@@ -66,7 +66,7 @@ void move_contact_point(BodyPort& port, body::JointName joint, body::JointName f
 messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
                                        body::JointName fixed_end,
                                        const messages::AttachContact& a, const ContactCycle& c,
-                                       StepReport& report) {
+                                       StepReport& report, bool apply) {
   messages::ContactProgress out;
   out.block = a.block;
   out.place = a.place;
@@ -95,7 +95,7 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   if (c.turn) influence = 1.0;
   out.influence = influence;
   out.displacement = contact_displacement(d.vector, d.distance, a.lower_limit, influence);  // 5
-  if (glm::length(out.displacement) > 0)
+  if (apply && glm::length(out.displacement) > 0)
     move_contact_point(port, joint, fixed_end, a.contact, mine + out.displacement, report);
   return out;
 }

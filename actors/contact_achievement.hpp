@@ -68,9 +68,11 @@ struct ContactCycle {
 /// §5.2.2 steps 1-5 and the move, for one attached block: approach until the contact time
 /// (influence from steps 2-4; 1 on the last cycle for the processor moving last), then
 /// §5.2.3 maintenance (influence 1 for the last mover, 1/2 for the first).
+/// With `apply` false the displacement is computed and reported, not applied.
 messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
                                        body::JointName fixed_end,
                                        const messages::AttachContact& attached,
-                                       const ContactCycle& cycle, StepReport& report);
+                                       const ContactCycle& cycle, StepReport& report,
+                                       bool apply = true);
 
 }  // namespace labansim::actors

@@ -158,23 +158,48 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
 void JointProcessor::run_contacts(const Active& a, const messages::Rational& interval,
                                   bool other_figure, BodyPort& port, messages::ExecuteDone& done,
                                   const std::vector<std::uint32_t>* turn) {
+  // §5.2.2: "If a single direction sign has more than one modifying contact block, the
+  // movement of the contact point is the vector average of the set of contributing contact
+  // displacements": blocks of one contact sign are computed first, then moved once.
+  std::vector<Attached*> mine;
   for (Attached& c : contacts_) {
     if (c.pair != a.id) continue;
     if (turn != nullptr
             ? std::find(turn->begin(), turn->end(), c.block.block) == turn->end()
             : c.block.other_figure != other_figure)
       continue;
-    ContactCycle cycle{time_ + interval, interval, std::nullopt, turn != nullptr};
-    if (c.generated) cycle.generated_remaining = a.remaining;
+    mine.push_back(&c);
+  }
+  for (std::size_t i = 0; i < mine.size();) {
+    std::size_t j = i + 1;
+    while (j < mine.size() && mine[j]->block.sign == mine[i]->block.sign && mine[i]->block.sign != 0)
+      ++j;
     StepReport report;
-    done.contacts.push_back(
-        contact_step(port, joint_, a.state->fixed_end(), c.block, cycle, report));
-    if (!c.generated && cycle.end < c.block.at) c.applied += done.contacts.back().displacement;
+    body::Vec3 sum(0.0);
+    for (std::size_t k = i; k < j; ++k) {
+      Attached& c = *mine[k];
+      ContactCycle cycle{time_ + interval, interval, std::nullopt, turn != nullptr};
+      if (c.generated) cycle.generated_remaining = a.remaining;
+      done.contacts.push_back(
+          contact_step(port, joint_, a.state->fixed_end(), c.block, cycle, report, j - i == 1));
+      const body::Vec3 d = done.contacts.back().displacement;
+      sum += d;
+      if (j - i == 1 && !c.generated && cycle.end < c.block.at) c.applied += d;
+    }
+    if (j - i > 1) {
+      const body::Vec3 average = sum / static_cast<double>(j - i);
+      const body::Vec3 p = contact_point(port, mine[i]->block.contact);
+      move_contact_point(port, joint_, a.state->fixed_end(), mine[i]->block.contact, p + average,
+                         report);
+      // Taken back before the next step by the first block of the sign alone.
+      if (!mine[i]->generated && time_ + interval < mine[i]->block.at) mine[i]->applied += average;
+    }
     for (const auto& hit : report.limits) {
       done.events.push_back({messages::InstructionEvent::Kind::limit, a.id, joint_,
                              describe_active(a.instruction, a.remaining),
                              "contact: " + describe(hit)});
     }
+    i = j;
   }
 }
 

@@ -92,6 +92,8 @@ struct ExecuteDone {
 /// no such processors"; §5.2.3 the (0, 0, 0) movement that maintains a contact).
 struct AttachContact {
   std::uint32_t block = 0;
+  /// The contact sign the block came from: blocks of one sign average their displacements.
+  std::uint32_t sign = 0;
   /// Which virtual contact of the block the processor is delegate for (1 or 2).
   std::uint8_t place = 1;
   std::uint32_t pair = 0;

@@ -89,6 +89,7 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   const body::JointName delegate = place == 1 ? *b.delegate_1 : *b.delegate_2;
   messages::AttachContact a;
   a.block = b.id;
+  a.sign = b.sign;
   a.place = static_cast<std::uint8_t>(place);
   a.contact = place == 1 ? b.place_1 : b.place_2;
   a.at = b.at;

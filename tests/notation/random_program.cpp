@@ -21,6 +21,26 @@ class Generator {
     if (coin()) p.settings.convention = pick<m::CoordinateConvention>(2);
     const auto n = below(4);
     for (std::uint64_t i = 0; i < n; ++i) p.figures.push_back(figure());
+    // Auxiliary objects (a bar or a box each).
+    const auto k = below(3);
+    for (std::uint64_t i = 0; i < k; ++i) {
+      m::ObjectDeclaration o;
+      o.name = text();
+      auto vec = [&] { return m::Vector{real(), real(), real()}; };
+      if (coin()) {
+        m::BarObject bar;
+        bar.from = vec();
+        bar.to = vec();
+        bar.radius = real();
+        o.shape = bar;
+      } else {
+        m::BoxObject box;
+        box.centre = vec();
+        box.size = vec();
+        o.shape = box;
+      }
+      p.objects.push_back(std::move(o));
+    }
     return p;
   }
 
