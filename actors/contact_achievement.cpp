@@ -64,9 +64,8 @@ void move_contact_point(BodyPort& port, body::JointName joint, body::JointName f
 }
 
 messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
-                                       body::JointName fixed_end,
-                                       const messages::AttachContact& a, const ContactCycle& c,
-                                       StepReport& report, bool apply) {
+                                       body::JointName fixed_end, const messages::AttachContact& a,
+                                       const ContactCycle& c, StepReport& report, bool apply) {
   messages::ContactProgress out;
   out.block = a.block;
   out.place = a.place;

@@ -55,7 +55,8 @@ class GeneratedContactState final : public ExecutionState {
 };
 
 std::string describe_active(const messages::Instruction* i, const messages::Rational& d) {
-  return i != nullptr ? describe(*i) : "direction " + rational_text(d) + " (generated for a contact)";
+  return i != nullptr ? describe(*i)
+                      : "direction " + rational_text(d) + " (generated for a contact)";
 }
 
 }  // namespace
@@ -137,7 +138,8 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
         continue;
       StepReport undo;
       const body::Vec3 p = contact_point(port, c.block.contact);
-      move_contact_point(port, joint_, it->state->fixed_end(), c.block.contact, p - c.applied, undo);
+      move_contact_point(port, joint_, it->state->fixed_end(), c.block.contact, p - c.applied,
+                         undo);
       c.applied = body::Vec3(0.0);
     }
     std::vector<messages::InstructionEvent> events;
@@ -164,15 +166,15 @@ void JointProcessor::run_contacts(const Active& a, const messages::Rational& int
   std::vector<Attached*> mine;
   for (Attached& c : contacts_) {
     if (c.pair != a.id) continue;
-    if (turn != nullptr
-            ? std::find(turn->begin(), turn->end(), c.block.block) == turn->end()
-            : c.block.other_figure != other_figure)
+    if (turn != nullptr ? std::find(turn->begin(), turn->end(), c.block.block) == turn->end()
+                        : c.block.other_figure != other_figure)
       continue;
     mine.push_back(&c);
   }
   for (std::size_t i = 0; i < mine.size();) {
     std::size_t j = i + 1;
-    while (j < mine.size() && mine[j]->block.sign == mine[i]->block.sign && mine[i]->block.sign != 0)
+    while (j < mine.size() && mine[j]->block.sign == mine[i]->block.sign &&
+           mine[i]->block.sign != 0)
       ++j;
     StepReport report;
     body::Vec3 sum(0.0);
@@ -229,7 +231,8 @@ messages::ExecuteDone JointProcessor::achieve_other_figures(const messages::Achi
                                                             BodyPort& port) {
   messages::ExecuteDone done;
   for (const Active& a : active_) {
-    if (a.state) run_contacts(a, e.interval, true, port, done, e.blocks.empty() ? nullptr : &e.blocks);
+    if (a.state)
+      run_contacts(a, e.interval, true, port, done, e.blocks.empty() ? nullptr : &e.blocks);
   }
   return done;
 }

@@ -28,86 +28,79 @@ std::string q(std::string_view s) { return "\"" + std::string(s) + "\""; }
 }  // namespace
 
 std::string_view type_name(const NetworkMessage& m) {
-  static constexpr std::string_view names[] = {"BeginCycle",  "CycleReport",   "Execute",
-                                               "ExecuteDone", "Query",         "QueryReply",
-                                               "Mutation",    "MutationReply", "Stop",
-                                               "AttachContact", "ContactAck",
-                                               "ContactQuery", "ContactPoint", "ContactProgress",
-                                               "AchieveContacts"};
+  static constexpr std::string_view names[] = {
+      "BeginCycle",   "CycleReport",     "Execute",        "ExecuteDone",
+      "Query",        "QueryReply",      "Mutation",       "MutationReply",
+      "Stop",         "AttachContact",   "ContactAck",     "ContactQuery",
+      "ContactPoint", "ContactProgress", "AchieveContacts"};
   return names[m.index()];
 }
 
 std::string payload_json(const NetworkMessage& m) {
   return std::visit(
-      Overloaded{[](const BeginCycle& b) {
-                   return "{\"time\":" + q(rat(b.time)) + ",\"elapsed\":" + q(rat(b.elapsed)) + "}";
-                 },
-                 [](const CycleReport& r) {
-                   std::string ids;
-                   for (const auto& a : r.active)
-                     ids += (ids.empty() ? "" : ",") + std::to_string(a.id);
-                   return "{\"active\":[" + ids + "],\"shortest_delay\":" +
-                          (r.shortest_delay ? q(rat(*r.shortest_delay)) : std::string("null")) +
-                          ",\"dormant\":" + (r.dormant ? "true" : "false") + "}";
-                 },
-                 [](const Execute& e) {
-                   std::string ids;
-                   for (auto i : e.ids) ids += (ids.empty() ? "" : ",") + std::to_string(i);
-                   return "{\"ids\":[" + ids + "],\"interval\":" + q(rat(e.interval)) + "}";
-                 },
-                 [](const ExecuteDone& d) {
-                   return "{\"events\":" + std::to_string(d.events.size()) + "}";
-                 },
-                 [](const Query& x) {
-                   static constexpr std::string_view k[] = {"position", "cross",   "resolve",
-                                                            "segment",  "rooting", "relation"};
-                   return "{\"kind\":" + q(k[static_cast<int>(x.kind)]) +
-                          ",\"joint\":" + q(body::name(x.joint)) +
-                          ",\"segment\":" + q(body::name(x.segment)) + "}";
-                 },
-                 [](const QueryReply& r) { return "{\"vector\":" + vec(r.vector) + "}"; },
-                 [](const Mutation& x) {
-                   static constexpr std::string_view k[] = {"MOVE", "ROTATE", "TWIST", "BEND"};
-                   return "{\"primitive\":" + q(k[static_cast<int>(x.kind)]) +
-                          ",\"joint\":" + q(body::name(x.joint)) +
-                          ",\"other\":" + q(body::name(x.other)) + ",\"vector\":" + vec(x.vector) +
-                          ",\"amount\":" + num(x.amount) + "}";
-                 },
-                 [](const MutationReply& r) {
-                   return "{\"completed\":" + std::string(r.result.completed ? "true" : "false") +
-                          ",\"residual\":" + num(r.result.residual) + "}";
-                 },
-                 [](const Stop&) { return std::string("{}"); },
-                 [](const AttachContact& a) {
-                   return "{\"block\":" + std::to_string(a.block) +
-                          ",\"place\":" + std::to_string(a.place) +
-                          ",\"pair\":" + std::to_string(a.pair) + ",\"at\":" + q(rat(a.at)) +
-                          ",\"duration_interval\":" + q(rat(a.duration_interval)) +
-                          ",\"generated\":" + q(rat(a.generated)) + "}";
-                 },
-                 [](const ContactAck& a) {
-                   return "{\"pair\":" + (a.pair ? std::to_string(a.pair->id) : std::string("null")) +
-                          "}";
-                 },
-                 [](const ContactQuery& c) {
-                   return "{\"block\":" + std::to_string(c.block) +
-                          ",\"place\":" + std::to_string(c.place) + ",\"from\":" + vec(c.from) +
-                          "}";
-                 },
-                 [](const ContactPoint& c) {
-                   return "{\"point\":" + vec(c.point) + ",\"last\":" + (c.last ? "true" : "false") +
-                          "}";
-                 },
-                 [](const ContactProgress& c) {
-                   return "{\"block\":" + std::to_string(c.block) +
-                          ",\"place\":" + std::to_string(c.place) +
-                          ",\"current_distance\":" + num(c.current_distance) +
-                          ",\"influence\":" + num(c.influence) + ",\"displacement\":" +
-                          vec(c.displacement) + "}";
-                 },
-                 [](const AchieveContacts& a) {
-                   return "{\"interval\":" + q(rat(a.interval)) + "}";
-                 }},
+      Overloaded{
+          [](const BeginCycle& b) {
+            return "{\"time\":" + q(rat(b.time)) + ",\"elapsed\":" + q(rat(b.elapsed)) + "}";
+          },
+          [](const CycleReport& r) {
+            std::string ids;
+            for (const auto& a : r.active) ids += (ids.empty() ? "" : ",") + std::to_string(a.id);
+            return "{\"active\":[" + ids + "],\"shortest_delay\":" +
+                   (r.shortest_delay ? q(rat(*r.shortest_delay)) : std::string("null")) +
+                   ",\"dormant\":" + (r.dormant ? "true" : "false") + "}";
+          },
+          [](const Execute& e) {
+            std::string ids;
+            for (auto i : e.ids) ids += (ids.empty() ? "" : ",") + std::to_string(i);
+            return "{\"ids\":[" + ids + "],\"interval\":" + q(rat(e.interval)) + "}";
+          },
+          [](const ExecuteDone& d) {
+            return "{\"events\":" + std::to_string(d.events.size()) + "}";
+          },
+          [](const Query& x) {
+            static constexpr std::string_view k[] = {"position", "cross",   "resolve",
+                                                     "segment",  "rooting", "relation"};
+            return "{\"kind\":" + q(k[static_cast<int>(x.kind)]) +
+                   ",\"joint\":" + q(body::name(x.joint)) +
+                   ",\"segment\":" + q(body::name(x.segment)) + "}";
+          },
+          [](const QueryReply& r) { return "{\"vector\":" + vec(r.vector) + "}"; },
+          [](const Mutation& x) {
+            static constexpr std::string_view k[] = {"MOVE", "ROTATE", "TWIST", "BEND"};
+            return "{\"primitive\":" + q(k[static_cast<int>(x.kind)]) +
+                   ",\"joint\":" + q(body::name(x.joint)) + ",\"other\":" + q(body::name(x.other)) +
+                   ",\"vector\":" + vec(x.vector) + ",\"amount\":" + num(x.amount) + "}";
+          },
+          [](const MutationReply& r) {
+            return "{\"completed\":" + std::string(r.result.completed ? "true" : "false") +
+                   ",\"residual\":" + num(r.result.residual) + "}";
+          },
+          [](const Stop&) { return std::string("{}"); },
+          [](const AttachContact& a) {
+            return "{\"block\":" + std::to_string(a.block) +
+                   ",\"place\":" + std::to_string(a.place) + ",\"pair\":" + std::to_string(a.pair) +
+                   ",\"at\":" + q(rat(a.at)) +
+                   ",\"duration_interval\":" + q(rat(a.duration_interval)) +
+                   ",\"generated\":" + q(rat(a.generated)) + "}";
+          },
+          [](const ContactAck& a) {
+            return "{\"pair\":" + (a.pair ? std::to_string(a.pair->id) : std::string("null")) + "}";
+          },
+          [](const ContactQuery& c) {
+            return "{\"block\":" + std::to_string(c.block) +
+                   ",\"place\":" + std::to_string(c.place) + ",\"from\":" + vec(c.from) + "}";
+          },
+          [](const ContactPoint& c) {
+            return "{\"point\":" + vec(c.point) + ",\"last\":" + (c.last ? "true" : "false") + "}";
+          },
+          [](const ContactProgress& c) {
+            return "{\"block\":" + std::to_string(c.block) +
+                   ",\"place\":" + std::to_string(c.place) +
+                   ",\"current_distance\":" + num(c.current_distance) +
+                   ",\"influence\":" + num(c.influence) +
+                   ",\"displacement\":" + vec(c.displacement) + "}";
+          },
+          [](const AchieveContacts& a) { return "{\"interval\":" + q(rat(a.interval)) + "}"; }},
       m);
 }
 

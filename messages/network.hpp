@@ -109,7 +109,8 @@ struct AttachContact {
   Rational duration_interval{0};
   double lower_limit = 0;
   double initial_distance = 0;
-  /// The other contact is on another figure: achieved after every figure's step 4 (AchieveContacts).
+  /// The other contact is on another figure: achieved after every figure's step 4
+  /// (AchieveContacts).
   bool other_figure = false;
   bool operator==(const AttachContact&) const = default;
 };
@@ -190,8 +191,8 @@ struct Stop {
 
 using NetworkMessage =
     std::variant<BeginCycle, CycleReport, Execute, ExecuteDone, Query, QueryReply, Mutation,
-                 MutationReply, Stop, AttachContact, ContactAck, ContactQuery,
-                 ContactPoint, ContactProgress, AchieveContacts>;
+                 MutationReply, Stop, AttachContact, ContactAck, ContactQuery, ContactPoint,
+                 ContactProgress, AchieveContacts>;
 
 /// The message's type name, for the record ("BeginCycle", ...).
 std::string_view type_name(const NetworkMessage& m);

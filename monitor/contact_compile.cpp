@@ -99,10 +99,10 @@ messages::VirtualContact body_contact(body::BodyDataBase& db, std::size_t figure
   actors::DirectBodyPort port(db);
   const actors::SurfacePoint sp = actors::surface_point(port, surface);
   messages::VirtualContact vc;
-  const body::SegmentName seg = sp.segment == body::SegmentName::room
-                                    ? *body::segment_between(surface.body_part.proximal,
-                                                             surface.body_part.distal)
-                                    : sp.segment;
+  const body::SegmentName seg =
+      sp.segment == body::SegmentName::room
+          ? *body::segment_between(surface.body_part.proximal, surface.body_part.distal)
+          : sp.segment;
   const body::Segment& s = db.segment(seg);
   const body::Mat3 cross = db.cross(seg);
   const body::Vec3 origin = db.position(body::anatomical_ends(seg).proximal);
@@ -200,7 +200,8 @@ std::vector<CompiledBlock> compile_contacts(const messages::Program& program,
       std::vector<messages::Surface> surfaces_2;
       if (h2) surfaces_2.push_back(h2->place);
       if (mods(ContactModifier::surround)) {
-        auto& which = (has(c1.relation, ContactModifier::surround) || !h2) ? surfaces_1 : surfaces_2;
+        auto& which =
+            (has(c1.relation, ContactModifier::surround) || !h2) ? surfaces_1 : surfaces_2;
         const messages::Surface s = which.front();
         which.clear();
         for (const Rational d : {Rational(1, 4), Rational(1, 2), Rational(3, 4)}) {
@@ -219,22 +220,23 @@ std::vector<CompiledBlock> compile_contacts(const messages::Program& program,
         if (!object) continue;
       }
       base.figure_2 = f2;
-      b.role = (h2 && c2.relation.kind != RelationKind::passive) ? messages::ContactBlock::Role::active
-                                                                  : messages::ContactBlock::Role::passive;
+      b.role = (h2 && c2.relation.kind != RelationKind::passive)
+                   ? messages::ContactBlock::Role::active
+                   : messages::ContactBlock::Role::passive;
       for (const auto& s1 : surfaces_1) {
         for (std::size_t j = 0; j < std::max<std::size_t>(1, surfaces_2.size()); ++j) {
           CompiledBlock cb = base;
           cb.block.place_1 = body_contact(bodies[*f1], *f1, s1, cb.slide);
-          cb.name_1 = h1.person + " " +
-                      std::string(body::name(
-                          std::get<messages::VirtualContact::BodySource>(cb.block.place_1.source)
-                              .which));
+          cb.name_1 =
+              h1.person + " " +
+              std::string(body::name(
+                  std::get<messages::VirtualContact::BodySource>(cb.block.place_1.source).which));
           if (h2) {
             cb.block.place_2 = body_contact(bodies[*f2], *f2, surfaces_2[j], cb.slide);
-            cb.name_2 = h2->person + " " +
-                        std::string(body::name(
-                            std::get<messages::VirtualContact::BodySource>(cb.block.place_2.source)
-                                .which));
+            cb.name_2 =
+                h2->person + " " +
+                std::string(body::name(
+                    std::get<messages::VirtualContact::BodySource>(cb.block.place_2.source).which));
           } else {
             cb.block.place_2.source = messages::VirtualContact::ObjectSource{*object};
             cb.block.place_2.location = cb.slide ? messages::VirtualContact::Location::sliding

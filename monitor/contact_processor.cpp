@@ -143,7 +143,7 @@ void ContactProcessor::step(Monitor& m, const Rational& time) {
       // The part's sphere: nearest the ankle (heel), the middle (sole) or the end (toe).
       auto& src = std::get<VirtualContact::BodySource>(s.c.block.place_1.source);
       const auto& seg = m.data_base().segment(src.which);
-      const double goal = *s.part == messages::SupportPart::heel  ? 0.0
+      const double goal = *s.part == messages::SupportPart::heel   ? 0.0
                           : *s.part == messages::SupportPart::sole ? 0.5 * seg.distance
                                                                    : seg.distance;
       std::size_t best = 0;
@@ -383,9 +383,8 @@ std::vector<messages::SupportPoint> ContactProcessor::supports() const {
     const auto joint = body::anatomical_ends(src.which).proximal;
     out.push_back({joint, s.held.value_or(Vec3(0.0))});
   }
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
-    return a.joint < b.joint;
-  });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return a.joint < b.joint; });
   return out;
 }
 

@@ -27,7 +27,8 @@ SurfaceHit closest_point(const AuxiliaryObject& o, const Vec3& p) {
       const Vec3 c = o.a + t * ab;
       // Our choice: a point on the axis itself gets the normal straight up (or any
       // perpendicular of a vertical bar).
-      Vec3 up = Vec3(0, 0, 1) - glm::dot(Vec3(0, 0, 1), unit_or(ab, {1, 0, 0})) * unit_or(ab, {1, 0, 0});
+      Vec3 up =
+          Vec3(0, 0, 1) - glm::dot(Vec3(0, 0, 1), unit_or(ab, {1, 0, 0})) * unit_or(ab, {1, 0, 0});
       const Vec3 n = unit_or(p - c, unit_or(up, body::any_perpendicular(unit_or(ab, {1, 0, 0}))));
       return {c + o.radius * n, n};
     }

@@ -78,7 +78,9 @@ class Room {
                                       : settled_[f];
   }
   /// Sets figure `f`'s pose without waiting (the standard positions, before the first cycle).
-  void set_pose(std::size_t f, const Pose& pose) { poses_[0][f] = poses_[1][f] = settled_[f] = pose; }
+  void set_pose(std::size_t f, const Pose& pose) {
+    poses_[0][f] = poses_[1][f] = settled_[f] = pose;
+  }
 
  private:
   std::vector<AuxiliaryObject> objects_;

@@ -93,9 +93,10 @@ NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
       out.from = messages::kMonitor;
       out.to = in.from;
       const auto* cq = std::get_if<messages::ContactQuery>(&in.message);
-      out.message = cq == nullptr   ? answer(in.message)
-                    : contacts_ != nullptr ? contacts_->answer(*this, *cq)
-                                           : messages::NetworkMessage(messages::ContactPoint{cq->from, true});
+      out.message = cq == nullptr ? answer(in.message)
+                    : contacts_ != nullptr
+                        ? contacts_->answer(*this, *cq)
+                        : messages::NetworkMessage(messages::ContactPoint{cq->from, true});
       router_.send(std::move(out));
       continue;
     }
@@ -104,7 +105,7 @@ NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
 }
 
 messages::NetworkMessage Monitor::converse(body::JointName processor, std::uint8_t phase,
-                                          messages::NetworkMessage m) {
+                                           messages::NetworkMessage m) {
   const auto id = messages::processor_actor(processor);
   // A dormant processor given an instruction (a generated one, §5.2.1) is live again.
   const auto at = std::lower_bound(live_.begin(), live_.end(), processor);

@@ -53,8 +53,8 @@ TEST(ContactRun, BarreTableAndTwoFiguresSameBytesForAnyThreads) {
   std::string golden[2];
   for (int threads : {1, 2, 4}) {
     const fs::path out = fresh_dir("barre" + std::to_string(threads));
-    ASSERT_EQ(run("run " + kExamples + "contact_barre.score --threads " +
-                  std::to_string(threads) + " --out " + out.string()),
+    ASSERT_EQ(run("run " + kExamples + "contact_barre.score --threads " + std::to_string(threads) +
+                  " --out " + out.string()),
               0);
     const std::string report = slurp(out / "contact_barre.report.txt");
     const std::string frames = slurp(out / "contact_barre.frames.jsonl");

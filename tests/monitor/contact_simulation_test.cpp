@@ -44,7 +44,9 @@ SimulationResult run(const std::string& text, int threads = 1) {
   return r.value();
 }
 
-Vec3 at(const PoseRecord& p, JointName j) { return p.joints[static_cast<std::size_t>(body::index(j))]; }
+Vec3 at(const PoseRecord& p, JointName j) {
+  return p.joints[static_cast<std::size_t>(body::index(j))];
+}
 
 const PoseRecord& pose_at(const FigureResult& f, const Rational& t) {
   for (const auto& p : f.poses)
@@ -69,7 +71,8 @@ void expect_rigid_bones(const FigureResult& f) {
 }
 
 double flexion(const PoseRecord& p, JointName shoulder, JointName elbow, JointName wrist) {
-  return body::kPi - body::angle_between(at(p, shoulder) - at(p, elbow), at(p, wrist) - at(p, elbow));
+  return body::kPi -
+         body::angle_between(at(p, shoulder) - at(p, elbow), at(p, wrist) - at(p, elbow));
 }
 
 TEST(ContactSimulation, HandClapOfFigure57) {
@@ -90,8 +93,9 @@ TEST(ContactSimulation, HandClapOfFigure57) {
   EXPECT_LT(std::abs(rw.y - lw.y), 0.2);
   expect_rigid_bones(f);
 
-  for (auto side : {std::array{JointName::right_shoulder, JointName::right_elbow, JointName::right_wrist},
-                    std::array{JointName::left_shoulder, JointName::left_elbow, JointName::left_wrist}}) {
+  for (auto side :
+       {std::array{JointName::right_shoulder, JointName::right_elbow, JointName::right_wrist},
+        std::array{JointName::left_shoulder, JointName::left_elbow, JointName::left_wrist}}) {
     const Vec3 s = at(pose_at(f, Rational(1)), side[0]);
     const Vec3 start = at(pose_at(f, Rational(1)), side[2]);
     const Vec3 end = at(pose_at(f, Rational(2)), side[2]);
@@ -243,7 +247,8 @@ std::string fingerprint(const SimulationResult& r) {
   for (const auto& f : r.figures) {
     for (const auto& p : f.poses)
       for (const auto& j : p.joints) out << j.x << ' ' << j.y << ' ' << j.z << '\n';
-    for (const auto& c : f.contacts) out << static_cast<int>(c.status) << c.time << c.distance << '\n';
+    for (const auto& c : f.contacts)
+      out << static_cast<int>(c.status) << c.time << c.distance << '\n';
     for (const auto& e : f.record) out << e.type << e.payload << '\n';
   }
   return out.str();
@@ -261,9 +266,11 @@ TEST(ContactProcessor, AssimilatesGeneratedSupports) {
   auto room = std::make_shared<Room>(std::vector<AuxiliaryObject>{{}}, 1, false);
   ContactProcessor cp(0, {}, room, Rational(1, 25), Rational(10));
   using G = messages::GeneratedContact;
-  cp.assimilate({G::Action::make, JointName::right_ankle, messages::SupportPart::heel, Rational(0)});
+  cp.assimilate(
+      {G::Action::make, JointName::right_ankle, messages::SupportPart::heel, Rational(0)});
   cp.assimilate({G::Action::make, JointName::left_ankle, messages::SupportPart::sole, Rational(0)});
-  cp.assimilate({G::Action::release, JointName::right_ankle, messages::SupportPart::heel, Rational(1, 2)});
+  cp.assimilate(
+      {G::Action::release, JointName::right_ankle, messages::SupportPart::heel, Rational(1, 2)});
   // Nothing is current before the monitor has judged the blocks at their time.
   EXPECT_TRUE(cp.supports().empty());
   const auto blocks = cp.blocks();

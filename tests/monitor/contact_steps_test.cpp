@@ -83,7 +83,8 @@ messages::Program parse(const std::string& text) {
 
 std::vector<CompiledBlock> compile(const messages::Program& p) {
   std::vector<body::BodyDataBase> bodies;
-  for (std::size_t i = 0; i < p.figures.size(); ++i) bodies.push_back(body::BodyDataBase::standard());
+  for (std::size_t i = 0; i < p.figures.size(); ++i)
+    bodies.push_back(body::BodyDataBase::standard());
   return compile_contacts(p, bodies, objects_of(p), Rational(10));
 }
 
