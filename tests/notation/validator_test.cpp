@@ -59,8 +59,10 @@ TEST(Validator, NegativeNumbersFromCode) {
   f.contacts.signs.push_back(cs);
   p.figures.push_back(f);
   EXPECT_EQ(messages_of(validate(p)),
-            (std::vector<std::string>{"a start time cannot be negative",
-                                      "a contact time cannot be negative"}));
+            (std::vector<std::string>{
+                "a start time cannot be negative", "a contact time cannot be negative",
+                "a contact sign needs a person who is not passive (§5.2.1: contact 1 is active)",
+                "contact names an object that is not in the room"}));
 }
 
 TEST(Validator, NamesAndTextFromCode) {
