@@ -64,7 +64,7 @@ TEST(ContactRun, BarreTableAndTwoFiguresSameBytesForAnyThreads) {
       EXPECT_NE(report.find("made: anna right_hand with the barre"), std::string::npos);
       EXPECT_NE(report.find("maintained: anna right_hand with the barre"), std::string::npos);
       EXPECT_NE(report.find("made: anna left_hand with ben right_hand"), std::string::npos);
-      EXPECT_NE(report.find("ben left_hand with table"), std::string::npos);
+      EXPECT_NE(report.find("made: ben left_hand with table"), std::string::npos);
     } else {
       EXPECT_EQ(report, golden[0]) << threads;
       EXPECT_EQ(frames, golden[1]) << threads;
