@@ -12,18 +12,6 @@ using messages::Rational;
 using messages::VirtualContact;
 using Status = ContactRecord::Status;
 
-namespace {
-
-// The segment below a support joint (for an ankle, its foot).
-std::optional<body::SegmentName> segment_below(body::JointName j) {
-  for (auto candidate : body::segments_at(j)) {
-    if (body::anatomical_ends(candidate).proximal == j) return candidate;
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
 std::string_view name(Status s) {
   static constexpr std::string_view names[] = {"made", "failed", "maintained", "broken",
                                                "released"};
@@ -337,81 +325,6 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
 bool ContactProcessor::in_force(const State& s) const {
   // Made, and not yet released or broken (a contact released now is still listed now).
   return s.judged && s.made && (!s.finished || s.finished_at == now_);
-}
-
-void ContactProcessor::assimilate(const messages::GeneratedContact& g) {
-  if (g.action == messages::GeneratedContact::Action::release) {
-    for (State& s : states_) {
-      if (s.generated_support && !s.finished &&
-          std::get<VirtualContact::BodySource>(s.c.block.place_1.source).which ==
-              segment_below(g.joint) &&
-          s.c.block.until && *s.c.block.until > g.at) {
-        s.c.block.until = std::max(g.at, s.c.block.at);
-      }
-    }
-    return;
-  }
-  State s;
-  s.generated_support = true;
-  s.owner = true;
-  s.part = g.part;
-  auto& b = s.c.block;
-  b.id = next_id_++;
-  b.kind = messages::BlockKind::support;
-  b.at = g.at;
-  b.until = std::max(horizon_, g.at);  // until a release
-  b.weight = 0.0;
-  const auto below = segment_below(g.joint);
-  if (!below) return;
-  const body::SegmentName seg = *below;
-  b.place_1.source = VirtualContact::BodySource{figure_, seg, std::nullopt};
-  b.place_2.source = VirtualContact::ObjectSource{0};
-  b.place_2.location = VirtualContact::Location::sliding;
-  b.role = messages::ContactBlock::Role::passive;
-  s.c.figure_1 = figure_;
-  s.c.name_1 = std::string(body::name(seg));
-  s.c.name_2 = "the floor";
-  states_.push_back(std::move(s));
-}
-
-std::vector<messages::SupportPoint> ContactProcessor::supports() const {
-  std::vector<messages::SupportPoint> out;
-  for (const State& s : states_) {
-    const auto& b = s.c.block;
-    if (b.kind != messages::BlockKind::support || !s.judged || s.finished || !s.made) continue;
-    const auto& src = std::get<VirtualContact::BodySource>(b.place_1.source);
-    const auto joint = body::anatomical_ends(src.which).proximal;
-    out.push_back({joint, s.held.value_or(Vec3(0.0))});
-  }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const auto& a, const auto& b) { return a.joint < b.joint; });
-  return out;
-}
-
-std::vector<body::JointName> ContactProcessor::passive_points() const {
-  std::set<body::JointName> out;
-  for (const State& s : states_) {
-    const auto& b = s.c.block;
-    if (s.finished || b.role != messages::ContactBlock::Role::passive) continue;
-    if (!(s.c.figure_2 && *s.c.figure_2 == figure_)) continue;
-    if (now_ < (s.c.sign_1 ? s.c.sign_1->start : b.at - lead_)) continue;
-    if (s.passive_joint) out.insert(*s.passive_joint);
-  }
-  return {out.begin(), out.end()};
-}
-
-std::vector<std::string> ContactProcessor::active_contacts() const {
-  std::vector<std::string> out;
-  for (const State& s : states_) {
-    if (in_force(s)) out.push_back(s.c.name_1 + " - " + s.c.name_2);
-  }
-  return out;
-}
-
-std::vector<messages::ContactBlock> ContactProcessor::blocks() const {
-  std::vector<messages::ContactBlock> out;
-  for (const State& s : states_) out.push_back(s.c.block);
-  return out;
 }
 
 }  // namespace labansim::monitor
