@@ -40,6 +40,7 @@ class MessageBodyPort final : public BodyPort {
                               body::JointName fixed_end) override;
   body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint, double fraction,
                              std::optional<body::Vec3> toward) override;
+  messages::ContactPoint contact_point(const messages::ContactQuery& q) override;
 
  private:
   /// Sends `m` and waits for the reply (valid until the next call).

@@ -13,6 +13,7 @@
 #include "actors/engine.hpp"
 #include "actors/router.hpp"
 #include "messages/program.hpp"
+#include "monitor/contact_processor.hpp"
 #include "monitor/monitor.hpp"
 #include "monitor/priority.hpp"
 #include "support/result.hpp"
@@ -42,6 +43,8 @@ struct FigureResult {
   /// The routing point's record (formatted by `record.entries()`).
   actors::Record record;
   std::uint64_t messages = 0;
+  /// §5.2: the contacts this figure's monitor judged (made, maintained, broken, failed).
+  std::vector<ContactRecord> contacts;
 };
 
 struct SimulationResult {
