@@ -28,6 +28,8 @@ class BodyPort {
   virtual const body::Rooting& rooting() = 0;
   /// The relation of a segment to its reference (direction, twist).
   virtual body::BodyDataBase::Relation relation(body::SegmentName s) = 0;
+  /// Room position of a point given in a segment's cross (body::BodyDataBase::point_on).
+  virtual body::Vec3 point_on(body::SegmentName s, const body::Vec3& local) = 0;
 
   virtual body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                                      body::JointName fixed_end) = 0;
@@ -37,6 +39,8 @@ class BodyPort {
                                       body::JointName fixed_end) = 0;
   virtual body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint,
                                      double fraction, std::optional<body::Vec3> toward) = 0;
+  /// §3.2: sets a joint's forbidden register (unit room directions; empty: free).
+  virtual void forbid(body::JointName joint, std::vector<body::Vec3> directions) = 0;
 };
 
 /// A BodyPort that calls a data base directly.
@@ -54,6 +58,9 @@ class DirectBodyPort final : public BodyPort {
   body::BodyDataBase::Relation relation(body::SegmentName s) override {
     return db_.relation_of(db_.pose(), s);
   }
+  body::Vec3 point_on(body::SegmentName s, const body::Vec3& local) override {
+    return db_.point_on(s, local);
+  }
   body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                              body::JointName fixed_end) override {
     return body::move(db_, joint, target, fixed_end);
@@ -69,6 +76,9 @@ class DirectBodyPort final : public BodyPort {
   body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint, double fraction,
                              std::optional<body::Vec3> toward) override {
     return body::bend(db_, joint, distal_joint, fraction, toward);
+  }
+  void forbid(body::JointName joint, std::vector<body::Vec3> directions) override {
+    db_.set_forbidden(joint, std::move(directions));
   }
 
   body::BodyDataBase& data_base() { return db_; }

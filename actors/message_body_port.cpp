@@ -67,6 +67,14 @@ body::BodyDataBase::Relation MessageBodyPort::relation(body::SegmentName s) {
   return {reply.vector, reply.twist};
 }
 
+body::Vec3 MessageBodyPort::point_on(body::SegmentName s, const body::Vec3& local) {
+  messages::Query q;
+  q.kind = messages::Query::Kind::point;
+  q.segment = s;
+  q.local = local;
+  return query(q).vector;
+}
+
 body::PrimitiveResult MessageBodyPort::move(body::JointName joint, const body::Vec3& target,
                                             body::JointName fixed_end) {
   messages::Mutation m;
@@ -107,6 +115,14 @@ body::PrimitiveResult MessageBodyPort::bend(body::JointName joint, body::JointNa
   m.amount = fraction;
   m.toward = toward;
   return mutate(m);
+}
+
+void MessageBodyPort::forbid(body::JointName joint, std::vector<body::Vec3> directions) {
+  messages::Mutation m;
+  m.kind = messages::Mutation::Kind::forbid;
+  m.joint = joint;
+  m.directions = std::move(directions);
+  mutate(m);
 }
 
 }  // namespace labansim::actors

@@ -21,6 +21,7 @@ class MessageBodyPort final : public BodyPort {
   const body::Segment& segment(body::SegmentName s) override;
   const body::Rooting& rooting() override;
   body::BodyDataBase::Relation relation(body::SegmentName s) override;
+  body::Vec3 point_on(body::SegmentName s, const body::Vec3& local) override;
   body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                              body::JointName fixed_end) override;
   body::PrimitiveResult rotate(body::JointName joint, const body::Vec3& axis, double angle,
@@ -29,6 +30,7 @@ class MessageBodyPort final : public BodyPort {
                               body::JointName fixed_end) override;
   body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint, double fraction,
                              std::optional<body::Vec3> toward) override;
+  void forbid(body::JointName joint, std::vector<body::Vec3> directions) override;
 
  private:
   messages::NetworkMessage ask(messages::NetworkMessage m);

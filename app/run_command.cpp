@@ -48,6 +48,7 @@ std::vector<exporters::Frame> frames_of(const monitor::SimulationResult& r) {
       ff.figure = fig.name;
       ff.joints = fig.poses[k].joints;
       ff.segment_crosses = fig.poses[k].crosses;
+      ff.supports = fig.poses[k].supports;
       f.figures.push_back(std::move(ff));
     }
     out.push_back(std::move(f));
@@ -92,6 +93,17 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
         out.push_back({fig.poses[pose].time, fig.name, exporters::CollisionEvent{c}});
       }
     }
+    // §6.1: the contacts the progression processor generated, made and broken.
+    for (const auto& [time, text] : fig.contact_notes) {
+      const bool made = text.rfind("made ", 0) == 0;
+      const std::string rest = text.substr(made ? 5 : 7);
+      const auto dash = rest.find(" - ");
+      out.push_back({time, fig.name,
+                     exporters::ContactEvent{rest.substr(0, dash),
+                                             dash == std::string::npos ? "floor"
+                                                                       : rest.substr(dash + 3),
+                                             made}});
+    }
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const auto& a, const auto& b) { return a.time < b.time; });
@@ -99,8 +111,9 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
 }
 
 std::string actor_name(messages::ActorId id) {
-  return id == messages::kMonitor ? std::string("monitor")
-                                  : std::string(body::name(body::joint_at(id - 1)));
+  if (id == messages::kMonitor) return "monitor";
+  if (id == messages::kProgression) return "progression";
+  return std::string(body::name(body::joint_at(id - 1)));
 }
 
 // The routers' records, figure by figure within each cycle, as sends with their handling.

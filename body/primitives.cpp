@@ -125,8 +125,43 @@ double turn_beyond(BodyDataBase& db, JointName top, const Vec3& axis, double ang
 
 }  // namespace
 
+namespace {
+
+// ROTATE of center_of_gravity: the whole body (and its stance, the whole_body segment of
+// Figure 3.3) turns rigidly about the room axis through the centre of gravity (§6.1: "a facing
+// sign for the whole body causes a whole body rotation"). Every relation stays as it was.
+PrimitiveResult revolve(BodyDataBase& db, const Vec3& axis, double angle) {
+  const Vec3 centre = db.center_of_gravity();
+  const Vec3 u = glm::normalize(axis);
+  auto make = [&](double t) {
+    Candidate c(db);
+    const Mat3 q = rotation_about(u, angle * t);
+    for (int i = 0; i < kBodySegmentCount; ++i) {
+      auto& f = c.pose.frames[static_cast<std::size_t>(i)];
+      f = orthonormalized(q * f);
+      c.group[static_cast<std::size_t>(i)] = 1;
+    }
+    c.pose.root_position = centre + q * (c.pose.root_position - centre);
+    return c;
+  };
+  std::vector<LimitHit> hits;
+  const double t = detail::admissible_fraction(db, make, hits);
+  const Candidate done = make(t);
+  db.set_stance(orthonormalized(rotation_about(u, angle * t) * db.stance()));
+  std::bitset<kBodySegmentCount> pelvis;
+  pelvis[at(SegmentName::pelvis)] = true;
+  db.commit(done.pose, pelvis);
+  return finish(std::abs(angle) * (1 - t), 1e-9, std::move(hits));
+}
+
+}  // namespace
+
 PrimitiveResult rotate(BodyDataBase& db, JointName joint, const Vec3& axis, double angle,
                        JointName fixed_end) {
+  if (joint == JointName::center_of_gravity) {
+    if (glm::length(axis) < 1e-12) return refuse("rotation axis is the zero vector");
+    return revolve(db, axis, angle);
+  }
   const auto chain = detail::chain_between(db.rooting(), fixed_end, joint);
   if (chain.size() < 2) {
     return refuse(std::string(name(fixed_end)) + " is not proximal to " + std::string(name(joint)));

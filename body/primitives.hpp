@@ -34,7 +34,8 @@ struct PrimitiveResult {
 PrimitiveResult move(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end);
 
 /// ROTATE the body part from `fixed_end` through `joint` rigidly by `angle` radians about the
-/// room direction `axis` through `fixed_end`.
+/// room direction `axis` through `fixed_end`. ROTATE of center_of_gravity (fixed end ignored)
+/// turns the whole body and its stance about `axis` through the centre of gravity.
 PrimitiveResult rotate(BodyDataBase& db, JointName joint, const Vec3& axis, double angle,
                        JointName fixed_end);
 

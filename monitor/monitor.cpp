@@ -58,6 +58,9 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
         r.twist = rel.twist;
         break;
       }
+      case Q::point:
+        r.vector = db_.point_on(q->segment, q->local);
+        break;
     }
     return r;
   }
@@ -77,6 +80,9 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
     case M::bend:
       r.result = body::bend(db_, m.joint, m.other, m.amount, m.toward);
       break;
+    case M::forbid:
+      db_.set_forbidden(m.joint, m.directions);
+      break;
   }
   return r;
 }
@@ -95,6 +101,20 @@ NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
     }
     if (in.from == from) return std::move(in.message);
   }
+}
+
+NetworkMessage Monitor::converse(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
+                                NetworkMessage m) {
+  router_.send(envelope(to, phase, slot, std::move(m)));
+  return serve_until_reply(to);
+}
+
+void Monitor::converse_stop(messages::ActorId to) {
+  router_.send(envelope(to, 6, 0, messages::Stop{}));
+}
+
+void Monitor::note_contact(const Rational& time, std::string text) {
+  contact_notes_.emplace_back(time, std::move(text));
 }
 
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
@@ -121,13 +141,17 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
     if (!report.dormant) still_live.push_back(j);
   }
   live_ = std::move(still_live);
+  if (hooks_.begin) {
+    const auto d = hooks_.begin(*this, time, elapsed);
+    if (d && (!shortest || *d < *shortest)) shortest = d;
+  }
   return shortest;
 }
 
 void Monitor::run_cycle(const Rational& interval, bool frame) {
   if (hooks_.contacts) hooks_.contacts(*this, time_);        // step 1
   const auto order = scheduler_(pairs_, db_);                // step 2, second half
-  if (hooks_.progression) hooks_.progression(*this, time_);  // step 3
+  if (hooks_.progression) hooks_.progression(*this, time_, interval);  // step 3
   // Step 4: the pairs in priority order; one conversation (slot) per group.
   std::uint32_t slot = 0;
   for (const auto& group : order) {
@@ -141,9 +165,14 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
     auto done = std::get<messages::ExecuteDone>(serve_until_reply(id));
     note(done.events, time_);
   }
-  if (hooks_.balance) hooks_.balance(*this, time_);  // step 5
+  if (hooks_.balance) hooks_.balance(*this, time_, interval);  // step 5
   // Step 6: final positions for the graphic processor.
   if (frame) record_pose(time_ + interval);
+}
+
+void Monitor::start(const Rational& time) {
+  time_ = time;
+  if (hooks_.start) hooks_.start(*this, time);
 }
 
 void Monitor::record_pose(const Rational& time) {
@@ -155,6 +184,7 @@ void Monitor::record_pose(const Rational& time) {
     p.crosses[static_cast<std::size_t>(i)] = db_.cross(body::segment_at(i));
   }
   p.collisions = body::find_collisions(db_);
+  if (hooks_.supports) p.supports = hooks_.supports(*this, time);
   poses_.push_back(std::move(p));
 }
 
@@ -162,6 +192,7 @@ void Monitor::stop() {
   for (int i = 0; i < body::kBodyJointCount; ++i) {
     router_.send(envelope(messages::processor_actor(body::joint_at(i)), 6, 0, messages::Stop{}));
   }
+  if (hooks_.stop) hooks_.stop(*this);
 }
 
 }  // namespace labansim::monitor

@@ -21,11 +21,24 @@ using Scheduler = std::function<std::vector<std::vector<std::uint32_t>>(
     const std::vector<messages::ActivePair>& pairs, const body::BodyDataBase& db)>;
 
 class Monitor;
-/// Steps 1, 3 and 5 of the cycle.
+/// Steps 1, 3 and 5 of the cycle, and what the progression processor adds around them
+/// (monitor/progression_hooks.hpp fills them).
 struct CycleHooks {
+  /// Before the first frame is recorded.
+  std::function<void(Monitor&, const messages::Rational& time)> start;
+  /// Step 2, after the joint processors: further processors' shortest delay.
+  std::function<std::optional<messages::Rational>(Monitor&, const messages::Rational& time,
+                                                  const messages::Rational& elapsed)>
+      begin;
   std::function<void(Monitor&, const messages::Rational& time)> contacts;
-  std::function<void(Monitor&, const messages::Rational& time)> progression;
-  std::function<void(Monitor&, const messages::Rational& time)> balance;
+  std::function<void(Monitor&, const messages::Rational& time, const messages::Rational& interval)>
+      progression;
+  std::function<void(Monitor&, const messages::Rational& time, const messages::Rational& interval)>
+      balance;
+  /// The supports to record with a pose (names).
+  std::function<std::vector<std::string>(Monitor&, const messages::Rational& time)> supports;
+  /// At the end: tell further processors to stop.
+  std::function<void(Monitor&)> stop;
 };
 
 /// The figure as step 6 leaves it at an output frame.
@@ -34,6 +47,8 @@ struct PoseRecord {
   std::array<body::Vec3, body::kJointCount> joints{};
   std::array<body::Mat3, body::kBodySegmentCount> crosses{};
   std::vector<body::Collision> collisions;
+  /// What the figure stands on (monitor/support_ledger.hpp names).
+  std::vector<std::string> supports;
 };
 
 /// Something for the report, with its time.
@@ -58,15 +73,34 @@ class Monitor {
   /// Steps 1 and 3-6 with the interval agreed by the clock (step 1's contacts run before the
   /// pairs are ordered). `frame` asks step 6 to record the pose at time + interval.
   void run_cycle(const messages::Rational& interval, bool frame);
+  /// Before the first frame: the hooks' start (the progression processor's stance).
+  void start(const messages::Rational& time);
   /// Records the pose now (the initial frame).
   void record_pose(const messages::Rational& time);
   /// Tells every processor to stop.
   void stop();
 
   bool dormant() const { return live_.empty(); }
+  /// One conversation with a processor: sends `m` and serves its queries and mutations until
+  /// its reply arrives (for the hooks' conversations with the progression processor).
+  messages::NetworkMessage converse(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
+                                    messages::NetworkMessage m);
+  /// Sends Stop to a processor (no reply).
+  void converse_stop(messages::ActorId to);
+  /// Notes events for the report at `time`.
+  void note_events(const std::vector<messages::InstructionEvent>& events,
+                   const messages::Rational& time) {
+    note(events, time);
+  }
+  /// Notes a report line (a contact made or broken) at `time`.
+  void note_contact(const messages::Rational& time, std::string text);
+  const std::vector<std::pair<messages::Rational, std::string>>& contact_notes() const {
+    return contact_notes_;
+  }
   const std::vector<PoseRecord>& poses() const { return poses_; }
   const std::vector<TimedEvent>& events() const { return events_; }
   std::uint64_t cycles() const { return cycle_; }
+  const messages::Rational& time() const { return time_; }
 
  private:
   actors::Envelope envelope(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
@@ -87,6 +121,7 @@ class Monitor {
   std::vector<messages::ActivePair> pairs_;
   std::vector<PoseRecord> poses_;
   std::vector<TimedEvent> events_;
+  std::vector<std::pair<messages::Rational, std::string>> contact_notes_;
 };
 
 }  // namespace labansim::monitor

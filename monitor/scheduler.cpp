@@ -4,9 +4,10 @@
 
 namespace labansim::monitor {
 
-Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy) {
+Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy, SupportSource supports) {
   struct Cache {
     std::vector<messages::ActivePair> pairs;
+    JointSet supporting;
     body::JointName root = body::JointName::center_hip;
     std::vector<std::vector<std::uint32_t>> order;
     bool valid = false;
@@ -14,10 +15,15 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy) {
   // One cache per scheduler; each figure's monitor gets its own scheduler (a copy of this
   // closure shares the cache pointer, so the simulation makes one scheduler per figure).
   auto cache = std::make_shared<Cache>();
-  return [policy, cache](const std::vector<messages::ActivePair>& pairs,
-                         const body::BodyDataBase& db) {
+  return [policy, cache, supports](const std::vector<messages::ActivePair>& pairs,
+                                   const body::BodyDataBase& db) {
     const body::JointName root = db.rooting().root();
-    if (cache->valid && cache->root == root && cache->pairs.size() == pairs.size()) {
+    JointSet supporting;
+    if (supports) {
+      for (body::JointName j : supports(db)) supporting.set(static_cast<std::size_t>(index(j)));
+    }
+    if (cache->valid && cache->root == root && cache->pairs.size() == pairs.size() &&
+        cache->supporting == supporting) {
       bool same = true;
       for (std::size_t i = 0; i < pairs.size() && same; ++i) {
         const auto& a = pairs[i];
@@ -53,7 +59,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy) {
       s.local_order = p.local_order;
       scoped.push_back(s);
     }
-    const PriorityContext context{db.rooting(), {}, {}};
+    const PriorityContext context{db.rooting(), supporting, {}};
     const ExecutionOrder order = policy->order(scoped, context);
     std::vector<std::vector<std::uint32_t>> out;
     for (const auto& g : order.groups) {
@@ -61,7 +67,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy) {
       for (int id : g.ids) ids.push_back(static_cast<std::uint32_t>(id));
       out.push_back(std::move(ids));
     }
-    *cache = {pairs, root, out, true};
+    *cache = {pairs, supporting, root, out, true};
     return out;
   };
 }

@@ -10,9 +10,13 @@
 
 namespace labansim::monitor {
 
-/// A Scheduler for one Monitor from a policy (its cache is its own: one per figure). The
-/// supports and passive contact points are empty until contacts and progression (issue #5)
-/// provide them.
-Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy);
+/// The joints that carry weight now (§5.1 heuristic 1), read off the monitor's supports.
+using SupportSource = std::function<std::vector<body::JointName>(const body::BodyDataBase&)>;
+
+/// A Scheduler for one Monitor from a policy (its cache is its own: one per figure).
+/// `supports` gives the supporting joints of heuristic 1 (none when empty); the passive contact
+/// points of heuristic 2 come with the contact processing of §5.2 (another branch).
+Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
+                         SupportSource supports = {});
 
 }  // namespace labansim::monitor

@@ -6,7 +6,9 @@
 #include "actors/joint_processor.hpp"
 #include "actors/runtime.hpp"
 #include "body/body_file.hpp"
+#include "monitor/progression_hooks.hpp"
 #include "monitor/scheduler.hpp"
+#include "progression/progression_processor.hpp"
 
 namespace labansim::monitor {
 
@@ -104,6 +106,7 @@ Result<SimulationResult> simulate(
   struct Network {
     std::unique_ptr<actors::Router> router;
     std::vector<std::unique_ptr<actors::JointProcessor>> processors;
+    std::unique_ptr<progression::ProgressionProcessor> progression;
     std::unique_ptr<Monitor> monitor;
   };
   static const messages::Stream kEmpty{};
@@ -111,11 +114,11 @@ Result<SimulationResult> simulate(
   for (const auto& fig : program.figures) {
     auto db = make_body(fig, score_dir);
     if (!db) return failure(db.error());
-    FigureResult fr{fig.name, body::BodyDataBase::standard(), {}, {}, {}, 0};
+    FigureResult fr{fig.name, body::BodyDataBase::standard(), {}, {}, {}, {}, 0};
     fr.standard = db.value();
     result.figures.push_back(std::move(fr));
     Network n;
-    n.router = std::make_unique<actors::Router>(1 + body::kBodyJointCount, options.record);
+    n.router = std::make_unique<actors::Router>(messages::kActorCount, options.record);
     std::vector<body::JointName> joints;
     for (int i = 0; i < body::kBodyJointCount; ++i) {
       const auto j = body::joint_at(i);
@@ -126,8 +129,16 @@ Result<SimulationResult> simulate(
       n.processors.push_back(std::make_unique<actors::JointProcessor>(j, *stream, make_engine()));
       joints.push_back(j);
     }
+    progression::ProgressionOptions popt;
+    popt.seconds_per_unit = result.seconds_per_unit;
+    n.progression = std::make_unique<progression::ProgressionProcessor>(fig.progression, popt);
+    auto ledger = std::make_shared<SupportLedger>();
+    SupportSource supports = [ledger](const body::BodyDataBase& d) {
+      return ledger->supporting_joints(d);
+    };
     n.monitor = std::make_unique<Monitor>(fig.name, std::move(db.value()), joints, *n.router,
-                                          make_scheduler(policy));
+                                          make_scheduler(policy, supports),
+                                          progression_hooks(ledger));
     networks.push_back(std::move(n));
   }
 
@@ -142,9 +153,13 @@ Result<SimulationResult> simulate(
       actors::Router* router = n.router.get();
       actors.push_back([proc, router] { proc->run(*router); });
     }
+    progression::ProgressionProcessor* prog = n.progression.get();
+    actors::Router* prog_router = n.router.get();
+    actors.push_back([prog, prog_router] { prog->run(*prog_router); });
     Monitor* m = n.monitor.get();
     actors.push_back([m, &clock, &options, &end_times, &cycles, f] {
       Rational time(0), elapsed(0);
+      m->start(time);
       m->record_pose(time);
       for (std::uint64_t c = 0; options.max_cycles == 0 || c < options.max_cycles; ++c) {
         const auto proposal = m->begin_cycle(time, elapsed);
@@ -165,6 +180,7 @@ Result<SimulationResult> simulate(
     FigureResult& fr = result.figures[f];
     fr.poses = networks[f].monitor->poses();
     fr.events = networks[f].monitor->events();
+    fr.contact_notes = networks[f].monitor->contact_notes();
     fr.record = networks[f].router->record();
     fr.messages = networks[f].router->message_count();
     result.end_time = std::max(result.end_time, end_times[f]);

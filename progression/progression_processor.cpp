@@ -1,0 +1,584 @@
+#include "progression/progression_processor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "actors/message_body_port.hpp"
+
+namespace labansim::progression {
+
+using body::JointName;
+using messages::Rational;
+
+namespace {
+
+const Rational kZero(0);
+constexpr JointName kAnkles[] = {JointName::left_ankle, JointName::right_ankle};
+
+double to_double(const Rational& r) {
+  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
+}
+Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
+  const Vec3 f = flat(v);
+  return glm::length(f) > 1e-12 ? glm::normalize(f) : fallback;
+}
+
+std::string text_of(const messages::Instruction& i) {
+  const Rational d = messages::duration_of(i);
+  const std::string dur = d.denominator() == 1 ? std::to_string(d.numerator())
+                                               : std::to_string(d.numerator()) + "/" +
+                                                     std::to_string(d.denominator());
+  const char* kinds[] = {"direction", "revolution", "facing", "shape", "null"};
+  return std::string(kinds[i.index()]) + " " + dur;
+}
+
+JointName agent_joint(const messages::Agent& a) {
+  const auto* j = std::get_if<JointName>(&a);
+  return j ? *j : JointName::center_of_gravity;
+}
+
+// §6.1: the support movements of a cycle place every foot on its spot, the centre of gravity
+// on its path; legs change the centre of gravity a little, so a few rounds settle both.
+constexpr int kSettleRounds = 5;
+const std::vector<Vec3> kHeld = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -1}};
+
+}  // namespace
+
+ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
+                                           ProgressionOptions options)
+    : stream_(stream), options_(options) {
+  plan_ = plan_progression(stream_, {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
+  registers_.interpreted = plan_.signs;
+  for (const auto& pi : stream_.instructions) {
+    actions_.push_back(messages::Stream{{pi.action}});
+    starts_.push_back(pi.start);
+  }
+  for (std::size_t i = 0; i < actions_.size(); ++i) {
+    counters_.push_back(std::make_unique<actors::ProgramCounters>(actions_[i]));
+    opened_.push_back(false);
+  }
+  // The direction signs in plan order, and the whole body's instructions with their starts.
+  for (const auto& sg : plan_.signs) {
+    const messages::DirectionSign* found = nullptr;
+    for (const auto& pi : stream_.instructions) {
+      if (agent_joint(pi.agent) != sg.joint || pi.action.substreams.empty()) continue;
+      Rational t = pi.start;
+      for (const auto& i : pi.action.substreams.front().instructions) {
+        if (t == sg.start && std::holds_alternative<messages::DirectionSign>(i))
+          found = &std::get<messages::DirectionSign>(i);
+        t += messages::duration_of(i);
+      }
+    }
+    signs_.push_back(found);
+  }
+  for (const auto& pi : stream_.instructions) {
+    if (!std::holds_alternative<messages::WholeBody>(pi.agent) || pi.action.substreams.empty())
+      continue;
+    Rational t = pi.start;
+    for (const auto& i : pi.action.substreams.front().instructions) {
+      whole_body_.push_back({&i, t});
+      t += messages::duration_of(i);
+    }
+  }
+}
+
+double ProgressionProcessor::seconds(const Rational& r) const {
+  return to_double(r * options_.seconds_per_unit);
+}
+
+void ProgressionProcessor::measure(actors::BodyPort& port) {
+  if (measured_) return;
+  measured_ = true;
+  const Leg left = leg_of(JointName::left_ankle);
+  leg_length_ = port.position(left.hip).z;
+  reach_ = port.segment(left.thigh).distance + port.segment(left.shank).distance;
+  step_length_ = options_.step_fraction * leg_length_;
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  const Vec3 cog = port.position(JointName::center_of_gravity);
+  for (JointName a : kAnkles) {
+    Foot f;
+    f.leg = leg_of(a);
+    f.spot = port.position(a);
+    f.frame = port.cross(f.leg.foot);
+    f.flat_local = glm::transpose(stance) * f.frame;
+    f.lateral = glm::dot(f.spot - cog, stance[1]);
+    feet_[a] = f;
+  }
+}
+
+Vec3 ProgressionProcessor::displacement_of(const messages::DirectionSign& d,
+                                           actors::BodyPort& port) const {
+  // §2.4: "moved forward from its present location by a fixed amount depending on the step
+  // length"; the direction is read in the stance (the whole body's cross of axes).
+  const messages::CoordinateTriple* t = std::get_if<messages::CoordinateTriple>(&d.direction);
+  double factor = 1;
+  if (!t) {
+    const auto& m = std::get<messages::ModifiedCoordinateTriple>(d.direction);
+    if (m.head) t = &*m.head;
+    for (const auto& mod : m.tail) {
+      const auto* b = std::get_if<messages::BendStretch>(&mod);
+      if (!b) continue;
+      const double deg = to_double(b->kind.degree);
+      const bool shorter = b->kind.kind == messages::BendStretchKind::bend ||
+                           b->kind.kind == messages::BendStretchKind::fold;
+      factor *= shorter ? 1 - deg / 2 : 1 + deg / 2;  // chosen: a full bend halves the step
+    }
+  }
+  if (!t) return Vec3(0.0);
+  Vec3 local(0.0);
+  if (t->sagittal == messages::Sagittal::forward) local.x = 1;
+  if (t->sagittal == messages::Sagittal::backward) local.x = -1;
+  if (t->horizontal == messages::Horizontal::left) local.y = 1;
+  if (t->horizontal == messages::Horizontal::right) local.y = -1;
+  if (glm::length(local) < 1e-12) return Vec3(0.0);
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  return flat(stance * glm::normalize(local)) * (step_length_ * factor);
+}
+
+const messages::DirectionSign* ProgressionProcessor::sign_at(std::size_t k) const {
+  return k < signs_.size() ? signs_[k] : nullptr;
+}
+
+void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port) {
+  if (flight_ && flight_->lift <= t && t < flight_->land) return;  // in the air
+  for (auto& [ankle, f] : feet_) {
+    if (!f.planted) continue;
+    Vec3 spot = f.spot;
+    Mat3 frame = f.frame;
+    // A rear foot rolls onto its toes when the hip draws away (§2.4 toe-off): the heel lifts
+    // about the toe sphere's centre, so its floor point does not move.
+    const Vec3 hip = port.position(f.leg.hip);
+    const double limit = options_.rear_reach * reach_;
+    if (glm::length(hip - spot) > limit) {
+      // The pivot where it is on the flat foot: the toe sphere's centre in the foot's cross.
+      const Vec3 rel =
+          glm::transpose(port.cross(f.leg.foot)) * (toe_pivot(port, f.leg.foot) - port.position(ankle));
+      const Vec3 pivot = f.spot + f.frame * rel;
+      const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
+      double lo = 0, hi = 1.2;
+      for (int k = 0; k < 40; ++k) {
+        const double mid = (lo + hi) / 2;
+        const Vec3 p = pivot + body::rotation_about(axis, mid) * (f.spot - pivot);
+        (glm::length(hip - p) > limit ? lo : hi) = mid;
+      }
+      const Mat3 r = body::rotation_about(axis, hi);
+      spot = pivot + r * (f.spot - pivot);
+      frame = r * f.frame;
+    }
+    place_leg(port, f.leg, spot, frame);
+  }
+  for (auto& [ankle, sw] : swinging_) {
+    const Foot& f = feet_[ankle];
+    const double u = std::clamp(to_double((t - sw.lift) / (sw.end - sw.lift)), 0.0, 1.0);
+    const double s = u * u * (3 - 2 * u);
+    Vec3 p = sw.p0 + s * (sw.p1 - sw.p0);
+    p.z += options_.clearance * leg_length_ * std::sin(body::kPi * u);
+    const Mat3 frame = body::partial_rotation(sw.f1 * glm::transpose(sw.f0), s) * sw.f0;
+    place_leg(port, f.leg, p, frame);
+  }
+}
+
+void ProgressionProcessor::free_feet(actors::BodyPort& port) {
+  for (const auto& [ankle, f] : feet_) {
+    port.forbid(f.leg.ankle, {});
+    port.forbid(f.leg.toe, {});
+  }
+}
+
+void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
+  // §3.2: the forbidden register keeps a supporting joint where it is for the rest of the cycle
+  // (§5.1: "a supporting joint ... cannot be moved with respect to the point of support").
+  for (const auto& [ankle, f] : feet_) {
+    if (!f.planted) continue;
+    port.forbid(f.leg.ankle, kHeld);
+    port.forbid(f.leg.toe, kHeld);
+  }
+}
+
+void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
+  Foot& f = feet_[s.joint];
+  f.planted = false;
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  if (s.kind == Between::jump) {
+    // §6: no support: the centre of gravity follows a ballistic path until the landing.
+    if (!flight_ || flight_->lift != s.lift) {
+      flight_ = Flight{s.lift, *s.land, flat(port.position(JointName::center_of_gravity)),
+                       port.position(JointName::center_hip).z};
+    }
+    return;
+  }
+  SwingState sw;
+  sw.lift = s.lift;
+  sw.end = s.swing_end;
+  sw.p0 = port.position(s.joint);
+  sw.f0 = port.cross(f.leg.foot);
+  sw.f1 = stance * f.flat_local;
+  sw.lands = s.land.has_value();
+  if (sw.lands) {
+    // The landing sign: its displacement from where the centre of gravity will be at onset;
+    // the foot lands half a step ahead of it (Figure 6.1's midpoint rule along a straight path).
+    Vec3 c = flat(port.position(JointName::center_of_gravity));
+    if (active_ && active_->end == *s.land) c = active_->c1;
+    Vec3 delta(0.0);
+    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+      if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k))
+        delta = displacement_of(*sign_at(k), port);
+    }
+    sw.p1 = c + delta / 2.0 + f.lateral * flat(stance[1]);
+    sw.p1.z = f.spot.z;
+  } else {
+    // Freed (§2.4's left foot at the end): lifted free beside the supporting foot.
+    const Foot* other = nullptr;
+    for (const auto& [a, g] : feet_) {
+      if (a != s.joint && g.planted) other = &g;
+    }
+    const Vec3 base = other ? other->spot - other->lateral * flat(stance[1]) : sw.p0;
+    sw.p1 = base + f.lateral * flat(stance[1]);
+    sw.p1.z = f.spot.z + options_.clearance * leg_length_;
+  }
+  swinging_[s.joint] = sw;
+}
+
+void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
+  const SignInterval& sg = plan_.signs[k];
+  const auto foot = feet_.find(sg.joint);
+  active_.reset();
+  if (foot == feet_.end() || !sign_at(k)) return;
+  Active a;
+  a.sign = k;
+  a.start = sg.start;
+  a.end = sg.end;
+  a.joint = sg.joint;
+  a.c0 = flat(port.position(JointName::center_of_gravity));
+  const Vec3 delta = displacement_of(*sign_at(k), port);
+  bool last = true;  // no support instruction after this one
+  for (const auto& other : plan_.signs) {
+    if (other.start >= sg.end) last = false;
+  }
+  // §2.4: with nothing to follow, "leaves the body balanced by bringing the center of gravity
+  // over the contact area" of the supporting foot.
+  a.c1 = last ? flat(contact_centre(port, foot->second.leg.foot)) : a.c0 + delta;
+  a.pivot = foot->second.spot;
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  a.along = horizontal_unit(delta, horizontal_unit(stance[0], Vec3(1, 0, 0)));
+  const double r = options_.support_reach * reach_;
+  a.s0 = std::clamp(glm::dot(a.c0 - flat(a.pivot), a.along) / r, -0.95, 0.95);
+  a.s1 = std::clamp(glm::dot(a.c1 - flat(a.pivot), a.along) / r, -0.95, 0.95);
+  a.theta0 = std::asin(a.s0);
+  a.theta1 = std::asin(a.s1);
+  const Vec3 hip = port.position(foot->second.leg.hip);
+  const Vec3 h = flat(hip - a.pivot);
+  a.z_offset = hip.z - (a.pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))));
+  active_ = a;
+}
+
+void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hip_joint,
+                                  double z_offset, actors::BodyPort& port) {
+  const double r = options_.support_reach * reach_;
+  for (int round = 0; round < kSettleRounds; ++round) {
+    const Vec3 cog = port.position(JointName::center_of_gravity);
+    const Vec3 hip = port.position(hip_joint);
+    const Vec3 d = flat(c - cog);
+    double dz = 0;
+    if (active_ && hip_joint != JointName::center_hip) {
+      // §6.1 assumption 1: the supporting leg turns about its fixed end; the hip stays at
+      // the leg's distance from the planted ankle.
+      const Vec3 h = flat(hip + d - active_->pivot);
+      dz = active_->pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset - hip.z;
+    } else if (hip_joint == JointName::center_hip) {
+      dz = z_offset - hip.z;  // ballistic: z_offset is the hip's height
+    }
+    const Vec3 delta = d + Vec3(0, 0, dz);
+    if (glm::length(delta) > 1e-10) port.move(JointName::center_of_gravity, cog + delta, hip_joint);
+    place_feet(t, port);
+    if (glm::length(delta) < 1e-8) break;
+  }
+}
+
+void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
+                                actors::BodyPort& port) {
+  for (std::size_t i = 0; i < whole_body_.size(); ++i) {
+    const auto* rev = std::get_if<messages::RevolutionSign>(whole_body_[i].first);
+    const Rational start = whole_body_[i].second;
+    const Rational d = rev ? rev->duration : kZero;
+    if (!rev || t < start || t >= start + d || d <= kZero) continue;
+    if (turning_ != i) {
+      turning_ = i;
+      const double sense = rev->amount.sign == messages::RevolutionSense::clockwise ? -1 : 1;
+      turn_angle_ = sense * to_double(rev->amount.magnitude) * 2 * body::kPi;
+      if (rev->amount.origin == messages::RevolutionOrigin::absolute) {
+        // From the room's front: the turn that takes the stance there.
+        const Mat3 stance = port.cross(body::SegmentName::whole_body);
+        const double yaw = std::atan2(stance[0].y, stance[0].x);
+        turn_angle_ = std::remainder(turn_angle_ - yaw, 2 * body::kPi);
+      }
+    }
+    const double delta = turn_angle_ * to_double(interval / d);
+    // §6.1: the feet swivel (with friction) about their contact centres unless they step.
+    std::map<JointName, Vec3> centres;
+    for (auto& [a, f] : feet_) {
+      if (f.planted) centres[a] = contact_centre(port, f.leg.foot);
+    }
+    port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
+    const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
+    for (auto& [a, cc] : centres) {
+      Foot& f = feet_[a];
+      f.spot = cc + q * (f.spot - cc);
+      f.frame = body::orthonormalized(q * f.frame);
+    }
+    place_feet(t, port);
+    return;
+  }
+}
+
+std::vector<messages::GeneratedContact> ProgressionProcessor::due_contacts(const Rational& t) {
+  // §6.1 "generates contact instructions for the monitor in advance": each at the start of
+  // the last support sign that begins before it (so §2.4's two contacts for the right foot go
+  // out at time 0, with the first instruction).
+  if (issued_.size() != plan_.contacts.size()) issued_.assign(plan_.contacts.size(), false);
+  std::vector<messages::GeneratedContact> out;
+  for (std::size_t i = 0; i < plan_.contacts.size(); ++i) {
+    const auto& c = plan_.contacts[i];
+    Rational issue(0);
+    for (const auto& sg : plan_.signs) {
+      if (sg.start < c.at) issue = sg.start;
+    }
+    if (!issued_[i] && issue <= t) {
+      issued_[i] = true;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+messages::ProgressReport ProgressionProcessor::start(const messages::ProgressionStart& s,
+                                                     actors::BodyPort& port) {
+  measure(port);
+  now_ = s.time;
+  messages::ProgressReport report;
+  // The figure stands on every foot at the start.
+  for (JointName a : kAnkles) {
+    report.contacts.push_back(
+        {messages::GeneratedContact::Action::make, a, messages::SupportPart::sole, s.time});
+  }
+  // §2.4: "the left heel strike actually occurs at the start of the segment; therefore, the
+  // position at this time will appear to be in the midst of the walk": a step that begins at
+  // the start has its foot already half a step ahead of the centre of gravity, the others
+  // half a step behind.
+  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+    const auto& sg = plan_.signs[k];
+    if (sg.start != s.time || !sign_at(k) || !feet_.count(sg.joint)) continue;
+    const Vec3 delta = displacement_of(*sign_at(k), port);
+    if (glm::length(delta) < 1e-12) break;
+    free_feet(port);
+    const Mat3 stance = port.cross(body::SegmentName::whole_body);
+    const Vec3 c = flat(port.position(JointName::center_of_gravity));
+    for (auto& [a, f] : feet_) {
+      const Vec3 spot = c + (a == sg.joint ? 0.5 : -0.5) * delta + f.lateral * flat(stance[1]);
+      f.spot = Vec3(spot.x, spot.y, f.spot.z);
+    }
+    // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
+    Active a;
+    a.pivot = feet_[sg.joint].spot;
+    active_ = a;
+    settle(s.time, c, feet_[sg.joint].leg.hip, 0.0, port);
+    active_.reset();
+    report.contacts.push_back(
+        {messages::GeneratedContact::Action::make, sg.joint, messages::SupportPart::heel, s.time});
+    break;
+  }
+  hold_feet(port);
+  for (auto& c : due_contacts(s.time)) report.contacts.push_back(c);
+  return report;
+}
+
+bool ProgressionProcessor::supported_at(const Rational& t) const {
+  for (const auto& sg : plan_.signs) {
+    if (sg.start <= t && t < sg.end) return true;
+  }
+  return false;
+}
+
+std::optional<Rational> ProgressionProcessor::next_support_start(const Rational& t) const {
+  for (const auto& sg : plan_.signs) {
+    if (sg.start >= t) return sg.start;
+  }
+  return std::nullopt;
+}
+
+messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCycle& b) {
+  messages::CycleReport report;
+  now_ = b.time;
+  // §6: "each substream of a concurrency has an associated program counter with the same
+  // semantics as that of a joint processor".
+  for (std::size_t i = 0; i < counters_.size(); ++i) {
+    auto& c = *counters_[i];
+    if (!opened_[i]) {
+      if (starts_[i] > b.time) continue;
+      opened_[i] = true;
+    } else if (b.elapsed > kZero && !c.dormant()) {
+      c.advance(b.elapsed);
+    }
+    const JointName agent = agent_joint(stream_.instructions[i].agent);
+    for (const messages::Instruction* in : c.fetch()) {
+      report.events.push_back(
+          {messages::InstructionEvent::Kind::started, next_id_++, agent, text_of(*in), ""});
+    }
+  }
+  // The next time the processor needs a cycle boundary: an instruction's start or end, a
+  // counter's delay, a generated contact, the end of a swing.
+  std::vector<Rational> times;
+  for (const auto& s : starts_) times.push_back(s);
+  for (const auto& sg : plan_.signs) times.push_back(sg.end);
+  for (const auto& [i, t] : whole_body_) times.push_back(t + messages::duration_of(*i));
+  for (const auto& c : plan_.contacts) times.push_back(c.at);
+  for (const auto& s : plan_.swings) times.push_back(s.swing_end);
+  for (const auto& t : times) {
+    if (t > b.time && (!report.shortest_delay || t - b.time < *report.shortest_delay))
+      report.shortest_delay = t - b.time;
+  }
+  for (std::size_t i = 0; i < counters_.size(); ++i) {
+    const auto d = opened_[i] ? counters_[i]->shortest_delay() : std::nullopt;
+    if (d && (!report.shortest_delay || *d < *report.shortest_delay)) report.shortest_delay = d;
+  }
+  report.dormant = dormant();
+  return report;
+}
+
+bool ProgressionProcessor::dormant() const {
+  for (std::size_t i = 0; i < counters_.size(); ++i) {
+    if (!opened_[i] || !counters_[i]->dormant()) return false;
+  }
+  return true;
+}
+
+messages::ProgressReport ProgressionProcessor::progress(const messages::Progress& p,
+                                                        actors::BodyPort& port) {
+  measure(port);
+  messages::ProgressReport report;
+  const Rational t = p.time;
+  const Rational t1 = p.time + p.interval;
+  free_feet(port);
+  // Landings and lift-offs due now.
+  for (auto it = swinging_.begin(); it != swinging_.end();) {
+    if (it->second.end > t) {
+      ++it;
+      continue;
+    }
+    Foot& f = feet_[it->first];
+    if (it->second.lands) {
+      f.planted = true;
+      f.spot = it->second.p1;
+      f.frame = it->second.f1;
+    }
+    it = swinging_.erase(it);
+  }
+  if (flight_ && flight_->land <= t) {
+    for (const auto& s : plan_.swings) {
+      if (s.kind == Between::jump && s.land == flight_->land) feet_[s.joint].planted = true;
+    }
+    flight_.reset();
+  }
+  if (swing_begun_.size() != plan_.swings.size()) swing_begun_.assign(plan_.swings.size(), false);
+  // The active support sign (the latest begun), interpreted when it begins.
+  std::optional<std::size_t> k;
+  for (std::size_t i = 0; i < plan_.signs.size(); ++i) {
+    if (plan_.signs[i].start <= t && t < plan_.signs[i].end) k = i;
+  }
+  if (!k) active_.reset();
+  if (k && (!active_ || active_->sign != *k)) begin_sign(*k, port);
+  for (std::size_t i = 0; i < plan_.swings.size(); ++i) {
+    if (!swing_begun_[i] && plan_.swings[i].lift <= t) {
+      swing_begun_[i] = true;
+      begin_swing(plan_.swings[i], port);
+    }
+  }
+  turn(t, p.interval, port);
+  if (flight_ && flight_->lift <= t) {
+    const double tau = std::max(0.0, seconds(t1 - flight_->lift));
+    const double flight = seconds(flight_->land - flight_->lift);
+    const double z = flight_->z0 + 0.5 * options_.gravity * std::min(tau, flight) *
+                                       std::max(0.0, flight - tau);
+    settle(t1, flight_->c, JointName::center_hip, z, port);
+  } else if (active_) {
+    const auto& a = *active_;
+    const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);
+    const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
+    const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
+    settle(t1, a.c0 + w * (a.c1 - a.c0), feet_[a.joint].leg.hip, a.z_offset * (1 - f), port);
+  } else if (!swinging_.empty()) {
+    place_feet(t1, port);
+  }
+  hold_feet(port);
+  report.contacts = due_contacts(t);
+  now_ = t1;
+  return report;
+}
+
+messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b,
+                                                      actors::BodyPort& port) {
+  measure(port);
+  messages::BalanceReport report;
+  if (b.supports.empty()) return report;  // §6.2: in the air, no adjustment
+  std::vector<JointName> joints;
+  std::vector<Vec3> points;
+  for (const auto& s : b.supports) {
+    if (std::find(joints.begin(), joints.end(), s.joint) == joints.end()) joints.push_back(s.joint);
+    points.push_back(s.point);
+  }
+  if (joints.size() == 1) {
+    // §6.2: one support: "whether or not an adjustment is made depends on the time until the
+    // next support instruction"; while a support sign is active its own path governs (chosen).
+    if (supported_at(b.time)) return report;
+    const auto next = next_support_start(b.time);
+    if (next && seconds(*next - b.time) <= options_.balance_horizon) return report;
+  }
+  const auto hull = convex_hull(points);
+  const Vec3 cog = port.position(JointName::center_of_gravity);
+  if (inside(hull, cog)) return report;
+  // §6.2: "balance is established by rotating the center of gravity (in a non-forbidden
+  // direction) to bring its projection within the support line or polygon. The remainder of
+  // the body is simply displaced horizontally": the body above the supports moves, the
+  // supporting legs turn about their planted ankles.
+  const Vec3 target = nearest_inside(hull, cog, 0.01);
+  free_feet(port);
+  for (int round = 0; round < kSettleRounds; ++round) {
+    const Vec3 now = port.position(JointName::center_of_gravity);
+    const Vec3 d = flat(target - now);
+    if (glm::length(d) < 1e-9) break;
+    port.move(JointName::center_of_gravity, now + d, JointName::center_of_gravity);
+    for (auto& [a, f] : feet_) {
+      if (f.planted) place_leg(port, f.leg, f.spot, f.frame);
+    }
+  }
+  hold_feet(port);
+  report.adjusted = true;
+  report.shift = flat(port.position(JointName::center_of_gravity) - cog);
+  return report;
+}
+
+messages::NetworkMessage ProgressionProcessor::handle(const messages::NetworkMessage& in,
+                                                      actors::BodyPort& port) {
+  if (const auto* s = std::get_if<messages::ProgressionStart>(&in)) return start(*s, port);
+  if (const auto* b = std::get_if<messages::BeginCycle>(&in)) return begin_cycle(*b);
+  if (const auto* p = std::get_if<messages::Progress>(&in)) return progress(*p, port);
+  if (const auto* b = std::get_if<messages::Balance>(&in)) return balance(*b, port);
+  return messages::Stop{};
+}
+
+void ProgressionProcessor::run(actors::Router& router) {
+  actors::MessageBodyPort port(router, id(), messages::kMonitor);
+  for (;;) {
+    actors::Envelope in = router.mailbox(id()).pop();
+    if (std::holds_alternative<messages::Stop>(in.message)) return;
+    port.set_context(in);
+    actors::Envelope out = in;
+    out.from = id();
+    out.to = in.from;
+    out.message = handle(in.message, port);
+    router.send(std::move(out));
+  }
+}
+
+}  // namespace labansim::progression

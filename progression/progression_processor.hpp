@@ -1,0 +1,137 @@
+#pragma once
+// The progression processor (§6): an actor like the joint processors, holding the progression
+// stream, its program counters and the progression registers. It controls the movement of the
+// whole body in space, the path of the centre of gravity and balance. It never touches the
+// data base: everything goes through a BodyPort, which in the network is messages to the
+// monitor. `handle` is its whole behaviour (one message in, one reply out), so a test can
+// drive it alone with a DirectBodyPort; `run` is the fiber's loop around it.
+//
+//   ProgressionStart -> ProgressReport   before the first frame: the stance (§2.4)
+//   BeginCycle       -> CycleReport      §2.3 step 2: its shortest delay (instruction and
+//                                        generated contact times, so both fall on cycles)
+//   Progress         -> ProgressReport   step 3: the support movements of the cycle
+//   Balance          -> BalanceReport    step 5: §6.2
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "actors/body_port.hpp"
+#include "actors/program_counters.hpp"
+#include "actors/router.hpp"
+#include "progression/registers.hpp"
+#include "progression/support_geometry.hpp"
+
+namespace labansim::progression {
+
+/// The processor's defaults where the paper gives no number (docs/progression.md).
+struct ProgressionOptions {
+  /// Seconds per time unit (ballistic flight and the balance horizon are in seconds).
+  Rational seconds_per_unit{1};
+  /// §6.1 assumption 2: the preparation phase, a fraction of the previous direction sign.
+  Rational preparation{1, 2};
+  /// Step length as a fraction of leg length (hip joint height); a slow walk (docs).
+  double step_fraction = 0.5;
+  /// Distance hip to ankle of a supporting leg as a fraction of thigh + shank.
+  double support_reach = 0.96;
+  /// Largest distance hip to ankle of a rear foot before its heel lifts, same fraction.
+  double rear_reach = 0.995;
+  /// Swing foot clearance at mid-swing, fraction of leg length.
+  double clearance = 0.05;
+  /// §6.2: one support needs balance when no support sign is active and none begins within
+  /// this many seconds.
+  double balance_horizon = 0.5;
+  double gravity = 9.81;
+};
+
+class ProgressionProcessor {
+ public:
+  /// The stream must outlive the processor.
+  ProgressionProcessor(const messages::ProgressionStream& stream, ProgressionOptions options = {});
+
+  messages::ActorId id() const { return messages::kProgression; }
+  messages::NetworkMessage handle(const messages::NetworkMessage& in, actors::BodyPort& port);
+  void run(actors::Router& router);
+
+  const Plan& plan() const { return plan_; }
+  const ProgressionRegisters& registers() const { return registers_; }
+  bool dormant() const;
+  /// Step length of a sign with no bend or stretch, once the figure is known (metres).
+  double step_length() const { return step_length_; }
+
+ private:
+  struct Foot {
+    Leg leg;
+    bool planted = true;
+    Vec3 spot{0.0};       // ankle position while planted
+    Mat3 frame{1.0};      // foot frame while planted
+    Mat3 flat_local{1.0};  // the flat foot's frame in the stance
+    double lateral = 0;   // its offset from the centre of gravity along the stance's left
+  };
+  struct Active {  // the interpretation of the active support sign
+    std::size_t sign = 0;
+    Rational start{0}, end{0};
+    body::JointName joint = body::JointName::left_ankle;
+    Vec3 c0{0.0}, c1{0.0}, pivot{0.0}, along{1, 0, 0};
+    double s0 = 0, s1 = 0, theta0 = 0, theta1 = 0, z_offset = 0;
+  };
+  struct SwingState {  // a foot in the air on its way from p0 to p1
+    Rational lift{0}, end{0};
+    Vec3 p0{0.0}, p1{0.0};
+    Mat3 f0{1.0}, f1{1.0};
+    bool lands = true;
+  };
+  struct Flight {
+    Rational lift{0}, land{0};
+    Vec3 c{0.0};
+    double z0 = 0;
+  };
+
+  messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
+  messages::CycleReport begin_cycle(const messages::BeginCycle& b);
+  messages::ProgressReport progress(const messages::Progress& p, actors::BodyPort& port);
+  messages::BalanceReport balance(const messages::Balance& b, actors::BodyPort& port);
+
+  void measure(actors::BodyPort& port);
+  Vec3 displacement_of(const messages::DirectionSign& d, actors::BodyPort& port) const;
+  const messages::DirectionSign* sign_at(std::size_t k) const;
+  void begin_sign(std::size_t k, actors::BodyPort& port);
+  void begin_swing(const Swing& s, actors::BodyPort& port);
+  void settle(const Rational& t, const Vec3& c, body::JointName hip, double z_offset,
+              actors::BodyPort& port);
+  std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
+  void place_feet(const Rational& t, actors::BodyPort& port);
+  void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
+  void free_feet(actors::BodyPort& port);
+  void hold_feet(actors::BodyPort& port);
+  bool supported_at(const Rational& t) const;
+  std::optional<Rational> next_support_start(const Rational& t) const;
+  double seconds(const Rational& r) const;
+
+  const messages::ProgressionStream& stream_;
+  ProgressionOptions options_;
+  Plan plan_;
+  ProgressionRegisters registers_;
+  std::vector<std::unique_ptr<actors::ProgramCounters>> counters_;
+  std::vector<messages::Stream> actions_;
+  std::vector<Rational> starts_;
+  std::vector<bool> opened_;
+  std::vector<std::pair<const messages::Instruction*, Rational>> whole_body_;  // with start
+  std::map<body::JointName, Foot> feet_;
+  std::vector<const messages::DirectionSign*> signs_;  // parallel to plan_.signs
+  std::optional<Active> active_;
+  std::optional<Flight> flight_;
+  std::map<body::JointName, SwingState> swinging_;
+  std::vector<bool> swing_begun_;
+  std::vector<bool> issued_;  // generated contacts already issued
+  std::optional<std::size_t> turning_;  // index into whole_body_
+  double turn_angle_ = 0;
+  Rational now_{0};
+  bool measured_ = false;
+  double step_length_ = 0;
+  double reach_ = 0;
+  double leg_length_ = 0;
+  std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
+};
+
+}  // namespace labansim::progression
