@@ -146,27 +146,47 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     if (!f.planted) continue;
     Vec3 spot = f.spot;
     Mat3 frame = f.frame;
-    // A rear foot rolls onto its toes when the hip draws away (§2.4 toe-off): the heel lifts
-    // about the toe sphere's centre, so its floor point does not move.
+    // A rear foot rolls onto its toes when the hip draws away or the ankle cannot bend far
+    // enough (§2.4 toe-off): the heel lifts about the toe sphere's centre, so that its floor
+    // point does not move. The least lift that the leg can take is found by bisection.
     const Vec3 hip = port.position(f.leg.hip);
     const double limit = options_.rear_reach * reach_;
-    if (glm::length(hip - spot) > limit) {
-      // The pivot where it is on the flat foot: the toe sphere's centre in the foot's cross.
-      const Vec3 rel =
-          glm::transpose(port.cross(f.leg.foot)) * (toe_pivot(port, f.leg.foot) - port.position(ankle));
+    if (glm::length(hip - spot) > limit || !place_leg(port, f.leg, spot, frame)) {
+      const Vec3 rel = glm::transpose(port.cross(f.leg.foot)) *
+                       (toe_pivot(port, f.leg.foot) - port.position(ankle));
       const Vec3 pivot = f.spot + f.frame * rel;
       const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
+      auto lifted = [&](double phi, Vec3& p, Mat3& fr) {
+        const Mat3 r = body::rotation_about(axis, phi);
+        p = pivot + r * (f.spot - pivot);
+        fr = r * f.frame;
+      };
       double lo = 0, hi = 1.2;
-      for (int k = 0; k < 40; ++k) {
+      bool any = false;
+      for (int k = 0; k < 16; ++k) {
         const double mid = (lo + hi) / 2;
-        const Vec3 p = pivot + body::rotation_about(axis, mid) * (f.spot - pivot);
-        (glm::length(hip - p) > limit ? lo : hi) = mid;
+        Vec3 p;
+        Mat3 fr;
+        lifted(mid, p, fr);
+        const bool good = glm::length(hip - p) <= limit && place_leg(port, f.leg, p, fr);
+        any |= good;
+        (good ? hi : lo) = mid;
       }
-      const Mat3 r = body::rotation_about(axis, hi);
-      spot = pivot + r * (f.spot - pivot);
-      frame = r * f.frame;
+      if (!any) {  // the ankle's limits cannot be met: lift only as far as the reach needs
+        lo = 0;
+        hi = 1.2;
+        for (int k = 0; k < 30; ++k) {
+          const double mid = (lo + hi) / 2;
+          Vec3 p;
+          Mat3 fr;
+          lifted(mid, p, fr);
+          (glm::length(hip - p) <= limit ? hi : lo) = mid;
+        }
+        if (glm::length(hip - f.spot) <= limit) hi = 0;
+      }
+      lifted(hi, spot, frame);
+      place_leg(port, f.leg, spot, frame);
     }
-    place_leg(port, f.leg, spot, frame);
   }
   for (auto& [ankle, sw] : swinging_) {
     const Foot& f = feet_[ankle];
@@ -357,6 +377,16 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   measure(port);
   now_ = s.time;
   messages::ProgressReport report;
+  free_feet(port);
+  // Chosen: the knees start a little flexed (a tenth of their range), so that the two-segment
+  // MOVE of the legs (which keeps the knee nearest where it was) bends them forward, in their
+  // hinge plane, and never from the straight leg's degenerate circle.
+  for (auto& [a, f] : feet_) {
+    const body::JointName knee = a == JointName::left_ankle ? JointName::left_knee
+                                                             : JointName::right_knee;
+    port.bend(knee, a, 0.1, std::nullopt);
+    place_leg(port, f.leg, f.spot, f.frame);
+  }
   // The figure stands on every foot at the start.
   for (JointName a : kAnkles) {
     report.contacts.push_back(

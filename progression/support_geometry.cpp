@@ -58,12 +58,14 @@ Vec3 toe_pivot(actors::BodyPort& port, SegmentName foot) {
 }
 
 bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame) {
-  bool ok = port.move(leg.ankle, ankle, leg.hip).completed;
+  const auto m = port.move(leg.ankle, ankle, leg.hip);
+  bool ok = m.completed;
   const Mat3 now = port.cross(leg.foot);
   Vec3 axis;
   const double angle = body::axis_angle(frame * glm::transpose(now), axis);
-  if (angle > 1e-12) ok = port.rotate(leg.toe, axis, angle, leg.ankle).completed && ok;
-  return ok;
+  body::PrimitiveResult r;
+  if (angle > 1e-12) r = port.rotate(leg.toe, axis, angle, leg.ankle);
+  return ok && r.completed;
 }
 
 std::vector<Vec3> convex_hull(std::vector<Vec3> pts) {

@@ -1,0 +1,65 @@
+#pragma once
+// Runs a score of examples/ through the whole network (monitor, joint processors with the
+// RegisterEngine, progression processor), as `labansim run` does, and reads geometry off the
+// recorded poses.
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "actors/register_engine.hpp"
+#include "body/data_base.hpp"
+#include "monitor/simulation.hpp"
+#include "notation/score.hpp"
+
+namespace labansim::testing {
+
+inline messages::Program read_example(const std::string& name) {
+  const std::string path = std::string(LABANSIM_SOURCE_DIR) + "/examples/" + name;
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto p = notation::read_score(ss.str(), path);
+  if (!p) throw std::runtime_error(path + ": does not read");
+  return p.value();
+}
+
+inline monitor::SimulationResult run_program(const messages::Program& program, int threads = 1) {
+  monitor::SimulationOptions o;
+  o.threads = threads;
+  actors::InterpretOptions interp;
+  interp.convention = program.settings.convention.value_or(messages::CoordinateConvention::cube);
+  auto r = monitor::simulate(
+      program, std::string(LABANSIM_SOURCE_DIR) + "/examples", o,
+      [&] { return std::make_shared<actors::RegisterEngine>(interp, actors::ExecutionOptions{}); },
+      monitor::make_policy("paper"));
+  if (!r) throw std::runtime_error("simulation failed");
+  return r.value();
+}
+
+inline double to_double(const messages::Rational& r) {
+  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
+}
+
+/// A body data base put into a recorded pose (segment crosses and the root's position), so
+/// that the sphere geometry of a frame can be read with the data base's own functions.
+struct PoseGeometry {
+  const body::BodyDataBase& standard;
+  const monitor::PoseRecord& pose;
+
+  body::Vec3 joint(body::JointName j) const {
+    return pose.joints[static_cast<std::size_t>(body::index(j))];
+  }
+  /// The room centre of a sphere of a segment (twist ignored: the feet are not twisted here).
+  body::Vec3 sphere(body::SegmentName s, std::size_t k) const {
+    const auto& seg = standard.segment(s);
+    const auto ends = body::anatomical_ends(s);
+    const body::Mat3& f = pose.crosses[static_cast<std::size_t>(body::index(s))];
+    return joint(ends.proximal) + f * seg.surface[k].origin;
+  }
+  double radius(body::SegmentName s, std::size_t k) const {
+    return standard.segment(s).surface[k].radius;
+  }
+  std::size_t spheres(body::SegmentName s) const { return standard.segment(s).surface.size(); }
+};
+
+}  // namespace labansim::testing
