@@ -1,0 +1,132 @@
+// The paper's walk (§2.4, examples/walk.score) through the whole network, in numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/progression/score_run.hpp"
+
+namespace labansim {
+namespace {
+
+using body::JointName;
+using messages::Rational;
+
+const monitor::SimulationResult& walk() {
+  static const auto r = testing::run_program(testing::read_example("walk.score"));
+  return r;
+}
+
+body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
+  return p.joints[static_cast<std::size_t>(body::index(j))];
+}
+
+bool lists(const monitor::PoseRecord& p, const std::string& joint) {
+  for (const auto& s : p.supports) {
+    if (s.rfind(joint + ":", 0) == 0) return true;
+  }
+  return false;
+}
+
+const monitor::PoseRecord& pose_at(const Rational& t) {
+  for (const auto& p : walk().figures[0].poses) {
+    if (p.time == t) return p;
+  }
+  throw std::runtime_error("no pose");
+}
+
+TEST(Walk, TheRightFootBreaksContactAtHalfAndItsHeelStrikesAtOne) {
+  // Frames come every 1/25, the simulation interval here.
+  EXPECT_TRUE(lists(pose_at(Rational(12, 25)), "right_ankle"));
+  EXPECT_FALSE(lists(pose_at(Rational(1, 2)), "right_ankle"));
+  EXPECT_FALSE(lists(pose_at(Rational(24, 25)), "right_ankle"));
+  EXPECT_TRUE(lists(pose_at(Rational(1)), "right_ankle"));
+  // The left foot supports throughout its sign and is freed at 3/2.
+  for (const auto& p : walk().figures[0].poses) {
+    if (p.time <= Rational(1)) {
+      EXPECT_TRUE(lists(p, "left_ankle")) << testing::to_double(p.time);
+    }
+    if (p.time > Rational(3, 2)) {
+      EXPECT_FALSE(lists(p, "left_ankle"));
+    }
+  }
+}
+
+TEST(Walk, TheSupportingAnkleDoesNotMoveWhileItCarriesTheSign) {
+  // §2.4: "the feet do not move with respect to the floor during a forward direction sign".
+  const auto& poses = walk().figures[0].poses;
+  const body::Vec3 left = at(pose_at(Rational(0)), JointName::left_ankle);
+  const body::Vec3 right = at(pose_at(Rational(1)), JointName::right_ankle);
+  for (const auto& p : poses) {
+    if (p.time <= Rational(1)) {
+      EXPECT_LT(glm::length(at(p, JointName::left_ankle) - left), 1e-3)
+          << testing::to_double(p.time);
+    }
+    if (p.time >= Rational(1)) {
+      EXPECT_LT(glm::length(at(p, JointName::right_ankle) - right), 1e-3)
+          << testing::to_double(p.time);
+    }
+  }
+  // The right heel lands one step ahead of the left ankle.
+  const double step = right.x - left.x;
+  EXPECT_GT(step, 0.40);
+  EXPECT_LT(step, 0.55);
+}
+
+TEST(Walk, TheCentreOfGravityAdvancesMonotonicallyByAboutTwoSteps) {
+  const auto& poses = walk().figures[0].poses;
+  double previous = -1e9;
+  for (const auto& p : poses) {
+    const double x = at(p, JointName::center_of_gravity).x;
+    EXPECT_GE(x, previous - 1e-9) << testing::to_double(p.time);
+    previous = x;
+  }
+  const double step = at(pose_at(Rational(1)), JointName::right_ankle).x -
+                      at(pose_at(Rational(0)), JointName::left_ankle).x;
+  const double advance = at(poses.back(), JointName::center_of_gravity).x -
+                         at(poses.front(), JointName::center_of_gravity).x;
+  // §2.4 reading (docs/progression.md): 1.5 steps plus the offset of the right foot's contact
+  // centre ahead of its ankle, since the walk ends balanced over the right foot.
+  EXPECT_GT(advance, 1.5 * step);
+  EXPECT_LT(advance, 2.0 * step);
+}
+
+TEST(Walk, EveryBoneKeepsItsLength) {
+  const auto& f = walk().figures[0];
+  for (const auto& p : f.poses) {
+    for (int i = 0; i < body::kBodySegmentCount; ++i) {
+      const auto s = body::segment_at(i);
+      const auto e = body::anatomical_ends(s);
+      const double l = glm::length(at(p, e.distal) - at(p, e.proximal));
+      const double l0 = f.standard.segment(s).distance;
+      EXPECT_NEAR(l / l0, 1.0, 1e-9) << body::name(s);
+    }
+  }
+}
+
+TEST(Walk, TheArmsEndAsFigure211Says) {
+  const auto& end = walk().figures[0].poses.back();
+  const body::Vec3 lw = at(end, JointName::left_wrist) - at(end, JointName::left_shoulder);
+  const body::Vec3 rw = at(end, JointName::right_wrist) - at(end, JointName::right_shoulder);
+  // Left wrist straight below the left shoulder; right wrist forward and low.
+  EXPECT_LT(std::hypot(lw.x, lw.y), 0.03);
+  EXPECT_LT(lw.z, -0.4);
+  EXPECT_GT(rw.x, 0.1);
+  EXPECT_LT(rw.z, -0.1);
+}
+
+TEST(Walk, TheSameForOneTwoAndFourThreads) {
+  const auto program = testing::read_example("walk.score");
+  const auto one = testing::run_program(program, 1);
+  for (int threads : {2, 4}) {
+    const auto other = testing::run_program(program, threads);
+    ASSERT_EQ(one.figures[0].poses.size(), other.figures[0].poses.size());
+    for (std::size_t k = 0; k < one.figures[0].poses.size(); ++k) {
+      EXPECT_EQ(one.figures[0].poses[k].joints, other.figures[0].poses[k].joints);
+      EXPECT_EQ(one.figures[0].poses[k].supports, other.figures[0].poses[k].supports);
+    }
+    EXPECT_EQ(one.figures[0].record.size(), other.figures[0].record.size());
+  }
+}
+
+}  // namespace
+}  // namespace labansim
