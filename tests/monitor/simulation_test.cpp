@@ -138,8 +138,13 @@ TEST(Simulation, OneClockForEveryFigureAndFramesAtTheFixedRate) {
   for (const auto& e : a.record) executes += e.type == "Execute";
   EXPECT_GT(executes, 0);
   ASSERT_FALSE(a.record.empty());
-  EXPECT_EQ(a.record.front().type, "BeginCycle");
+  // Before the first frame the monitor asks the progression processor for its stance (§2.4).
+  EXPECT_EQ(a.record.front().type, "ProgressionStart");
+  EXPECT_EQ(a.record.front().to, messages::kProgression);
   EXPECT_EQ(a.record.front().sequence, 1u);
+  bool begin = false;
+  for (const auto& e : a.record) begin |= e.type == "BeginCycle";
+  EXPECT_TRUE(begin);
 }
 
 TEST(Simulation, EveryMessageGoesThroughTheRecordingRouter) {
