@@ -161,20 +161,25 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
         p = pivot + r * (f.spot - pivot);
         fr = r * f.frame;
       };
-      double lo = 0, hi = 1.2;
-      bool any = false;
-      for (int k = 0; k < 16; ++k) {
-        const double mid = (lo + hi) / 2;
+      // The least lift that works: scanned upward, then refined (the admissible lifts are a
+      // window: too much lift meets the plantar flexion limit).
+      auto good = [&](double phi) {
         Vec3 p;
         Mat3 fr;
-        lifted(mid, p, fr);
-        const bool good = glm::length(hip - p) <= limit && place_leg(port, f.leg, p, fr);
-        any |= good;
-        (good ? hi : lo) = mid;
+        lifted(phi, p, fr);
+        return glm::length(hip - p) <= limit && place_leg(port, f.leg, p, fr);
+      };
+      double lo = 0, hi = -1;
+      for (double phi = 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
+        if (good(phi)) {
+          hi = phi;
+          break;
+        }
+        lo = phi;
       }
-      if (!any) {  // the ankle's limits cannot be met: lift only as far as the reach needs
+      if (hi < 0) {  // nothing admissible: lift only as far as the reach needs
         lo = 0;
-        hi = 1.2;
+        hi = 1.0;
         for (int k = 0; k < 30; ++k) {
           const double mid = (lo + hi) / 2;
           Vec3 p;
@@ -183,6 +188,11 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
           (glm::length(hip - p) <= limit ? hi : lo) = mid;
         }
         if (glm::length(hip - f.spot) <= limit) hi = 0;
+      } else {
+        for (int k = 0; k < 10; ++k) {
+          const double mid = (lo + hi) / 2;
+          (good(mid) ? hi : lo) = mid;
+        }
       }
       lifted(hi, spot, frame);
       place_leg(port, f.leg, spot, frame);
@@ -378,19 +388,25 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   now_ = s.time;
   messages::ProgressReport report;
   free_feet(port);
-  // Chosen: the knees start a little flexed (a tenth of their range), so that the two-segment
-  // MOVE of the legs (which keeps the knee nearest where it was) bends them forward, in their
-  // hinge plane, and never from the straight leg's degenerate circle.
+  // Chosen: the figure stands with soft knees: each knee flexed by a tenth of its range and
+  // the body lowered until hip and ankle are a supporting leg's distance apart, so that the
+  // two-segment MOVE of the legs (which keeps the knee nearest where it was) bends them
+  // forward, in their hinge plane, and never from the straight leg's degenerate circle (the
+  // knee must lie off the line from hip to ankle: the thigh first swings a little forward).
+  const Vec3 left_axis = port.cross(body::SegmentName::whole_body)[1];
   for (auto& [a, f] : feet_) {
     const body::JointName knee = a == JointName::left_ankle ? JointName::left_knee
                                                              : JointName::right_knee;
+    port.rotate(knee, left_axis, -0.15, f.leg.hip);  // the thigh a little forward
     port.bend(knee, a, 0.1, std::nullopt);
-    place_leg(port, f.leg, f.spot, f.frame);
   }
-  // The figure stands on every foot at the start.
-  for (JointName a : kAnkles) {
-    report.contacts.push_back(
-        {messages::GeneratedContact::Action::make, a, messages::SupportPart::sole, s.time});
+  {
+    const Foot& f = feet_.begin()->second;
+    const double drop = port.position(f.leg.hip).z - f.spot.z - options_.support_reach * reach_;
+    const Vec3 cog = port.position(JointName::center_of_gravity);
+    port.move(JointName::center_of_gravity, cog - Vec3(0, 0, std::max(0.0, drop)),
+              JointName::center_of_gravity);
+    for (auto& [a, g] : feet_) place_leg(port, g.leg, g.spot, g.frame);
   }
   // §2.4: "the left heel strike actually occurs at the start of the segment; therefore, the
   // position at this time will appear to be in the midst of the walk": a step that begins at

@@ -31,11 +31,11 @@ struct ProgressionOptions {
   /// §6.1 assumption 2: the preparation phase, a fraction of the previous direction sign.
   Rational preparation{1, 2};
   /// Step length as a fraction of leg length (hip joint height); a slow walk (docs).
-  double step_fraction = 0.5;
+  double step_fraction = 0.45;
   /// Distance hip to ankle of a supporting leg as a fraction of thigh + shank.
-  double support_reach = 0.96;
+  double support_reach = 0.995;
   /// Largest distance hip to ankle of a rear foot before its heel lifts, same fraction.
-  double rear_reach = 0.995;
+  double rear_reach = 0.999;
   /// Swing foot clearance at mid-swing, fraction of leg length.
   double clearance = 0.05;
   /// §6.2: one support needs balance when no support sign is active and none begins within

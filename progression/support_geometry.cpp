@@ -10,8 +10,9 @@ using body::SegmentName;
 
 Leg leg_of(JointName ankle) {
   if (ankle == JointName::right_ankle) {
-    return {JointName::right_ankle, JointName::right_hip,   JointName::right_end_of_foot,
-            SegmentName::right_foot, SegmentName::right_thigh, SegmentName::right_shank};
+    return {JointName::right_ankle,  JointName::right_hip,   JointName::right_knee,
+            JointName::right_end_of_foot, SegmentName::right_foot, SegmentName::right_thigh,
+            SegmentName::right_shank};
   }
   return {};
 }
@@ -60,6 +61,21 @@ Vec3 toe_pivot(actors::BodyPort& port, SegmentName foot) {
 bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame) {
   const auto m = port.move(leg.ankle, ankle, leg.hip);
   bool ok = m.completed;
+  {
+    const Vec3 h = port.position(leg.hip);
+    const Vec3 a = port.position(leg.ankle);
+    const Vec3 k = port.position(leg.knee);
+    if (glm::length(a - h) > 1e-6) {
+      const Vec3 axis = glm::normalize(a - h);
+      const Vec3 fwd = frame[2];
+      const Vec3 u = fwd - glm::dot(fwd, axis) * axis;
+      const Vec3 v = (k - h) - glm::dot(k - h, axis) * axis;
+      if (glm::length(u) > 1e-6 && glm::length(v) > 1e-6) {
+        const double swivel = std::atan2(glm::dot(axis, glm::cross(v, u)), glm::dot(v, u));
+        if (std::abs(swivel) > 1e-9) port.rotate(leg.ankle, axis, swivel, leg.hip);
+      }
+    }
+  }
   const Mat3 now = port.cross(leg.foot);
   Vec3 axis;
   const double angle = body::axis_angle(frame * glm::transpose(now), axis);

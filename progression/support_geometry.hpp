@@ -15,6 +15,7 @@ using body::Vec3;
 struct Leg {
   body::JointName ankle = body::JointName::left_ankle;
   body::JointName hip = body::JointName::left_hip;
+  body::JointName knee = body::JointName::left_knee;
   body::JointName toe = body::JointName::left_end_of_foot;
   body::SegmentName foot = body::SegmentName::left_foot;
   body::SegmentName thigh = body::SegmentName::left_thigh;
@@ -35,8 +36,11 @@ Vec3 contact_centre(actors::BodyPort& port, body::SegmentName foot);
 /// The centre of the foot's foremost (toe) sphere, about which a heel lifts.
 Vec3 toe_pivot(actors::BodyPort& port, body::SegmentName foot);
 
-/// Places a leg: MOVE its ankle to `ankle` with the hip as fixed end, then ROTATE the foot
-/// about the ankle to the world frame `frame`. Returns false when a primitive fell short.
+/// Places a leg: MOVE its ankle to `ankle` with the hip as fixed end; ROTATE the leg about the
+/// line from hip to ankle so that the knee lies in the plane of that line and the foot's
+/// forward (the swivel of the two-segment linkage, chosen: the knee points over the toes);
+/// then ROTATE the foot about the ankle to the world frame `frame`. Returns false when a
+/// primitive fell short.
 bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame);
 
 /// Convex hull of points' horizontal projections, counter-clockwise (z = 0).

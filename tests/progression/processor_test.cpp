@@ -56,8 +56,7 @@ TEST(ProgressionProcessor, AloneItIssuesTheWalksContactsInAdvanceAndKeepsTheSupp
   EXPECT_GT(db.position(JointName::center_of_gravity).x, cog + 0.8 * p.step_length());
 }
 
-// DISABLED: fails on this branch (docs/progression.md, "Not done"); kept as the requirement.
-TEST(ProgressionProcessor, DISABLED_AQuarterTurnClockwiseEndsFacingTheRoomsRight) {
+TEST(ProgressionProcessor, AQuarterTurnClockwiseEndsFacingTheRoomsRight) {
   const auto r = testing::run_program(testing::read_example("turn.score"));
   const auto& f = r.figures[0];
   const auto& end = f.poses.back();
@@ -72,8 +71,7 @@ TEST(ProgressionProcessor, DISABLED_AQuarterTurnClockwiseEndsFacingTheRoomsRight
   }
 }
 
-// DISABLED: fails on this branch (docs/progression.md, "Not done"); kept as the requirement.
-TEST(ProgressionProcessor, DISABLED_TheJumpHasNoSupportBetweenItsScoredTimes) {
+TEST(ProgressionProcessor, TheJumpHasNoSupportBetweenItsScoredTimes) {
   const auto r = testing::run_program(testing::read_example("jump.score"));
   const auto& f = r.figures[0];
   double highest = 0;

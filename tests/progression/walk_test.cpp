@@ -34,8 +34,7 @@ const monitor::PoseRecord& pose_at(const Rational& t) {
   throw std::runtime_error("no pose");
 }
 
-// DISABLED: fails on this branch (docs/progression.md, "Not done"); kept as the requirement.
-TEST(Walk, DISABLED_TheRightFootBreaksContactAtHalfAndItsHeelStrikesAtOne) {
+TEST(Walk, TheRightFootBreaksContactAtHalfAndItsHeelStrikesAtOne) {
   // Frames come every 1/25, the simulation interval here.
   EXPECT_TRUE(lists(pose_at(Rational(12, 25)), "right_ankle"));
   EXPECT_FALSE(lists(pose_at(Rational(1, 2)), "right_ankle"));
@@ -52,8 +51,7 @@ TEST(Walk, DISABLED_TheRightFootBreaksContactAtHalfAndItsHeelStrikesAtOne) {
   }
 }
 
-// DISABLED: fails on this branch (docs/progression.md, "Not done"); kept as the requirement.
-TEST(Walk, DISABLED_TheSupportingAnkleDoesNotMoveWhileItCarriesTheSign) {
+TEST(Walk, TheSupportingAnkleDoesNotMoveWhileItCarriesTheSign) {
   // §2.4: "the feet do not move with respect to the floor during a forward direction sign".
   const auto& poses = walk().figures[0].poses;
   const body::Vec3 left = at(pose_at(Rational(0)), JointName::left_ankle);
@@ -74,8 +72,7 @@ TEST(Walk, DISABLED_TheSupportingAnkleDoesNotMoveWhileItCarriesTheSign) {
   EXPECT_LT(step, 0.55);
 }
 
-// DISABLED: fails on this branch (docs/progression.md, "Not done"); kept as the requirement.
-TEST(Walk, DISABLED_TheCentreOfGravityAdvancesMonotonicallyByAboutTwoSteps) {
+TEST(Walk, TheCentreOfGravityAdvancesMonotonicallyByAboutTwoSteps) {
   const auto& poses = walk().figures[0].poses;
   double previous = -1e9;
   for (const auto& p : poses) {
