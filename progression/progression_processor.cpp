@@ -103,6 +103,7 @@ void ProgressionProcessor::measure(actors::BodyPort& port) {
     f.frame = port.cross(f.leg.foot);
     f.flat_local = glm::transpose(stance) * f.frame;
     f.lateral = glm::dot(f.spot - cog, stance[1]);
+    f.toe = glm::transpose(f.frame) * (toe_pivot(port, f.leg.foot) - f.spot);
     feet_[a] = f;
   }
 }
@@ -152,9 +153,7 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     const Vec3 hip = port.position(f.leg.hip);
     const double limit = options_.rear_reach * reach_;
     if (glm::length(hip - spot) > limit || !place_leg(port, f.leg, spot, frame)) {
-      const Vec3 rel = glm::transpose(port.cross(f.leg.foot)) *
-                       (toe_pivot(port, f.leg.foot) - port.position(ankle));
-      const Vec3 pivot = f.spot + f.frame * rel;
+      const Vec3 pivot = f.spot + f.frame * f.toe;
       const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
       auto lifted = [&](double phi, Vec3& p, Mat3& fr) {
         const Mat3 r = body::rotation_about(axis, phi);
@@ -163,35 +162,32 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
       };
       // The least lift that works: scanned upward, then refined (the admissible lifts are a
       // window: too much lift meets the plantar flexion limit).
-      auto good = [&](double phi) {
+      auto residual = [&](double phi) {
         Vec3 p;
         Mat3 fr;
         lifted(phi, p, fr);
-        return glm::length(hip - p) <= limit && place_leg(port, f.leg, p, fr);
+        if (glm::length(hip - p) > limit) return 1e9;
+        return leg_residual(port, f.leg, p, fr);
       };
-      double lo = 0, hi = -1;
+      double lo = 0, hi = -1, best = 1e300, best_phi = 0;
       for (double phi = 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
-        if (good(phi)) {
+        const double r = residual(phi);
+        if (r < best) {
+          best = r;
+          best_phi = phi;
+        }
+        if (r < 1e-6) {
           hi = phi;
           break;
         }
         lo = phi;
       }
-      if (hi < 0) {  // nothing admissible: lift only as far as the reach needs
-        lo = 0;
-        hi = 1.0;
-        for (int k = 0; k < 30; ++k) {
-          const double mid = (lo + hi) / 2;
-          Vec3 p;
-          Mat3 fr;
-          lifted(mid, p, fr);
-          (glm::length(hip - p) <= limit ? hi : lo) = mid;
-        }
-        if (glm::length(hip - f.spot) <= limit) hi = 0;
+      if (hi < 0) {
+        hi = best_phi;  // nothing admissible: the lift that leaves the least undone
       } else {
         for (int k = 0; k < 10; ++k) {
           const double mid = (lo + hi) / 2;
-          (good(mid) ? hi : lo) = mid;
+          (residual(mid) < 1e-6 ? hi : lo) = mid;
         }
       }
       lifted(hi, spot, frame);
@@ -408,6 +404,11 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
               JointName::center_of_gravity);
     for (auto& [a, g] : feet_) place_leg(port, g.leg, g.spot, g.frame);
   }
+  // The figure stands on every foot at the start.
+  for (JointName a : kAnkles) {
+    report.contacts.push_back(
+        {messages::GeneratedContact::Action::make, a, messages::SupportPart::sole, s.time});
+  }
   // §2.4: "the left heel strike actually occurs at the start of the segment; therefore, the
   // position at this time will appear to be in the midst of the walk": a step that begins at
   // the start has its foot already half a step ahead of the centre of gravity, the others
@@ -594,9 +595,7 @@ messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b
     const Vec3 d = flat(target - now);
     if (glm::length(d) < 1e-9) break;
     port.move(JointName::center_of_gravity, now + d, JointName::center_of_gravity);
-    for (auto& [a, f] : feet_) {
-      if (f.planted) place_leg(port, f.leg, f.spot, f.frame);
-    }
+    place_feet(b.time, port);
   }
   hold_feet(port);
   report.adjusted = true;

@@ -67,6 +67,7 @@ class ProgressionProcessor {
     Mat3 frame{1.0};      // foot frame while planted
     Mat3 flat_local{1.0};  // the flat foot's frame in the stance
     double lateral = 0;   // its offset from the centre of gravity along the stance's left
+    Vec3 toe{0.0};        // the toe sphere's centre from the ankle, in the flat foot's frame
   };
   struct Active {  // the interpretation of the active support sign
     std::size_t sign = 0;

@@ -59,8 +59,11 @@ Vec3 toe_pivot(actors::BodyPort& port, SegmentName foot) {
 }
 
 bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame) {
+  return leg_residual(port, leg, ankle, frame) < 1e-6;
+}
+
+double leg_residual(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame) {
   const auto m = port.move(leg.ankle, ankle, leg.hip);
-  bool ok = m.completed;
   {
     const Vec3 h = port.position(leg.hip);
     const Vec3 a = port.position(leg.ankle);
@@ -81,7 +84,7 @@ bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const 
   const double angle = body::axis_angle(frame * glm::transpose(now), axis);
   body::PrimitiveResult r;
   if (angle > 1e-12) r = port.rotate(leg.toe, axis, angle, leg.ankle);
-  return ok && r.completed;
+  return (m.completed ? 0.0 : m.residual) + (r.completed ? 0.0 : r.residual);
 }
 
 std::vector<Vec3> convex_hull(std::vector<Vec3> pts) {

@@ -39,8 +39,10 @@ Vec3 toe_pivot(actors::BodyPort& port, body::SegmentName foot);
 /// Places a leg: MOVE its ankle to `ankle` with the hip as fixed end; ROTATE the leg about the
 /// line from hip to ankle so that the knee lies in the plane of that line and the foot's
 /// forward (the swivel of the two-segment linkage, chosen: the knee points over the toes);
-/// then ROTATE the foot about the ankle to the world frame `frame`. Returns false when a
-/// primitive fell short.
+/// then ROTATE the foot about the ankle to the world frame `frame`. Returns what was not done:
+/// metres of the MOVE plus radians of the foot's ROTATE (0 when both completed).
+double leg_residual(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame);
+/// leg_residual(...) below 1e-6.
 bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame);
 
 /// Convex hull of points' horizontal projections, counter-clockwise (z = 0).

@@ -36,8 +36,9 @@ const monitor::PoseRecord& pose_at(const Rational& t) {
 
 TEST(Walk, TheRightFootBreaksContactAtHalfAndItsHeelStrikesAtOne) {
   // Frames come every 1/25, the simulation interval here.
+  // 1/2 is a cycle boundary between the frames 12/25 and 13/25.
   EXPECT_TRUE(lists(pose_at(Rational(12, 25)), "right_ankle"));
-  EXPECT_FALSE(lists(pose_at(Rational(1, 2)), "right_ankle"));
+  EXPECT_FALSE(lists(pose_at(Rational(13, 25)), "right_ankle"));
   EXPECT_FALSE(lists(pose_at(Rational(24, 25)), "right_ankle"));
   EXPECT_TRUE(lists(pose_at(Rational(1)), "right_ankle"));
   // The left foot supports throughout its sign and is freed at 3/2.
