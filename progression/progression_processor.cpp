@@ -195,11 +195,21 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     }
   }
   for (auto& [ankle, sw] : swinging_) {
-    const Foot& f = feet_[ankle];
+    const Foot& f = feet_.at(ankle);
     const double u = std::clamp(to_double((t - sw.lift) / (sw.end - sw.lift)), 0.0, 1.0);
     const double s = u * u * (3 - 2 * u);
     Vec3 p = sw.p0 + s * (sw.p1 - sw.p0);
     p.z += options_.clearance * leg_length_ * std::sin(body::kPi * u);
+    // Within the leg's reach (chosen: a step lands shorter rather than off the floor).
+    const Vec3 hip = port.position(f.leg.hip);
+    const double limit = options_.rear_reach * reach_;
+    const Vec3 d = p - hip;
+    if (glm::length(d) > limit && std::abs(d.z) < limit) {
+      const Vec3 h = flat(d);
+      const double keep = std::sqrt(limit * limit - d.z * d.z) / glm::length(h);
+      p = hip + Vec3(h.x * keep, h.y * keep, d.z);
+    }
+    if (u >= 1) sw.p1 = p;  // where it lands
     const Mat3 frame = body::partial_rotation(sw.f1 * glm::transpose(sw.f0), s) * sw.f0;
     place_leg(port, f.leg, p, frame);
   }
@@ -244,8 +254,11 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   if (sw.lands) {
     // The landing sign: its displacement from where the centre of gravity will be at onset;
     // the foot lands half a step ahead of it (Figure 6.1's midpoint rule along a straight path).
-    Vec3 c = flat(port.position(JointName::center_of_gravity));
-    if (active_ && active_->end == *s.land) c = active_->c1;
+    // Chosen: half a step ahead of where the pelvis will be (the pelvis now plus what is left
+    // of the centre of gravity's path), so that the landing leg reaches.
+    const Vec3 cog = flat(port.position(JointName::center_of_gravity));
+    Vec3 c = flat(port.position(JointName::center_hip));
+    if (active_ && active_->end == *s.land) c += active_->c1 - cog;
     Vec3 delta(0.0);
     for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
       if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k))
@@ -352,6 +365,20 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
       Foot& f = feet_[a];
       f.spot = cc + q * (f.spot - cc);
       f.frame = body::orthonormalized(q * f.frame);
+    }
+    // The swivelled feet stand a little apart from under the hips: the body sinks (the knees
+    // bend) as far as the legs need to reach them flat (chosen).
+    double drop = 0;
+    const double r = options_.support_reach * reach_;
+    for (auto& [a, cc] : centres) {
+      const Foot& f = feet_[a];
+      const Vec3 d = port.position(f.leg.hip) - f.spot;
+      const double h2 = glm::dot(flat(d), flat(d));
+      if (glm::length(d) > r && h2 < r * r) drop = std::max(drop, d.z - std::sqrt(r * r - h2));
+    }
+    if (drop > 0) {
+      const Vec3 cog = port.position(JointName::center_of_gravity);
+      port.move(JointName::center_of_gravity, cog - Vec3(0, 0, drop), JointName::center_of_gravity);
     }
     place_feet(t, port);
     return;
@@ -574,10 +601,12 @@ messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b
     if (std::find(joints.begin(), joints.end(), s.joint) == joints.end()) joints.push_back(s.joint);
     points.push_back(s.point);
   }
+  // Chosen: while a support sign is active its own path governs (the walk's double support
+  // passes outside the polygon for a moment, as walking does).
+  if (supported_at(b.time)) return report;
   if (joints.size() == 1) {
     // §6.2: one support: "whether or not an adjustment is made depends on the time until the
-    // next support instruction"; while a support sign is active its own path governs (chosen).
-    if (supported_at(b.time)) return report;
+    // next support instruction".
     const auto next = next_support_start(b.time);
     if (next && seconds(*next - b.time) <= options_.balance_horizon) return report;
   }

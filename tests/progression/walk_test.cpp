@@ -67,10 +67,12 @@ TEST(Walk, TheSupportingAnkleDoesNotMoveWhileItCarriesTheSign) {
           << testing::to_double(p.time);
     }
   }
-  // The right heel lands one step ahead of the left ankle.
+  // The right heel lands about one step ahead of the left ankle: the default step length is
+  // 0.45 leg lengths (hip height), and a landing is shortened to the leg's reach.
   const double step = right.x - left.x;
-  EXPECT_GT(step, 0.40);
-  EXPECT_LT(step, 0.55);
+  const double length = 0.45 * walk().figures[0].standard.position(JointName::left_hip).z;
+  EXPECT_GT(step, 0.85 * length);
+  EXPECT_LT(step, 1.05 * length);
 }
 
 TEST(Walk, TheCentreOfGravityAdvancesMonotonicallyByAboutTwoSteps) {
