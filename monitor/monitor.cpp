@@ -185,6 +185,7 @@ void Monitor::record_pose(const Rational& time) {
   }
   p.collisions = body::find_collisions(db_);
   if (hooks_.supports) p.supports = hooks_.supports(*this, time);
+  if (hooks_.support_points) p.support_points = hooks_.support_points(*this);
   poses_.push_back(std::move(p));
 }
 

@@ -35,8 +35,9 @@ struct CycleHooks {
       progression;
   std::function<void(Monitor&, const messages::Rational& time, const messages::Rational& interval)>
       balance;
-  /// The supports to record with a pose (names).
+  /// The supports to record with a pose (names), then their points.
   std::function<std::vector<std::string>(Monitor&, const messages::Rational& time)> supports;
+  std::function<std::vector<messages::SupportPoint>(Monitor&)> support_points;
   /// At the end: tell further processors to stop.
   std::function<void(Monitor&)> stop;
 };
@@ -47,8 +48,9 @@ struct PoseRecord {
   std::array<body::Vec3, body::kJointCount> joints{};
   std::array<body::Mat3, body::kBodySegmentCount> crosses{};
   std::vector<body::Collision> collisions;
-  /// What the figure stands on (monitor/support_ledger.hpp names).
+  /// What the figure stands on (monitor/support_ledger.hpp names) and the support points.
   std::vector<std::string> supports;
+  std::vector<messages::SupportPoint> support_points;
 };
 
 /// Something for the report, with its time.

@@ -55,6 +55,7 @@ CycleHooks progression_hooks(std::shared_ptr<SupportLedger> ledger) {
     update(m, *ledger, time);
     return ledger->names(m.data_base());
   };
+  h.support_points = [ledger](Monitor& m) { return ledger->supports(m.data_base()); };
   h.stop = [](Monitor& m) { m.converse_stop(messages::kProgression); };
   return h;
 }

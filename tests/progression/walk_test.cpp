@@ -75,6 +75,51 @@ TEST(Walk, TheSupportingAnkleDoesNotMoveWhileItCarriesTheSign) {
   EXPECT_LT(step, 1.05 * length);
 }
 
+TEST(Walk, NoSupportingFootMovesOnTheFloor) {
+  // Each support point of a foot (the floor point below a sphere touching the floor) stays
+  // within 1 mm of where that point was in the previous frame while the foot supports.
+  const auto& poses = walk().figures[0].poses;
+  std::size_t compared = 0;
+  for (std::size_t k = 1; k < poses.size(); ++k) {
+    for (const auto& s : poses[k].support_points) {
+      double nearest = 1e9;
+      bool before = false;
+      for (const auto& q : poses[k - 1].support_points) {
+        if (q.joint != s.joint) continue;
+        before = true;
+        nearest = std::min(nearest, glm::length(q.point - s.point));
+      }
+      if (!before) continue;  // it has just landed
+      ++compared;
+      EXPECT_LT(nearest, 1e-3) << body::name(s.joint) << " at " << testing::to_double(poses[k].time);
+    }
+  }
+  EXPECT_GT(compared, 100u);
+}
+
+TEST(Walk, ItEndsBalancedOverTheRightFoot) {
+  const auto& end = walk().figures[0].poses.back();
+  std::vector<body::Vec3> right;
+  for (const auto& s : end.support_points) {
+    EXPECT_EQ(s.joint, JointName::right_ankle);
+    right.push_back(s.point);
+  }
+  ASSERT_GE(right.size(), 3u);
+  // Inside the contact area: within the bounding box of the right foot's floor points (the
+  // foot points forward, so the box is its area).
+  const body::Vec3 c = at(end, JointName::center_of_gravity);
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+  for (const auto& p : right) {
+    x0 = std::min(x0, p.x);
+    x1 = std::max(x1, p.x);
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
+  EXPECT_GE(c.x, x0);
+  EXPECT_LE(c.x, x1);
+  EXPECT_NEAR(c.y, (y0 + y1) / 2, 0.03);
+}
+
 TEST(Walk, TheCentreOfGravityAdvancesMonotonicallyByAboutTwoSteps) {
   const auto& poses = walk().figures[0].poses;
   double previous = -1e9;
