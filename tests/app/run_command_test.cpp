@@ -42,6 +42,16 @@ TEST(RunCommand, TheWalkWritesEveryOutput) {
   const std::string frames = slurp(out / "walk.frames.jsonl");
   EXPECT_EQ(std::count(frames.begin(), frames.end(), '\n'), 51);
   EXPECT_EQ(slurp(out / "walk.bvh").rfind("HIERARCHY\nROOT center_hip\n{\n", 0), 0u);
+  // Issue #5: the frames carry the supports; the report lists them and the generated contacts
+  // (§2.4: the right foot leaves the floor at 1/2, its heel touches it at 1).
+  EXPECT_NE(frames.find("\"supports\":[\"left_ankle:sole\",\"right_ankle:toe\"]"),
+            std::string::npos);
+  const std::string report = slurp(out / "walk.report.txt");
+  EXPECT_NE(report.find("1/2         walker  contact    right_ankle:toe leaves floor"),
+            std::string::npos);
+  EXPECT_NE(report.find("1           walker  contact    right_ankle:heel touches floor"),
+            std::string::npos);
+  EXPECT_NE(report.find("supports: right_ankle:sole"), std::string::npos);
   // No temporary file is left behind.
   for (const auto& e : fs::directory_iterator(out)) {
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
