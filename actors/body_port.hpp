@@ -33,8 +33,8 @@ class BodyPort {
 
   virtual body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                                      body::JointName fixed_end) = 0;
-  virtual body::PrimitiveResult rotate(body::JointName joint, const body::Vec3& axis,
-                                       double angle, body::JointName fixed_end) = 0;
+  virtual body::PrimitiveResult rotate(body::JointName joint, const body::Vec3& axis, double angle,
+                                       body::JointName fixed_end) = 0;
   virtual body::PrimitiveResult twist(body::JointName joint, double amount,
                                       body::JointName fixed_end) = 0;
   virtual body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint,

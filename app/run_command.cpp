@@ -99,10 +99,9 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
       const std::string rest = text.substr(made ? 5 : 7);
       const auto dash = rest.find(" - ");
       out.push_back({time, fig.name,
-                     exporters::ContactEvent{rest.substr(0, dash),
-                                             dash == std::string::npos ? "floor"
-                                                                       : rest.substr(dash + 3),
-                                             made}});
+                     exporters::ContactEvent{
+                         rest.substr(0, dash),
+                         dash == std::string::npos ? "floor" : rest.substr(dash + 3), made}});
     }
   }
   std::stable_sort(out.begin(), out.end(),

@@ -28,83 +28,77 @@ std::string q(std::string_view s) { return "\"" + std::string(s) + "\""; }
 }  // namespace
 
 std::string_view type_name(const NetworkMessage& m) {
-  static constexpr std::string_view names[] = {"BeginCycle",  "CycleReport",   "Execute",
-                                               "ExecuteDone", "Query",         "QueryReply",
-                                               "Mutation",    "MutationReply", "Stop",
-                                               "ProgressionStart", "Progress", "ProgressReport",
-                                               "Balance", "BalanceReport"};
+  static constexpr std::string_view names[] = {
+      "BeginCycle", "CycleReport",    "Execute",       "ExecuteDone",  "Query",
+      "QueryReply", "Mutation",       "MutationReply", "Stop",         "ProgressionStart",
+      "Progress",   "ProgressReport", "Balance",       "BalanceReport"};
   return names[m.index()];
 }
 
 std::string payload_json(const NetworkMessage& m) {
   return std::visit(
-      Overloaded{[](const BeginCycle& b) {
-                   return "{\"time\":" + q(rat(b.time)) + ",\"elapsed\":" + q(rat(b.elapsed)) + "}";
-                 },
-                 [](const CycleReport& r) {
-                   std::string ids;
-                   for (const auto& a : r.active)
-                     ids += (ids.empty() ? "" : ",") + std::to_string(a.id);
-                   return "{\"active\":[" + ids + "],\"shortest_delay\":" +
-                          (r.shortest_delay ? q(rat(*r.shortest_delay)) : std::string("null")) +
-                          ",\"dormant\":" + (r.dormant ? "true" : "false") + "}";
-                 },
-                 [](const Execute& e) {
-                   std::string ids;
-                   for (auto i : e.ids) ids += (ids.empty() ? "" : ",") + std::to_string(i);
-                   return "{\"ids\":[" + ids + "],\"interval\":" + q(rat(e.interval)) + "}";
-                 },
-                 [](const ExecuteDone& d) {
-                   return "{\"events\":" + std::to_string(d.events.size()) + "}";
-                 },
-                 [](const Query& x) {
-                   static constexpr std::string_view k[] = {"position", "cross",   "resolve",
-                                                            "segment",  "rooting", "relation",
-                                                            "point"};
-                   return "{\"kind\":" + q(k[static_cast<int>(x.kind)]) +
-                          ",\"joint\":" + q(body::name(x.joint)) +
-                          ",\"segment\":" + q(body::name(x.segment)) + "}";
-                 },
-                 [](const QueryReply& r) { return "{\"vector\":" + vec(r.vector) + "}"; },
-                 [](const Mutation& x) {
-                   static constexpr std::string_view k[] = {"MOVE", "ROTATE", "TWIST", "BEND",
-                                                            "FORBID"};
-                   return "{\"primitive\":" + q(k[static_cast<int>(x.kind)]) +
-                          ",\"joint\":" + q(body::name(x.joint)) +
-                          ",\"other\":" + q(body::name(x.other)) + ",\"vector\":" + vec(x.vector) +
-                          ",\"amount\":" + num(x.amount) + "}";
-                 },
-                 [](const MutationReply& r) {
-                   return "{\"completed\":" + std::string(r.result.completed ? "true" : "false") +
-                          ",\"residual\":" + num(r.result.residual) + "}";
-                 },
-                 [](const Stop&) { return std::string("{}"); },
-                 [](const ProgressionStart& p) { return "{\"time\":" + q(rat(p.time)) + "}"; },
-                 [](const Progress& p) {
-                   return "{\"time\":" + q(rat(p.time)) + ",\"interval\":" + q(rat(p.interval)) +
-                          "}";
-                 },
-                 [](const ProgressReport& r) {
-                   std::string c;
-                   for (const auto& g : r.contacts) {
-                     static constexpr std::string_view parts[] = {"heel", "sole", "toe"};
-                     c += (c.empty() ? "" : ",") + std::string("{\"action\":") +
-                          q(g.action == GeneratedContact::Action::make ? "make" : "release") +
-                          ",\"joint\":" + q(body::name(g.joint)) +
-                          ",\"part\":" + q(parts[static_cast<int>(g.part)]) +
-                          ",\"at\":" + q(rat(g.at)) + "}";
-                   }
-                   return "{\"events\":" + std::to_string(r.events.size()) + ",\"contacts\":[" +
-                          c + "]}";
-                 },
-                 [](const Balance& b) {
-                   return "{\"time\":" + q(rat(b.time)) +
-                          ",\"supports\":" + std::to_string(b.supports.size()) + "}";
-                 },
-                 [](const BalanceReport& r) {
-                   return "{\"adjusted\":" + std::string(r.adjusted ? "true" : "false") +
-                          ",\"shift\":" + vec(r.shift) + "}";
-                 }},
+      Overloaded{
+          [](const BeginCycle& b) {
+            return "{\"time\":" + q(rat(b.time)) + ",\"elapsed\":" + q(rat(b.elapsed)) + "}";
+          },
+          [](const CycleReport& r) {
+            std::string ids;
+            for (const auto& a : r.active) ids += (ids.empty() ? "" : ",") + std::to_string(a.id);
+            return "{\"active\":[" + ids + "],\"shortest_delay\":" +
+                   (r.shortest_delay ? q(rat(*r.shortest_delay)) : std::string("null")) +
+                   ",\"dormant\":" + (r.dormant ? "true" : "false") + "}";
+          },
+          [](const Execute& e) {
+            std::string ids;
+            for (auto i : e.ids) ids += (ids.empty() ? "" : ",") + std::to_string(i);
+            return "{\"ids\":[" + ids + "],\"interval\":" + q(rat(e.interval)) + "}";
+          },
+          [](const ExecuteDone& d) {
+            return "{\"events\":" + std::to_string(d.events.size()) + "}";
+          },
+          [](const Query& x) {
+            static constexpr std::string_view k[] = {"position", "cross",    "resolve", "segment",
+                                                     "rooting",  "relation", "point"};
+            return "{\"kind\":" + q(k[static_cast<int>(x.kind)]) +
+                   ",\"joint\":" + q(body::name(x.joint)) +
+                   ",\"segment\":" + q(body::name(x.segment)) + "}";
+          },
+          [](const QueryReply& r) { return "{\"vector\":" + vec(r.vector) + "}"; },
+          [](const Mutation& x) {
+            static constexpr std::string_view k[] = {"MOVE", "ROTATE", "TWIST", "BEND", "FORBID"};
+            return "{\"primitive\":" + q(k[static_cast<int>(x.kind)]) +
+                   ",\"joint\":" + q(body::name(x.joint)) + ",\"other\":" + q(body::name(x.other)) +
+                   ",\"vector\":" + vec(x.vector) + ",\"amount\":" + num(x.amount) + "}";
+          },
+          [](const MutationReply& r) {
+            return "{\"completed\":" + std::string(r.result.completed ? "true" : "false") +
+                   ",\"residual\":" + num(r.result.residual) + "}";
+          },
+          [](const Stop&) { return std::string("{}"); },
+          [](const ProgressionStart& p) { return "{\"time\":" + q(rat(p.time)) + "}"; },
+          [](const Progress& p) {
+            return "{\"time\":" + q(rat(p.time)) + ",\"interval\":" + q(rat(p.interval)) + "}";
+          },
+          [](const ProgressReport& r) {
+            std::string c;
+            for (const auto& g : r.contacts) {
+              static constexpr std::string_view parts[] = {"heel", "sole", "toe"};
+              c += (c.empty() ? "" : ",") + std::string("{\"action\":") +
+                   q(g.action == GeneratedContact::Action::make ? "make" : "release") +
+                   ",\"joint\":" + q(body::name(g.joint)) +
+                   ",\"part\":" + q(parts[static_cast<int>(g.part)]) + ",\"at\":" + q(rat(g.at)) +
+                   "}";
+            }
+            return "{\"events\":" + std::to_string(r.events.size()) + ",\"contacts\":[" + c + "]}";
+          },
+          [](const Balance& b) {
+            return "{\"time\":" + q(rat(b.time)) +
+                   ",\"supports\":" + std::to_string(b.supports.size()) + "}";
+          },
+          [](const BalanceReport& r) {
+            return "{\"adjusted\":" + std::string(r.adjusted ? "true" : "false") +
+                   ",\"shift\":" + vec(r.shift) + "}";
+          }},
       m);
 }
 

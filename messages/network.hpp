@@ -161,10 +161,9 @@ struct Stop {
   bool operator==(const Stop&) const = default;
 };
 
-using NetworkMessage =
-    std::variant<BeginCycle, CycleReport, Execute, ExecuteDone, Query, QueryReply, Mutation,
-                 MutationReply, Stop, ProgressionStart, Progress, ProgressReport, Balance,
-                 BalanceReport>;
+using NetworkMessage = std::variant<BeginCycle, CycleReport, Execute, ExecuteDone, Query,
+                                    QueryReply, Mutation, MutationReply, Stop, ProgressionStart,
+                                    Progress, ProgressReport, Balance, BalanceReport>;
 
 /// The message's type name, for the record ("BeginCycle", ...).
 std::string_view type_name(const NetworkMessage& m);

@@ -104,7 +104,7 @@ NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
 }
 
 NetworkMessage Monitor::converse(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
-                                NetworkMessage m) {
+                                 NetworkMessage m) {
   router_.send(envelope(to, phase, slot, std::move(m)));
   return serve_until_reply(to);
 }
@@ -149,8 +149,8 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
 }
 
 void Monitor::run_cycle(const Rational& interval, bool frame) {
-  if (hooks_.contacts) hooks_.contacts(*this, time_);        // step 1
-  const auto order = scheduler_(pairs_, db_);                // step 2, second half
+  if (hooks_.contacts) hooks_.contacts(*this, time_);                  // step 1
+  const auto order = scheduler_(pairs_, db_);                          // step 2, second half
   if (hooks_.progression) hooks_.progression(*this, time_, interval);  // step 3
   // Step 4: the pairs in priority order; one conversation (slot) per group.
   std::uint32_t slot = 0;

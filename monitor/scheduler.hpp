@@ -16,7 +16,6 @@ using SupportSource = std::function<std::vector<body::JointName>(const body::Bod
 /// A Scheduler for one Monitor from a policy (its cache is its own: one per figure).
 /// `supports` gives the supporting joints of heuristic 1 (none when empty); the passive contact
 /// points of heuristic 2 come with the contact processing of §5.2 (another branch).
-Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
-                         SupportSource supports = {});
+Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy, SupportSource supports = {});
 
 }  // namespace labansim::monitor

@@ -136,9 +136,9 @@ Result<SimulationResult> simulate(
     SupportSource supports = [ledger](const body::BodyDataBase& d) {
       return ledger->supporting_joints(d);
     };
-    n.monitor = std::make_unique<Monitor>(fig.name, std::move(db.value()), joints, *n.router,
-                                          make_scheduler(policy, supports),
-                                          progression_hooks(ledger));
+    n.monitor =
+        std::make_unique<Monitor>(fig.name, std::move(db.value()), joints, *n.router,
+                                  make_scheduler(policy, supports), progression_hooks(ledger));
     networks.push_back(std::move(n));
   }
 

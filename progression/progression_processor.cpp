@@ -26,9 +26,9 @@ Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
 
 std::string text_of(const messages::Instruction& i) {
   const Rational d = messages::duration_of(i);
-  const std::string dur = d.denominator() == 1 ? std::to_string(d.numerator())
-                                               : std::to_string(d.numerator()) + "/" +
-                                                     std::to_string(d.denominator());
+  const std::string dur =
+      d.denominator() == 1 ? std::to_string(d.numerator())
+                           : std::to_string(d.numerator()) + "/" + std::to_string(d.denominator());
   const char* kinds[] = {"direction", "revolution", "facing", "shape", "null"};
   return std::string(kinds[i.index()]) + " " + dur;
 }
@@ -418,8 +418,8 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   // knee must lie off the line from hip to ankle: the thigh first swings a little forward).
   const Vec3 left_axis = port.cross(body::SegmentName::whole_body)[1];
   for (auto& [a, f] : feet_) {
-    const body::JointName knee = a == JointName::left_ankle ? JointName::left_knee
-                                                             : JointName::right_knee;
+    const body::JointName knee =
+        a == JointName::left_ankle ? JointName::left_knee : JointName::right_knee;
     port.rotate(knee, left_axis, -0.15, f.leg.hip);  // the thigh a little forward
     port.bend(knee, a, 0.1, std::nullopt);
   }
@@ -572,8 +572,8 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   if (flight_ && flight_->lift <= t) {
     const double tau = std::max(0.0, seconds(t1 - flight_->lift));
     const double flight = seconds(flight_->land - flight_->lift);
-    const double z = flight_->z0 + 0.5 * options_.gravity * std::min(tau, flight) *
-                                       std::max(0.0, flight - tau);
+    const double z =
+        flight_->z0 + 0.5 * options_.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
     settle(t1, flight_->c, JointName::center_hip, z, port);
   } else if (active_) {
     const auto& a = *active_;

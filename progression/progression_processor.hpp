@@ -63,11 +63,11 @@ class ProgressionProcessor {
   struct Foot {
     Leg leg;
     bool planted = true;
-    Vec3 spot{0.0};       // ankle position while planted
-    Mat3 frame{1.0};      // foot frame while planted
+    Vec3 spot{0.0};        // ankle position while planted
+    Mat3 frame{1.0};       // foot frame while planted
     Mat3 flat_local{1.0};  // the flat foot's frame in the stance
-    double lateral = 0;   // its offset from the centre of gravity along the stance's left
-    Vec3 toe{0.0};        // the toe sphere's centre from the ankle, in the flat foot's frame
+    double lateral = 0;    // its offset from the centre of gravity along the stance's left
+    Vec3 toe{0.0};         // the toe sphere's centre from the ankle, in the flat foot's frame
   };
   struct Active {  // the interpretation of the active support sign
     std::size_t sign = 0;
@@ -124,7 +124,7 @@ class ProgressionProcessor {
   std::optional<Flight> flight_;
   std::map<body::JointName, SwingState> swinging_;
   std::vector<bool> swing_begun_;
-  std::vector<bool> issued_;  // generated contacts already issued
+  std::vector<bool> issued_;            // generated contacts already issued
   std::optional<std::size_t> turning_;  // index into whole_body_
   double turn_angle_ = 0;
   Rational now_{0};

@@ -102,7 +102,8 @@ std::vector<SupportJoint> register_sequence(const messages::ProgressionStream& s
   r.joint = joint;
   r.begin = start;
   for (std::size_t k = 0; k <= mine.size(); ++k) {
-    r.prepare = k < mine.size() ? instructions_of(mine[k]->action) : std::vector<messages::Instruction>{};
+    r.prepare =
+        k < mine.size() ? instructions_of(mine[k]->action) : std::vector<messages::Instruction>{};
     r.onset = k < mine.size() ? mine[k]->start : r.begin + duration_of(r.present);
     // §6: "the prepare instructions are the next set with starting time onset not equal to
     // begin" (an instruction at the same start joins the present).

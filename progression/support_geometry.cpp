@@ -10,7 +10,7 @@ using body::SegmentName;
 
 Leg leg_of(JointName ankle) {
   if (ankle == JointName::right_ankle) {
-    return {JointName::right_ankle,  JointName::right_hip,   JointName::right_knee,
+    return {JointName::right_ankle,       JointName::right_hip,    JointName::right_knee,
             JointName::right_end_of_foot, SegmentName::right_foot, SegmentName::right_thigh,
             SegmentName::right_shank};
   }
@@ -89,9 +89,8 @@ double leg_residual(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, c
 
 std::vector<Vec3> convex_hull(std::vector<Vec3> pts) {
   for (auto& p : pts) p = flat(p);
-  std::sort(pts.begin(), pts.end(), [](const Vec3& a, const Vec3& b) {
-    return a.x < b.x || (a.x == b.x && a.y < b.y);
-  });
+  std::sort(pts.begin(), pts.end(),
+            [](const Vec3& a, const Vec3& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   pts.erase(std::unique(pts.begin(), pts.end(),
                         [](const Vec3& a, const Vec3& b) { return glm::length(a - b) < 1e-12; }),
             pts.end());

@@ -61,7 +61,8 @@ TEST(ProgressionProcessor, AQuarterTurnClockwiseEndsFacingTheRoomsRight) {
   const auto& f = r.figures[0];
   const auto& end = f.poses.back();
   // The pelvis's forward (its cross's X) ends along -Y.
-  const body::Mat3& pelvis = end.crosses[static_cast<std::size_t>(body::index(body::SegmentName::pelvis))];
+  const body::Mat3& pelvis =
+      end.crosses[static_cast<std::size_t>(body::index(body::SegmentName::pelvis))];
   const double yaw = std::atan2(pelvis[0].y, pelvis[0].x) / body::kDegree;
   EXPECT_NEAR(yaw, -90.0, 1.0);
   // The feet swivel on the spot: each ankle stays within its foot's length of where it stood.

@@ -91,7 +91,8 @@ TEST(Walk, NoSupportingFootMovesOnTheFloor) {
       }
       if (!before) continue;  // it has just landed
       ++compared;
-      EXPECT_LT(nearest, 1e-3) << body::name(s.joint) << " at " << testing::to_double(poses[k].time);
+      EXPECT_LT(nearest, 1e-3) << body::name(s.joint) << " at "
+                               << testing::to_double(poses[k].time);
     }
   }
   EXPECT_GT(compared, 100u);
