@@ -94,14 +94,12 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
       }
     }
     // §6.1: the contacts the progression processor generated, made and broken.
-    for (const auto& [time, text] : fig.contact_notes) {
-      const bool made = text.rfind("made ", 0) == 0;
-      const std::string rest = text.substr(made ? 5 : 7);
-      const auto dash = rest.find(" - ");
-      out.push_back({time, fig.name,
+    for (const auto& c : fig.contact_notes) {
+      static constexpr const char* kParts[] = {"heel", "sole", "toe"};
+      out.push_back({c.at, fig.name,
                      exporters::ContactEvent{
-                         rest.substr(0, dash),
-                         dash == std::string::npos ? "floor" : rest.substr(dash + 3), made}});
+                         std::string(body::name(c.joint)) + ":" + kParts[static_cast<int>(c.part)],
+                         "floor", c.action == messages::GeneratedContact::Action::make}});
     }
   }
   std::stable_sort(out.begin(), out.end(),

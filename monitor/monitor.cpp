@@ -113,10 +113,6 @@ void Monitor::converse_stop(messages::ActorId to) {
   router_.send(envelope(to, 6, 0, messages::Stop{}));
 }
 
-void Monitor::note_contact(const Rational& time, std::string text) {
-  contact_notes_.emplace_back(time, std::move(text));
-}
-
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
   for (const auto& e : events) events_.push_back({time, e});
 }

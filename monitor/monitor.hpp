@@ -94,11 +94,9 @@ class Monitor {
                    const messages::Rational& time) {
     note(events, time);
   }
-  /// Notes a report line (a contact made or broken) at `time`.
-  void note_contact(const messages::Rational& time, std::string text);
-  const std::vector<std::pair<messages::Rational, std::string>>& contact_notes() const {
-    return contact_notes_;
-  }
+  /// Notes a support contact made or broken (for the report).
+  void note_contact(const messages::GeneratedContact& c) { contact_notes_.push_back(c); }
+  const std::vector<messages::GeneratedContact>& contact_notes() const { return contact_notes_; }
   const std::vector<PoseRecord>& poses() const { return poses_; }
   const std::vector<TimedEvent>& events() const { return events_; }
   std::uint64_t cycles() const { return cycle_; }
@@ -123,7 +121,7 @@ class Monitor {
   std::vector<messages::ActivePair> pairs_;
   std::vector<PoseRecord> poses_;
   std::vector<TimedEvent> events_;
-  std::vector<std::pair<messages::Rational, std::string>> contact_notes_;
+  std::vector<messages::GeneratedContact> contact_notes_;
 };
 
 }  // namespace labansim::monitor

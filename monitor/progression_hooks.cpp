@@ -13,13 +13,7 @@ void assimilate(Monitor& m, SupportLedger& ledger, const messages::ProgressRepor
 
 // Contacts made or broken by `time` go into the report.
 void update(Monitor& m, SupportLedger& ledger, const Rational& time) {
-  static constexpr const char* kParts[] = {"heel", "sole", "toe"};
-  for (const auto& c : ledger.update(time)) {
-    const bool made = c.action == messages::GeneratedContact::Action::make;
-    m.note_contact(c.at, std::string(made ? "made " : "broken ") +
-                             std::string(body::name(c.joint)) + ":" +
-                             kParts[static_cast<int>(c.part)] + " - floor");
-  }
+  for (const auto& c : ledger.update(time)) m.note_contact(c);
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ struct FigureResult {
   std::vector<PoseRecord> poses;
   std::vector<TimedEvent> events;
   /// Contacts made and broken (the support ledger's), with their times.
-  std::vector<std::pair<messages::Rational, std::string>> contact_notes;
+  std::vector<messages::GeneratedContact> contact_notes;
   std::vector<actors::RecordEntry> record;
   std::uint64_t messages = 0;
 };
