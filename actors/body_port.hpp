@@ -39,6 +39,8 @@ class BodyPort {
     auto frame = resolve(r);
     return {std::move(frame), position(j)};
   }
+  /// Room position of a point given in a segment's cross (body::BodyDataBase::point_on).
+  virtual body::Vec3 point_on(body::SegmentName s, const body::Vec3& local) = 0;
 
   virtual body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                                      body::JointName fixed_end) = 0;
@@ -51,6 +53,8 @@ class BodyPort {
   /// §5.2.2 step 1: the other virtual contact point of a contact block, from the monitor's
   /// contact processing.
   virtual messages::ContactPoint contact_point(const messages::ContactQuery& q) = 0;
+  /// §3.2: sets a joint's forbidden register (unit room directions; empty: free).
+  virtual void forbid(body::JointName joint, std::vector<body::Vec3> directions) = 0;
 };
 
 /// A BodyPort that calls a data base directly.
@@ -68,6 +72,9 @@ class DirectBodyPort final : public BodyPort {
   body::BodyDataBase::Relation relation(body::SegmentName s) override {
     return db_.relation_of(db_.pose(), s);
   }
+  body::Vec3 point_on(body::SegmentName s, const body::Vec3& local) override {
+    return db_.point_on(s, local);
+  }
   body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                              body::JointName fixed_end) override {
     return body::move(db_, joint, target, fixed_end);
@@ -83,6 +90,9 @@ class DirectBodyPort final : public BodyPort {
   body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint, double fraction,
                              std::optional<body::Vec3> toward) override {
     return body::bend(db_, joint, distal_joint, fraction, toward);
+  }
+  void forbid(body::JointName joint, std::vector<body::Vec3> directions) override {
+    db_.set_forbidden(joint, std::move(directions));
   }
 
   /// No monitor here: the answer comes from `contacts` (a test sets it); without it the other

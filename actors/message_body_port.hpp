@@ -32,6 +32,7 @@ class MessageBodyPort final : public BodyPort {
   body::BodyDataBase::Relation relation(body::SegmentName s) override;
   std::pair<std::optional<body::Frame>, body::Vec3> resolve_with_position(
       const body::Reference& r, body::JointName j) override;
+  body::Vec3 point_on(body::SegmentName s, const body::Vec3& local) override;
   body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
                              body::JointName fixed_end) override;
   body::PrimitiveResult rotate(body::JointName joint, const body::Vec3& axis, double angle,
@@ -41,6 +42,7 @@ class MessageBodyPort final : public BodyPort {
   body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint, double fraction,
                              std::optional<body::Vec3> toward) override;
   messages::ContactPoint contact_point(const messages::ContactQuery& q) override;
+  void forbid(body::JointName joint, std::vector<body::Vec3> directions) override;
 
  private:
   /// Sends `m` and waits for the reply (valid until the next call).

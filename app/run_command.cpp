@@ -115,6 +115,15 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
       ce.distance = c.distance;
       out.push_back({c.time, fig.name, ce});
     }
+    // §6.1: the contacts the progression processor generated, made and broken.
+    for (const auto& c : fig.contact_notes) {
+      static constexpr const char* kParts[] = {"heel", "sole", "toe"};
+      exporters::ContactEvent ce;
+      ce.point = std::string(body::name(c.joint)) + ":" + kParts[static_cast<int>(c.part)];
+      ce.with = "floor";
+      ce.made = c.action == messages::GeneratedContact::Action::make;
+      out.push_back({c.at, fig.name, ce});
+    }
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const auto& a, const auto& b) { return a.time < b.time; });
@@ -122,8 +131,9 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
 }
 
 std::string actor_name(messages::ActorId id) {
-  return id == messages::kMonitor ? std::string("monitor")
-                                  : std::string(body::name(body::joint_at(id - 1)));
+  if (id == messages::kMonitor) return "monitor";
+  if (id == messages::kProgression) return "progression";
+  return std::string(body::name(body::joint_at(id - 1)));
 }
 
 // The routers' records, figure by figure within each cycle: every send, and its receipt as

@@ -29,10 +29,11 @@ std::string q(std::string_view s) { return "\"" + std::string(s) + "\""; }
 
 std::string_view type_name(const NetworkMessage& m) {
   static constexpr std::string_view names[] = {
-      "BeginCycle",   "CycleReport",     "Execute",        "ExecuteDone",
-      "Query",        "QueryReply",      "Mutation",       "MutationReply",
-      "Stop",         "AttachContact",   "ContactAck",     "ContactQuery",
-      "ContactPoint", "ContactProgress", "AchieveContacts"};
+      "BeginCycle",   "CycleReport",     "Execute",         "ExecuteDone",
+      "Query",        "QueryReply",      "Mutation",        "MutationReply",
+      "Stop",         "AttachContact",   "ContactAck",      "ContactQuery",
+      "ContactPoint", "ContactProgress", "AchieveContacts", "ProgressionStart",
+      "Progress",     "ProgressReport",  "Balance",         "BalanceReport"};
   return names[m.index()];
 }
 
@@ -64,14 +65,15 @@ std::string payload_json(const NetworkMessage& m) {
                                                      "segment",
                                                      "rooting",
                                                      "relation",
-                                                     "resolve_with_position"};
+                                                     "resolve_with_position",
+                                                     "point"};
             return "{\"kind\":" + q(k[static_cast<int>(x.kind)]) +
                    ",\"joint\":" + q(body::name(x.joint)) +
                    ",\"segment\":" + q(body::name(x.segment)) + "}";
           },
           [](const QueryReply& r) { return "{\"vector\":" + vec(r.vector) + "}"; },
           [](const Mutation& x) {
-            static constexpr std::string_view k[] = {"MOVE", "ROTATE", "TWIST", "BEND"};
+            static constexpr std::string_view k[] = {"MOVE", "ROTATE", "TWIST", "BEND", "FORBID"};
             return "{\"primitive\":" + q(k[static_cast<int>(x.kind)]) +
                    ",\"joint\":" + q(body::name(x.joint)) + ",\"other\":" + q(body::name(x.other)) +
                    ",\"vector\":" + vec(x.vector) + ",\"amount\":" + num(x.amount) + "}";
@@ -105,7 +107,31 @@ std::string payload_json(const NetworkMessage& m) {
                    ",\"influence\":" + num(c.influence) +
                    ",\"displacement\":" + vec(c.displacement) + "}";
           },
-          [](const AchieveContacts& a) { return "{\"interval\":" + q(rat(a.interval)) + "}"; }},
+          [](const AchieveContacts& a) { return "{\"interval\":" + q(rat(a.interval)) + "}"; },
+          [](const ProgressionStart& p) { return "{\"time\":" + q(rat(p.time)) + "}"; },
+          [](const Progress& p) {
+            return "{\"time\":" + q(rat(p.time)) + ",\"interval\":" + q(rat(p.interval)) + "}";
+          },
+          [](const ProgressReport& r) {
+            std::string c;
+            for (const auto& g : r.contacts) {
+              static constexpr std::string_view parts[] = {"heel", "sole", "toe"};
+              c += (c.empty() ? "" : ",") + std::string("{\"action\":") +
+                   q(g.action == GeneratedContact::Action::make ? "make" : "release") +
+                   ",\"joint\":" + q(body::name(g.joint)) +
+                   ",\"part\":" + q(parts[static_cast<int>(g.part)]) + ",\"at\":" + q(rat(g.at)) +
+                   "}";
+            }
+            return "{\"events\":" + std::to_string(r.events.size()) + ",\"contacts\":[" + c + "]}";
+          },
+          [](const Balance& b) {
+            return "{\"time\":" + q(rat(b.time)) +
+                   ",\"supports\":" + std::to_string(b.supports.size()) + "}";
+          },
+          [](const BalanceReport& r) {
+            return "{\"adjusted\":" + std::string(r.adjusted ? "true" : "false") +
+                   ",\"shift\":" + vec(r.shift) + "}";
+          }},
       m);
 }
 

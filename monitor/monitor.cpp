@@ -56,6 +56,9 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
         r.frame = body::resolve(*q->reference, db_);
         r.vector = db_.position(q->joint);
         break;
+      case Q::point:
+        r.vector = db_.point_on(q->segment, q->local);
+        break;
     }
     r.root = db_.rooting().root();
     return r;
@@ -75,6 +78,9 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
       break;
     case M::bend:
       r.result = body::bend(db_, m.joint, m.other, m.amount, m.toward);
+      break;
+    case M::forbid:
+      db_.set_forbidden(m.joint, m.directions);
       break;
   }
   r.root = db_.rooting().root();
@@ -111,6 +117,16 @@ messages::NetworkMessage Monitor::converse(body::JointName processor, std::uint8
   return serve_until_reply(id);
 }
 
+NetworkMessage Monitor::converse(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
+                                 NetworkMessage m) {
+  router_.send(envelope(to, phase, slot, std::move(m)));
+  return serve_until_reply(to);
+}
+
+void Monitor::converse_stop(messages::ActorId to) {
+  router_.send(envelope(to, 6, 0, messages::Stop{}));
+}
+
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
   for (const auto& e : events) events_.push_back({time, e});
 }
@@ -135,14 +151,18 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
     if (!report.dormant) still_live.push_back(j);
   }
   live_ = std::move(still_live);
+  if (hooks_.begin) {
+    const auto d = hooks_.begin(*this, time, elapsed);
+    if (d && (!shortest || *d < *shortest)) shortest = d;
+  }
   return shortest;
 }
 
 void Monitor::run_cycle(const Rational& interval, bool frame) {
-  slot_ = 1000;                                              // step 1's conversations
-  if (hooks_.contacts) hooks_.contacts(*this, time_);        // step 1
-  const auto order = scheduler_(pairs_, db_);                // step 2, second half
-  if (hooks_.progression) hooks_.progression(*this, time_);  // step 3
+  slot_ = 1000;                                                        // step 1's conversations
+  if (hooks_.contacts) hooks_.contacts(*this, time_);                  // step 1
+  const auto order = scheduler_(pairs_, db_);                          // step 2, second half
+  if (hooks_.progression) hooks_.progression(*this, time_, interval);  // step 3
   // Step 4: the pairs in priority order; one conversation (slot) per group.
   std::uint32_t slot = 0;
   for (const auto& group : order) {
@@ -159,9 +179,14 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
   }
   slot_ = 2000;
   if (contacts_ != nullptr) contacts_->after_execute(*this, time_, interval);
-  if (hooks_.balance) hooks_.balance(*this, time_);  // step 5
+  if (hooks_.balance) hooks_.balance(*this, time_, interval);  // step 5
   // Step 6: final positions for the graphic processor.
   if (frame) record_pose(time_ + interval);
+}
+
+void Monitor::start(const Rational& time) {
+  time_ = time;
+  if (hooks_.start) hooks_.start(*this, time);
 }
 
 PoseRecord pose_of(const body::BodyDataBase& db, const Rational& time) {
@@ -178,6 +203,10 @@ PoseRecord pose_of(const body::BodyDataBase& db, const Rational& time) {
 
 void Monitor::record_pose(const Rational& time) {
   PoseRecord p = pose_of(db_, time);
+  // The supports the progression processor generated (its support ledger), then those of the
+  // score's own support contact signs (§5.2 contact blocks).
+  if (hooks_.supports) p.supports = hooks_.supports(*this, time);
+  if (hooks_.support_points) p.support_points = hooks_.support_points(*this);
   if (contacts_ != nullptr) {
     p.contacts = contacts_->active_contacts();
     for (const auto& sp : contacts_->supports()) p.supports.emplace_back(body::name(sp.joint));
@@ -189,6 +218,7 @@ void Monitor::stop() {
   for (int i = 0; i < body::kBodyJointCount; ++i) {
     router_.send(envelope(messages::processor_actor(body::joint_at(i)), 6, 0, messages::Stop{}));
   }
+  if (hooks_.stop) hooks_.stop(*this);
 }
 
 }  // namespace labansim::monitor

@@ -22,11 +22,25 @@ using Scheduler = std::function<std::vector<std::vector<std::uint32_t>>(
 
 class Monitor;
 class ContactProcessor;
-/// Steps 1, 3 and 5 of the cycle.
+/// Steps 1, 3 and 5 of the cycle, and what the progression processor adds around them
+/// (monitor/progression_hooks.hpp fills them).
 struct CycleHooks {
+  /// Before the first frame is recorded.
+  std::function<void(Monitor&, const messages::Rational& time)> start;
+  /// Step 2, after the joint processors: further processors' shortest delay.
+  std::function<std::optional<messages::Rational>(Monitor&, const messages::Rational& time,
+                                                  const messages::Rational& elapsed)>
+      begin;
   std::function<void(Monitor&, const messages::Rational& time)> contacts;
-  std::function<void(Monitor&, const messages::Rational& time)> progression;
-  std::function<void(Monitor&, const messages::Rational& time)> balance;
+  std::function<void(Monitor&, const messages::Rational& time, const messages::Rational& interval)>
+      progression;
+  std::function<void(Monitor&, const messages::Rational& time, const messages::Rational& interval)>
+      balance;
+  /// The supports to record with a pose (names), then their points.
+  std::function<std::vector<std::string>(Monitor&, const messages::Rational& time)> supports;
+  std::function<std::vector<messages::SupportPoint>(Monitor&)> support_points;
+  /// At the end: tell further processors to stop.
+  std::function<void(Monitor&)> stop;
 };
 
 /// The figure as step 6 leaves it at an output frame.
@@ -35,10 +49,12 @@ struct PoseRecord {
   std::array<body::Vec3, body::kJointCount> joints{};
   std::array<body::Mat3, body::kBodySegmentCount> crosses{};
   std::vector<body::Collision> collisions;
-  /// §5.2 the contacts in force ("place - place") and the support points, when contact
-  /// processing runs.
+  /// §5.2 the contacts in force ("place - place"), when contact processing runs.
   std::vector<std::string> contacts;
+  /// What the figure stands on: the progression processor's supports (monitor/support_ledger.hpp
+  /// names), then the score's support contacts; and the ledger's support points.
   std::vector<std::string> supports;
+  std::vector<messages::SupportPoint> support_points;
 };
 
 /// Step 6: the figure as the data base holds it at `time`, collisions checked.
@@ -66,15 +82,32 @@ class Monitor {
   /// Steps 1 and 3-6 with the interval agreed by the clock (step 1's contacts run before the
   /// pairs are ordered). `frame` asks step 6 to record the pose at time + interval.
   void run_cycle(const messages::Rational& interval, bool frame);
+  /// Before the first frame: the hooks' start (the progression processor's stance).
+  void start(const messages::Rational& time);
   /// Records the pose now (the initial frame).
   void record_pose(const messages::Rational& time);
   /// Tells every processor to stop.
   void stop();
 
   bool dormant() const { return live_.empty(); }
+  /// One conversation with a processor: sends `m` and serves its queries and mutations until
+  /// its reply arrives (for the hooks' conversations with the progression processor).
+  messages::NetworkMessage converse(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
+                                    messages::NetworkMessage m);
+  /// Sends Stop to a processor (no reply).
+  void converse_stop(messages::ActorId to);
+  /// Notes events for the report at `time`.
+  void note_events(const std::vector<messages::InstructionEvent>& events,
+                   const messages::Rational& time) {
+    note(events, time);
+  }
+  /// Notes a support contact made or broken (for the report).
+  void note_contact(const messages::GeneratedContact& c) { contact_notes_.push_back(c); }
+  const std::vector<messages::GeneratedContact>& contact_notes() const { return contact_notes_; }
   const std::vector<PoseRecord>& poses() const { return poses_; }
   const std::vector<TimedEvent>& events() const { return events_; }
   std::uint64_t cycles() const { return cycle_; }
+  const messages::Rational& time() const { return time_; }
 
   /// §5.2: the figure's contact processing; its step 1 runs through `hooks.contacts`, its
   /// messages (ContactQuery) are answered here, its contacts with other figures after step 4.
@@ -110,6 +143,7 @@ class Monitor {
   std::vector<messages::ActivePair> pairs_;
   std::vector<PoseRecord> poses_;
   std::vector<TimedEvent> events_;
+  std::vector<messages::GeneratedContact> contact_notes_;
 };
 
 }  // namespace labansim::monitor

@@ -6,7 +6,9 @@
 #include "actors/joint_processor.hpp"
 #include "actors/runtime.hpp"
 #include "body/body_file.hpp"
+#include "monitor/progression_hooks.hpp"
 #include "monitor/scheduler.hpp"
+#include "progression/progression_processor.hpp"
 
 namespace labansim::monitor {
 
@@ -119,6 +121,7 @@ Result<SimulationResult> simulate(
   struct Network {
     std::unique_ptr<actors::Router> router;
     std::vector<std::unique_ptr<actors::JointProcessor>> processors;
+    std::unique_ptr<progression::ProgressionProcessor> progression;
     std::unique_ptr<Monitor> monitor;
     std::unique_ptr<ContactProcessor> contacts;
   };
@@ -156,12 +159,12 @@ Result<SimulationResult> simulate(
         pose.crosses[static_cast<std::size_t>(i)] = bodies[f].cross(body::segment_at(i));
       room->set_pose(f, pose);
     }
-    FigureResult fr{fig.name, body::BodyDataBase::standard(), {}, {}, {}, 0, {}};
+    FigureResult fr{fig.name, body::BodyDataBase::standard(), {}, {}, {}, {}, 0, {}};
     fr.standard = db.value();
     result.figures.push_back(std::move(fr));
     Network n;
     // A network's fibers all run on one thread (run_fiber_groups): its router needs no lock.
-    n.router = std::make_unique<actors::Router>(1 + body::kBodyJointCount, options.record,
+    n.router = std::make_unique<actors::Router>(messages::kActorCount, options.record,
                                                 /*concurrent=*/false);
     std::vector<body::JointName> joints;
     for (int i = 0; i < body::kBodyJointCount; ++i) {
@@ -173,19 +176,31 @@ Result<SimulationResult> simulate(
       n.processors.push_back(std::make_unique<actors::JointProcessor>(j, *stream, make_engine()));
       joints.push_back(j);
     }
+    progression::ProgressionOptions popt;
+    popt.seconds_per_unit = result.seconds_per_unit;
+    n.progression = std::make_unique<progression::ProgressionProcessor>(fig.progression, popt);
+    auto ledger = std::make_shared<SupportLedger>();
     // §5.2.1 "the single simulation interval prior to the contact": one frame step (docs).
     n.contacts = std::make_unique<ContactProcessor>(f, blocks, room, frame_step, end);
     ContactProcessor* cp = n.contacts.get();
-    CycleHooks hooks;
+    CycleHooks hooks = progression_hooks(ledger);
     hooks.contacts = [cp](Monitor& m, const Rational& time) { cp->step(m, time); };
-    auto context = [cp] {
+    // §5.1 heuristics 1 and 2: the supports of the progression processor's ledger and of the
+    // score's support contacts, and the passive contact points. The ledger reads the pose.
+    auto data_base = std::make_shared<const body::BodyDataBase*>(nullptr);
+    auto context = [cp, ledger, data_base] {
       ContactContext c;
       for (const auto& s : cp->supports()) c.supporting_joints.set(body::index(s.joint));
+      if (*data_base != nullptr) {
+        for (auto j : ledger->supporting_joints(**data_base))
+          c.supporting_joints.set(body::index(j));
+      }
       for (auto j : cp->passive_points()) c.passive_contact_points.set(body::index(j));
       return c;
     };
     n.monitor = std::make_unique<Monitor>(fig.name, std::move(db.value()), joints, *n.router,
                                           make_scheduler(policy, context), hooks);
+    *data_base = &n.monitor->data_base();
     n.monitor->set_contact_processor(cp);
     networks.push_back(std::move(n));
   }
@@ -202,10 +217,14 @@ Result<SimulationResult> simulate(
       actors::Router* router = n.router.get();
       group.push_back([proc, router] { proc->run(*router); });
     }
+    progression::ProgressionProcessor* prog = n.progression.get();
+    actors::Router* prog_router = n.router.get();
+    group.push_back([prog, prog_router] { prog->run(*prog_router); });
     Monitor* m = n.monitor.get();
     ContactProcessor* cp = n.contacts.get();
     group.push_back([m, cp, &clock, &options, &end_times, &cycles, f] {
       Rational time(0), elapsed(0);
+      m->start(time);
       m->record_pose(time);
       for (std::uint64_t c = 0; options.max_cycles == 0 || c < options.max_cycles; ++c) {
         auto proposal = m->begin_cycle(time, elapsed);
@@ -230,6 +249,7 @@ Result<SimulationResult> simulate(
     FigureResult& fr = result.figures[f];
     fr.poses = networks[f].monitor->poses();
     fr.events = networks[f].monitor->events();
+    fr.contact_notes = networks[f].monitor->contact_notes();
     fr.record = networks[f].router->take_record();
     fr.messages = networks[f].router->message_count();
     fr.contacts = networks[f].contacts->records();

@@ -40,6 +40,8 @@ struct FigureResult {
   body::BodyDataBase standard;
   std::vector<PoseRecord> poses;
   std::vector<TimedEvent> events;
+  /// Contacts made and broken (the support ledger's), with their times.
+  std::vector<messages::GeneratedContact> contact_notes;
   /// The routing point's record (formatted by `record.entries()`).
   actors::Record record;
   std::uint64_t messages = 0;

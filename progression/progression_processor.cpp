@@ -1,0 +1,360 @@
+#include "progression/progression_processor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "actors/message_body_port.hpp"
+
+namespace labansim::progression {
+
+using body::JointName;
+using messages::Rational;
+
+namespace {
+
+const Rational kZero(0);
+constexpr JointName kAnkles[] = {JointName::left_ankle, JointName::right_ankle};
+
+double to_double(const Rational& r) {
+  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
+}
+Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+
+std::string text_of(const messages::Instruction& i) {
+  const Rational d = messages::duration_of(i);
+  const std::string dur =
+      d.denominator() == 1 ? std::to_string(d.numerator())
+                           : std::to_string(d.numerator()) + "/" + std::to_string(d.denominator());
+  const char* kinds[] = {"direction", "revolution", "facing", "shape", "null"};
+  return std::string(kinds[i.index()]) + " " + dur;
+}
+
+JointName agent_joint(const messages::Agent& a) {
+  const auto* j = std::get_if<JointName>(&a);
+  return j ? *j : JointName::center_of_gravity;
+}
+
+}  // namespace
+
+ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
+                                           ProgressionOptions options)
+    : stream_(stream), options_(options) {
+  plan_ = plan_progression(stream_, {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
+  registers_.interpreted = plan_.signs;
+  for (const auto& pi : stream_.instructions) {
+    actions_.push_back(messages::Stream{{pi.action}});
+    starts_.push_back(pi.start);
+  }
+  for (std::size_t i = 0; i < actions_.size(); ++i) {
+    counters_.push_back(std::make_unique<actors::ProgramCounters>(actions_[i]));
+    opened_.push_back(false);
+  }
+  // The direction signs in plan order, and the whole body's instructions with their starts.
+  for (const auto& sg : plan_.signs) {
+    const messages::DirectionSign* found = nullptr;
+    for (const auto& pi : stream_.instructions) {
+      if (agent_joint(pi.agent) != sg.joint || pi.action.substreams.empty()) continue;
+      Rational t = pi.start;
+      for (const auto& i : pi.action.substreams.front().instructions) {
+        if (t == sg.start && std::holds_alternative<messages::DirectionSign>(i))
+          found = &std::get<messages::DirectionSign>(i);
+        t += messages::duration_of(i);
+      }
+    }
+    signs_.push_back(found);
+  }
+  for (const auto& pi : stream_.instructions) {
+    if (!std::holds_alternative<messages::WholeBody>(pi.agent) || pi.action.substreams.empty())
+      continue;
+    Rational t = pi.start;
+    for (const auto& i : pi.action.substreams.front().instructions) {
+      whole_body_.push_back({&i, t});
+      t += messages::duration_of(i);
+    }
+  }
+}
+
+double ProgressionProcessor::seconds(const Rational& r) const {
+  return to_double(r * options_.seconds_per_unit);
+}
+
+void ProgressionProcessor::measure(actors::BodyPort& port) {
+  if (measured_) return;
+  measured_ = true;
+  const Leg left = leg_of(JointName::left_ankle);
+  leg_length_ = port.position(left.hip).z;
+  reach_ = port.segment(left.thigh).distance + port.segment(left.shank).distance;
+  step_length_ = options_.step_fraction * leg_length_;
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  const Vec3 cog = port.position(JointName::center_of_gravity);
+  for (JointName a : kAnkles) {
+    Foot f;
+    f.leg = leg_of(a);
+    f.spot = port.position(a);
+    f.frame = port.cross(f.leg.foot);
+    f.flat_local = glm::transpose(stance) * f.frame;
+    f.lateral = glm::dot(f.spot - cog, stance[1]);
+    f.toe = glm::transpose(f.frame) * (toe_pivot(port, f.leg.foot) - f.spot);
+    feet_[a] = f;
+  }
+}
+
+Vec3 ProgressionProcessor::displacement_of(const messages::DirectionSign& d,
+                                           actors::BodyPort& port) const {
+  // §2.4: "moved forward from its present location by a fixed amount depending on the step
+  // length"; the direction is read in the stance (the whole body's cross of axes).
+  const messages::CoordinateTriple* t = std::get_if<messages::CoordinateTriple>(&d.direction);
+  double factor = 1;
+  if (!t) {
+    const auto& m = std::get<messages::ModifiedCoordinateTriple>(d.direction);
+    if (m.head) t = &*m.head;
+    for (const auto& mod : m.tail) {
+      const auto* b = std::get_if<messages::BendStretch>(&mod);
+      if (!b) continue;
+      const double deg = to_double(b->kind.degree);
+      const bool shorter = b->kind.kind == messages::BendStretchKind::bend ||
+                           b->kind.kind == messages::BendStretchKind::fold;
+      factor *= shorter ? 1 - deg / 2 : 1 + deg / 2;  // chosen: a full bend halves the step
+    }
+  }
+  if (!t) return Vec3(0.0);
+  Vec3 local(0.0);
+  if (t->sagittal == messages::Sagittal::forward) local.x = 1;
+  if (t->sagittal == messages::Sagittal::backward) local.x = -1;
+  if (t->horizontal == messages::Horizontal::left) local.y = 1;
+  if (t->horizontal == messages::Horizontal::right) local.y = -1;
+  if (glm::length(local) < 1e-12) return Vec3(0.0);
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  return flat(stance * glm::normalize(local)) * (step_length_ * factor);
+}
+
+const messages::DirectionSign* ProgressionProcessor::sign_at(std::size_t k) const {
+  return k < signs_.size() ? signs_[k] : nullptr;
+}
+
+std::vector<messages::GeneratedContact> ProgressionProcessor::due_contacts(const Rational& t) {
+  // §6.1 "generates contact instructions for the monitor in advance": each at the start of
+  // the last support sign that begins before it (so §2.4's two contacts for the right foot go
+  // out at time 0, with the first instruction).
+  if (issued_.size() != plan_.contacts.size()) issued_.assign(plan_.contacts.size(), false);
+  std::vector<messages::GeneratedContact> out;
+  for (std::size_t i = 0; i < plan_.contacts.size(); ++i) {
+    const auto& c = plan_.contacts[i];
+    Rational issue(0);
+    for (const auto& sg : plan_.signs) {
+      if (sg.start < c.at) issue = sg.start;
+    }
+    if (!issued_[i] && issue <= t) {
+      issued_[i] = true;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+messages::ProgressReport ProgressionProcessor::start(const messages::ProgressionStart& s,
+                                                     actors::BodyPort& port) {
+  measure(port);
+  now_ = s.time;
+  messages::ProgressReport report;
+  free_feet(port);
+  // Chosen: the figure stands with soft knees: each knee flexed by a tenth of its range and
+  // the body lowered until hip and ankle are a supporting leg's distance apart, so that the
+  // two-segment MOVE of the legs (which keeps the knee nearest where it was) bends them
+  // forward, in their hinge plane, and never from the straight leg's degenerate circle (the
+  // knee must lie off the line from hip to ankle: the thigh first swings a little forward).
+  const Vec3 left_axis = port.cross(body::SegmentName::whole_body)[1];
+  for (auto& [a, f] : feet_) {
+    const body::JointName knee =
+        a == JointName::left_ankle ? JointName::left_knee : JointName::right_knee;
+    port.rotate(knee, left_axis, -0.15, f.leg.hip);  // the thigh a little forward
+    port.bend(knee, a, 0.1, std::nullopt);
+  }
+  {
+    const Foot& f = feet_.begin()->second;
+    const double drop = port.position(f.leg.hip).z - f.spot.z - options_.support_reach * reach_;
+    const Vec3 cog = port.position(JointName::center_of_gravity);
+    port.move(JointName::center_of_gravity, cog - Vec3(0, 0, std::max(0.0, drop)),
+              JointName::center_of_gravity);
+    for (auto& [a, g] : feet_) place_leg(port, g.leg, g.spot, g.frame);
+  }
+  // The figure stands on every foot at the start.
+  for (JointName a : kAnkles) {
+    report.contacts.push_back(
+        {messages::GeneratedContact::Action::make, a, messages::SupportPart::sole, s.time});
+  }
+  // §2.4: "the left heel strike actually occurs at the start of the segment; therefore, the
+  // position at this time will appear to be in the midst of the walk": a step that begins at
+  // the start has its foot already half a step ahead of the centre of gravity, the others
+  // half a step behind.
+  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+    const auto& sg = plan_.signs[k];
+    if (sg.start != s.time || !sign_at(k) || !feet_.count(sg.joint)) continue;
+    const Vec3 delta = displacement_of(*sign_at(k), port);
+    if (glm::length(delta) < 1e-12) break;
+    free_feet(port);
+    const Mat3 stance = port.cross(body::SegmentName::whole_body);
+    const Vec3 c = flat(port.position(JointName::center_of_gravity));
+    for (auto& [a, f] : feet_) {
+      const Vec3 spot = c + (a == sg.joint ? 0.5 : -0.5) * delta + f.lateral * flat(stance[1]);
+      f.spot = Vec3(spot.x, spot.y, f.spot.z);
+    }
+    // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
+    Active a;
+    a.pivot = feet_[sg.joint].spot;
+    active_ = a;
+    settle(s.time, c, feet_[sg.joint].leg.hip, 0.0, port);
+    active_.reset();
+    report.contacts.push_back(
+        {messages::GeneratedContact::Action::make, sg.joint, messages::SupportPart::heel, s.time});
+    break;
+  }
+  hold_feet(port);
+  for (auto& c : due_contacts(s.time)) report.contacts.push_back(c);
+  return report;
+}
+
+bool ProgressionProcessor::supported_at(const Rational& t) const {
+  for (const auto& sg : plan_.signs) {
+    if (sg.start <= t && t < sg.end) return true;
+  }
+  return false;
+}
+
+std::optional<Rational> ProgressionProcessor::next_support_start(const Rational& t) const {
+  for (const auto& sg : plan_.signs) {
+    if (sg.start >= t) return sg.start;
+  }
+  return std::nullopt;
+}
+
+messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCycle& b) {
+  messages::CycleReport report;
+  now_ = b.time;
+  // §6: "each substream of a concurrency has an associated program counter with the same
+  // semantics as that of a joint processor".
+  for (std::size_t i = 0; i < counters_.size(); ++i) {
+    auto& c = *counters_[i];
+    if (!opened_[i]) {
+      if (starts_[i] > b.time) continue;
+      opened_[i] = true;
+    } else if (b.elapsed > kZero && !c.dormant()) {
+      c.advance(b.elapsed);
+    }
+    const JointName agent = agent_joint(stream_.instructions[i].agent);
+    for (const messages::Instruction* in : c.fetch()) {
+      report.events.push_back(
+          {messages::InstructionEvent::Kind::started, next_id_++, agent, text_of(*in), "", {}, 0});
+    }
+  }
+  // The next time the processor needs a cycle boundary: an instruction's start or end, a
+  // counter's delay, a generated contact, the end of a swing.
+  std::vector<Rational> times;
+  for (const auto& s : starts_) times.push_back(s);
+  for (const auto& sg : plan_.signs) times.push_back(sg.end);
+  for (const auto& [i, t] : whole_body_) times.push_back(t + messages::duration_of(*i));
+  for (const auto& c : plan_.contacts) times.push_back(c.at);
+  for (const auto& s : plan_.swings) times.push_back(s.swing_end);
+  for (const auto& t : times) {
+    if (t > b.time && (!report.shortest_delay || t - b.time < *report.shortest_delay))
+      report.shortest_delay = t - b.time;
+  }
+  for (std::size_t i = 0; i < counters_.size(); ++i) {
+    const auto d = opened_[i] ? counters_[i]->shortest_delay() : std::nullopt;
+    if (d && (!report.shortest_delay || *d < *report.shortest_delay)) report.shortest_delay = d;
+  }
+  report.dormant = dormant();
+  return report;
+}
+
+bool ProgressionProcessor::dormant() const {
+  for (std::size_t i = 0; i < counters_.size(); ++i) {
+    if (!opened_[i] || !counters_[i]->dormant()) return false;
+  }
+  return true;
+}
+
+messages::ProgressReport ProgressionProcessor::progress(const messages::Progress& p,
+                                                        actors::BodyPort& port) {
+  measure(port);
+  messages::ProgressReport report;
+  const Rational t = p.time;
+  const Rational t1 = p.time + p.interval;
+  free_feet(port);
+  // Landings and lift-offs due now.
+  for (auto it = swinging_.begin(); it != swinging_.end();) {
+    if (it->second.end > t) {
+      ++it;
+      continue;
+    }
+    Foot& f = feet_[it->first];
+    if (it->second.lands) {
+      f.planted = true;
+      f.spot = it->second.p1;
+      f.frame = it->second.f1;
+    }
+    it = swinging_.erase(it);
+  }
+  if (flight_ && flight_->land <= t) {
+    for (const auto& s : plan_.swings) {
+      if (s.kind == Between::jump && s.land == flight_->land) feet_[s.joint].planted = true;
+    }
+    flight_.reset();
+  }
+  if (swing_begun_.size() != plan_.swings.size()) swing_begun_.assign(plan_.swings.size(), false);
+  // The active support sign (the latest begun), interpreted when it begins.
+  std::optional<std::size_t> k;
+  for (std::size_t i = 0; i < plan_.signs.size(); ++i) {
+    if (plan_.signs[i].start <= t && t < plan_.signs[i].end) k = i;
+  }
+  if (!k) active_.reset();
+  if (k && (!active_ || active_->sign != *k)) begin_sign(*k, port);
+  for (std::size_t i = 0; i < plan_.swings.size(); ++i) {
+    if (!swing_begun_[i] && plan_.swings[i].lift <= t) {
+      swing_begun_[i] = true;
+      begin_swing(plan_.swings[i], port);
+    }
+  }
+  turn(t, p.interval, port);
+  if (flight_ && flight_->lift <= t) {
+    const double tau = std::max(0.0, seconds(t1 - flight_->lift));
+    const double flight = seconds(flight_->land - flight_->lift);
+    const double z =
+        flight_->z0 + 0.5 * options_.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
+    settle(t1, flight_->c, JointName::center_hip, z, port);
+  } else if (active_) {
+    const auto& a = *active_;
+    const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);
+    const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
+    const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
+    settle(t1, a.c0 + w * (a.c1 - a.c0), feet_[a.joint].leg.hip, a.z_offset * (1 - f), port);
+  } else if (!swinging_.empty()) {
+    place_feet(t1, port);
+  }
+  hold_feet(port);
+  report.contacts = due_contacts(t);
+  now_ = t1;
+  return report;
+}
+
+messages::NetworkMessage ProgressionProcessor::handle(const messages::NetworkMessage& in,
+                                                      actors::BodyPort& port) {
+  if (const auto* s = std::get_if<messages::ProgressionStart>(&in)) return start(*s, port);
+  if (const auto* b = std::get_if<messages::BeginCycle>(&in)) return begin_cycle(*b);
+  if (const auto* p = std::get_if<messages::Progress>(&in)) return progress(*p, port);
+  if (const auto* b = std::get_if<messages::Balance>(&in)) return balance(*b, port);
+  return messages::Stop{};
+}
+
+void ProgressionProcessor::run(actors::Router& router) {
+  actors::MessageBodyPort port(router, id(), messages::kMonitor);
+  actors::Envelope in;
+  for (;;) {
+    router.receive(id(), in);
+    if (std::holds_alternative<messages::Stop>(in.message)) return;
+    port.set_context(in);
+    router.send(actors::envelope_of(id(), in.from, in.conversation, handle(in.message, port)));
+  }
+}
+
+}  // namespace labansim::progression
