@@ -3,6 +3,8 @@
 // outputs are the same bytes for 1, 2 and 4 threads.
 #include <gtest/gtest.h>
 
+#include "tests/app/cli_support.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,24 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(LABANSIM_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("labansim_contact_run_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
+int run(const std::string& args) { return labansim::test::run_labansim(args); }
+using labansim::test::slurp;
+fs::path fresh_dir(const std::string& name) { return labansim::test::fresh_dir("contact_" + name); }
 
 const std::string kExamples = std::string(LABANSIM_SOURCE_DIR) + "/examples/";
 

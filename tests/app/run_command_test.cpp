@@ -2,6 +2,8 @@
 // number of threads, and bad input refused without partial output.
 #include <gtest/gtest.h>
 
+#include "tests/app/cli_support.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,24 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(LABANSIM_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("labansim_run_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
+int run(const std::string& args) { return labansim::test::run_labansim(args); }
+using labansim::test::slurp;
+fs::path fresh_dir(const std::string& name) { return labansim::test::fresh_dir("run_" + name); }
 
 const std::string kWalk = std::string(LABANSIM_SOURCE_DIR) + "/examples/walk.score";
 
