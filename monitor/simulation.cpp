@@ -178,6 +178,7 @@ Result<SimulationResult> simulate(
     }
     progression::ProgressionOptions popt;
     popt.seconds_per_unit = result.seconds_per_unit;
+    popt.convention = program.settings.convention.value_or(messages::CoordinateConvention::cube);
     n.progression = std::make_unique<progression::ProgressionProcessor>(fig.progression, popt);
     auto ledger = std::make_shared<SupportLedger>();
     // §5.2.1 "the single simulation interval prior to the contact": one frame step (docs).

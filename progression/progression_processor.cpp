@@ -64,6 +64,16 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
     signs_.push_back(found);
   }
   for (const auto& pi : stream_.instructions) {
+    const auto* joint = std::get_if<JointName>(&pi.agent);
+    if (!joint || pi.action.substreams.empty()) continue;
+    Rational t = pi.start;
+    for (const auto& i : pi.action.substreams.front().instructions) {
+      if (const auto* r = std::get_if<messages::RevolutionSign>(&i))
+        pivots_.push_back({r, t, *joint});
+      t += messages::duration_of(i);
+    }
+  }
+  for (const auto& pi : stream_.instructions) {
     if (!std::holds_alternative<messages::WholeBody>(pi.agent) || pi.action.substreams.empty())
       continue;
     Rational t = pi.start;
@@ -253,6 +263,7 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
   for (const auto& s : starts_) times.push_back(s);
   for (const auto& sg : plan_.signs) times.push_back(sg.end);
   for (const auto& [i, t] : whole_body_) times.push_back(t + messages::duration_of(*i));
+  for (const auto& pv : pivots_) times.push_back(pv.start + pv.sign->duration);
   for (const auto& c : plan_.contacts) times.push_back(c.at);
   for (const auto& s : plan_.swings) times.push_back(s.swing_end);
   for (const auto& t : times) {
@@ -316,6 +327,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     }
   }
   turn(t, p.interval, port);
+  pivot(t, p.interval, port);
   if (flight_ && flight_->lift <= t) {
     const double tau = std::max(0.0, seconds(t1 - flight_->lift));
     const double flight = seconds(flight_->land - flight_->lift);

@@ -19,6 +19,7 @@
 #include "actors/body_port.hpp"
 #include "actors/program_counters.hpp"
 #include "actors/router.hpp"
+#include "messages/program.hpp"
 #include "progression/registers.hpp"
 #include "progression/support_geometry.hpp"
 
@@ -42,6 +43,8 @@ struct ProgressionOptions {
   /// this many seconds.
   double balance_horizon = 0.5;
   double gravity = 9.81;
+  /// The score's convention, for the direction of a whole-body facing sign.
+  messages::CoordinateConvention convention = messages::CoordinateConvention::cube;
 };
 
 class ProgressionProcessor {
@@ -103,6 +106,8 @@ class ProgressionProcessor {
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
   void place_feet(const Rational& t, actors::BodyPort& port);
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
+  double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
+  void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);
   bool supported_at(const Rational& t) const;
@@ -127,6 +132,14 @@ class ProgressionProcessor {
   std::vector<bool> issued_;            // generated contacts already issued
   std::optional<std::size_t> turning_;  // index into whole_body_
   double turn_angle_ = 0;
+  struct Pivot {  // §6.1 a revolution of a support joint
+    const messages::RevolutionSign* sign = nullptr;
+    Rational start{0};
+    body::JointName joint = body::JointName::right_ankle;
+  };
+  std::vector<Pivot> pivots_;
+  std::optional<std::size_t> pivoting_;  // index into pivots_
+  Vec3 pivot_centre_{0.0};
   Rational now_{0};
   bool measured_ = false;
   double step_length_ = 0;

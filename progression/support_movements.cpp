@@ -1,5 +1,5 @@
 // §6.1 the support movements of the progression processor: feet planted, rolling and
-// swinging, the centre of gravity on its path, whole-body turns (docs/progression.md).
+// swinging, the centre of gravity on its path (docs/progression.md; turns are in turns.cpp).
 #include "progression/progression_processor.hpp"
 
 #include <algorithm>
@@ -219,56 +219,6 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
     if (glm::length(delta) > 1e-10) port.move(JointName::center_of_gravity, cog + delta, hip_joint);
     place_feet(t, port);
     if (glm::length(delta) < 1e-8) break;
-  }
-}
-
-void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
-                                actors::BodyPort& port) {
-  for (std::size_t i = 0; i < whole_body_.size(); ++i) {
-    const auto* rev = std::get_if<messages::RevolutionSign>(whole_body_[i].first);
-    const Rational start = whole_body_[i].second;
-    const Rational d = rev ? rev->duration : kZero;
-    if (!rev || t < start || t >= start + d || d <= kZero) continue;
-    if (turning_ != i) {
-      turning_ = i;
-      const double sense = rev->amount.sign == messages::RevolutionSense::clockwise ? -1 : 1;
-      turn_angle_ = sense * to_double(rev->amount.magnitude) * 2 * body::kPi;
-      if (rev->amount.origin == messages::RevolutionOrigin::absolute) {
-        // From the room's front: the turn that takes the stance there.
-        const Mat3 stance = port.cross(body::SegmentName::whole_body);
-        const double yaw = std::atan2(stance[0].y, stance[0].x);
-        turn_angle_ = std::remainder(turn_angle_ - yaw, 2 * body::kPi);
-      }
-    }
-    const double delta = turn_angle_ * to_double(interval / d);
-    // §6.1: the feet swivel (with friction) about their contact centres unless they step.
-    std::map<JointName, Vec3> centres;
-    for (auto& [a, f] : feet_) {
-      if (f.planted) centres[a] = contact_centre(port, f.leg.foot);
-    }
-    port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
-    const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-    for (auto& [a, cc] : centres) {
-      Foot& f = feet_[a];
-      f.spot = cc + q * (f.spot - cc);
-      f.frame = body::orthonormalized(q * f.frame);
-    }
-    // The swivelled feet stand a little apart from under the hips: the body sinks (the knees
-    // bend) as far as the legs need to reach them flat (chosen).
-    double drop = 0;
-    const double r = options_.support_reach * reach_;
-    for (auto& [a, cc] : centres) {
-      const Foot& f = feet_[a];
-      const Vec3 d = port.position(f.leg.hip) - f.spot;
-      const double h2 = glm::dot(flat(d), flat(d));
-      if (glm::length(d) > r && h2 < r * r) drop = std::max(drop, d.z - std::sqrt(r * r - h2));
-    }
-    if (drop > 0) {
-      const Vec3 cog = port.position(JointName::center_of_gravity);
-      port.move(JointName::center_of_gravity, cog - Vec3(0, 0, drop), JointName::center_of_gravity);
-    }
-    place_feet(t, port);
-    return;
   }
 }
 
