@@ -11,14 +11,7 @@ namespace labansim::body {
 namespace {
 
 using J = JointName;
-
-Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0, 1);
-  for (;;) {
-    const Vec3 v(n(rng), n(rng), n(rng));
-    if (glm::length(v) > 1e-6) return glm::normalize(v);
-  }
-}
+using testing::random_unit;
 
 JointName random_joint(std::mt19937_64& rng) {
   return joint_at(std::uniform_int_distribution<int>(0, kBodyJointCount - 1)(rng));

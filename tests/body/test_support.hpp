@@ -2,6 +2,8 @@
 // Shared checks for the body tests.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "body/data_base.hpp"
 
 namespace labansim::body::testing {
@@ -26,6 +28,15 @@ inline void expect_within_limits(const BodyDataBase& db, double tolerance = 1e-8
     if (seg.stop.kind == StopKind::free) continue;
     ASSERT_LE(r.twist, seg.twist.positive_limit + tolerance) << name(s);
     ASSERT_GE(r.twist, seg.twist.negative_limit - tolerance) << name(s);
+  }
+}
+
+/// A direction drawn uniformly on the unit sphere.
+inline Vec3 random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0, 1);
+  for (;;) {
+    const Vec3 v(n(rng), n(rng), n(rng));
+    if (glm::length(v) > 1e-6) return glm::normalize(v);
   }
 }
 
