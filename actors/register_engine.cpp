@@ -66,10 +66,7 @@ class RefusedState final : public ExecutionState {
  public:
   // A pair the priorities accept (§5.1: the augmented scope joint is not the processor's own;
   // §4.3 order within 1..7): scoped at the joint's parent, last in the processor's order.
-  RefusedState(body::JointName joint, body::JointName parent, std::string why)
-      : parent_(parent), why_(std::move(why)) {
-    (void)joint;
-  }
+  RefusedState(body::JointName parent, std::string why) : parent_(parent), why_(std::move(why)) {}
   body::JointName fixed_end() const override { return parent_; }
   body::JointName augmented_scope_joint() const override { return parent_; }
   int local_order() const override { return 7; }
@@ -99,7 +96,7 @@ std::unique_ptr<ExecutionState> RegisterEngine::interpret(const messages::Instru
     const auto& below = rooting.distal_segments(processor);
     const body::JointName parent = rooting.parent(processor).value_or(
         below.empty() ? processor : rooting.distal_of(below.front()));
-    return std::make_unique<RefusedState>(processor, parent, *in.refused);
+    return std::make_unique<RefusedState>(parent, *in.refused);
   }
   if (in.registers.empty()) return nullptr;
   return std::make_unique<RegisterState>(std::move(in.registers), std::move(in.notes),
