@@ -38,6 +38,10 @@ struct Interpretation {
   /// The instruction's registers first; then any the processor generated (a guidance facing,
   /// §4.1.1). Empty for a null instruction or when refused.
   std::vector<Registers> registers;
+  /// Parallel to `registers` where not empty: the delay after the instruction's start before
+  /// that register begins (a generated guidance facing keeps its modifier's delay, §2.2.1
+  /// `intermediate joints = (delay; ...)`). Empty: all begin with the instruction.
+  std::vector<messages::Rational> delays;
   /// Set when the instruction cannot be executed (a fixed end that is not proximal to the
   /// processor's joint, a degenerate cross, a facing without a direction); nothing to run.
   std::optional<std::string> refused;

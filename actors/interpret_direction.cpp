@@ -182,8 +182,14 @@ void bend_and_cancel(Context& c, DirectionRegisters& r, JointName location, Join
                                         Rational{0}, BendRole::succession));
 }
 
+// A register the processor generated, with its delay after the direction sign's start.
+struct Generated {
+  Registers registers;
+  Rational delay;
+};
+
 void intermediate_joints(Context& c, DirectionRegisters& r, Interpretation& out,
-                         std::vector<Registers>& generated) {
+                         std::vector<Generated>& generated) {
   const auto& rooting = c.port.rooting();
   for (const auto& ij : c.sign.modifiers.intermediate_joints) {
     const Rational w = c.sign.duration - ij.delay;
@@ -232,6 +238,10 @@ void intermediate_joints(Context& c, DirectionRegisters& r, Interpretation& out,
         out.notes.push_back("guidance without a direction of travel: no facing generated");
         continue;
       }
+      if (w <= Rational{0}) {
+        out.notes.push_back("guidance delayed past the end of the direction sign: no facing");
+        continue;
+      }
       const Rational duration = c.o.guidance_fraction * w;
       // Built directly: the direction of travel is a vector, not a coordinate triple.
       FacingRegisters fg;
@@ -247,9 +257,7 @@ void intermediate_joints(Context& c, DirectionRegisters& r, Interpretation& out,
       fg.action.goal = body::from_room_direction(c.frame, c.travel_room);
       fg.action.axis =
           facing_axis(fg.action.area, glm::transpose(sc) * c.travel_room).value_or(Vec3(0, 0, 1));
-      if (ij.delay != Rational{0})
-        out.notes.push_back("guidance starts with the direction sign (its delay is not kept)");
-      generated.push_back(fg);
+      generated.push_back({fg, ij.delay});
     }
   }
 }
@@ -287,10 +295,14 @@ Interpretation interpret_direction(const messages::DirectionSign& sign, JointNam
     movement_destination(c, r, d);
   deviations(c, r);
   inclusions(c, r, out);
-  std::vector<Registers> generated;
+  std::vector<Generated> generated;
   intermediate_joints(c, r, out, generated);
   out.registers.push_back(std::move(r));
-  for (auto& g : generated) out.registers.push_back(std::move(g));
+  if (!generated.empty()) out.delays.push_back(Rational{0});
+  for (auto& g : generated) {
+    out.registers.push_back(std::move(g.registers));
+    out.delays.push_back(g.delay);
+  }
   return out;
 }
 

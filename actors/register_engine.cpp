@@ -8,25 +8,29 @@ const Environment& env_of(const Registers& r) {
 }
 
 // An interpreted instruction: its registers (and any the processor generated for it) run
-// together, in §4.3 order, every cycle of its duration.
+// together, in §4.3 order, every cycle of its duration; a generated register with a delay
+// begins that long after the instruction (within the cycle that reaches it, for the part of the
+// cycle after it).
 class RegisterState final : public ExecutionState {
  public:
-  RegisterState(std::vector<Registers> registers, std::vector<std::string> notes,
-                ExecutionOptions options)
-      : registers_(std::move(registers)), notes_(std::move(notes)), options_(options) {
+  RegisterState(Interpretation in, ExecutionOptions options)
+      : notes_(std::move(in.notes)), options_(options) {
+    for (std::size_t k = 0; k < in.registers.size(); ++k)
+      registers_.push_back({std::move(in.registers[k]),
+                            k < in.delays.size() ? in.delays[k] : messages::Rational(0)});
     // The pair's scope is the instruction's own register's (the first), not that of one it
     // generated (e.g. guidance's facing of the hand, scoped at the wrist itself).
-    fixed_end_ = env_of(registers_.front()).fixed_end;
-    augmented_scope_joint_ = env_of(registers_.front()).augmented_scope_joint;
-    std::stable_sort(registers_.begin(), registers_.end(),
-                     [](const Registers& a, const Registers& b) {
-                       return actors::local_order(a) < actors::local_order(b);
-                     });
+    fixed_end_ = env_of(registers_.front().registers).fixed_end;
+    augmented_scope_joint_ = env_of(registers_.front().registers).augmented_scope_joint;
+    local_order_ = actors::local_order(registers_.front().registers);
+    std::stable_sort(registers_.begin(), registers_.end(), [](const Delayed& a, const Delayed& b) {
+      return actors::local_order(a.registers) < actors::local_order(b.registers);
+    });
   }
 
   body::JointName fixed_end() const override { return fixed_end_; }
   body::JointName augmented_scope_joint() const override { return augmented_scope_joint_; }
-  int local_order() const override { return actors::local_order(registers_.front()); }
+  int local_order() const override { return local_order_; }
 
   void step(const messages::Rational& interval, const messages::Rational&, BodyPort& port,
             std::vector<messages::InstructionEvent>& events) override {
@@ -34,10 +38,14 @@ class RegisterState final : public ExecutionState {
       events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, "note: " + n, {}, 0});
     }
     notes_.clear();
-    for (Registers& r : registers_) {
+    const messages::Rational end = elapsed_ + interval;
+    for (Delayed& d : registers_) {
+      if (!(d.delay < end)) continue;  // not begun by the end of this cycle
+      Registers& r = d.registers;
       const auto remaining = std::visit([](const auto& x) { return x.duration_remaining; }, r);
       if (remaining <= messages::Rational(0)) continue;  // a generated register already done
-      const StepReport report = actors::step(r, std::min(interval, remaining), port, options_);
+      const messages::Rational part = end - std::max(elapsed_, d.delay);
+      const StepReport report = actors::step(r, std::min(part, remaining), port, options_);
       for (const auto& hit : report.limits) {
         events.push_back({messages::InstructionEvent::Kind::limit,
                           0,
@@ -51,14 +59,21 @@ class RegisterState final : public ExecutionState {
         events.push_back({messages::InstructionEvent::Kind::refused, 0, {}, {}, why, {}, 0});
       }
     }
+    elapsed_ = end;
   }
 
  private:
-  std::vector<Registers> registers_;
+  struct Delayed {
+    Registers registers;
+    messages::Rational delay;
+  };
+  std::vector<Delayed> registers_;
   body::JointName fixed_end_;
   body::JointName augmented_scope_joint_;
+  int local_order_ = 0;
   std::vector<std::string> notes_;
   ExecutionOptions options_;
+  messages::Rational elapsed_{0};
 };
 
 // An instruction that cannot be executed: reported once, then it only takes its time.
@@ -99,8 +114,7 @@ std::unique_ptr<ExecutionState> RegisterEngine::interpret(const messages::Instru
     return std::make_unique<RefusedState>(parent, *in.refused);
   }
   if (in.registers.empty()) return nullptr;
-  return std::make_unique<RegisterState>(std::move(in.registers), std::move(in.notes),
-                                         execution_options_);
+  return std::make_unique<RegisterState>(std::move(in), execution_options_);
 }
 
 }  // namespace labansim::actors
