@@ -1,5 +1,7 @@
 #include "actors/contact_achievement.hpp"
 
+#include "actors/contact_facing.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -69,8 +71,18 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   messages::ContactProgress out;
   out.block = a.block;
   out.place = a.place;
-  const Vec3 mine = contact_point(port, a.contact);
+  Vec3 mine = contact_point(port, a.contact);
   const messages::ContactPoint other = port.contact_point({a.block, a.place, mine});
+  // §5.2.1 the facing that aligns the contact directions, before step 1 ("The facing
+  // instructions will insure that the actual contact directions line up").
+  const auto my_direction = contact_direction(port, a.contact);
+  std::optional<Vec3> goal;
+  const double facing = c.turn ? 1.0 : facing_fraction(c.end, c.interval, a.at);
+  if (apply && other.direction && my_direction) {
+    goal = facing_goal(*my_direction, *other.direction, other.last);
+    face_contact(port, a.contact, fixed_end, *goal, facing, report);
+    mine = contact_point(port, a.contact);
+  }
   const Difference d = difference_of(mine, other.point);  // step 1
   out.difference_vector = d.vector;
   out.current_distance = d.distance;
@@ -94,8 +106,17 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   if (c.turn) influence = 1.0;
   out.influence = influence;
   out.displacement = contact_displacement(d.vector, d.distance, a.lower_limit, influence);  // 5
+  const Vec3 target = mine + out.displacement;
   if (apply && glm::length(out.displacement) > 0)
-    move_contact_point(port, joint, fixed_end, a.contact, mine + out.displacement, report);
+    move_contact_point(port, joint, fixed_end, a.contact, target, report);
+  // Moving the point turns the segment with the arm: with the whole facing due, face and move
+  // again until both hold (at most kFacingRounds times; docs/contacts.md).
+  for (int k = 0; goal && facing >= 1.0 && k < kFacingRounds; ++k) {
+    const double left = face_contact(port, a.contact, fixed_end, *goal, 1.0, report);
+    move_contact_point(port, joint, fixed_end, a.contact, target, report);
+    const double off = glm::length(contact_point(port, a.contact) - target);
+    if (left < kFacingTolerance * 0.1 && off < 1e-5) break;
+  }
   return out;
 }
 

@@ -15,6 +15,11 @@ namespace labansim::actors {
 /// §5.2.2 step 2's "minimum influence", "some small positive number such as 0.01".
 inline constexpr double kMinimumInfluence = 0.01;
 
+/// §5.2.1 facing: the angle (radians) within which two contact directions count as opposed
+/// (our tolerance: 2°), and the face-and-move rounds of the cycle in which the facing is due.
+inline constexpr double kFacingTolerance = 2.0 * 3.14159265358979323846 / 180.0;
+inline constexpr int kFacingRounds = 4;
+
 /// §5.2.2 step 1: the difference vector (from my point to the other) and its length.
 struct Difference {
   body::Vec3 vector{0.0};

@@ -164,7 +164,7 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
 
 void JointProcessor::run_contacts(const Active& a, const messages::Rational& interval,
                                   bool other_figure, BodyPort& port, messages::ExecuteDone& done,
-                                  const std::vector<std::uint32_t>* turn) {
+                                  const std::vector<std::uint32_t>* turn, bool further) {
   // §5.2.2: "If a single direction sign has more than one modifying contact block, the
   // movement of the contact point is the vector average of the set of contributing contact
   // displacements": blocks of one contact sign are computed first, then moved once.
@@ -185,7 +185,7 @@ void JointProcessor::run_contacts(const Active& a, const messages::Rational& int
     body::Vec3 sum(0.0);
     for (std::size_t k = i; k < j; ++k) {
       Attached& c = *mine[k];
-      ContactCycle cycle{time_ + interval, interval, std::nullopt, turn != nullptr};
+      ContactCycle cycle{time_ + interval, interval, std::nullopt, turn != nullptr && further};
       if (c.generated) cycle.generated_remaining = a.remaining;
       done.contacts.push_back(
           contact_step(port, joint_, a.state->fixed_end(), c.block, cycle, report, j - i == 1));
@@ -237,7 +237,8 @@ messages::ExecuteDone JointProcessor::achieve_other_figures(const messages::Achi
   messages::ExecuteDone done;
   for (const Active& a : active_) {
     if (a.state)
-      run_contacts(a, e.interval, true, port, done, e.blocks.empty() ? nullptr : &e.blocks);
+      run_contacts(a, e.interval, true, port, done, e.blocks.empty() ? nullptr : &e.blocks,
+                   e.turn);
   }
   return done;
 }

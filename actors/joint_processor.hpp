@@ -56,10 +56,11 @@ class JointProcessor {
   messages::ExecuteDone execute(const messages::Execute& e, BodyPort& port);
   messages::ContactAck attach(const messages::AttachContact& a);
   messages::ExecuteDone achieve_other_figures(const messages::AchieveContacts& a, BodyPort& port);
-  /// §5.2.2 the five steps for the blocks attached to `a` (of this or of other figures).
+  /// §5.2.2 the five steps for the blocks attached to `a` (of this or of other figures), or
+  /// for the blocks `turn` names (`further`: with influence 1).
   void run_contacts(const Active& a, const messages::Rational& interval, bool other_figure,
                     BodyPort& port, messages::ExecuteDone& done,
-                    const std::vector<std::uint32_t>* turn = nullptr);
+                    const std::vector<std::uint32_t>* turn = nullptr, bool further = true);
   messages::ActivePair pair_of(const Active& a) const;
 
   body::JointName joint_;

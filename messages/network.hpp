@@ -119,8 +119,8 @@ struct AttachContact {
   Rational duration_interval{0};
   double lower_limit = 0;
   double initial_distance = 0;
-  /// The other contact is on another figure: achieved after every figure's step 4
-  /// (AchieveContacts).
+  /// Achieved after every figure's step 4 (AchieveContacts): the other contact is on another
+  /// figure, or both are moved by this figure (moved at once from the same state, §5.2.2).
   bool other_figure = false;
   bool operator==(const AttachContact&) const = default;
 };
@@ -144,6 +144,9 @@ struct ContactQuery {
 struct ContactPoint {
   body::Vec3 point{0.0};
   bool last = true;
+  /// §5.2 the other contact's direction (room, unit) when the two are to be aligned (§5.2.1
+  /// facing); nullopt: no alignment.
+  std::optional<body::Vec3> direction = std::nullopt;
   bool operator==(const ContactPoint&) const = default;
 };
 /// Monitor -> processor, after every figure's step 4: achieve the contacts with other
@@ -154,6 +157,8 @@ struct ContactPoint {
 struct AchieveContacts {
   Rational interval{0};
   std::vector<std::uint32_t> blocks;
+  /// With `blocks`: a further turn (influence 1), or false: the cycle's ordinary steps.
+  bool turn = true;
   bool operator==(const AchieveContacts&) const = default;
 };
 

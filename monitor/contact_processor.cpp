@@ -84,7 +84,7 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   a.until = b.until;
   a.lower_limit = b.lower_limit;
   const auto other = place == 1 ? s.c.figure_2 : s.c.figure_1;
-  a.other_figure = other && *other != figure_;
+  a.other_figure = (other && *other != figure_) || simultaneous(s);
   const auto& rooting = m.data_base().rooting();
   a.fixed_end = sign ? sign->fixed_end : default_fixed_end(rooting, delegate);
   if (time < b.at) {
@@ -185,7 +185,13 @@ messages::NetworkMessage ContactProcessor::answer(Monitor& m, const messages::Co
     if (s.c.block.id != q.block) continue;
     const int other = q.place == 1 ? 2 : 1;
     messages::ContactPoint r;
+    if (snapshot_ && snapshot_->block == q.block) {
+      // Both delegates move from the same state: neither moves last (§5.2.2, half each).
+      const auto k = static_cast<std::size_t>(other - 1);
+      return messages::ContactPoint{snapshot_->point[k], false, snapshot_->direction[k]};
+    }
     r.point = point_of(m, s, other, q.from, Room::Moment::executed);
+    r.direction = direction_of(m, s, other, q.from, Room::Moment::executed);
     const bool passive = other == 2 && s.c.block.role == messages::ContactBlock::Role::passive;
     const bool other_here = other == 1 ? s.mine_1 : s.mine_2;
     r.last = passive || (other_here && (other == 1 ? s.moved_1 : s.moved_2));
@@ -235,11 +241,11 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
         const bool two = s.mine_2 && s.pair_2 != 0 && (r == 0 || r % 2 == 0);
         if (one) delegates.insert(*s.c.block.delegate_1);
         if (two) delegates.insert(*s.c.block.delegate_2);
-        if (r > 0 && (one || two)) turn.push_back(s.c.block.id);
+        if (one || two) turn.push_back(s.c.block.id);
       }
       for (body::JointName j : delegates) {
-        const auto done = std::get<messages::ExecuteDone>(
-            m.converse(j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, turn})));
+        const auto done = std::get<messages::ExecuteDone>(m.converse(
+            j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, turn, r > 0})));
         progress(done.contacts);
         m.note_events(done.events);
       }
@@ -252,26 +258,9 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
     room_->publish_and_wait(figure_, pose(), Room::Moment::settled);
   }
   now_ = time + interval;
-  // Further turns for the two delegates of one figure while the points stay apart at the
-  // contact time or during maintenance (our choice, docs/contacts.md: alternating turns, each
-  // with influence 1, at most kTurns rounds).
-  constexpr int kTurns = 8;
+  // Blocks whose two places this figure moves: both delegates from the same state.
   for (State& s : states_) {
-    const auto& b = s.c.block;
-    if (s.finished || !s.mine_1 || !s.mine_2 || s.pair_1 == 0 || s.pair_2 == 0) continue;
-    const bool due = now_ == b.at || (b.until && now_ > b.at && now_ <= *b.until && s.c.maintain);
-    if (!due) continue;
-    for (int k = 0; k < kTurns; ++k) {
-      const double d = distance_now(m, s, Room::Moment::settled);
-      if (d >= b.lower_limit - 0.1 * kAchievedSlack && d <= b.upper_limit + 0.1 * kAchievedSlack)
-        break;
-      for (body::JointName j : {*b.delegate_1, *b.delegate_2}) {
-        const auto done = std::get<messages::ExecuteDone>(m.converse(
-            j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, {b.id}})));
-        progress(done.contacts);
-        m.note_events(done.events);
-      }
-    }
+    if (!s.finished && simultaneous(s)) achieve_together(m, s, interval);
   }
   for (State& s : states_) judge(m, s, now_);
 }

@@ -6,6 +6,7 @@
 // after every figure's step 4, and judges each contact made, maintained, broken or failed.
 // It assimilates the progression processor's support contacts (§5.2, §6.1) and gives balance
 // (§6.2) and the priorities (§5.1 heuristics 1 and 2) the supports and passive contact points.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -88,6 +89,16 @@ class ContactProcessor {
 
   body::Vec3 point_of(Monitor& m, const State& s, int place, const body::Vec3& from,
                       Room::Moment moment) const;
+  /// §5.2 the place's contact direction (room, unit): a body's `direction` register in its
+  /// segment's cross, an object's outward normal at its point; nullopt when the block does not
+  /// align its directions (contact_facing.hpp).
+  std::optional<body::Vec3> direction_of(Monitor& m, const State& s, int place,
+                                         const body::Vec3& from, Room::Moment moment) const;
+  /// Both places are body parts this figure moves: achieved after step 4, both delegates
+  /// from the same state (docs/contacts.md, "One figure, two active places").
+  bool simultaneous(const State& s) const;
+  /// The cycle's contact steps for a simultaneous block, then its further rounds when due.
+  void achieve_together(Monitor& m, State& s, const messages::Rational& interval);
   double distance_now(Monitor& m, const State& s, Room::Moment moment) const;
   void attach(Monitor& m, State& s, int place, const messages::Rational& time);
   void judge(Monitor& m, State& s, const messages::Rational& end);
@@ -104,6 +115,14 @@ class ContactProcessor {
   /// The round of the contacts between figures whose published poses answers read.
   int round_ = 0;
   std::vector<ContactRecord> records_;
+  /// The two places of a simultaneous block as they stood before its delegates moved: what
+  /// ContactQuery answers while they move (§5.2.2 "each contact takes half").
+  struct Snapshot {
+    std::uint32_t block = 0;
+    std::array<body::Vec3, 2> point{};
+    std::array<std::optional<body::Vec3>, 2> direction{};
+  };
+  std::optional<Snapshot> snapshot_;
 };
 
 }  // namespace labansim::monitor

@@ -85,11 +85,11 @@ TEST(ContactSimulation, HandClapOfFigure57) {
   // The frame at 2 lists the contact.
   ASSERT_EQ(pose_at(f, Rational(2)).contacts.size(), 1u);
   EXPECT_EQ(pose_at(f, Rational(2)).contacts[0], "dancer right_hand - dancer left_hand");
-  // The palms meet in front of the body near its sagittal plane (y = 0): the order of the turns
-  // (the left palm first) shifts the meeting point a few centimetres (docs/contacts.md).
+  // The palms meet in front of the body in its sagittal plane (y = 0): both delegates move
+  // from the same state, half each (docs/contacts.md), so the wrists are mirror images.
   const Vec3 rw = at(pose_at(f, Rational(2)), JointName::right_wrist);
   const Vec3 lw = at(pose_at(f, Rational(2)), JointName::left_wrist);
-  EXPECT_NEAR(rw.y + lw.y, 0.0, 0.1);
+  EXPECT_NEAR(rw.y + lw.y, 0.0, 0.003);
   EXPECT_LT(std::abs(rw.y - lw.y), 0.2);
   expect_rigid_bones(f);
 

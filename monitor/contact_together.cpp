@@ -1,0 +1,96 @@
+// ContactProcessor, part 3: the contact directions the delegates align (§5.2.1 facing), and the
+// blocks whose two places this figure moves, achieved by both delegates from the same state
+// (§5.2.2 "associating half of the resulting weight with each contact"; docs/contacts.md).
+#include <set>
+
+#include "actors/contact_achievement.hpp"
+#include "monitor/contact_processor.hpp"
+#include "monitor/monitor.hpp"
+
+namespace labansim::monitor {
+
+using body::Vec3;
+using messages::Rational;
+using messages::VirtualContact;
+
+namespace {
+
+// §5.2 "The 'direction' registers (when non-nil) define the desired alignment": our choice,
+// touch blocks align (touching surfaces face each other); near, relate and support do not
+// (a support's foot is placed by the progression processor, §6.1).
+bool aligns(const messages::ContactBlock& b) {
+  if (b.kind != messages::BlockKind::touch || !b.place_1.direction) return false;
+  return std::holds_alternative<VirtualContact::ObjectSource>(b.place_2.source) ||
+         b.place_2.direction.has_value();
+}
+
+}  // namespace
+
+std::optional<Vec3> ContactProcessor::direction_of(Monitor& m, const State& s, int place,
+                                                   const Vec3& from, Room::Moment moment) const {
+  if (!aligns(s.c.block)) return std::nullopt;
+  const VirtualContact& v = place == 1 ? s.c.block.place_1 : s.c.block.place_2;
+  if (const auto* o = std::get_if<VirtualContact::ObjectSource>(&v.source)) {
+    // An object's contact direction: its outward normal at the point (our reading of "the
+    // local cross of axes of the ... object" for a bar's or a box's curved or many faces).
+    const auto& object = room_->objects()[o->object];
+    const Vec3 at = (s.held && v.location == VirtualContact::Location::fixed)
+                        ? *s.held
+                        : closest_point(object, from).point;
+    return glm::normalize(closest_point(object, at).normal);
+  }
+  const auto& b = std::get<VirtualContact::BodySource>(v.source);
+  const body::Mat3 cross = b.figure == figure_
+                               ? m.data_base().cross(b.which)
+                               : room_->pose(b.figure, moment, round_)
+                                     .crosses[static_cast<std::size_t>(body::index(b.which))];
+  const Vec3 d = cross * *v.direction;
+  if (glm::length(d) < 1e-12) return std::nullopt;
+  return glm::normalize(d);
+}
+
+bool ContactProcessor::simultaneous(const State& s) const {
+  return s.mine_1 && s.mine_2 && s.c.figure_1 && *s.c.figure_1 == figure_ && s.c.figure_2 &&
+         *s.c.figure_2 == figure_;
+}
+
+void ContactProcessor::achieve_together(Monitor& m, State& s, const Rational& interval) {
+  const auto& b = s.c.block;
+  if (s.pair_1 == 0 && s.pair_2 == 0) return;
+  std::set<body::JointName> delegates;
+  if (s.pair_1 != 0) delegates.insert(*b.delegate_1);
+  if (s.pair_2 != 0) delegates.insert(*b.delegate_2);
+  // At the contact time and during maintenance the two delegates take further rounds, each
+  // from the same state again, until the points meet (our choice: at most kRounds rounds).
+  constexpr int kRounds = 8;
+  const bool due = now_ == b.at || (b.until && now_ > b.at && now_ <= *b.until && s.c.maintain);
+  const int rounds = due ? 1 + kRounds : 1;
+  for (int r = 0; r < rounds; ++r) {
+    Snapshot snap;
+    snap.block = b.id;
+    for (int k = 1; k <= 2; ++k) {
+      const auto i = static_cast<std::size_t>(k - 1);
+      snap.point[i] = point_of(m, s, k, Vec3(0.0), Room::Moment::settled);
+      snap.direction[i] = direction_of(m, s, k, Vec3(0.0), Room::Moment::settled);
+    }
+    if (r > 0) {
+      const double d = glm::length(snap.point[1] - snap.point[0]);
+      const bool near =
+          d >= b.lower_limit - 0.1 * kAchievedSlack && d <= b.upper_limit + 0.1 * kAchievedSlack;
+      const bool faced = !snap.direction[0] || !snap.direction[1] ||
+                         body::angle_between(*snap.direction[0], -*snap.direction[1]) <
+                             0.5 * actors::kFacingTolerance;
+      if (near && faced) break;
+    }
+    snapshot_ = snap;
+    for (body::JointName j : delegates) {
+      const auto done = std::get<messages::ExecuteDone>(m.converse(
+          j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, {b.id}, false})));
+      progress(done.contacts);
+      m.note_events(done.events);
+    }
+    snapshot_.reset();
+  }
+}
+
+}  // namespace labansim::monitor
