@@ -80,7 +80,7 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   const double facing = c.turn ? 1.0 : facing_fraction(c.end, c.interval, a.at);
   if (apply && other.direction && my_direction) {
     goal = facing_goal(*my_direction, *other.direction, other.last);
-    face_contact(port, a.contact, fixed_end, *goal, facing, report);
+    face_contact(port, a.contact, fixed_end, *goal, facing, false, report);
     mine = contact_point(port, a.contact);
   }
   const Difference d = difference_of(mine, other.point);  // step 1
@@ -112,7 +112,7 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   // Moving the point turns the segment with the arm: with the whole facing due, face and move
   // again until both hold (at most kFacingRounds times; docs/contacts.md).
   for (int k = 0; goal && facing >= 1.0 && k < kFacingRounds; ++k) {
-    const double left = face_contact(port, a.contact, fixed_end, *goal, 1.0, report);
+    const double left = face_contact(port, a.contact, fixed_end, *goal, 1.0, true, report);
     move_contact_point(port, joint, fixed_end, a.contact, target, report);
     const double off = glm::length(contact_point(port, a.contact) - target);
     if (left < kFacingTolerance * 0.1 && off < 1e-5) break;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "actors/interpret.hpp"
 
@@ -31,7 +32,7 @@ double facing_fraction(const Rational& cycle_end, const Rational& interval, cons
 }
 
 double face_contact(BodyPort& port, const messages::VirtualContact& contact, JointName fixed_end,
-                    const Vec3& goal, double fraction, StepReport& report) {
+                    const Vec3& goal, double fraction, bool transmit, StepReport& report) {
   const auto* b = std::get_if<messages::VirtualContact::BodySource>(&contact.source);
   const auto area = contact_direction(port, contact);
   if (b == nullptr || !area) return 0.0;
@@ -44,6 +45,9 @@ double face_contact(BodyPort& port, const messages::VirtualContact& contact, Joi
   // §4.1.3 facing as a twist: the part of the turn about the segment's own axis.
   const Vec3 ap = *area - glm::dot(*area, z) * z;
   const Vec3 gp = goal - glm::dot(goal, z) * z;
+  // The twist's fixed end: the joint above the segment's proximal one (what the segment's
+  // twist limit does not admit twists the segment above: a forearm's pronation), when the
+  // direction instruction's fixed end reaches it; else the segment's proximal joint.
   const auto& rooting = port.rooting();
   const JointName twist_from = rooting.is_proximal_to(fixed_end, pivot) ? fixed_end : pivot;
   if (glm::length(ap) > 1e-6 && glm::length(gp) > 1e-6) {
@@ -58,7 +62,17 @@ double face_contact(BodyPort& port, const messages::VirtualContact& contact, Joi
   const Vec3 x = port.cross(b->which) * Vec3(1, 0, 0);
   if (const auto axis = facing_axis(a2, goal, z, x)) {
     const double angle = body::angle_between(a2, goal);
-    if (angle > 1e-9) rotate_transmitted(port, moved, *axis, fraction * angle, pivot, report);
+    // First from the segment's own joint (not swinging the joint the direction placed); what
+    // its limits leave is passed on through the hinges above (§4.2.1 universal joints).
+    if (angle > 1e-9) {
+      const body::PrimitiveResult r = port.rotate(moved, *axis, fraction * angle, pivot);
+      if (transmit && !r.completed && !r.refused && r.residual > 1e-6) {
+        const double sign = fraction * angle < 0 ? -1.0 : 1.0;
+        rotate_transmitted(port, moved, *axis, sign * r.residual, pivot, report);
+      } else {
+        report.add(r);
+      }
+    }
   }
   return body::angle_between(*contact_direction(port, contact), goal);
 }

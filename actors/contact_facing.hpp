@@ -39,6 +39,6 @@ double facing_fraction(const messages::Rational& cycle_end, const messages::Rati
 /// hinges. Returns the angle (radians) left between the direction and `goal`.
 double face_contact(BodyPort& port, const messages::VirtualContact& contact,
                     body::JointName fixed_end, const body::Vec3& goal, double fraction,
-                    StepReport& report);
+                    bool transmit, StepReport& report);
 
 }  // namespace labansim::actors

@@ -237,8 +237,7 @@ messages::ExecuteDone JointProcessor::achieve_other_figures(const messages::Achi
   messages::ExecuteDone done;
   for (const Active& a : active_) {
     if (a.state)
-      run_contacts(a, e.interval, true, port, done, e.blocks.empty() ? nullptr : &e.blocks,
-                   e.turn);
+      run_contacts(a, e.interval, true, port, done, e.blocks.empty() ? nullptr : &e.blocks, e.turn);
   }
   return done;
 }

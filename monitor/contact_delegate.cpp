@@ -80,18 +80,20 @@ std::optional<TimedDirection> choose_delegate(const std::vector<TimedDirection>&
                                               body::SegmentName segment, const Rational& at) {
   std::optional<TimedDirection> best;
   auto key = [&](const TimedDirection& d) {
-    // Closest joint, furthest augmented scope joint, later start, joint order.
+    // Closest joint, furthest augmented scope joint, later start, joint order, stream order.
     return std::make_tuple(tree_distance(rooting, d.processor, segment),
                            -tree_distance(rooting, d.augmented_scope_joint, segment), -d.start,
-                           d.processor);
+                           d.processor, d.ordinal);
   };
   for (std::size_t i = 0; i < timeline.size(); ++i) {
     const TimedDirection& d = timeline[i];
-    // The processor's latest direction sign starting before the contact.
+    // The processor's latest direction signs starting before the contact: all of them when
+    // several start together (a concurrency); the tie rule below chooses among them.
     if (!(d.start < at)) continue;
-    if (i + 1 < timeline.size() && timeline[i + 1].processor == d.processor &&
-        timeline[i + 1].start < at)
-      continue;
+    bool later = false;
+    for (std::size_t k = i + 1; k < timeline.size() && timeline[k].processor == d.processor; ++k)
+      later = later || (d.start < timeline[k].start && timeline[k].start < at);
+    if (later) continue;
     if (d.start + d.duration < at) continue;  // its duration must contain the contact time
     if (d.augmented_scope_joint == d.processor) continue;
     const Scope s = scope_tree(rooting, d.augmented_scope_joint, d.processor);

@@ -90,13 +90,10 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   if (time < b.at) {
     bool found = false;
     if (sign && time >= sign->start) {
-      for (const auto& p : m.pairs()) {
-        if (p.processor == delegate && p.kind == "direction") {
-          a.pair = p.id;
-          a.duration_interval = b.at - sign->start;
-          found = true;
-          break;
-        }
+      if (const auto pair = delegate_pair(m, *sign, segment_of_place(b, place))) {
+        a.pair = *pair;
+        a.duration_interval = b.at - sign->start;
+        found = true;
       }
     }
     if (!found) {
@@ -123,6 +120,7 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
 
 void ContactProcessor::step(Monitor& m, const Rational& time) {
   now_ = time;
+  for (const auto& p : m.pairs()) started_.emplace(p.id, time);
   for (State& s : states_) {
     s.moved_1 = s.moved_2 = false;
     if (s.finished) continue;
@@ -263,6 +261,7 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
     if (!s.finished && simultaneous(s)) achieve_together(m, s, interval);
   }
   for (State& s : states_) judge(m, s, now_);
+  bear_weight(m);
 }
 
 void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {

@@ -7,6 +7,7 @@
 // It assimilates the progression processor's support contacts (§5.2, §6.1) and gives balance
 // (§6.2) and the priorities (§5.1 heuristics 1 and 2) the supports and passive contact points.
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,16 @@ struct ContactRecord {
   double lower = 0, upper = 0;
 };
 std::string_view name(ContactRecord::Status s);
+
+/// Our value of the acceleration of gravity (m/s²), for the weight register.
+inline constexpr double kGravity = 9.81;
+
+/// §5.2 the weight register (the paper gives no rule; our choice, docs/contacts.md): the
+/// share of the body's weight each support point bears, from the centre of gravity `cg`: one
+/// support all of it; two by the lever rule along the line between them (the horizontal
+/// projection of the centre of gravity, clamped between them); three or more in inverse
+/// proportion to their horizontal distances from it. The shares sum to 1.
+std::vector<double> weight_shares(const std::vector<body::Vec3>& supports, const body::Vec3& cg);
 
 class ContactProcessor {
  public:
@@ -67,6 +78,10 @@ class ContactProcessor {
   /// The contacts in force now, "place - place", for the frames.
   std::vector<std::string> active_contacts() const;
 
+  /// §5.2 the weight register of the support blocks in force, "place - place" with newtons
+  /// (the blocks bearing none left out), for the frames.
+  std::vector<std::pair<std::string, double>> weights() const;
+
   const std::vector<ContactRecord>& records() const { return records_; }
   /// The blocks' registers as they stand.
   std::vector<messages::ContactBlock> blocks() const;
@@ -94,6 +109,12 @@ class ContactProcessor {
   /// align its directions (contact_facing.hpp).
   std::optional<body::Vec3> direction_of(Monitor& m, const State& s, int place,
                                          const body::Vec3& from, Room::Moment moment) const;
+  /// §5.2.1 the pair of `sign` among the delegate's direction pairs that started with it: the
+  /// one whose fixed end and augmented scope joint are the sign's, else by the tie rule (the
+  /// augmented scope joint furthest from the segment), then the first started.
+  std::optional<std::uint32_t> delegate_pair(Monitor& m, const TimedDirection& sign,
+                                             body::SegmentName segment) const;
+  static body::SegmentName segment_of_place(const messages::ContactBlock& b, int place);
   /// Both places are body parts this figure moves: achieved after step 4, both delegates
   /// from the same state (docs/contacts.md, "One figure, two active places").
   bool simultaneous(const State& s) const;
@@ -103,6 +124,8 @@ class ContactProcessor {
   void attach(Monitor& m, State& s, int place, const messages::Rational& time);
   void judge(Monitor& m, State& s, const messages::Rational& end);
   bool in_force(const State& s) const;
+  /// §5.2 the weight register: the body's weight shared among the supports in force.
+  void bear_weight(Monitor& m);
   void record(const State& s, ContactRecord::Status status, const messages::Rational& t, double d);
 
   std::size_t figure_;
@@ -123,6 +146,8 @@ class ContactProcessor {
     std::array<std::optional<body::Vec3>, 2> direction{};
   };
   std::optional<Snapshot> snapshot_;
+  /// When each pair was first listed (its start): which pairs started with a chosen sign.
+  std::map<std::uint32_t, messages::Rational> started_;
 };
 
 }  // namespace labansim::monitor

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "monitor/contact_processor.hpp"
+#include "monitor/monitor.hpp"
 
 namespace labansim::monitor {
 
@@ -88,6 +89,62 @@ std::vector<std::string> ContactProcessor::active_contacts() const {
   std::vector<std::string> out;
   for (const State& s : states_) {
     if (in_force(s)) out.push_back(s.c.name_1 + " - " + s.c.name_2);
+  }
+  return out;
+}
+
+std::vector<double> weight_shares(const std::vector<Vec3>& supports, const Vec3& c) {
+  std::vector<double> share(supports.size(), 0.0);
+  auto flat = [](const Vec3& v) { return Vec3(v.x, v.y, 0.0); };
+  if (supports.size() == 1) {
+    share[0] = 1.0;
+  } else if (supports.size() == 2) {
+    // The lever rule along the line of the two supports (the projection of the centre of
+    // gravity onto it, clamped to the segment between them).
+    const Vec3 d = flat(supports[1] - supports[0]);
+    const double len2 = glm::dot(d, d);
+    const double t =
+        len2 < 1e-12 ? 0.5 : std::clamp(glm::dot(flat(c - supports[0]), d) / len2, 0.0, 1.0);
+    share = {1.0 - t, t};
+  } else if (supports.size() > 2) {
+    // Three or more: in inverse proportion to the horizontal distance from the projection.
+    double sum = 0;
+    for (std::size_t i = 0; i < supports.size(); ++i) {
+      share[i] = 1.0 / std::max(glm::length(flat(supports[i] - c)), 1e-3);
+      sum += share[i];
+    }
+    for (double& x : share) x /= sum;
+  }
+  return share;
+}
+
+void ContactProcessor::bear_weight(Monitor& m) {
+  // §5.2 "support contacts indicate the weight they currently bear, since the monitor obtains
+  // this information when computing the body center of gravity": the body's weight (newtons)
+  // shared among the support blocks in force (docs/contacts.md: the paper gives no rule).
+  std::vector<State*> in;
+  std::vector<Vec3> at;
+  for (State& s : states_) {
+    auto& b = s.c.block;
+    if (b.kind != messages::BlockKind::support) continue;
+    b.weight = 0.0;
+    if (!in_force(s) || s.finished) continue;  // a released support bears nothing
+    const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
+    in.push_back(&s);
+    at.push_back(p1);
+  }
+  if (in.empty()) return;
+  const double total = m.data_base().total_mass() * kGravity;
+  const std::vector<double> share = weight_shares(at, m.data_base().center_of_gravity());
+  for (std::size_t i = 0; i < in.size(); ++i) in[i]->c.block.weight = total * share[i];
+}
+
+std::vector<std::pair<std::string, double>> ContactProcessor::weights() const {
+  std::vector<std::pair<std::string, double>> out;
+  for (const State& s : states_) {
+    const auto& b = s.c.block;
+    if (b.kind == messages::BlockKind::support && b.weight && *b.weight > 0.0)
+      out.emplace_back(s.c.name_1 + " - " + s.c.name_2, *b.weight);
   }
   return out;
 }

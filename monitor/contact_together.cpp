@@ -2,6 +2,7 @@
 // blocks whose two places this figure moves, achieved by both delegates from the same state
 // (§5.2.2 "associating half of the resulting weight with each contact"; docs/contacts.md).
 #include <set>
+#include <tuple>
 
 #include "actors/contact_achievement.hpp"
 #include "monitor/contact_processor.hpp"
@@ -47,6 +48,32 @@ std::optional<Vec3> ContactProcessor::direction_of(Monitor& m, const State& s, i
   const Vec3 d = cross * *v.direction;
   if (glm::length(d) < 1e-12) return std::nullopt;
   return glm::normalize(d);
+}
+
+body::SegmentName ContactProcessor::segment_of_place(const messages::ContactBlock& b, int place) {
+  const VirtualContact& v = place == 1 ? b.place_1 : b.place_2;
+  return std::get<VirtualContact::BodySource>(v.source).which;
+}
+
+std::optional<std::uint32_t> ContactProcessor::delegate_pair(Monitor& m, const TimedDirection& sign,
+                                                             body::SegmentName segment) const {
+  std::optional<std::uint32_t> best;
+  std::tuple<bool, int, std::uint32_t> best_key{};
+  const auto& rooting = m.data_base().rooting();
+  for (const auto& p : m.pairs()) {
+    if (p.processor != sign.processor || p.kind != "direction") continue;
+    const auto it = started_.find(p.id);
+    if (it == started_.end() || it->second < sign.start) continue;  // an earlier sign's pair
+    // §5.2.1 tie rule within one processor: the augmented scope joint furthest from the segment.
+    const auto key = std::make_tuple(
+        !(p.fixed_end == sign.fixed_end && p.augmented_scope_joint == sign.augmented_scope_joint),
+        -tree_distance(rooting, p.augmented_scope_joint, segment), p.id);
+    if (!best || key < best_key) {
+      best = p.id;
+      best_key = key;
+    }
+  }
+  return best;
 }
 
 bool ContactProcessor::simultaneous(const State& s) const {

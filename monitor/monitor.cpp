@@ -209,6 +209,7 @@ void Monitor::record_pose(const Rational& time) {
   if (hooks_.support_points) p.support_points = hooks_.support_points(*this);
   if (contacts_ != nullptr) {
     p.contacts = contacts_->active_contacts();
+    p.weights = contacts_->weights();
     for (const auto& sp : contacts_->supports()) p.supports.emplace_back(body::name(sp.joint));
   }
   poses_.push_back(std::move(p));

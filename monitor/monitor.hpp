@@ -55,6 +55,8 @@ struct PoseRecord {
   /// names), then the score's support contacts; and the ledger's support points.
   std::vector<std::string> supports;
   std::vector<messages::SupportPoint> support_points;
+  /// §5.2 the weight (newtons) each support contact in force bears ("place - place").
+  std::vector<std::pair<std::string, double>> weights;
 };
 
 /// Step 6: the figure as the data base holds it at `time`, collisions checked.

@@ -105,5 +105,175 @@ TEST(ContactFacing, HandClapPalmsFaceEachOtherAndMeetInTheSagittalPlane) {
   EXPECT_NEAR(rw.z, lw.z, 0.003);
 }
 
+// A rail along Y in front of the right shoulder, inside the arm's reach all along the movement.
+std::string rail_score(const std::string& modifiers, bool contact, const std::string& later = "") {
+  std::string s = R"(
+object "rail" bar from (0.5, -1.2, 1.25) to (0.5, 1.2, 1.25) radius 0.02
+figure dancer {
+  stream right wrist {
+    direction 1 place middle forward proximal right shoulder position
+    direction 2 right middle forward proximal right shoulder position
+  }
+)";
+  if (contact) {
+    s += R"(  contacts {
+    contact at 1 {
+      person dancer surface from right wrist to right end of hand displacement 1/2 point 1/4 touch )" +
+         modifiers + R"(
+      object "rail" passive
+    }
+)" + later +
+         R"(  }
+)";
+  }
+  return s + "}\n";
+}
+
+// The distance from a point to the rail's surface, and the rail's outward normal there.
+double to_rail(const Vec3& p) { return std::hypot(p.x - 0.5, p.z - 1.25) - 0.02; }
+Vec3 rail_normal(const Vec3& p) { return glm::normalize(Vec3(p.x - 0.5, 0.0, p.z - 1.25)); }
+
+TEST(ContactFacing, PalmOnARailFacesIt) {
+  const Outcome r = run(rail_score("", true));
+  const auto& f = r.result.figures.front();
+  ASSERT_FALSE(f.contacts.empty());
+  EXPECT_EQ(f.contacts[0].status, Status::made);
+  const auto& place = r.blocks[0].block.place_1;
+  const PoseRecord& p = pose_at(f, Rational(1));
+  const Vec3 q = place_point(p, place), n = place_direction(p, place);
+  std::cout << "rail: palm " << to_rail(q) * 1000 << " mm off, facing "
+            << degrees(body::angle_between(n, -rail_normal(q))) << " deg, palm normal z " << n.z
+            << "\n";
+  EXPECT_LT(std::abs(to_rail(q)), 1e-3);
+  EXPECT_LT(degrees(body::angle_between(n, -rail_normal(q))), 5.0);
+  EXPECT_LT(n.z, -0.6);  // the palm faces down onto the rail (its top front)
+}
+
+TEST(ContactFacing, SlidingPalmFollowsTheRailAndAFixedOneStaysPut) {
+  // Maintained from 1 until 12/5, where a sign without "maintain" ends it (the palm is still
+  // within reach of the rail then).
+  const std::string later = R"(    contact at 12/5 {
+      person dancer surface from right wrist to right end of hand displacement 1/2 point 1/4 touch
+      object "rail" passive
+    }
+)";
+  const Outcome free = run(rail_score("", false));
+  const Outcome slide = run(rail_score("maintain slide", true, later));
+  const Outcome fixed = run(rail_score("maintain", true, later));
+  const auto& place = slide.blocks[0].block.place_1;
+  auto palm = [&](const Outcome& o, const Rational& t) {
+    return place_point(pose_at(o.result.figures.front(), t), place);
+  };
+  const Rational end(12, 5);
+  double worst_slide = 0, worst_fixed = 0, drift_fixed = 0;
+  const Vec3 held = palm(fixed, Rational(1));
+  int cycles = 0;
+  for (const auto& p : slide.result.figures.front().poses) {
+    if (p.time < Rational(1) || p.time > end) continue;
+    ++cycles;
+    worst_slide = std::max(worst_slide, std::abs(to_rail(place_point(p, place))));
+  }
+  for (const auto& p : fixed.result.figures.front().poses) {
+    if (p.time < Rational(1) || p.time > end) continue;
+    worst_fixed = std::max(worst_fixed, std::abs(to_rail(place_point(p, place))));
+    drift_fixed = std::max(drift_fixed, glm::length(place_point(p, place) - held));
+  }
+  // Along the rail (Y) the sliding palm goes as far as the free arm's palm goes in the same time.
+  const double moved = palm(slide, end).y - palm(slide, Rational(1)).y;
+  const double expected = palm(free, end).y - palm(free, Rational(1)).y;
+  std::cout << "slide: " << cycles << " frames, worst " << worst_slide * 1000 << " mm, moved "
+            << moved * 1000 << " mm along the rail, free " << expected * 1000
+            << " mm; fixed: worst " << worst_fixed * 1000 << " mm, drift " << drift_fixed * 1000
+            << " mm\n";
+  EXPECT_EQ(cycles, 36);  // every frame from 1 to 12/5
+  EXPECT_LT(worst_slide, 1.1e-3);
+  EXPECT_LT(worst_fixed, 1.1e-3);
+  EXPECT_LT(drift_fixed, 1.1e-3);
+  EXPECT_LT(moved, -0.15);
+  EXPECT_NEAR(moved, expected, 0.1 * std::abs(expected));
+  for (const auto* o : {&slide, &fixed}) {
+    for (const auto& c : o->result.figures.front().contacts) {
+      if (c.block != o->blocks[0].block.id) continue;  // the sign at 12/5 is left to drift
+      EXPECT_NE(c.status, Status::broken) << c.time;
+      EXPECT_NE(c.status, Status::failed) << c.time;
+    }
+  }
+}
+
+// The palm supports the figure on the rail from 1, maintained to the end of the score: the
+// support block bears the body's whole weight every frame from 1, none before.
+TEST(ContactWeight, ASupportBlockBearsTheBodysWeight) {
+  const Outcome r = run(rail_score("", true).replace(rail_score("", true).find("point 1/4 touch"),
+                                                     15, "point 1/4 support maintain"));
+  const auto& f = r.result.figures.front();
+  ASSERT_EQ(r.blocks.size(), 1u);
+  EXPECT_EQ(r.blocks[0].block.kind, messages::BlockKind::support);
+  ASSERT_FALSE(f.contacts.empty());
+  EXPECT_EQ(f.contacts[0].status, Status::made);
+  const double total = f.standard.total_mass() * kGravity;
+  int frames = 0;
+  for (const auto& p : f.poses) {
+    if (p.time < Rational(1) || p.time == Rational(3)) {
+      EXPECT_TRUE(p.weights.empty()) << p.time;  // before, and released at the end (until = 3)
+      continue;
+    }
+    ASSERT_EQ(p.weights.size(), 1u) << p.time;
+    EXPECT_EQ(p.weights[0].first, "dancer right_hand - rail");
+    EXPECT_NEAR(p.weights[0].second, total, 1e-9);
+    ++frames;
+  }
+  EXPECT_EQ(frames, 50);  // every frame from 1 to 74/25
+}
+
+TEST(ContactWeight, SharesByTheLeverRule) {
+  const Vec3 a(0, 0.1, 0), b(0, -0.1, 0);
+  // Two supports: the projection of the centre of gravity along the line between them.
+  auto two = weight_shares({a, b}, Vec3(0.3, 0.05, 1.0));
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NEAR(two[0], 0.75, 1e-12);
+  EXPECT_NEAR(two[1], 0.25, 1e-12);
+  two = weight_shares({a, b}, Vec3(0, -0.3, 1.0));  // beyond b: b bears everything
+  EXPECT_NEAR(two[1], 1.0, 1e-12);
+  EXPECT_NEAR(weight_shares({a}, Vec3(5, 5, 5))[0], 1.0, 1e-12);
+  // Three: inversely as the horizontal distances (1 : 1/2 : 1/2 here), summing to 1.
+  const auto three =
+      weight_shares({Vec3(0.1, 0, 0), Vec3(-0.2, 0, 0), Vec3(0, 0.2, 0)}, Vec3(0, 0, 0.9));
+  EXPECT_NEAR(three[0], 0.5, 1e-12);
+  EXPECT_NEAR(three[1], 0.25, 1e-12);
+  EXPECT_NEAR(three[2], 0.25, 1e-12);
+}
+
+// Two direction signs of the right wrist start together (a concurrency) before the contact:
+// §5.2.1's tie rule gives the block to the one whose augmented scope joint (the shoulder) lies
+// furthest from the hand, not to the last written (the elbow's, which the rule "latest
+// starting" alone used to pick).
+TEST(ContactDelegate, TieRuleAmongOneProcessorsSigns) {
+  const Outcome r = run(R"(
+object "rail" bar from (0.5, -1.2, 1.25) to (0.5, 1.2, 1.25) radius 0.02
+figure dancer {
+  stream right wrist {
+    concurrency {
+      substream { direction 1 place middle forward proximal right shoulder position }
+      substream { direction 1 place middle forward proximal right elbow position }
+    }
+  }
+  contacts {
+    contact at 1 {
+      person dancer surface from right wrist to right end of hand displacement 1/2 point 1/4 touch
+      object "rail" passive
+    }
+  }
+}
+)");
+  ASSERT_EQ(r.blocks.size(), 1u);
+  ASSERT_TRUE(r.blocks[0].sign_1);
+  EXPECT_EQ(r.blocks[0].sign_1->fixed_end, JointName::right_shoulder);
+  EXPECT_EQ(r.blocks[0].sign_1->ordinal, 0u);
+  const auto& f = r.result.figures.front();
+  ASSERT_EQ(f.contacts.size(), 1u);
+  EXPECT_EQ(f.contacts[0].status, Status::made);
+  EXPECT_LT(f.contacts[0].distance, 1e-3);
+}
+
 }  // namespace
 }  // namespace labansim::monitor
