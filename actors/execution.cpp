@@ -1,6 +1,7 @@
 #include "actors/execution.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "actors/body_geometry.hpp"
@@ -97,8 +98,29 @@ std::string describe(const body::LimitHit& hit) {
 }
 
 JointName move_fixed_end(const body::Rooting& rooting, JointName fixed_end, JointName joint) {
-  const auto path = body_path(rooting, fixed_end, joint);
-  return path.size() <= 4 ? fixed_end : path[path.size() - 4];
+  // body_path(rooting, fixed_end, joint) without its vectors (this runs in every direction
+  // step): up from the fixed end to the nearest common ancestor, then down to the joint.
+  std::array<JointName, body::kJointCount + 1> up{}, down{};
+  std::size_t nu = 0, nd = 0;
+  for (std::optional<JointName> p = fixed_end; p && nu < up.size(); p = rooting.parent(*p))
+    up[nu++] = *p;
+  for (std::optional<JointName> p = joint; p && nd < down.size(); p = rooting.parent(*p))
+    down[nd++] = *p;
+  // The path is up[0..iu] and then down[id - 1], ..., down[0]; without a common ancestor, up.
+  std::size_t iu = nu, id = 0;
+  for (std::size_t i = 0; i < nu && iu == nu; ++i) {
+    for (std::size_t k = 0; k < nd; ++k) {
+      if (down[k] == up[i]) {
+        iu = i;
+        id = k;
+        break;
+      }
+    }
+  }
+  const std::size_t size = iu == nu ? nu : iu + 1 + id;
+  if (size <= 4) return fixed_end;
+  const std::size_t t = size - 4;
+  return t <= iu || iu == nu ? up[t] : down[id + iu - t];
 }
 
 void rotate_transmitted(BodyPort& port, JointName joint, const Vec3& axis, double angle,

@@ -5,6 +5,8 @@
 #include <bitset>
 #include <functional>
 
+#include <boost/container/static_vector.hpp>
+
 #include "body/data_base.hpp"
 #include "body/primitives.hpp"
 
@@ -36,9 +38,12 @@ void commit(BodyDataBase& db, const Candidate& c);
 double admissible_fraction(const BodyDataBase& db, const std::function<Candidate(double)>& make,
                            std::vector<LimitHit>& hits);
 
+/// Joints along the tree, in place (no allocation: primitives run many times per cycle).
+using JointPath = boost::container::static_vector<JointName, kJointCount>;
+
 /// The joints from `fixed_end` to `joint` along the tree (fixed end first); empty when
 /// `fixed_end` is not toward the root from `joint`.
-std::vector<JointName> chain_between(const Rooting& r, JointName fixed_end, JointName joint);
+JointPath chain_between(const Rooting& r, JointName fixed_end, JointName joint);
 
 /// MOVE's in-place path for the common two-segment linkage (two_segment.cpp): true when it
 /// applied and moved `joint` to `target`; false, with nothing changed, when the general path

@@ -59,23 +59,48 @@ bool adjacent(SegmentName a, SegmentName b) {
 }
 
 std::vector<Collision> find_collisions(const BodyDataBase& db, double tolerance) {
+  // Every pair of non-adjacent segments is compared (no pair is skipped), but each segment's
+  // enclosure centre and sphere centres are computed once per call instead of once per pair:
+  // the same point_on of the same pose, so the same numbers (tests/body/collision_test.cpp
+  // compares with the pair-by-pair computation on random poses).
+  std::array<Vec3, kBodySegmentCount> enclosure{};
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    const SegmentName a = segment_at(i);
+    const Segment& sa = db.segment(a);
+    if (!sa.surface.empty())
+      enclosure[static_cast<std::size_t>(i)] = db.point_on(a, sa.enclosure.origin);
+  }
+  // Sphere centres of a segment, computed when one of its pairs first passes the enclosures.
+  std::array<std::vector<Vec3>, kBodySegmentCount> centres;
+  auto centres_of = [&](int i) -> const std::vector<Vec3>& {
+    auto& c = centres[static_cast<std::size_t>(i)];
+    const SegmentName s = segment_at(i);
+    if (c.empty()) {
+      const std::size_t n = db.segment(s).surface.size();
+      c.reserve(n);
+      for (std::size_t p = 0; p < n; ++p) c.push_back(db.sphere_centre(s, p));
+    }
+    return c;
+  };
   std::vector<Collision> out;
   for (int i = 0; i < kBodySegmentCount; ++i) {
     const SegmentName a = segment_at(i);
     const Segment& sa = db.segment(a);
     if (sa.surface.empty()) continue;
-    const Vec3 ea = db.point_on(a, sa.enclosure.origin);
+    const Vec3& ea = enclosure[static_cast<std::size_t>(i)];
     for (int k = i + 1; k < kBodySegmentCount; ++k) {
       const SegmentName b = segment_at(k);
       const Segment& sb = db.segment(b);
       if (sb.surface.empty() || adjacent(a, b)) continue;
-      const Vec3 eb = db.point_on(b, sb.enclosure.origin);
+      const Vec3& eb = enclosure[static_cast<std::size_t>(k)];
       if (glm::length(ea - eb) >= sa.enclosure.radius + sb.enclosure.radius) continue;
+      const auto& ca_all = centres_of(i);
+      const auto& cb_all = centres_of(k);
       Collision deepest;
       for (std::size_t p = 0; p < sa.surface.size(); ++p) {
-        const Vec3 ca = db.sphere_centre(a, p);
+        const Vec3& ca = ca_all[p];
         for (std::size_t q = 0; q < sb.surface.size(); ++q) {
-          const Vec3 cb = db.sphere_centre(b, q);
+          const Vec3& cb = cb_all[q];
           const double depth = sa.surface[p].radius + sb.surface[q].radius - glm::length(ca - cb);
           if (depth > tolerance && depth > deepest.depth) {
             deepest = {a,

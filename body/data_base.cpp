@@ -264,7 +264,7 @@ void BodyDataBase::invalidate_all() const {
 void BodyDataBase::reroot(JointName root) {
   const Vec3 p = position(root);
   rooting_ = Rooting(root);
-  plans_.fill(TwoSegmentPlan{});
+  forget_plans();
   pose_.root_position = p;
   for (int i = 0; i < kBodySegmentCount; ++i) {
     Segment& s = segments_[static_cast<std::size_t>(i)];
@@ -353,7 +353,14 @@ void BodyDataBase::begin_cycle() {
 
 void BodyDataBase::set_forbidden(JointName j, std::vector<Vec3> directions) {
   joints_[at(j)].location.forbidden = std::move(directions);
-  plans_.fill(TwoSegmentPlan{});
+  forget_plans();
+}
+
+void BodyDataBase::forget_plans() {
+  // Marked unknown only: plan_for (two_segment.cpp) starts an unknown plan afresh before it
+  // decides it, so this is the same as clearing every plan, without writing them all (the
+  // progression processor sets forbidden registers several times per cycle).
+  for (TwoSegmentPlan& p : plans_) p.state = TwoSegmentPlan::State::unknown;
 }
 
 Vec3 BodyDataBase::center_of_gravity() const {

@@ -122,8 +122,8 @@ class BodyDataBase {
   /// the others become invalid.
   void apply_linkage(const TwoSegmentPlan& plan, JointName end, const Mat3& f1, const Relation& r1,
                      const Mat3& f2, const Relation& r2, std::span<const Mat3> beyond);
-  /// MOVE's fast-path plan for a moved joint (two_segment_plan.hpp); cleared by reroot() and
-  /// set_forbidden().
+  /// MOVE's fast-path plan for a moved joint (two_segment_plan.hpp); made unknown by reroot()
+  /// and set_forbidden() (an unknown plan is reset before it is decided again).
   TwoSegmentPlan& two_segment_plan(JointName end) {
     return plans_[static_cast<std::size_t>(index(end))];
   }
@@ -140,6 +140,8 @@ class BodyDataBase {
   /// position() when the location is not valid (or for center_of_gravity).
   Vec3 locate(JointName j) const;
   void invalidate_all() const;
+  /// Every two-segment plan becomes unknown (to be decided again by its next MOVE).
+  void forget_plans();
 
   double height_ = kDefaultHeight;
   double total_mass_ = 0;

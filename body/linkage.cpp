@@ -17,14 +17,19 @@ using detail::Candidate;
 constexpr std::size_t at(SegmentName s) { return static_cast<std::size_t>(index(s)); }
 constexpr double kReachTolerance = 1e-6;
 
+// Up to three segments, held in place (no allocation: MOVE runs many times per cycle).
+template <typename T, std::size_t N>
+using Inline = boost::container::static_vector<T, N>;
+using Points = Inline<Vec3, 4>;  // chain joint positions, fixed end first
+
 struct Chain {
-  std::vector<JointName> joints;  // fixed end first
-  std::vector<SegmentName> segs;  // segs[i] joins joints[i] and joints[i + 1]
-  std::vector<double> len;
+  Inline<JointName, 4> joints;  // fixed end first
+  Inline<SegmentName, 3> segs;  // segs[i] joins joints[i] and joints[i + 1]
+  Inline<double, 3> len;
 };
 
-Chain make_chain(const BodyDataBase& db, const std::vector<JointName>& joints) {
-  Chain c{joints, {}, {}};
+Chain make_chain(const BodyDataBase& db, const detail::JointPath& joints) {
+  Chain c{{joints.begin(), joints.end()}, {}, {}};
   for (std::size_t i = 1; i < joints.size(); ++i) {
     const SegmentName s = *db.rooting().proximal_segment(joints[i]);
     c.segs.push_back(s);
@@ -60,14 +65,14 @@ Mat3 hinge_frame(const Mat3& old, const Vec3& zs, const Vec3& zh, const StopFunc
 using TwistChoice = std::array<std::optional<double>, 3>;
 
 // A candidate in which the chain joints take positions p (p[0] is the fixed end).
-Candidate chain_candidate(const BodyDataBase& db, const Chain& ch, const std::vector<Vec3>& p,
+Candidate chain_candidate(const BodyDataBase& db, const Chain& ch, const Points& p,
                           const TwistChoice& twists = {}) {
   const Rooting& r = db.rooting();
   const std::size_t k = ch.segs.size();
   Candidate c(db);
-  std::vector<Vec3> z(k);
-  std::vector<Mat3> fresh(k);
-  std::vector<bool> done(k, false);
+  std::array<Vec3, 3> z{};
+  std::array<Mat3, 3> fresh{};
+  std::array<bool, 3> done{};
   for (std::size_t i = 0; i < k; ++i) {
     z[i] = glm::normalize(p[i + 1] - p[i]) * (r.forward(ch.segs[i]) ? 1.0 : -1.0);
   }
@@ -172,9 +177,9 @@ Vec3 reach_point(const Vec3& a, const Vec3& target, const Vec3& fallback, double
 constexpr int kSearchBudget = 3000;        // two segments
 constexpr int kSearchBudgetThree = 12000;  // three segments
 
-bool solve_swivel(const BodyDataBase& db, const Chain& ch, std::vector<Vec3> p, const Vec3& target,
-                  int step, const TwistChoice& twists, std::vector<LimitHit>& first_hits,
-                  Candidate& out, int& budget) {
+bool solve_swivel(const BodyDataBase& db, const Chain& ch, Points p, const Vec3& target, int step,
+                  const TwistChoice& twists, std::vector<LimitHit>& first_hits, Candidate& out,
+                  int& budget) {
   const std::size_t k = ch.segs.size();
   const SwivelCircle circle =
       swivel_circle(p[k - 2], db.position(ch.joints[k - 1]), target, ch.len[k - 2], ch.len[k - 1]);
@@ -252,9 +257,9 @@ std::vector<std::optional<double>> twist_variants(const BodyDataBase& db, Segmen
 
 // The last two segments: the swivel for the current twists first, then for other twists of
 // the segment before the last (its spin turns the last segment's cone of admissible directions).
-bool solve_last_two(const BodyDataBase& db, const Chain& ch, const std::vector<Vec3>& p,
-                    const Vec3& target, int step, TwistChoice twists,
-                    std::vector<LimitHit>& first_hits, Candidate& out, int& budget) {
+bool solve_last_two(const BodyDataBase& db, const Chain& ch, const Points& p, const Vec3& target,
+                    int step, TwistChoice twists, std::vector<LimitHit>& first_hits, Candidate& out,
+                    int& budget) {
   const std::size_t k = ch.segs.size();
   // A hinge at the last joint fixes the spin of the segment before it: nothing to vary.
   const Segment& last = db.segment(ch.segs[k - 1]);
@@ -269,8 +274,8 @@ bool solve_last_two(const BodyDataBase& db, const Chain& ch, const std::vector<V
   return false;
 }
 
-std::vector<Vec3> current_positions(const BodyDataBase& db, const Chain& ch) {
-  std::vector<Vec3> p;
+Points current_positions(const BodyDataBase& db, const Chain& ch) {
+  Points p;
   for (JointName j : ch.joints) p.push_back(db.position(j));
   return p;
 }
@@ -385,7 +390,7 @@ PrimitiveResult detail::move_general(BodyDataBase& db, JointName joint, const Ve
   Candidate solved(db);
   bool found = false;
   int budget = k == 3 ? kSearchBudgetThree : kSearchBudget;
-  std::vector<Vec3> p = current_positions(db, ch);
+  Points p = current_positions(db, ch);
   double total_length = 0;
   for (double l : ch.len) total_length += l;
   const double target_distance = glm::length(target - p[0]);
@@ -393,7 +398,7 @@ PrimitiveResult detail::move_general(BodyDataBase& db, JointName joint, const Ve
   const bool out_of_reach = target_distance > total_length + kReachTolerance;
   if (out_of_reach && k > 1) {
     // The linkage stretched toward the target is the nearest point when it is admissible.
-    std::vector<Vec3> q = p;
+    Points q = p;
     const Vec3 u = target_distance > 1e-12 ? (target - p[0]) / target_distance : Vec3(0, 0, 1);
     for (std::size_t i = 1; i <= k; ++i) q[i] = q[i - 1] + u * ch.len[i - 1];
     Candidate c = chain_candidate(db, ch, q);

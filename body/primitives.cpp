@@ -59,8 +59,8 @@ double admissible_fraction(const BodyDataBase& db, const std::function<Candidate
   return lo;
 }
 
-std::vector<JointName> chain_between(const Rooting& r, JointName fixed_end, JointName joint) {
-  std::vector<JointName> chain;
+JointPath chain_between(const Rooting& r, JointName fixed_end, JointName joint) {
+  JointPath chain;
   for (std::optional<JointName> p = joint; p; p = r.parent(*p)) {
     chain.push_back(*p);
     if (*p == fixed_end) {

@@ -88,6 +88,7 @@ TwoSegmentPlan* plan_for(BodyDataBase& db, JointName joint) {
   if (index(joint) >= kBodyJointCount) return nullptr;  // center_of_gravity
   TwoSegmentPlan& p = db.two_segment_plan(joint);
   if (p.state == TwoSegmentPlan::State::unknown) {
+    p = TwoSegmentPlan{};  // BodyDataBase::forget_plans only marks it unknown
     p.state =
         qualifies(db, joint, p) ? TwoSegmentPlan::State::usable : TwoSegmentPlan::State::unusable;
   }

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "body/primitives.hpp"
+#include "test_support.hpp"
 
 namespace labansim::body {
 namespace {
@@ -43,6 +46,64 @@ TEST(Collision, EnclosureContainsTheSurface) {
           << name(s.name);
     }
   }
+}
+
+// The definition, pair by pair: every non-adjacent pair whose enclosures overlap, every pair
+// of their surface spheres, the centres computed for each pair afresh.
+std::vector<Collision> brute_force(const BodyDataBase& db, double tolerance = 1e-6) {
+  std::vector<Collision> out;
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    for (int k = i + 1; k < kBodySegmentCount; ++k) {
+      const SegmentName a = segment_at(i), b = segment_at(k);
+      const Segment &sa = db.segment(a), &sb = db.segment(b);
+      if (sa.surface.empty() || sb.surface.empty() || adjacent(a, b)) continue;
+      const Vec3 ea = db.point_on(a, sa.enclosure.origin), eb = db.point_on(b, sb.enclosure.origin);
+      if (glm::length(ea - eb) >= sa.enclosure.radius + sb.enclosure.radius) continue;
+      Collision deepest;
+      for (std::size_t p = 0; p < sa.surface.size(); ++p) {
+        for (std::size_t q = 0; q < sb.surface.size(); ++q) {
+          const Vec3 ca = db.sphere_centre(a, p), cb = db.sphere_centre(b, q);
+          const double depth = sa.surface[p].radius + sb.surface[q].radius - glm::length(ca - cb);
+          if (depth > tolerance && depth > deepest.depth) {
+            deepest.a = a;
+            deepest.b = b;
+            deepest.sphere_a = p;
+            deepest.sphere_b = q;
+            deepest.depth = depth;
+          }
+        }
+      }
+      if (deepest.depth > 0) out.push_back(deepest);
+    }
+  }
+  return out;
+}
+
+TEST(Collision, SameAsPairByPairOnRandomPoses) {
+  auto db = BodyDataBase::standard();
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0, 1);
+  int with_collisions = 0;
+  for (int step = 0; step < 400; ++step) {
+    // Large random rotations of whole limbs and the trunk from their roots: limbs cross the
+    // body and each other.
+    const JointName j = joint_at(std::uniform_int_distribution<int>(1, kBodyJointCount - 1)(rng));
+    const auto up = db.rooting().parent(j);
+    if (!up) continue;
+    rotate(db, j, testing::random_unit(rng), (u(rng) - 0.5) * 2 * kPi, *up);
+    const auto fast = find_collisions(db);
+    const auto slow = brute_force(db);
+    ASSERT_EQ(fast.size(), slow.size()) << "step " << step;
+    for (std::size_t c = 0; c < fast.size(); ++c) {
+      EXPECT_EQ(fast[c].a, slow[c].a);
+      EXPECT_EQ(fast[c].b, slow[c].b);
+      EXPECT_EQ(fast[c].sphere_a, slow[c].sphere_a);
+      EXPECT_EQ(fast[c].sphere_b, slow[c].sphere_b);
+      EXPECT_EQ(fast[c].depth, slow[c].depth);  // the same arithmetic: the same bits
+    }
+    if (!fast.empty()) ++with_collisions;
+  }
+  EXPECT_GT(with_collisions, 50);  // the comparison saw many collisions
 }
 
 }  // namespace
