@@ -39,6 +39,14 @@ class BodyPort {
     auto frame = resolve(r);
     return {std::move(frame), position(j)};
   }
+  /// The monitor has answered resolve_with_position(*cross, joint) already (with its
+  /// Execute, messages::StepAnswer): if the next call is that one, with that very reference
+  /// object, it returns `answer` instead of asking; any other call first forgets it. nullptr:
+  /// forget it. A port that calls the data base directly has nothing to save and ignores it.
+  virtual void expect(const body::Reference* cross, body::JointName joint,
+                      const messages::StepAnswer* answer) {
+    (void)cross, (void)joint, (void)answer;
+  }
   /// Room position of a point given in a segment's cross (body::BodyDataBase::point_on).
   virtual body::Vec3 point_on(body::SegmentName s, const body::Vec3& local) = 0;
 

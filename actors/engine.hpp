@@ -24,6 +24,13 @@ class ExecutionState {
   /// (interval <= remaining; equal in the last cycle). Appends what went wrong to `events`.
   virtual void step(const messages::Rational& interval, const messages::Rational& remaining,
                     BodyPort& port, std::vector<messages::InstructionEvent>& events) = 0;
+  /// The cross of axes (and in `joint`, the joint) of the resolve_with_position that the next
+  /// step certainly asks first, or nullptr when that is not certain. The reference must not
+  /// change while the state lives (messages::ActivePair::query_cross).
+  virtual const body::Reference* step_query(body::JointName& joint) const {
+    (void)joint;
+    return nullptr;
+  }
 };
 
 class InstructionEngine {

@@ -67,7 +67,9 @@ messages::ActivePair JointProcessor::pair_of(const Active& a) const {
           a.state->fixed_end(),
           a.state->augmented_scope_joint(),
           static_cast<std::uint8_t>(a.state->local_order()),
-          a.instruction != nullptr ? kind_of(*a.instruction) : std::string("direction")};
+          a.instruction != nullptr ? kind_of(*a.instruction) : std::string("direction"),
+          a.query_cross,
+          a.query_joint};
 }
 
 JointProcessor::JointProcessor(body::JointName joint, const messages::Stream& stream,
@@ -114,8 +116,17 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
     if (a.remaining <= kZero) continue;  // a zero-duration instruction: interpreted, nothing to run
     active_.push_back(std::move(a));
   }
-  for (const Active& a : active_) {
+  for (Active& a : active_) {
     if (!a.state) continue;
+    // What the next step asks first, for the monitor to answer with the Execute.
+    const body::Reference* cross = a.state->step_query(a.query_joint);
+    if (cross == nullptr) {
+      a.query_source = nullptr;
+      a.query_cross.reset();
+    } else if (cross != a.query_source) {
+      a.query_source = cross;
+      a.query_cross = std::make_shared<const body::Reference>(*cross);
+    }
     report.active.push_back(pair_of(a));
   }
   // The next time this processor needs the monitor: a counter's delay or an instruction's end.
@@ -136,6 +147,9 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
     auto it =
         std::find_if(active_.begin(), active_.end(), [&](const Active& a) { return a.id == id; });
     if (it == active_.end() || !it->state) continue;
+    // The monitor's answer to the first pair's first query, if its step does begin with it.
+    const bool answered = e.answer && id == e.ids.front() && it->query_source != nullptr;
+    if (answered) port.expect(it->query_source, it->query_joint, &*e.answer);
     // §5.2.2 "the contact will modify the normal path of the joint": last cycle's contact
     // displacement is taken back before the instruction moves along its path again.
     for (Attached& c : contacts_) {
@@ -149,6 +163,7 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
     }
     std::vector<messages::InstructionEvent> events;
     it->state->step(e.interval, it->remaining, port, events);
+    if (answered) port.expect(nullptr, joint_, nullptr);
     for (auto& ev : events) {
       ev.id = id;
       ev.processor = joint_;

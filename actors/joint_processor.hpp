@@ -40,6 +40,11 @@ class JointProcessor {
     const messages::Instruction* instruction;  // nullptr: generated for a contact (§5.2.1)
     messages::Rational remaining;
     std::unique_ptr<ExecutionState> state;  // nullptr: null instruction
+    /// The cross of axes its next step asks first (ExecutionState::step_query): the
+    /// register itself and the copy the monitor is sent (ActivePair::query_cross).
+    const body::Reference* query_source = nullptr;
+    std::shared_ptr<const body::Reference> query_cross{};
+    body::JointName query_joint = body::JointName::center_hip;
   };
   /// §4.1.1 the "contacts" register of an active direction instruction: one attached block.
   struct Attached {

@@ -3,6 +3,7 @@
 namespace labansim::actors {
 
 messages::NetworkMessage& MessageBodyPort::ask(messages::NetworkMessage m) {
+  expected_ = nullptr;  // another call came first: the monitor's answer is not for it
   router_.send(envelope_of(self_, monitor_, context_, std::move(m)));
   router_.receive(self_, reply_);
   return reply_.message;
@@ -67,6 +68,14 @@ const body::Rooting& MessageBodyPort::rooting() {
 
 std::pair<std::optional<body::Frame>, body::Vec3> MessageBodyPort::resolve_with_position(
     const body::Reference& r, body::JointName j) {
+  if (expected_ == &r && expected_joint_ == j) {
+    // Computed by the monitor when it sent the Execute, which is when it would answer this.
+    expected_ = nullptr;
+    note_root(answer_.root);
+    std::optional<body::Frame> frame;
+    if (answer_.resolved) frame = body::Frame{answer_.origin, answer_.axes};
+    return {std::move(frame), answer_.position};
+  }
   messages::Query q;
   q.kind = messages::Query::Kind::resolve_with_position;
   q.reference = r;

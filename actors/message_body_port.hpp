@@ -22,6 +22,13 @@ class MessageBodyPort final : public BodyPort {
   void set_context(const Envelope& from_monitor) {
     context_ = from_monitor.conversation;
     root_known_ = false;
+    expected_ = nullptr;
+  }
+  void expect(const body::Reference* cross, body::JointName joint,
+              const messages::StepAnswer* answer) override {
+    expected_ = answer != nullptr ? cross : nullptr;
+    expected_joint_ = joint;
+    if (answer != nullptr) answer_ = *answer;
   }
 
   body::Vec3 position(body::JointName j) override;
@@ -60,6 +67,10 @@ class MessageBodyPort final : public BodyPort {
   std::vector<std::shared_ptr<const body::Segment>> segments_;
   std::unique_ptr<body::Rooting> rooting_;
   bool root_known_ = false;  // rooting_ is the root of this conversation's last reply
+  // The answer the monitor sent with its Execute (expect), until the next call.
+  const body::Reference* expected_ = nullptr;
+  body::JointName expected_joint_ = body::JointName::center_hip;
+  messages::StepAnswer answer_;
 };
 
 }  // namespace labansim::actors

@@ -51,6 +51,8 @@ RecordedPayload recorded_payload(const NetworkMessage& m, RecordedLists& lists) 
         } else if constexpr (std::is_same_v<T, messages::Execute>) {
           keep_ids(x.ids, p, lists);
           p.r1 = x.interval;
+          p.flag = x.answer.has_value();
+          if (x.answer) p.vector = x.answer->position;
         } else if constexpr (std::is_same_v<T, messages::ExecuteDone>) {
           p.list_size = static_cast<std::uint32_t>(x.events.size());
         } else if constexpr (std::is_same_v<T, messages::Query>) {
@@ -113,6 +115,7 @@ std::string recorded_json(const RecordedPayload& p, const RecordedLists& lists) 
         } else if constexpr (std::is_same_v<T, messages::Execute>) {
           x.ids = ids();
           x.interval = p.r1;
+          if (p.flag) x.answer = messages::StepAnswer{true, {}, body::Mat3(1.0), p.vector, {}};
         } else if constexpr (std::is_same_v<T, messages::ExecuteDone>) {
           x.events.resize(p.list_size);
         } else if constexpr (std::is_same_v<T, messages::Query>) {

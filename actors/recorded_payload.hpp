@@ -27,7 +27,8 @@ struct RecordedPayload {
   /// Query joint and segment; Mutation joint and other.
   std::uint8_t first = 0;
   std::uint8_t second = 0;
-  /// CycleReport dormant; MutationReply completed; whether `r1` is set (CycleReport delay).
+  /// CycleReport dormant; MutationReply completed; Execute has an answer (its position in
+  /// `vector`); whether `r1` is set (CycleReport delay).
   bool flag = false;
   bool has_r1 = false;
   /// CycleReport active ids / Execute ids (a range of RecordedLists::ids); ExecuteDone: the
@@ -37,7 +38,7 @@ struct RecordedPayload {
   /// BeginCycle time and elapsed; Execute interval; CycleReport shortest delay.
   messages::Rational r1{0};
   messages::Rational r2{0};
-  /// QueryReply and Mutation vector.
+  /// QueryReply and Mutation vector; Execute answer's position.
   body::Vec3 vector{0.0};
   /// Mutation amount; MutationReply residual.
   double amount = 0;

@@ -28,6 +28,23 @@ class RegisterState final : public ExecutionState {
   body::JointName augmented_scope_joint() const override { return augmented_scope_joint_; }
   int local_order() const override { return actors::local_order(registers_.front()); }
 
+  // The first register still running asks first; a direction register begins its step with
+  // resolve_with_position (execution.cpp) unless it has bends to make before it.
+  const body::Reference* step_query(body::JointName& joint) const override {
+    for (const Registers& r : registers_) {
+      const auto remaining = std::visit([](const auto& x) { return x.duration_remaining; }, r);
+      if (remaining <= messages::Rational(0)) continue;
+      const auto* d = std::get_if<DirectionRegisters>(&r);
+      if (d == nullptr) return nullptr;
+      for (const Bend& b : d->modifiers.bends) {
+        if (b.role != BendRole::intermediate && b.achieve) return nullptr;
+      }
+      joint = d->joint;
+      return &d->env.cross;
+    }
+    return nullptr;
+  }
+
   void step(const messages::Rational& interval, const messages::Rational&, BodyPort& port,
             std::vector<messages::InstructionEvent>& events) override {
     for (const auto& n : notes_) {

@@ -53,7 +53,8 @@ std::string payload_json(const NetworkMessage& m) {
           [](const Execute& e) {
             std::string ids;
             for (auto i : e.ids) ids += (ids.empty() ? "" : ",") + std::to_string(i);
-            return "{\"ids\":[" + ids + "],\"interval\":" + q(rat(e.interval)) + "}";
+            return "{\"ids\":[" + ids + "],\"interval\":" + q(rat(e.interval)) +
+                   (e.answer ? ",\"answer\":" + vec(e.answer->position) : std::string()) + "}";
           },
           [](const ExecuteDone& d) {
             return "{\"events\":" + std::to_string(d.events.size()) + "}";

@@ -38,6 +38,12 @@ struct ActivePair {
   std::uint8_t local_order = 7;
   /// "direction", "revolution", "facing", "shape" or "null".
   std::string kind;
+  /// When the pair's next §4.2 step certainly begins by resolving this cross of axes and
+  /// asking `query_joint`'s position (a direction sign without bends to make), the monitor
+  /// answers that with its Execute (StepAnswer). A copy of the processor's own register,
+  /// shared because it does not change after interpretation. nullptr: nothing to answer.
+  std::shared_ptr<const body::Reference> query_cross{};
+  body::JointName query_joint = body::JointName::center_hip;
   bool operator==(const ActivePair&) const = default;
 };
 
@@ -70,10 +76,23 @@ struct CycleReport {
   std::vector<InstructionEvent> events;
   bool operator==(const CycleReport&) const = default;
 };
+/// With an Execute: the answer to the query the first pair's step begins with
+/// (ActivePair::query_cross), computed by the monitor when it sends the Execute, which is
+/// when it would have answered the query (nothing else changes the body in between). The
+/// processor uses it only if its step does begin with that query (docs/architecture.md).
+struct StepAnswer {
+  bool resolved = false;  // false: the cross of axes is degenerate
+  body::Vec3 origin{0.0};
+  body::Mat3 axes{1.0};
+  body::Vec3 position{0.0};
+  body::JointName root = body::JointName::center_hip;  // as in every reply
+  bool operator==(const StepAnswer&) const = default;
+};
 /// Monitor -> processor, §2.3 step 4: execute these pairs now (same priority, one processor).
 struct Execute {
   std::vector<std::uint32_t> ids;
   Rational interval{0};
+  std::optional<StepAnswer> answer{};
   bool operator==(const Execute&) const = default;
 };
 /// §5.2.2: what the five achievement steps did to one contact block in one cycle: the block's

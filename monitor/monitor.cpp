@@ -87,6 +87,20 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
   return r;
 }
 
+messages::StepAnswer Monitor::step_answer(const body::Reference& cross, body::JointName joint) {
+  // What answer() gives a resolve_with_position query, computed in the same order.
+  messages::StepAnswer a;
+  const auto frame = body::resolve(cross, db_);
+  a.resolved = frame.has_value();
+  if (frame) {
+    a.origin = frame->origin;
+    a.axes = frame->axes;
+  }
+  a.position = db_.position(joint);
+  a.root = db_.rooting().root();
+  return a;
+}
+
 NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
   actors::Envelope in;
   for (;;) {
@@ -172,7 +186,9 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
                      [&](const messages::ActivePair& p) { return p.id == group.front(); });
     if (pair == pairs_.end()) continue;
     const auto id = messages::processor_actor(pair->processor);
-    router_.send(envelope(id, 4, slot++, messages::Execute{group, interval}));
+    messages::Execute execute{group, interval, std::nullopt};
+    if (pair->query_cross) execute.answer = step_answer(*pair->query_cross, pair->query_joint);
+    router_.send(envelope(id, 4, slot++, std::move(execute)));
     auto done = std::get<messages::ExecuteDone>(serve_until_reply(id));
     note(done.events, time_);
     if (contacts_ != nullptr) contacts_->progress(done.contacts);

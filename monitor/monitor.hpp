@@ -128,6 +128,8 @@ class Monitor {
   /// Serves queries and mutations until the reply from `from` arrives; returns it.
   messages::NetworkMessage serve_until_reply(messages::ActorId from);
   messages::NetworkMessage answer(const messages::NetworkMessage& request);
+  /// The answer to resolve_with_position(cross, joint) now, sent with an Execute.
+  messages::StepAnswer step_answer(const body::Reference& cross, body::JointName joint);
   void note(const std::vector<messages::InstructionEvent>& events, const messages::Rational& time);
 
   std::string figure_;

@@ -1,13 +1,15 @@
 // The processor network's cost per cycle (docs/performance.md, "Processor network"): a score in
 // which every joint processor is active in every cycle, run by the fiber network, against the
-// same cycles executed by direct calls (the same JointProcessor, engine, scheduler, data base
-// and step 6 pose record, no fibers, no router, no messages).
+// same cycles executed by direct calls (the same joint and progression processors, engine,
+// scheduler, data base and step 6 pose record, no fibers, no router, no messages).
 #include <benchmark/benchmark.h>
 
 #include "actors/joint_processor.hpp"
 #include "actors/register_engine.hpp"
 #include "monitor/scheduler.hpp"
 #include "monitor/simulation.hpp"
+#include "monitor/support_ledger.hpp"
+#include "progression/progression_processor.hpp"
 
 namespace labansim::monitor {
 namespace {
@@ -73,7 +75,11 @@ BENCHMARK(BM_NetworkCycles)->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillis
 // the second thread's).
 BENCHMARK(BM_NetworkCycles)->Args({2, 0})->UseRealTime()->Unit(benchmark::kMillisecond);
 
-// The same cycles by direct calls.
+// The same cycles by direct calls: what the monitor's six steps do (monitor.cpp and the
+// progression hooks, progression_hooks.cpp), with the calls made directly instead of by
+// messages: the joint processors (step 2, 4), the progression processor (steps 2, 3, 5, and
+// before the first frame) with the support ledger, the scheduler with the same context, and
+// step 6 (every cycle is a frame here).
 void BM_DirectCycles(benchmark::State& state) {
   const auto program = full_body();
   std::uint64_t cycles = 0;
@@ -84,8 +90,20 @@ void BM_DirectCycles(benchmark::State& state) {
     for (const auto& s : program.figures[0].streams) {
       processors.push_back(std::make_unique<actors::JointProcessor>(s.joint, s.stream, engine()));
     }
-    auto scheduler = make_scheduler(make_policy("paper"));
+    progression::ProgressionOptions popt;
+    popt.seconds_per_unit = Rational(1);
+    progression::ProgressionProcessor progression(program.figures[0].progression, popt);
+    SupportLedger ledger;
+    auto scheduler = make_scheduler(make_policy("paper"), [&ledger, &db] {
+      ContactContext c;
+      for (auto j : ledger.supporting_joints(db)) c.supporting_joints.set(body::index(j));
+      return c;
+    });
     Rational time(0), elapsed(0);
+    auto start = std::get<messages::ProgressReport>(
+        progression.handle(messages::ProgressionStart{time}, port));
+    ledger.assimilate(start.contacts);
+    ledger.update(time);
     std::vector<PoseRecord> poses{pose_of(db, time)};
     const Rational step(1, kRate);
     for (;;) {
@@ -98,13 +116,24 @@ void BM_DirectCycles(benchmark::State& state) {
         for (auto& a : report.active) pairs.push_back(a);
         live |= !report.dormant;
       }
+      progression.handle(messages::BeginCycle{time, elapsed}, port);
       if (!live) break;
-      for (const auto& group : scheduler(pairs, db)) {
+      ledger.update(time);  // step 1
+      const auto order = scheduler(pairs, db);
+      auto progress = std::get<messages::ProgressReport>(
+          progression.handle(messages::Progress{time, step}, port));  // step 3
+      ledger.assimilate(progress.contacts);
+      for (const auto& group : order) {  // step 4
         const auto joint = (group.front() >> 24) - 1;
         processors[joint]->handle(messages::Execute{group, step}, port);
       }
+      ledger.update(time + step);  // step 5
+      progression.handle(messages::Balance{time + step, ledger.supports(db)}, port);
       time += step;
-      poses.push_back(pose_of(db, time));  // step 6: every cycle is a frame here
+      poses.push_back(pose_of(db, time));  // step 6
+      ledger.update(time);
+      poses.back().supports = ledger.names(db);
+      poses.back().support_points = ledger.supports(db);
       elapsed = step;
       ++cycles;
     }
