@@ -55,8 +55,46 @@ std::shared_ptr<actors::InstructionEngine> engine() {
                                                   actors::ExecutionOptions{});
 }
 
-void BM_NetworkCycles(benchmark::State& state) {
-  const auto program = full_body();
+// The arms really move (a second score, since holds are one-segment MOVEs of a body that does
+// not change): each wrist goes from its shoulder to a position every time unit (forward high,
+// side middle, forward low, side high: two-segment MOVEs along §4.2.1 paths); the elbows
+// rest; every other joint holds as in full_body, the root rests.
+messages::Program arms_moving() {
+  messages::Program p = full_body();
+  using H = messages::Horizontal;
+  using L = messages::Level;
+  using S = messages::Sagittal;
+  for (auto& js : p.figures[0].streams) {
+    // The elbows rest (their holds would fight the wrists' MOVEs, which move them).
+    if (js.joint == body::JointName::left_elbow || js.joint == body::JointName::right_elbow) {
+      messages::Substream rest;
+      rest.instructions.push_back(messages::NullInstruction{Rational(kUnits)});
+      js.stream.elements = {rest};
+      continue;
+    }
+    const bool left = js.joint == body::JointName::left_wrist;
+    if (!left && js.joint != body::JointName::right_wrist) continue;
+    const H side = left ? H::left : H::right;
+    messages::Substream s;
+    for (const auto& to : {messages::CoordinateTriple{H::place, L::high, S::forward},
+                           messages::CoordinateTriple{side, L::middle, S::place},
+                           messages::CoordinateTriple{H::place, L::low, S::forward},
+                           messages::CoordinateTriple{side, L::high, S::place}}) {
+      messages::DirectionSign d;
+      d.duration = Rational(kUnits / 4);
+      d.proximal_joint = left ? body::JointName::left_shoulder : body::JointName::right_shoulder;
+      d.kind = messages::DescriptionKind::position;
+      d.direction = to;
+      s.instructions.push_back(d);
+    }
+    js.stream.elements = {s};
+  }
+  return p;
+}
+
+template <messages::Program (*Score)()>
+void network_cycles(benchmark::State& state) {
+  const auto program = Score();
   SimulationOptions o;
   o.threads = static_cast<int>(state.range(0));
   o.record = state.range(1) != 0;
@@ -70,7 +108,10 @@ void BM_NetworkCycles(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
   state.counters["messages/cycle"] = static_cast<double>(messages) / static_cast<double>(cycles);
 }
+void BM_NetworkCycles(benchmark::State& state) { network_cycles<full_body>(state); }
+void BM_NetworkMoving(benchmark::State& state) { network_cycles<arms_moving>(state); }
 BENCHMARK(BM_NetworkCycles)->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NetworkMoving)->Args({1, 0})->Unit(benchmark::kMillisecond);
 // Two OS threads: the rate is per wall-clock second (the main thread's CPU time would miss
 // the second thread's).
 BENCHMARK(BM_NetworkCycles)->Args({2, 0})->UseRealTime()->Unit(benchmark::kMillisecond);
@@ -80,8 +121,9 @@ BENCHMARK(BM_NetworkCycles)->Args({2, 0})->UseRealTime()->Unit(benchmark::kMilli
 // messages: the joint processors (step 2, 4), the progression processor (steps 2, 3, 5, and
 // before the first frame) with the support ledger, the scheduler with the same context, and
 // step 6 (every cycle is a frame here).
-void BM_DirectCycles(benchmark::State& state) {
-  const auto program = full_body();
+template <messages::Program (*Score)()>
+void direct_cycles(benchmark::State& state) {
+  const auto program = Score();
   std::uint64_t cycles = 0;
   for (auto _ : state) {
     auto db = body::BodyDataBase::standard();
@@ -142,7 +184,10 @@ void BM_DirectCycles(benchmark::State& state) {
   state.counters["cycles/s"] =
       benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
 }
+void BM_DirectCycles(benchmark::State& state) { direct_cycles<full_body>(state); }
+void BM_DirectMoving(benchmark::State& state) { direct_cycles<arms_moving>(state); }
 BENCHMARK(BM_DirectCycles)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DirectMoving)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace labansim::monitor
