@@ -188,6 +188,7 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
               JointName::center_of_gravity);
     for (auto& [a, g] : feet_) place_leg(port, g.leg, g.spot, g.frame);
   }
+  lay_shapes(s.time, port);
   // The figure stands on every foot at the start.
   for (JointName a : kAnkles) {
     report.contacts.push_back(
@@ -200,7 +201,8 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
     const auto& sg = plan_.signs[k];
     if (sg.start != s.time || !sign_at(k) || !feet_.count(sg.joint)) continue;
-    const Vec3 delta = displacement_of(*sign_at(k), port);
+    const PathStep* ps = path_step(k);  // under a shape path: the step's chord (§6.1)
+    const Vec3 delta = ps ? ps->c1 - ps->c0 : displacement_of(*sign_at(k), port);
     if (glm::length(delta) < 1e-12) break;
     free_feet(port);
     const Mat3 stance = port.cross(body::SegmentName::whole_body);
@@ -212,6 +214,7 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
     // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
     Active a;
     a.pivot = feet_[sg.joint].spot;
+    a.joint = sg.joint;
     active_ = a;
     settle(s.time, c, feet_[sg.joint].leg.hip, 0.0, port);
     active_.reset();
@@ -292,6 +295,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   const Rational t = p.time;
   const Rational t1 = p.time + p.interval;
   free_feet(port);
+  lay_shapes(t, port);
   // Landings and lift-offs due now.
   for (auto it = swinging_.begin(); it != swinging_.end();) {
     if (it->second.end > t) {
@@ -308,7 +312,9 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   }
   if (flight_ && flight_->land <= t) {
     for (const auto& s : plan_.swings) {
-      if (s.kind == Between::jump && s.land == flight_->land) feet_[s.joint].planted = true;
+      if (s.kind != Between::jump || s.land != flight_->land) continue;
+      feet_[s.joint].planted = true;
+      feet_[s.joint].spot += flight_->travel;  // a travelling jump lands on the new spot
     }
     flight_.reset();
   }
@@ -328,12 +334,15 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   }
   turn(t, p.interval, port);
   pivot(t, p.interval, port);
+  follow_path(t, t1, port);
+  update_levels(t, t1);
   if (flight_ && flight_->lift <= t) {
     const double tau = std::max(0.0, seconds(t1 - flight_->lift));
     const double flight = seconds(flight_->land - flight_->lift);
     const double z =
         flight_->z0 + 0.5 * options_.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
-    settle(t1, flight_->c, JointName::center_hip, z, port);
+    const double done = flight > 0 ? std::min(tau, flight) / flight : 1.0;
+    settle(t1, flight_->c + done * flight_->travel, JointName::center_hip, z, port);
   } else if (active_) {
     const auto& a = *active_;
     const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);

@@ -21,6 +21,7 @@
 #include "actors/router.hpp"
 #include "messages/program.hpp"
 #include "progression/registers.hpp"
+#include "progression/shape_paths.hpp"
 #include "progression/support_geometry.hpp"
 
 namespace labansim::progression {
@@ -43,6 +44,12 @@ struct ProgressionOptions {
   /// this many seconds.
   double balance_horizon = 0.5;
   double gravity = 9.81;
+  /// A support sign at low level (bent legs): hip to ankle as a fraction of thigh + shank
+  /// (chosen, limited by the ankle's 20° dorsiflexion; docs/progression.md).
+  double low_reach = 0.94;
+  /// A support sign at high level (on the balls of the feet): the heel's lift about the toe
+  /// sphere, radians (chosen; docs/progression.md).
+  double high_rise = 0.5;
   /// The score's convention, for the direction of a whole-body facing sign.
   messages::CoordinateConvention convention = messages::CoordinateConvention::cube;
 };
@@ -71,6 +78,9 @@ class ProgressionProcessor {
     Mat3 flat_local{1.0};  // the flat foot's frame in the stance
     double lateral = 0;    // its offset from the centre of gravity along the stance's left
     Vec3 toe{0.0};         // the toe sphere's centre from the ankle, in the flat foot's frame
+    double rise = 0;       // the heel's lift by the level of its support sign (radians)
+    double rise_from = 0;  // that lift when its latest support sign began
+    std::optional<std::size_t> level_sign;  // its latest support sign begun (plan index)
   };
   struct Active {  // the interpretation of the active support sign
     std::size_t sign = 0;
@@ -89,6 +99,7 @@ class ProgressionProcessor {
     Rational lift{0}, land{0};
     Vec3 c{0.0};
     double z0 = 0;
+    Vec3 travel{0.0};  // a travelling jump's horizontal displacement (jumps.cpp)
   };
 
   messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
@@ -145,6 +156,24 @@ class ProgressionProcessor {
   double step_length_ = 0;
   double reach_ = 0;
   double leg_length_ = 0;
+  // §6.1 shape descriptions as paths of the centre of gravity (shape_paths.cpp).
+  void lay_shapes(const Rational& t, actors::BodyPort& port);
+  const PathStep* path_step(std::size_t sign) const;
+  void follow_path(const Rational& t, const Rational& t1, actors::BodyPort& port);
+  std::vector<LaidPath> paths_;
+  std::vector<std::optional<PathStep>> path_steps_;  // parallel to plan_.signs
+  std::vector<bool> laid_;                           // parallel to whole_body_
+  // The level of a support sign: low bends the legs, high lifts the heels (support_levels.cpp).
+  void update_levels(const Rational& t, const Rational& t1);
+  double support_radius() const;
+  Vec3 raised_ankle(const Foot& f, double rise) const;
+  Mat3 raised_frame(const Foot& f, double rise) const;
+  double level_reach_ = 0;  // the body's support level now: hip to ankle / (thigh + shank)
+  double level_from_ = 0;   // that when the latest support sign began
+  std::optional<std::size_t> level_sign_;
+  // Travelling jumps (jumps.cpp).
+  Vec3 jump_travel(const Rational& land, actors::BodyPort& port) const;
+  bool lands_from_jump(std::size_t sign) const;
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 

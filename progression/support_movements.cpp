@@ -32,8 +32,9 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
   if (flight_ && flight_->lift <= t && t < flight_->land) return;  // in the air
   for (auto& [ankle, f] : feet_) {
     if (!f.planted) continue;
-    Vec3 spot = f.spot;
-    Mat3 frame = f.frame;
+    // A support at high level stands on the balls of the feet (support_levels.cpp).
+    Vec3 spot = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
+    Mat3 frame = f.rise > 0 ? raised_frame(f, f.rise) : f.frame;
     // A rear foot rolls onto its toes when the hip draws away or the ankle cannot bend far
     // enough (§2.4 toe-off): the heel lifts about the toe sphere's centre, so that its floor
     // point does not move. The least lift that the leg can take is found by bisection.
@@ -56,8 +57,8 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
         if (glm::length(hip - p) > limit) return 1e9;
         return leg_residual(port, f.leg, p, fr);
       };
-      double lo = 0, hi = -1, best = 1e300, best_phi = 0;
-      for (double phi = 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
+      double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
+      for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
         const double r = residual(phi);
         if (r < best) {
           best = r;
@@ -128,6 +129,7 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
     if (!flight_ || flight_->lift != s.lift) {
       flight_ = Flight{s.lift, *s.land, flat(port.position(JointName::center_of_gravity)),
                        port.position(JointName::center_hip).z};
+      flight_->travel = jump_travel(*s.land, port);  // jumps.cpp
     }
     return;
   }
@@ -147,11 +149,23 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
     Vec3 c = flat(port.position(JointName::center_hip));
     if (active_ && active_->end == *s.land) c += active_->c1 - cog;
     Vec3 delta(0.0);
+    const PathStep* ps = nullptr;
     for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-      if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k))
+      if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k)) {
         delta = displacement_of(*sign_at(k), port);
+        ps = path_step(k);
+      }
     }
     sw.p1 = c + delta / 2.0 + f.lateral * flat(stance[1]);
+    if (ps) {
+      // §6.1 under a shape path: the foot lands below its step's midpoint (on the path), turned
+      // to the step's facing, at its offset from the centre of gravity turned likewise.
+      const Mat3 q =
+          body::rotation_about(Vec3(0, 0, 1), ps->yaw - std::atan2(stance[0].y, stance[0].x));
+      const Vec3 offset = flat(port.position(JointName::center_hip)) - cog;
+      sw.p1 = ps->mid + q * (offset + f.lateral * flat(stance[1]));
+      sw.f1 = q * sw.f1;
+    }
     sw.p1.z = f.spot.z;
   } else {
     // Freed (§2.4's left foot at the end): lifted free beside the supporting foot.
@@ -177,31 +191,35 @@ void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
   a.end = sg.end;
   a.joint = sg.joint;
   a.c0 = flat(port.position(JointName::center_of_gravity));
-  const Vec3 delta = displacement_of(*sign_at(k), port);
+  Vec3 delta = lands_from_jump(k) ? Vec3(0.0) : displacement_of(*sign_at(k), port);
+  const PathStep* ps = path_step(k);  // §6.1 under a shape path (shape_paths.cpp)
+  if (ps) delta = ps->c1 - ps->c0;
   bool last = true;  // no support instruction after this one
   for (const auto& other : plan_.signs) {
     if (other.start >= sg.end) last = false;
   }
   // §2.4: with nothing to follow, "leaves the body balanced by bringing the center of gravity
   // over the contact area" of the supporting foot.
-  a.c1 = last ? flat(contact_centre(port, foot->second.leg.foot)) : a.c0 + delta;
+  a.c1 = last ? flat(contact_centre(port, foot->second.leg.foot)) : ps ? ps->c1 : a.c0 + delta;
   a.pivot = foot->second.spot;
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   a.along = horizontal_unit(delta, horizontal_unit(stance[0], Vec3(1, 0, 0)));
-  const double r = options_.support_reach * reach_;
+  const double r = support_radius();
   a.s0 = std::clamp(glm::dot(a.c0 - flat(a.pivot), a.along) / r, -0.95, 0.95);
   a.s1 = std::clamp(glm::dot(a.c1 - flat(a.pivot), a.along) / r, -0.95, 0.95);
   a.theta0 = std::asin(a.s0);
   a.theta1 = std::asin(a.s1);
   const Vec3 hip = port.position(foot->second.leg.hip);
-  const Vec3 h = flat(hip - a.pivot);
-  a.z_offset = hip.z - (a.pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))));
+  const Vec3 ankle =
+      foot->second.rise > 0 ? raised_ankle(foot->second, foot->second.rise) : a.pivot;
+  const Vec3 h = flat(hip - ankle);
+  a.z_offset = hip.z - (ankle.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))));
   active_ = a;
 }
 
 void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hip_joint,
                                   double z_offset, actors::BodyPort& port) {
-  const double r = options_.support_reach * reach_;
+  const double r = support_radius();  // the support level's (support_levels.cpp)
   for (int round = 0; round < kSettleRounds; ++round) {
     const Vec3 cog = port.position(JointName::center_of_gravity);
     const Vec3 hip = port.position(hip_joint);
@@ -210,8 +228,10 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
     if (active_ && hip_joint != JointName::center_hip) {
       // §6.1 assumption 1: the supporting leg turns about its fixed end; the hip stays at
       // the leg's distance from the planted ankle.
-      const Vec3 h = flat(hip + d - active_->pivot);
-      dz = active_->pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset - hip.z;
+      const Foot& sf = feet_.at(active_->joint);
+      const Vec3 pivot = sf.rise > 0 ? raised_ankle(sf, sf.rise) : active_->pivot;
+      const Vec3 h = flat(hip + d - pivot);
+      dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset - hip.z;
     } else if (hip_joint == JointName::center_hip) {
       dz = z_offset - hip.z;  // ballistic: z_offset is the hip's height
     }

@@ -1,0 +1,219 @@
+// §6.1 shape descriptions as paths of the centre of gravity: laying the path on the floor, the
+// midpoint rule of Figure 6.1 for each step under it, and the facing that follows the path
+// (docs/progression.md, "Shape paths").
+#include "progression/shape_paths.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "progression/progression_processor.hpp"
+
+namespace labansim::progression {
+
+using body::JointName;
+
+namespace {
+
+Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+
+double to_double(const Rational& r) {
+  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
+}
+
+// Uniform Catmull-Rom between p1 and p2 at u in [0, 1].
+Vec3 catmull_rom(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, double u) {
+  const double u2 = u * u, u3 = u2 * u;
+  return 0.5 * (2.0 * p1 + (p2 - p0) * u + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * u2 +
+                (3.0 * p1 - p0 - 3.0 * p2 + p3) * u3);
+}
+
+// The sample segment that holds arc length s (clamped to the path).
+std::size_t segment_at(const LaidPath& p, double s) {
+  const auto it = std::upper_bound(p.arc.begin(), p.arc.end(), s);
+  const std::size_t i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - p.arc.begin()));
+  return std::min(i, p.arc.size() - 1) - 1;
+}
+
+}  // namespace
+
+double yaw_of(const Vec3& v) { return std::atan2(v.y, v.x); }
+
+Vec3 LaidPath::tangent(double s) const {
+  if (samples.size() < 2) return {1, 0, 0};
+  const std::size_t i = segment_at(*this, s);
+  return glm::normalize(samples[i + 1] - samples[i]);
+}
+
+Vec3 LaidPath::point(double s) const {
+  if (samples.empty()) return Vec3(0.0);
+  if (samples.size() < 2) return samples.front();
+  if (s <= 0) return samples.front() + s * tangent(0);
+  if (s >= length()) return samples.back() + (s - length()) * tangent(length());
+  const std::size_t i = segment_at(*this, s);
+  const double span = arc[i + 1] - arc[i];
+  const double u = span > 0 ? (s - arc[i]) / span : 0.0;
+  return samples[i] + u * (samples[i + 1] - samples[i]);
+}
+
+LaidPath lay_path(const messages::ShapeDescription& shape, const Rational& start,
+                  const Vec3& origin, const Mat3& stance) {
+  LaidPath out;
+  out.start = start;
+  out.end = start + shape.duration;
+  const Vec3 f = flat(stance[0]);
+  if (shape.path.empty() || glm::length(f) < 1e-12) return out;
+  const Vec3 forward = glm::normalize(f);
+  const Vec3 left = glm::cross(Vec3(0, 0, 1), forward);
+  // The first point at the origin; z is not read (the path is its projection on the floor).
+  std::vector<Vec3> pts;
+  const auto& v0 = shape.path.front();
+  for (const auto& v : shape.path) {
+    const Vec3 p = flat(origin) + (v.x - v0.x) * forward + (v.y - v0.y) * left;
+    if (pts.empty() || glm::length(p - pts.back()) > 1e-9) pts.push_back(p);
+  }
+  if (pts.size() < 2) return out;
+  const std::size_t n = pts.size();
+  // Ghost points beyond the ends: the quadratic through the last three points continued (a
+  // circle's points give ghosts near the circle), or the end chord for two points.
+  auto at = [&](std::ptrdiff_t i) {
+    if (i < 0) return n > 2 ? 3.0 * pts[0] - 3.0 * pts[1] + pts[2] : 2.0 * pts[0] - pts[1];
+    if (i >= static_cast<std::ptrdiff_t>(n)) {
+      return n > 2 ? 3.0 * pts[n - 1] - 3.0 * pts[n - 2] + pts[n - 3]
+                   : 2.0 * pts[n - 1] - pts[n - 2];
+    }
+    return pts[static_cast<std::size_t>(i)];
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const auto k = static_cast<std::ptrdiff_t>(i);
+    for (int j = 0; j < kSamplesPerSegment; ++j) {
+      const double u = static_cast<double>(j) / kSamplesPerSegment;
+      out.samples.push_back(catmull_rom(at(k - 1), at(k), at(k + 1), at(k + 2), u));
+    }
+  }
+  out.samples.push_back(pts.back());
+  out.arc.push_back(0);
+  for (std::size_t i = 1; i < out.samples.size(); ++i)
+    out.arc.push_back(out.arc.back() + glm::length(out.samples[i] - out.samples[i - 1]));
+  return out;
+}
+
+std::optional<double> midpoint_arc(const LaidPath& path, const Vec3& c0, double half,
+                                   double after) {
+  if (path.samples.size() < 2 || half <= 0) return std::nullopt;
+  auto distance = [&](double s) { return glm::length(flat(path.point(s) - c0)); };
+  const double ds = 0.005;  // 5 mm scan, then bisection
+  const double last = path.length() + 4 * half + glm::length(flat(c0 - path.point(after)));
+  double s0 = after, d0 = distance(after);
+  for (double s1 = after + ds; s1 <= last + ds; s1 += ds) {
+    const double d1 = distance(s1);
+    if (d0 < half && d1 >= half) {
+      for (int k = 0; k < 50; ++k) {
+        const double m = (s0 + s1) / 2;
+        (distance(m) < half ? s0 : s1) = m;
+      }
+      return (s0 + s1) / 2;
+    }
+    s0 = s1;
+    d0 = d1;
+  }
+  return std::nullopt;
+}
+
+void ProgressionProcessor::lay_shapes(const Rational& t, actors::BodyPort& port) {
+  if (laid_.size() != whole_body_.size()) laid_.assign(whole_body_.size(), false);
+  if (path_steps_.size() != plan_.signs.size()) path_steps_.assign(plan_.signs.size(), {});
+  for (std::size_t i = 0; i < whole_body_.size(); ++i) {
+    const auto* shape = std::get_if<messages::ShapeDescription>(whole_body_[i].first);
+    const Rational start = whole_body_[i].second;
+    if (laid_[i] || !shape || start > t) continue;
+    laid_[i] = true;
+    // §6.1: "A shape description of the position kind must describe the relative positions of
+    // support joints" (not done here); "when the shape description is a movement, it defines
+    // the (approximate) path of the center of gravity".
+    if (shape->kind != messages::DescriptionKind::movement) continue;
+    const Mat3 stance = port.cross(body::SegmentName::whole_body);
+    LaidPath path = lay_path(*shape, start, port.position(JointName::center_of_gravity), stance);
+    if (path.samples.empty()) continue;
+    const std::size_t index = paths_.size();
+    paths_.push_back(std::move(path));
+    const LaidPath& p = paths_.back();
+    // The steps under the path, one after the other: each from where the last one ended, its
+    // midpoint on the path (Figure 6.1), its length the sign's step length.
+    Vec3 c = flat(port.position(JointName::center_of_gravity));
+    double after = 0;
+    double yaw = yaw_of(flat(stance[0]));
+    std::vector<std::size_t> chain;
+    std::optional<Rational> previous_start;
+    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+      const SignInterval& sg = plan_.signs[k];
+      if (sg.start < p.start || sg.start >= p.end || !sign_at(k) || !feet_.count(sg.joint))
+        continue;
+      if (path_steps_[k] || (previous_start && *previous_start == sg.start)) continue;
+      previous_start = sg.start;
+      const Vec3 delta = displacement_of(*sign_at(k), port);
+      const double length = glm::length(delta);
+      PathStep ps;
+      ps.path = index;
+      ps.c0 = c;
+      ps.mid = c;
+      ps.c1 = c;
+      ps.mid_arc = after;
+      ps.yaw = yaw;
+      if (length > 1e-9) {
+        const auto m = midpoint_arc(p, c, length / 2, after);
+        if (!m) continue;
+        // The sign's direction in the stance (forward, side, diagonal) stays that direction
+        // relative to the path: the stance turns so that it points along the step's chord.
+        const double bearing = yaw_of(delta) - yaw_of(flat(stance[0]));
+        ps.mid_arc = *m;
+        ps.mid = p.point(*m);
+        ps.c1 = 2.0 * ps.mid - c;
+        ps.yaw = yaw + std::remainder(yaw_of(ps.c1 - c) - bearing - yaw, 2 * body::kPi);
+      }
+      path_steps_[k] = ps;
+      chain.push_back(k);
+      c = ps.c1;
+      after = ps.mid_arc;
+      yaw = ps.yaw;
+    }
+    // The facing is the step's at its midpoint and turns steadily between midpoints (chosen:
+    // each sign turns from the mean of its and the previous step's facing to the mean of its
+    // and the next one's).
+    double begin = yaw_of(flat(stance[0]));
+    for (std::size_t j = 0; j < chain.size(); ++j) {
+      PathStep& ps = *path_steps_[chain[j]];
+      ps.yaw_begin = begin;
+      ps.yaw_end = j + 1 < chain.size() ? (ps.yaw + path_steps_[chain[j + 1]]->yaw) / 2 : ps.yaw;
+      begin = ps.yaw_end;
+    }
+  }
+}
+
+const PathStep* ProgressionProcessor::path_step(std::size_t sign) const {
+  return sign < path_steps_.size() && path_steps_[sign] ? &*path_steps_[sign] : nullptr;
+}
+
+void ProgressionProcessor::follow_path(const Rational& t, const Rational& t1,
+                                       actors::BodyPort& port) {
+  // The sign under a path that is active now (the latest begun).
+  const PathStep* ps = nullptr;
+  const SignInterval* sg = nullptr;
+  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+    const SignInterval& s = plan_.signs[k];
+    if (s.start <= t && t < s.end && path_step(k)) {
+      ps = path_step(k);
+      sg = &s;
+    }
+  }
+  if (!ps) return;
+  // The whole body turns about the vertical through the centre of gravity; planted feet keep
+  // their spot and frame (the legs turn at the hips), the landing foot comes down turned.
+  const double f = std::clamp(to_double((t1 - sg->start) / (sg->end - sg->start)), 0.0, 1.0);
+  const double target = ps->yaw_begin + (ps->yaw_end - ps->yaw_begin) * f;
+  const double now = yaw_of(flat(port.cross(body::SegmentName::whole_body)[0]));
+  const double delta = std::remainder(target - now, 2 * body::kPi);
+  if (std::abs(delta) > 1e-12)
+    port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
+}
+
+}  // namespace labansim::progression

@@ -1,0 +1,93 @@
+// The level of a support sign (Labanotation; the paper's triples carry it, §2.2.1): low = the
+// legs bent, the centre of gravity lowered; middle = the normal, nearly straight legs; high =
+// on the balls of the feet, the heels lifted (docs/progression.md, "Support levels").
+#include <algorithm>
+#include <cmath>
+
+#include "progression/progression_processor.hpp"
+
+namespace labansim::progression {
+
+using body::JointName;
+
+namespace {
+
+double to_double(const Rational& r) {
+  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
+}
+Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+
+// The level of a direction sign's triple (a modified triple without head: middle).
+messages::Level level_of(const messages::DirectionSign& d) {
+  if (const auto* t = std::get_if<messages::CoordinateTriple>(&d.direction)) return t->level;
+  const auto& m = std::get<messages::ModifiedCoordinateTriple>(d.direction);
+  return m.head ? m.head->level : messages::Level::middle;
+}
+
+double smoothstep(double u) { return u * u * (3 - 2 * u); }
+
+}  // namespace
+
+double ProgressionProcessor::support_radius() const {
+  return (level_reach_ > 0 ? level_reach_ : options_.support_reach) * reach_;
+}
+
+Vec3 ProgressionProcessor::raised_ankle(const Foot& f, double rise) const {
+  // The heel lifts about the centre of the toe sphere (as at toe-off), so its floor point stays.
+  const Vec3 pivot = f.spot + f.frame * f.toe;
+  const Vec3 d = flat(pivot - f.spot);
+  const Vec3 fwd = glm::length(d) > 1e-12 ? glm::normalize(d) : Vec3(1, 0, 0);
+  return pivot + body::rotation_about(glm::cross(Vec3(0, 0, 1), fwd), rise) * (f.spot - pivot);
+}
+
+Mat3 ProgressionProcessor::raised_frame(const Foot& f, double rise) const {
+  const Vec3 d = flat(f.frame * f.toe);
+  const Vec3 fwd = glm::length(d) > 1e-12 ? glm::normalize(d) : Vec3(1, 0, 0);
+  return body::rotation_about(glm::cross(Vec3(0, 0, 1), fwd), rise) * f.frame;
+}
+
+void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) {
+  if (level_reach_ <= 0) level_reach_ = options_.support_reach;
+  // Each support sign moves to its level over its duration (smoothstep, chosen) from where the
+  // previous one left it; the level holds after the sign until the next one changes it.
+  auto progress_in = [&](const SignInterval& s) {
+    const Rational d = s.end - s.start;
+    return d > Rational(0) ? smoothstep(std::clamp(to_double((t1 - s.start) / d), 0.0, 1.0)) : 1.0;
+  };
+  std::optional<std::size_t> latest;
+  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+    if (plan_.signs[k].start <= t && sign_at(k) && feet_.count(plan_.signs[k].joint)) latest = k;
+  }
+  if (latest) {
+    if (level_sign_ != latest) {
+      level_sign_ = latest;
+      level_from_ = level_reach_;
+    }
+    const messages::Level l = level_of(*sign_at(*latest));
+    const double target = l == messages::Level::low ? options_.low_reach : options_.support_reach;
+    level_reach_ = level_from_ + (target - level_from_) * progress_in(plan_.signs[*latest]);
+  }
+  // High: the heel of each foot whose own latest sign is high lifts (a foot in the air is flat:
+  // it lands flat, and its next sign lifts it again).
+  for (auto& [ankle, f] : feet_) {
+    if (!f.planted) {
+      f.rise = 0;
+      f.rise_from = 0;
+      continue;
+    }
+    std::optional<std::size_t> own;
+    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+      if (plan_.signs[k].joint == ankle && plan_.signs[k].start <= t && sign_at(k)) own = k;
+    }
+    if (!own) continue;
+    if (f.level_sign != own) {
+      f.level_sign = own;
+      f.rise_from = f.rise;
+    }
+    const double target =
+        level_of(*sign_at(*own)) == messages::Level::high ? options_.high_rise : 0.0;
+    f.rise = f.rise_from + (target - f.rise_from) * progress_in(plan_.signs[*own]);
+  }
+}
+
+}  // namespace labansim::progression

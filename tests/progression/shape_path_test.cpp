@@ -1,0 +1,142 @@
+// §6.1 a shape description of the movement kind as the path of the centre of gravity
+// (examples/circle_walk.score: six forward steps on a clockwise circle of radius 1.5 m), in
+// numbers: every step's centre of gravity path has its midpoint on the circle (Figure 6.1's
+// rule), the front follows the circle's tangent, the supporting feet do not slide.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/progression/score_run.hpp"
+
+namespace labansim {
+namespace {
+
+using body::JointName;
+using body::SegmentName;
+using messages::Rational;
+
+constexpr double kRadius = 1.5;
+
+body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
+  return p.joints[static_cast<std::size_t>(body::index(j))];
+}
+body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
+
+double pelvis_yaw(const monitor::PoseRecord& p) {
+  const body::Mat3& pelvis = p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))];
+  return std::atan2(pelvis[0].y, pelvis[0].x);
+}
+
+const monitor::FigureResult& circler() {
+  static const auto r = testing::run_program(testing::read_example("circle_walk.score"));
+  return r.figures[0];
+}
+
+// The circle's centre: 1.5 m to the right of the centre of gravity at the start.
+body::Vec3 centre() {
+  const auto& p0 = circler().poses.front();
+  const double y = pelvis_yaw(p0);
+  return flat(at(p0, JointName::center_of_gravity)) +
+         kRadius * body::Vec3(std::sin(y), -std::cos(y), 0);
+}
+
+// The midpoint (by arc length) of the centre of gravity's path over [t0, t1].
+body::Vec3 midpoint(const Rational& t0, const Rational& t1) {
+  std::vector<body::Vec3> trace;
+  for (const auto& p : circler().poses) {
+    if (p.time >= t0 && p.time <= t1) trace.push_back(flat(at(p, JointName::center_of_gravity)));
+  }
+  double total = 0;
+  for (std::size_t i = 1; i < trace.size(); ++i) total += glm::length(trace[i] - trace[i - 1]);
+  double run = 0;
+  for (std::size_t i = 1; i < trace.size(); ++i) {
+    const double l = glm::length(trace[i] - trace[i - 1]);
+    if (run + l >= total / 2)
+      return trace[i - 1] + (total / 2 - run) / l * (trace[i] - trace[i - 1]);
+    run += l;
+  }
+  return trace.back();
+}
+
+TEST(ShapePath, EachStepsCentreOfGravityMidpointLiesOnTheCircle) {
+  const body::Vec3 o = centre();
+  // Every step but the last (§2.4: the last one ends balanced over its foot, off the path).
+  for (int k = 0; k < 5; ++k) {
+    const body::Vec3 m = midpoint(Rational(k), Rational(k + 1));
+    const double off = glm::length(m - o) - kRadius;
+    std::printf("step %d midpoint off the circle by %.5f m\n", k, off);
+    EXPECT_LT(std::abs(off), 1e-3) << k;
+  }
+  // Between midpoints the centre of gravity oscillates about the path: outside the circle at
+  // the step boundaries, by at most L^2 / (4 R) (the first step starts on the circle, so its
+  // end, as far again beyond its midpoint, lies outside by that; later ends come closer).
+  const double step = 0.45 * circler().standard.position(JointName::left_hip).z;
+  double far = 0;
+  for (const auto& p : circler().poses) {
+    if (p.time > Rational(5)) break;
+    far = std::max(far,
+                   std::abs(glm::length(flat(at(p, JointName::center_of_gravity)) - o) - kRadius));
+  }
+  std::printf("largest distance of the centre of gravity from the circle %.4f m\n", far);
+  EXPECT_LT(far, step * step / (4 * kRadius) + 1e-3);
+  // It goes round: after five steps about 75 degrees of the circle.
+  const body::Vec3 s0 = flat(at(circler().poses.front(), JointName::center_of_gravity)) - o;
+  const body::Vec3 m4 = midpoint(Rational(4), Rational(5)) - o;
+  const double swept = std::atan2(glm::cross(s0, m4).z, glm::dot(s0, m4)) / body::kDegree;
+  std::printf("swept %.2f deg\n", swept);
+  EXPECT_LT(swept, -50);
+}
+
+TEST(ShapePath, TheFrontFollowsTheCirclesTangent) {
+  const body::Vec3 o = centre();
+  for (const auto& p : circler().poses) {
+    for (int k = 1; k < 5; ++k) {
+      if (p.time != Rational(25 * k + 12, 25)) continue;  // the frame before the middle
+      const body::Vec3 r = midpoint(Rational(k), Rational(k + 1)) - o;
+      const double tangent = std::atan2(r.y, r.x) - body::kPi / 2;  // clockwise travel
+      const double d = std::remainder(pelvis_yaw(p) - tangent, 2 * body::kPi) / body::kDegree;
+      std::printf("step %d facing - tangent %.3f deg\n", k, d);
+      EXPECT_LT(std::abs(d), 1.0) << k;
+    }
+  }
+}
+
+TEST(ShapePath, NoSupportingFootSlidesAndEveryBoneKeepsItsLength) {
+  // Every sphere of a supporting foot that touches the floor (its lowest point within 1 mm of
+  // it) in two successive frames keeps its floor point within 1 mm.
+  const auto& poses = circler().poses;
+  std::size_t compared = 0;
+  double worst = 0;
+  for (std::size_t k = 1; k < poses.size(); ++k) {
+    const testing::PoseGeometry g0{circler().standard, poses[k - 1]},
+        g1{circler().standard, poses[k]};
+    for (auto [foot, name] : {std::pair{SegmentName::left_foot, "left_ankle:"},
+                              std::pair{SegmentName::right_foot, "right_ankle:"}}) {
+      bool supports = false;
+      for (const auto& s : poses[k].supports) supports = supports || s.rfind(name, 0) == 0;
+      if (!supports) continue;
+      for (std::size_t i = 0; i < g1.spheres(foot); ++i) {
+        const body::Vec3 a = g0.sphere(foot, i), b = g1.sphere(foot, i);
+        const double r = g1.radius(foot, i);
+        if (a.z - r > 1e-3 || b.z - r > 1e-3) continue;
+        ++compared;
+        worst = std::max(worst, glm::length(flat(b - a)));
+        EXPECT_LT(glm::length(flat(b - a)), 1e-3)
+            << name << i << " at " << testing::to_double(poses[k].time);
+      }
+    }
+  }
+  std::printf("worst support slide %.6f m over %zu\n", worst, compared);
+  EXPECT_GT(compared, 500u);
+  for (const auto& p : poses) {
+    for (int i = 0; i < body::kBodySegmentCount; ++i) {
+      const auto s = body::segment_at(i);
+      const auto e = body::anatomical_ends(s);
+      const double l = glm::length(at(p, e.distal) - at(p, e.proximal));
+      EXPECT_NEAR(l / circler().standard.segment(s).distance, 1.0, 1e-9) << body::name(s);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace labansim
