@@ -64,7 +64,6 @@ TEST(ShapePath, EachStepsCentreOfGravityMidpointLiesOnTheCircle) {
   for (int k = 0; k < 5; ++k) {
     const body::Vec3 m = midpoint(Rational(k), Rational(k + 1));
     const double off = glm::length(m - o) - kRadius;
-    std::printf("step %d midpoint off the circle by %.5f m\n", k, off);
     EXPECT_LT(std::abs(off), 1e-3) << k;
   }
   // Between midpoints the centre of gravity oscillates about the path: outside the circle at
@@ -77,13 +76,11 @@ TEST(ShapePath, EachStepsCentreOfGravityMidpointLiesOnTheCircle) {
     far = std::max(far,
                    std::abs(glm::length(flat(at(p, JointName::center_of_gravity)) - o) - kRadius));
   }
-  std::printf("largest distance of the centre of gravity from the circle %.4f m\n", far);
   EXPECT_LT(far, step * step / (4 * kRadius) + 1e-3);
   // It goes round: after five steps about 75 degrees of the circle.
   const body::Vec3 s0 = flat(at(circler().poses.front(), JointName::center_of_gravity)) - o;
   const body::Vec3 m4 = midpoint(Rational(4), Rational(5)) - o;
   const double swept = std::atan2(glm::cross(s0, m4).z, glm::dot(s0, m4)) / body::kDegree;
-  std::printf("swept %.2f deg\n", swept);
   EXPECT_LT(swept, -50);
 }
 
@@ -95,7 +92,6 @@ TEST(ShapePath, TheFrontFollowsTheCirclesTangent) {
       const body::Vec3 r = midpoint(Rational(k), Rational(k + 1)) - o;
       const double tangent = std::atan2(r.y, r.x) - body::kPi / 2;  // clockwise travel
       const double d = std::remainder(pelvis_yaw(p) - tangent, 2 * body::kPi) / body::kDegree;
-      std::printf("step %d facing - tangent %.3f deg\n", k, d);
       EXPECT_LT(std::abs(d), 1.0) << k;
     }
   }
@@ -126,7 +122,6 @@ TEST(ShapePath, NoSupportingFootSlidesAndEveryBoneKeepsItsLength) {
       }
     }
   }
-  std::printf("worst support slide %.6f m over %zu\n", worst, compared);
   EXPECT_GT(compared, 500u);
   for (const auto& p : poses) {
     for (int i = 0; i < body::kBodySegmentCount; ++i) {
