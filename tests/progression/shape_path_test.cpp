@@ -135,3 +135,20 @@ TEST(ShapePath, NoSupportingFootSlidesAndEveryBoneKeepsItsLength) {
 
 }  // namespace
 }  // namespace labansim
+
+namespace labansim {
+namespace {
+
+TEST(ShapePath, TheSameForOneAndTwoThreads) {
+  const auto program = testing::read_example("circle_walk.score");
+  const auto one = testing::run_program(program, 1);
+  const auto two = testing::run_program(program, 2);
+  ASSERT_EQ(one.figures[0].poses.size(), two.figures[0].poses.size());
+  for (std::size_t k = 0; k < one.figures[0].poses.size(); ++k) {
+    EXPECT_EQ(one.figures[0].poses[k].joints, two.figures[0].poses[k].joints);
+    EXPECT_EQ(one.figures[0].poses[k].supports, two.figures[0].poses[k].supports);
+  }
+}
+
+}  // namespace
+}  // namespace labansim
