@@ -94,6 +94,7 @@ class ProgressionProcessor {
     Vec3 p0{0.0}, p1{0.0};
     Mat3 f0{1.0}, f1{1.0};
     bool lands = true;
+    double rise = 0;  // the heel's lift it lands with: a landing at high level (radians)
   };
   struct Flight {
     Rational lift{0}, land{0};

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "progression/support_levels.hpp"
+
 #include "progression/progression_processor.hpp"
 
 namespace labansim::progression {
@@ -17,16 +19,15 @@ double to_double(const Rational& r) {
 }
 Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 
-// The level of a direction sign's triple (a modified triple without head: middle).
-messages::Level level_of(const messages::DirectionSign& d) {
+double smoothstep(double u) { return u * u * (3 - 2 * u); }
+
+}  // namespace
+
+messages::Level support_level(const messages::DirectionSign& d) {
   if (const auto* t = std::get_if<messages::CoordinateTriple>(&d.direction)) return t->level;
   const auto& m = std::get<messages::ModifiedCoordinateTriple>(d.direction);
   return m.head ? m.head->level : messages::Level::middle;
 }
-
-double smoothstep(double u) { return u * u * (3 - 2 * u); }
-
-}  // namespace
 
 double ProgressionProcessor::support_radius() const {
   return (level_reach_ > 0 ? level_reach_ : options_.support_reach) * reach_;
@@ -63,18 +64,15 @@ void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) 
       level_sign_ = latest;
       level_from_ = level_reach_;
     }
-    const messages::Level l = level_of(*sign_at(*latest));
+    const messages::Level l = support_level(*sign_at(*latest));
     const double target = l == messages::Level::low ? options_.low_reach : options_.support_reach;
     level_reach_ = level_from_ + (target - level_from_) * progress_in(plan_.signs[*latest]);
   }
-  // High: the heel of each foot whose own latest sign is high lifts (a foot in the air is flat:
-  // it lands flat, and its next sign lifts it again).
+  // High: the heel of each foot whose own latest sign is high lifts. A foot in the air has the
+  // lift its swing gives it: a step lands on the ball of the foot when its sign is high
+  // (begin_swing), a jump lands flat and its sign lifts it.
   for (auto& [ankle, f] : feet_) {
-    if (!f.planted) {
-      f.rise = 0;
-      f.rise_from = 0;
-      continue;
-    }
+    if (!f.planted) continue;
     std::optional<std::size_t> own;
     for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
       if (plan_.signs[k].joint == ankle && plan_.signs[k].start <= t && sign_at(k)) own = k;
@@ -85,7 +83,7 @@ void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) 
       f.rise_from = f.rise;
     }
     const double target =
-        level_of(*sign_at(*own)) == messages::Level::high ? options_.high_rise : 0.0;
+        support_level(*sign_at(*own)) == messages::Level::high ? options_.high_rise : 0.0;
     f.rise = f.rise_from + (target - f.rise_from) * progress_in(plan_.signs[*own]);
   }
 }

@@ -2,6 +2,8 @@
 // swinging, the centre of gravity on its path (docs/progression.md; turns are in turns.cpp).
 #include "progression/progression_processor.hpp"
 
+#include "progression/support_levels.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -83,10 +85,16 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     }
   }
   for (auto& [ankle, sw] : swinging_) {
-    const Foot& f = feet_.at(ankle);
+    Foot& f = feet_.at(ankle);
     const double u = std::clamp(to_double((t - sw.lift) / (sw.end - sw.lift)), 0.0, 1.0);
     const double s = u * u * (3 - 2 * u);
-    Vec3 p = sw.p0 + s * (sw.p1 - sw.p0);
+    // A step at high level comes down on the ball of the foot (support_levels.cpp).
+    Foot landing = f;
+    landing.spot = sw.p1;
+    landing.frame = sw.f1;
+    const Vec3 p1 = sw.rise > 0 ? raised_ankle(landing, sw.rise) : sw.p1;
+    const Mat3 f1 = sw.rise > 0 ? raised_frame(landing, sw.rise) : sw.f1;
+    Vec3 p = sw.p0 + s * (p1 - sw.p0);
     p.z += options_.clearance * leg_length_ * std::sin(body::kPi * u);
     // Within the leg's reach (chosen: a step lands shorter rather than off the floor).
     const Vec3 hip = port.position(f.leg.hip);
@@ -97,8 +105,11 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
       const double keep = std::sqrt(limit * limit - d.z * d.z) / glm::length(h);
       p = hip + Vec3(h.x * keep, h.y * keep, d.z);
     }
-    if (u >= 1) sw.p1 = p;  // where it lands
-    const Mat3 frame = body::partial_rotation(sw.f1 * glm::transpose(sw.f0), s) * sw.f0;
+    if (u >= 1) {  // where it lands
+      sw.p1 = sw.rise > 0 ? sw.p1 + flat(p - p1) : p;
+      f.rise = sw.rise;
+    }
+    const Mat3 frame = body::partial_rotation(f1 * glm::transpose(sw.f0), s) * sw.f0;
     place_leg(port, f.leg, p, frame);
   }
 }
@@ -123,6 +134,8 @@ void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
 void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   Foot& f = feet_[s.joint];
   f.planted = false;
+  f.rise = 0;  // the swing starts from the foot's pose as it is
+  f.rise_from = 0;
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   if (s.kind == Between::jump) {
     // §6: no support: the centre of gravity follows a ballistic path until the landing.
@@ -154,6 +167,7 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
       if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k)) {
         delta = displacement_of(*sign_at(k), port);
         ps = path_step(k);
+        if (support_level(*sign_at(k)) == messages::Level::high) sw.rise = options_.high_rise;
       }
     }
     sw.p1 = c + delta / 2.0 + f.lateral * flat(stance[1]);

@@ -174,10 +174,11 @@ TEST(SupportLevels, HighLiftsTheHeelsLowBendsTheKnees) {
   expect_bone_lengths(f);
 }
 
-TEST(SupportLevels, AWalkAtLowLevelGoesOnBentLegs) {
-  const auto low = testing::run_program(testing::read_example("low_walk.score"));
-  // The same walk at middle level, for comparison.
-  auto program = testing::read_example("low_walk.score");
+// A walk score and the same walk with every support sign at middle level.
+std::pair<monitor::SimulationResult, monitor::SimulationResult> walk_and_middle(
+    const std::string& score) {
+  auto program = testing::read_example(score);
+  auto walk = testing::run_program(program);
   for (auto& pi : program.figures[0].progression.instructions) {
     for (auto& sub : pi.action.substreams) {
       for (auto& i : sub.instructions) {
@@ -186,7 +187,11 @@ TEST(SupportLevels, AWalkAtLowLevelGoesOnBentLegs) {
       }
     }
   }
-  const auto middle = testing::run_program(program);
+  return {std::move(walk), testing::run_program(program)};
+}
+
+TEST(SupportLevels, AWalkAtLowLevelGoesOnBentLegs) {
+  const auto [low, middle] = walk_and_middle("low_walk.score");
   const auto& fl = low.figures[0];
   const auto& fm = middle.figures[0];
   ASSERT_EQ(fl.poses.size(), fm.poses.size());
@@ -202,6 +207,39 @@ TEST(SupportLevels, AWalkAtLowLevelGoesOnBentLegs) {
   }
   EXPECT_GT(expect_no_slide(fl), 200u);
   expect_bone_lengths(fl);
+}
+
+TEST(SupportLevels, AWalkAtHighLevelGoesOnTheBallsOfTheFeet) {
+  const auto [high, middle] = walk_and_middle("high_walk.score");
+  const auto& fh = high.figures[0];
+  const auto& fm = middle.figures[0];
+  ASSERT_EQ(fh.poses.size(), fm.poses.size());
+  std::size_t checked = 0;
+  for (std::size_t k = 0; k < fh.poses.size(); ++k) {
+    const auto& p = fh.poses[k];
+    if (p.time < Rational(1)) continue;  // the first step rises from the flat feet
+    const double t = testing::to_double(p.time);
+    // Every supporting foot stands on its toe sphere, its heel well off the floor.
+    const testing::PoseGeometry g{fh.standard, p};
+    for (auto [foot, name] : {std::pair{SegmentName::left_foot, "left_ankle:"},
+                              std::pair{SegmentName::right_foot, "right_ankle:"}}) {
+      bool supports = false;
+      for (const auto& s : p.supports) supports = supports || s.rfind(name, 0) == 0;
+      if (!supports) continue;
+      const std::size_t toes = g.spheres(foot) - 1;
+      EXPECT_NEAR(g.sphere(foot, toes).z - g.radius(foot, toes), 0.0, 1e-3) << name << t;
+      EXPECT_GT(g.sphere(foot, 0).z - g.radius(foot, 0), 0.05) << name << t;
+      ++checked;
+    }
+    // The centre of gravity runs higher than at middle level, by about the ankle's rise.
+    const double d =
+        at(p, JointName::center_of_gravity).z - at(fm.poses[k], JointName::center_of_gravity).z;
+    EXPECT_GT(d, 0.05) << t;
+    EXPECT_LT(d, 0.1) << t;
+  }
+  EXPECT_GT(checked, 60u);
+  EXPECT_GT(expect_no_slide(fh), 100u);
+  expect_bone_lengths(fh);
 }
 
 }  // namespace
