@@ -24,8 +24,10 @@ bool is_direction(const messages::Instruction& i) {
   return std::holds_alternative<messages::DirectionSign>(i);
 }
 
-// True when the first direction sign of `is` steps forward (a heel strike, §2.4).
-bool steps_forward(const std::vector<messages::Instruction>& is) {
+// The part a step lands on: the heel when its first direction sign steps forward (§2.4's heel
+// strike), the toe (the ball of the foot) when that sign is at high level (chosen, Labanotation:
+// a high support is on the ball of the foot), else the sole.
+messages::SupportPart landing_part(const std::vector<messages::Instruction>& is) {
   for (const auto& i : is) {
     const auto* d = std::get_if<messages::DirectionSign>(&i);
     if (!d) continue;
@@ -34,9 +36,11 @@ bool steps_forward(const std::vector<messages::Instruction>& is) {
       const auto& m = std::get<messages::ModifiedCoordinateTriple>(d->direction);
       if (m.head) t = &*m.head;
     }
-    return t && t->sagittal == messages::Sagittal::forward;
+    if (t && t->level == messages::Level::high) return messages::SupportPart::toe;
+    return t && t->sagittal == messages::Sagittal::forward ? messages::SupportPart::heel
+                                                           : messages::SupportPart::sole;
   }
-  return false;
+  return messages::SupportPart::sole;
 }
 
 }  // namespace
@@ -159,9 +163,8 @@ Plan plan_progression(const messages::ProgressionStream& stream,
       plan.swings.push_back(s);
       plan.contacts.push_back({Action::release, j, messages::SupportPart::toe, s.lift});
       if (s.land) {
-        const auto part = s.kind == Between::step && steps_forward(r.prepare)
-                              ? messages::SupportPart::heel
-                              : messages::SupportPart::sole;
+        const auto part =
+            s.kind == Between::step ? landing_part(r.prepare) : messages::SupportPart::sole;
         plan.contacts.push_back({Action::make, j, part, *s.land});
       }
     }

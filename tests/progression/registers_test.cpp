@@ -95,5 +95,23 @@ TEST(Registers, TheJumpLeavesAndLandsAtTheScoredTimes) {
   }
 }
 
+TEST(Registers, AStepAtHighLevelLandsOnTheToesAndAtMiddleOnTheHeel) {
+  const auto high = testing::read_example("high_walk.score");
+  const auto low = testing::read_example("low_walk.score");
+  using A = messages::GeneratedContact::Action;
+  auto landing = [](const messages::Program& p, JointName j, Rational at) {
+    const auto plan =
+        plan_progression(p.figures[0].progression, {JointName::left_ankle, JointName::right_ankle},
+                         Rational(0), Rational(1, 2));
+    for (const auto& c : plan.contacts) {
+      if (c.action == A::make && c.joint == j && c.at == at) return c.part;
+    }
+    throw std::runtime_error("no landing");
+  };
+  EXPECT_EQ(landing(high, JointName::right_ankle, Rational(1)), messages::SupportPart::toe);
+  EXPECT_EQ(landing(high, JointName::left_ankle, Rational(2)), messages::SupportPart::toe);
+  EXPECT_EQ(landing(low, JointName::right_ankle, Rational(1)), messages::SupportPart::heel);
+}
+
 }  // namespace
 }  // namespace labansim::progression
