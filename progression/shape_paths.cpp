@@ -68,6 +68,10 @@ LaidPath lay_path(const messages::ShapeDescription& shape, const Rational& start
   std::vector<Vec3> pts;
   const auto& v0 = shape.path.front();
   for (const auto& v : shape.path) {
+    // Chosen: a path reaching beyond kMaxPathReach metres from its start is not laid (nothing a
+    // figure could walk, and it keeps the arithmetic finite).
+    if (!(std::abs(v.x - v0.x) <= kMaxPathReach && std::abs(v.y - v0.y) <= kMaxPathReach))
+      return out;
     const Vec3 p = flat(origin) + (v.x - v0.x) * forward + (v.y - v0.y) * left;
     if (pts.empty() || glm::length(p - pts.back()) > 1e-9) pts.push_back(p);
   }
@@ -83,10 +87,12 @@ LaidPath lay_path(const messages::ShapeDescription& shape, const Rational& start
     }
     return pts[static_cast<std::size_t>(i)];
   };
+  // At most about kMaxSamples samples however many points the shape has.
+  const int per = static_cast<int>(std::clamp<std::size_t>(kMaxSamples / n, 1, kSamplesPerSegment));
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const auto k = static_cast<std::ptrdiff_t>(i);
-    for (int j = 0; j < kSamplesPerSegment; ++j) {
-      const double u = static_cast<double>(j) / kSamplesPerSegment;
+    for (int j = 0; j < per; ++j) {
+      const double u = static_cast<double>(j) / per;
       out.samples.push_back(catmull_rom(at(k - 1), at(k), at(k + 1), at(k + 2), u));
     }
   }

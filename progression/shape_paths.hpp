@@ -31,8 +31,12 @@ struct LaidPath {
   Vec3 tangent(double s) const;
 };
 
-/// Samples per segment of the spline between two of the shape's points.
-inline constexpr int kSamplesPerSegment = 64;
+/// Samples per segment of the spline between two of the shape's points (fewer when the shape
+/// has so many points that the path would hold more than kMaxSamples).
+inline constexpr std::size_t kSamplesPerSegment = 64;
+inline constexpr std::size_t kMaxSamples = 1 << 16;
+/// A path whose points reach farther than this from its first point (metres) is not laid.
+inline constexpr double kMaxPathReach = 1e4;
 
 /// Lays `shape` (vectors in the whole body's cross of axes, X forward, Y left; z not read: the
 /// path is its projection onto the floor) so that its first point is `origin`, with the stance

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "progression/shape_paths.hpp"
 #include "tests/progression/score_run.hpp"
 
 namespace labansim {
@@ -152,3 +153,42 @@ TEST(ShapePath, TheSameForOneAndTwoThreads) {
 
 }  // namespace
 }  // namespace labansim
+
+namespace labansim::progression {
+namespace {
+
+messages::ShapeDescription straight(double x, double y) {
+  messages::ShapeDescription s;
+  s.duration = Rational(2);
+  s.kind = messages::DescriptionKind::movement;
+  s.path = {{0, 0, 0}, {x, y, 0}};
+  return s;
+}
+
+TEST(LaidPath, AStraightPathInTheStanceAndItsMidpoints) {
+  // The stance turned a quarter counterclockwise: the path's forward is the room's +Y.
+  const Mat3 stance = body::rotation_about(Vec3(0, 0, 1), body::kPi / 2);
+  const LaidPath p = lay_path(straight(2, 0), Rational(1), Vec3(1, 1, 0.9), stance);
+  ASSERT_FALSE(p.samples.empty());
+  EXPECT_EQ(p.end, Rational(3));
+  EXPECT_NEAR(p.length(), 2.0, 1e-9);
+  EXPECT_LT(glm::length(p.point(0.5) - Vec3(1, 1.5, 0)), 1e-9);
+  EXPECT_LT(glm::length(p.point(3.0) - Vec3(1, 4, 0)), 1e-9);  // beyond the end: its tangent
+  // From the start, half a step of 0.4 m is 0.2 m along; from the end of that step (0.4 m
+  // along, as far beyond the midpoint) the next midpoint is at 0.6 m.
+  const auto m0 = midpoint_arc(p, Vec3(1, 1, 0), 0.2, 0);
+  ASSERT_TRUE(m0);
+  EXPECT_NEAR(*m0, 0.2, 1e-9);
+  const auto m1 = midpoint_arc(p, Vec3(1, 1.4, 0), 0.2, *m0);
+  ASSERT_TRUE(m1);
+  EXPECT_NEAR(*m1, 0.6, 1e-9);
+}
+
+TEST(LaidPath, APathOutOfReachOrOfOnePointIsNotLaid) {
+  EXPECT_TRUE(lay_path(straight(2e4, 0), Rational(0), Vec3(0.0), Mat3(1.0)).samples.empty());
+  EXPECT_TRUE(lay_path(straight(0, 0), Rational(0), Vec3(0.0), Mat3(1.0)).samples.empty());
+  EXPECT_FALSE(midpoint_arc(LaidPath{}, Vec3(0.0), 0.2, 0));
+}
+
+}  // namespace
+}  // namespace labansim::progression
