@@ -33,9 +33,14 @@ class RegisterState final : public ExecutionState {
   int local_order() const override { return local_order_; }
 
   // The first register still running asks first; a direction register begins its step with
-  // resolve_with_position (execution.cpp) unless it has bends to make before it.
+  // resolve_with_position (execution.cpp) unless it has bends to make before it. A delayed
+  // register not begun at the cycle's start is passed over; should it begin within the cycle
+  // and ask first, the answer is not used (the step asks itself), so a wrong guess costs only
+  // the round trip.
   const body::Reference* step_query(body::JointName& joint) const override {
-    for (const Registers& r : registers_) {
+    for (const Delayed& dl : registers_) {
+      if (elapsed_ < dl.delay) continue;
+      const Registers& r = dl.registers;
       const auto remaining = std::visit([](const auto& x) { return x.duration_remaining; }, r);
       if (remaining <= messages::Rational(0)) continue;
       const auto* d = std::get_if<DirectionRegisters>(&r);
