@@ -83,6 +83,7 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
   // The previous interval has passed: counters and active instructions move on; those whose
   // duration is used up are deleted (§4.2 "delete instruction; (it's completed)").
   time_ = b.time;
+  begun_ = true;
   if (b.elapsed > kZero) {
     counters_.advance(b.elapsed);
     for (Active& a : active_) a.remaining -= b.elapsed;
@@ -106,26 +107,69 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
     const auto end = c.block.until.value_or(c.block.at);
     return !alive || b.time >= end;
   });
-  // §4.1: fetch and interpret at delay zero.
-  for (const messages::Instruction* i : counters_.fetch()) {
-    Active a{next_id_++, i, messages::duration_of(*i), engine_->interpret(*i, joint_, port)};
-    report.events.push_back(
-        {messages::InstructionEvent::Kind::started, a.id, joint_, describe(*i), "", {}, 0});
-    if (a.remaining <= kZero) continue;  // a zero-duration instruction: interpreted, nothing to run
-    active_.push_back(std::move(a));
+  // §4.1: fetch and interpret at delay zero: the processor's own stream, then the substreams
+  // dispatched to it (each opened exactly at its start time).
+  fetch(counters_, false, port, report);
+  for (Dispatched& d : dispatched_) {
+    if (!d.opened) {
+      if (d.start > b.time) continue;
+      d.opened = true;
+    } else if (b.elapsed > kZero && !d.counters->dormant()) {
+      d.counters->advance(b.elapsed);
+    }
+    fetch(*d.counters, true, port, report);
   }
   for (const Active& a : active_) {
     if (!a.state) continue;
     report.active.push_back(pair_of(a));
   }
-  // The next time this processor needs the monitor: a counter's delay or an instruction's end.
+  // The next time this processor needs the monitor: a counter's delay, an instruction's end or
+  // the start of a dispatched substream.
   report.shortest_delay = counters_.shortest_delay();
+  for (const Dispatched& d : dispatched_) {
+    const auto delay = d.opened ? d.counters->shortest_delay()
+                                : std::optional<messages::Rational>(d.start - b.time);
+    if (delay && (!report.shortest_delay || *delay < *report.shortest_delay))
+      report.shortest_delay = delay;
+  }
   for (const Active& a : active_) {
     if (!report.shortest_delay || a.remaining < *report.shortest_delay)
       report.shortest_delay = a.remaining;
   }
   report.dormant = dormant();
   return report;
+}
+
+void JointProcessor::fetch(ProgramCounters& counters, bool dispatched, BodyPort& port,
+                           messages::CycleReport& report) {
+  for (const messages::Instruction* i : counters.fetch()) {
+    Active a{next_id_++, i, messages::duration_of(*i), engine_->interpret(*i, joint_, port)};
+    report.events.push_back({messages::InstructionEvent::Kind::started,
+                             a.id,
+                             joint_,
+                             describe(*i),
+                             dispatched ? "dispatched by the progression processor" : "",
+                             {},
+                             0});
+    if (a.remaining <= kZero) continue;  // a zero-duration instruction: interpreted, nothing to run
+    active_.push_back(std::move(a));
+  }
+}
+
+bool JointProcessor::dormant() const {
+  if (!counters_.dormant() || !active_.empty()) return false;
+  return std::all_of(dispatched_.begin(), dispatched_.end(),
+                     [](const Dispatched& d) { return d.opened && d.counters->dormant(); });
+}
+
+messages::DispatchAck JointProcessor::accept(const messages::Dispatch& d) {
+  // §4.1 `stream = sequence (substream, concurrency)`: the instruction is a substream of one.
+  Dispatched in{d.start, std::make_unique<messages::Stream>(), nullptr, false};
+  in.stream->elements.push_back(messages::Substream{{d.instruction}});
+  in.counters = std::make_unique<ProgramCounters>(*in.stream);
+  dispatched_.push_back(std::move(in));
+  // Arrived after this cycle's fetch at its start: it starts at the next cycle.
+  return messages::DispatchAck{!begun_ || d.start > time_};
 }
 
 messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPort& port) {
@@ -249,6 +293,7 @@ messages::NetworkMessage JointProcessor::handle(const messages::NetworkMessage& 
   if (const auto* a = std::get_if<messages::AttachContact>(&in)) return attach(*a);
   if (const auto* a = std::get_if<messages::AchieveContacts>(&in))
     return achieve_other_figures(*a, port);
+  if (const auto* d = std::get_if<messages::Dispatch>(&in)) return accept(*d);
   return messages::Stop{};
 }
 

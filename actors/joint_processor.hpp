@@ -25,14 +25,15 @@ class JointProcessor {
   body::JointName joint() const { return joint_; }
   messages::ActorId id() const { return messages::processor_actor(joint_); }
 
-  /// Handles one message from the monitor (BeginCycle, Execute); returns the reply
-  /// (CycleReport, ExecuteDone). Queries and mutations go through `port` meanwhile.
+  /// Handles one message from the monitor (BeginCycle, Execute, AttachContact, AchieveContacts,
+  /// Dispatch); returns the reply (CycleReport, ExecuteDone, ContactAck, ExecuteDone,
+  /// DispatchAck). Queries and mutations go through `port` meanwhile.
   messages::NetworkMessage handle(const messages::NetworkMessage& in, BodyPort& port);
 
   /// The fiber's loop: receive from the mailbox, handle, reply to the monitor; returns on Stop.
   void run(Router& router);
 
-  bool dormant() const { return counters_.dormant() && active_.empty(); }
+  bool dormant() const;
 
  private:
   struct Active {
@@ -52,7 +53,20 @@ class JointProcessor {
     body::Vec3 applied{0.0};
   };
 
+  /// §2.4, §6: an instruction the progression processor dispatched (through the monitor): a
+  /// substream of its own in the processor's input with its own program counter (§4.1),
+  /// opened at its absolute start time (the processor asks for a cycle boundary there).
+  struct Dispatched {
+    messages::Rational start;
+    std::unique_ptr<messages::Stream> stream;  // the counters refer to it
+    std::unique_ptr<ProgramCounters> counters;
+    bool opened = false;
+  };
+
   messages::CycleReport begin_cycle(const messages::BeginCycle& b, BodyPort& port);
+  messages::DispatchAck accept(const messages::Dispatch& d);
+  void fetch(ProgramCounters& counters, bool dispatched, BodyPort& port,
+             messages::CycleReport& report);
   messages::ExecuteDone execute(const messages::Execute& e, BodyPort& port);
   messages::ContactAck attach(const messages::AttachContact& a);
   messages::ExecuteDone achieve_other_figures(const messages::AchieveContacts& a, BodyPort& port);
@@ -67,7 +81,9 @@ class JointProcessor {
   std::shared_ptr<InstructionEngine> engine_;
   std::vector<Active> active_;
   std::vector<Attached> contacts_;
+  std::vector<Dispatched> dispatched_;
   messages::Rational time_{0};
+  bool begun_ = false;  // a BeginCycle has come (time_ is the time of the last fetch)
   std::uint32_t next_id_;
 };
 

@@ -1,5 +1,7 @@
 #include "messages/network.hpp"
 
+#include "messages/stream.hpp"
+
 #include "support/overloaded.hpp"
 
 #include <cstdio>
@@ -33,7 +35,8 @@ std::string_view type_name(const NetworkMessage& m) {
       "Query",        "QueryReply",      "Mutation",        "MutationReply",
       "Stop",         "AttachContact",   "ContactAck",      "ContactQuery",
       "ContactPoint", "ContactProgress", "AchieveContacts", "ProgressionStart",
-      "Progress",     "ProgressReport",  "Balance",         "BalanceReport"};
+      "Progress",     "ProgressReport",  "Balance",         "BalanceReport",
+      "Dispatch",     "DispatchAck"};
   return names[m.index()];
 }
 
@@ -122,7 +125,12 @@ std::string payload_json(const NetworkMessage& m) {
                    ",\"part\":" + q(parts[static_cast<int>(g.part)]) + ",\"at\":" + q(rat(g.at)) +
                    "}";
             }
-            return "{\"events\":" + std::to_string(r.events.size()) + ",\"contacts\":[" + c + "]}";
+            // The dispatches only when there are some (older records stay as they were).
+            const std::string d = r.dispatches.empty()
+                                      ? std::string()
+                                      : ",\"dispatches\":" + std::to_string(r.dispatches.size());
+            return "{\"events\":" + std::to_string(r.events.size()) + ",\"contacts\":[" + c + "]" +
+                   d + "}";
           },
           [](const Balance& b) {
             return "{\"time\":" + q(rat(b.time)) +
@@ -131,6 +139,18 @@ std::string payload_json(const NetworkMessage& m) {
           [](const BalanceReport& r) {
             return "{\"adjusted\":" + std::string(r.adjusted ? "true" : "false") +
                    ",\"shift\":" + vec(r.shift) + "}";
+          },
+          [](const Dispatch& d) {
+            static constexpr std::string_view kinds[] = {"direction", "revolution", "facing",
+                                                         "shape", "null"};
+            return "{\"processor\":" + q(body::name(d.processor)) +
+                   ",\"start\":" + q(rat(d.start)) + ",\"instruction\":" +
+                   q(std::string(kinds[d.instruction.index()]) + " " +
+                     rat(duration_of(d.instruction))) +
+                   "}";
+          },
+          [](const DispatchAck& a) {
+            return "{\"in_time\":" + std::string(a.in_time ? "true" : "false") + "}";
           }},
       m);
 }

@@ -12,6 +12,7 @@
 #include "body/primitives.hpp"
 #include "body/reference.hpp"
 #include "messages/contact_block.hpp"
+#include "messages/instructions.hpp"
 #include "messages/rational.hpp"
 #include "messages/support.hpp"
 
@@ -219,11 +220,31 @@ struct Progress {
   Rational interval{0};
   bool operator==(const Progress&) const = default;
 };
-/// Progression processor -> monitor: what happened, and the contact instructions it issues in
-/// advance (§6.1), to be assimilated at their times.
+/// §2.4, §6: an instruction the progression processor hands to a joint processor, "prefixed by
+/// two fields: one which designates the joint processor to which the instruction will be
+/// dispatched, and one which gives the absolute time at which the instruction is to be
+/// executed". It travels progression processor -> monitor (in a ProgressReport) and monitor ->
+/// that joint processor (this message), always before `start`; the joint processor keeps it in
+/// its input as a substream of its own (§4.1) and replies with a DispatchAck.
+struct Dispatch {
+  body::JointName processor = body::JointName::center_hip;
+  Rational start{0};
+  Instruction instruction;
+  bool operator==(const Dispatch&) const = default;
+};
+/// Joint processor -> monitor: the dispatched instruction is in its input; `in_time` is false
+/// when `start` had already passed (it then starts at the processor's next cycle).
+struct DispatchAck {
+  bool in_time = true;
+  bool operator==(const DispatchAck&) const = default;
+};
+/// Progression processor -> monitor: what happened, the contact instructions it issues in
+/// advance (§6.1), to be assimilated at their times, and the instructions it dispatches to
+/// joint processors (§6), to be passed on at once.
 struct ProgressReport {
   std::vector<InstructionEvent> events;
   std::vector<GeneratedContact> contacts;
+  std::vector<Dispatch> dispatches;
   bool operator==(const ProgressReport&) const = default;
 };
 /// Monitor -> progression processor, §2.3 step 5 / §6.2: adjust balance if necessary, at the
@@ -251,7 +272,7 @@ using NetworkMessage =
     std::variant<BeginCycle, CycleReport, Execute, ExecuteDone, Query, QueryReply, Mutation,
                  MutationReply, Stop, AttachContact, ContactAck, ContactQuery, ContactPoint,
                  ContactProgress, AchieveContacts, ProgressionStart, Progress, ProgressReport,
-                 Balance, BalanceReport>;
+                 Balance, BalanceReport, Dispatch, DispatchAck>;
 
 /// The message's type name, for the record ("BeginCycle", ...).
 std::string_view type_name(const NetworkMessage& m);

@@ -123,6 +123,11 @@ NetworkMessage Monitor::converse(messages::ActorId to, std::uint8_t phase, std::
   return serve_until_reply(to);
 }
 
+void Monitor::wake(body::JointName processor) {
+  const auto at = std::lower_bound(live_.begin(), live_.end(), processor);
+  if (at == live_.end() || *at != processor) live_.insert(at, processor);
+}
+
 void Monitor::converse_stop(messages::ActorId to) {
   router_.send(envelope(to, 6, 0, messages::Stop{}));
 }

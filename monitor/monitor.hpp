@@ -96,6 +96,9 @@ class Monitor {
                                     messages::NetworkMessage m);
   /// Sends Stop to a processor (no reply).
   void converse_stop(messages::ActorId to);
+  /// A dormant joint processor given something to do (an instruction dispatched to it, §6) is
+  /// live again: it takes part in step 2 from the next cycle on.
+  void wake(body::JointName processor);
   /// Notes events for the report at `time`.
   void note_events(const std::vector<messages::InstructionEvent>& events,
                    const messages::Rational& time) {

@@ -5,10 +5,34 @@ namespace {
 
 using messages::Rational;
 
+// §6: "the progression processor may dispatch any of these instructions to another joint
+// processor": the monitor passes each on at once, in the same step (slots after the
+// progression processor's own conversation, slot 0).
+void pass_on(Monitor& m, const std::vector<messages::Dispatch>& dispatches, std::uint8_t phase,
+             const Rational& time) {
+  std::uint32_t slot = 1;
+  for (const auto& d : dispatches) {
+    m.wake(d.processor);
+    const auto ack = std::get<messages::DispatchAck>(
+        m.converse(messages::processor_actor(d.processor), phase, slot++, d));
+    if (!ack.in_time) {
+      m.note_events({{messages::InstructionEvent::Kind::limit,
+                      0,
+                      d.processor,
+                      "dispatched",
+                      "dispatched after its start time: it starts late",
+                      {},
+                      0}},
+                    time);
+    }
+  }
+}
+
 void assimilate(Monitor& m, SupportLedger& ledger, const messages::ProgressReport& r,
-                const Rational& time) {
+                std::uint8_t phase, const Rational& time) {
   m.note_events(r.events, time);
   ledger.assimilate(r.contacts);
+  pass_on(m, r.dispatches, phase, time);
 }
 
 // Contacts made or broken by `time` go into the report.
@@ -23,7 +47,7 @@ CycleHooks progression_hooks(std::shared_ptr<SupportLedger> ledger) {
   h.start = [ledger](Monitor& m, const Rational& time) {
     auto r = std::get<messages::ProgressReport>(
         m.converse(messages::kProgression, 0, 0, messages::ProgressionStart{time}));
-    assimilate(m, *ledger, r, time);
+    assimilate(m, *ledger, r, 0, time);
     update(m, *ledger, time);
   };
   h.begin = [](Monitor& m, const Rational& time, const Rational& elapsed) {
@@ -37,7 +61,7 @@ CycleHooks progression_hooks(std::shared_ptr<SupportLedger> ledger) {
   h.progression = [ledger](Monitor& m, const Rational& time, const Rational& interval) {
     auto r = std::get<messages::ProgressReport>(
         m.converse(messages::kProgression, 3, 0, messages::Progress{time, interval}));
-    assimilate(m, *ledger, r, time);
+    assimilate(m, *ledger, r, 3, time);
   };
   h.balance = [ledger](Monitor& m, const Rational& time, const Rational& interval) {
     const Rational end = time + interval;

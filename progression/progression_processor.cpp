@@ -40,7 +40,8 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
                                            ProgressionOptions options)
     : stream_(stream), options_(options) {
   plan_ = plan_progression(stream_, {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
-  registers_.interpreted = plan_.signs;
+  passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
+  passed_.assign(passed_on_.size(), false);
   for (const auto& pi : stream_.instructions) {
     actions_.push_back(messages::Stream{{pi.action}});
     starts_.push_back(pi.start);
@@ -221,6 +222,7 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   }
   hold_feet(port);
   for (auto& c : due_contacts(s.time)) report.contacts.push_back(c);
+  pass_on_due(s.time, report.dispatches);  // those that start with the first cycle
   return report;
 }
 
@@ -292,6 +294,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   const Rational t = p.time;
   const Rational t1 = p.time + p.interval;
   free_feet(port);
+  adopt_turns(t, port);
   // Landings and lift-offs due now.
   for (auto it = swinging_.begin(); it != swinging_.end();) {
     if (it->second.end > t) {
@@ -303,6 +306,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
       f.planted = true;
       f.spot = it->second.p1;
       f.frame = it->second.f1;
+      steer_.reset();
     }
     it = swinging_.erase(it);
   }
@@ -320,6 +324,9 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   }
   if (!k) active_.reset();
   if (k && (!active_ || active_->sign != *k)) begin_sign(*k, port);
+  // §6: in advance, the swings the active sign implies and the instructions passed on.
+  dispatch_swings(t, port, report.dispatches);
+  pass_on_due(t1, report.dispatches);
   for (std::size_t i = 0; i < plan_.swings.size(); ++i) {
     if (!swing_begun_[i] && plan_.swings[i].lift <= t) {
       swing_begun_[i] = true;

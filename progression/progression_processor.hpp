@@ -20,6 +20,7 @@
 #include "actors/program_counters.hpp"
 #include "actors/router.hpp"
 #include "messages/program.hpp"
+#include "progression/dispatch.hpp"
 #include "progression/registers.hpp"
 #include "progression/support_geometry.hpp"
 
@@ -110,6 +111,14 @@ class ProgressionProcessor {
   void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);
+  // §6 dispatching to the joint processors (progression/swing_dispatch.cpp).
+  void pass_on_due(const Rational& t1, std::vector<messages::Dispatch>& out);
+  void dispatch_swings(const Rational& t, actors::BodyPort& port,
+                       std::vector<messages::Dispatch>& out);
+  void dispatch_swing(std::size_t swing, actors::BodyPort& port,
+                      std::vector<messages::Dispatch>& out);
+  void adopt_turns(const Rational& t, actors::BodyPort& port);
+  bool turned_by_processor(body::JointName ankle, const Rational& t) const;
   bool supported_at(const Rational& t) const;
   std::optional<Rational> next_support_start(const Rational& t) const;
   double seconds(const Rational& r) const;
@@ -138,6 +147,20 @@ class ProgressionProcessor {
     body::JointName joint = body::JointName::right_ankle;
   };
   std::vector<Pivot> pivots_;
+  // §6.1 instructions passed on to the support joints' processors, and whether sent yet.
+  std::vector<PassedOn> passed_on_;
+  std::vector<bool> passed_;
+  // The swings dispatched (by index into plan_.swings), with their planned landings.
+  std::map<std::size_t, SwingState> planned_;
+  // While a dispatched swing is in the air on its way to a landing, the pelvis is drawn from where
+  // the centre of gravity's path puts it toward that path offset as when the swing was dispatched,
+  // reaching it at the landing, so that the hip is then where the ankle processor's
+  // instruction was computed for (docs/progression.md, "Dispatching").
+  struct Steer {
+    Vec3 offset{0.0};
+    Rational from{0}, until{0};
+  };
+  std::optional<Steer> steer_;
   std::optional<std::size_t> pivoting_;  // index into pivots_
   Vec3 pivot_centre_{0.0};
   Rational now_{0};

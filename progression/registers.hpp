@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "messages/network.hpp"
 #include "messages/stream.hpp"
 #include "messages/support.hpp"
 
@@ -37,12 +38,25 @@ struct SignInterval {
   Rational end{0};
 };
 
+/// §6: "The progression processor may dispatch any of these instructions to another joint
+/// processor; so the original instruction, as well as its interpretation into the appropriate
+/// set of joint registers, must be saved". One instruction of the stream (its agent, absolute
+/// start and the instruction itself) and what the processor made of it for the joint
+/// processors: the instructions it dispatched (the joint registers they fill are those
+/// processors' own, §4.1, interpreted when each starts). docs/progression.md, "Dispatching".
+struct InterpretedInstruction {
+  messages::Agent agent;
+  Rational start{0};
+  messages::Instruction original;
+  std::vector<messages::Dispatch> dispatched;
+};
+
 /// §6 `progression registers = (supports: sequence support joint; interpreted: joint
-/// registers)`. `interpreted` holds the support signs as the processor interprets them (their
-/// intervals); the geometric interpretation lives with the processor.
+/// registers)`. `interpreted` holds every instruction that dispatched something, in the order
+/// of the dispatches.
 struct ProgressionRegisters {
   std::vector<SupportJoint> supports;
-  std::vector<SignInterval> interpreted;
+  std::vector<InterpretedInstruction> interpreted;
 };
 
 /// The direction signs of the stream whose agent is a joint, in start order.

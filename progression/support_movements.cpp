@@ -17,9 +17,6 @@ const Rational kZero(0);
 constexpr int kSettleRounds = 5;
 const std::vector<Vec3> kHeld = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -1}};
 
-double to_double(const Rational& r) {
-  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
-}
 Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
   const Vec3 f = flat(v);
@@ -81,25 +78,8 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
       place_leg(port, f.leg, spot, frame);
     }
   }
-  for (auto& [ankle, sw] : swinging_) {
-    const Foot& f = feet_.at(ankle);
-    const double u = std::clamp(to_double((t - sw.lift) / (sw.end - sw.lift)), 0.0, 1.0);
-    const double s = u * u * (3 - 2 * u);
-    Vec3 p = sw.p0 + s * (sw.p1 - sw.p0);
-    p.z += options_.clearance * leg_length_ * std::sin(body::kPi * u);
-    // Within the leg's reach (chosen: a step lands shorter rather than off the floor).
-    const Vec3 hip = port.position(f.leg.hip);
-    const double limit = options_.rear_reach * reach_;
-    const Vec3 d = p - hip;
-    if (glm::length(d) > limit && std::abs(d.z) < limit) {
-      const Vec3 h = flat(d);
-      const double keep = std::sqrt(limit * limit - d.z * d.z) / glm::length(h);
-      p = hip + Vec3(h.x * keep, h.y * keep, d.z);
-    }
-    if (u >= 1) sw.p1 = p;  // where it lands
-    const Mat3 frame = body::partial_rotation(sw.f1 * glm::transpose(sw.f0), s) * sw.f0;
-    place_leg(port, f.leg, p, frame);
-  }
+  // A swinging foot is the ankle and end-of-foot processors' (dispatched instructions,
+  // swing_dispatch.cpp): nothing here.
 }
 
 void ProgressionProcessor::free_feet(actors::BodyPort& port) {
@@ -113,7 +93,9 @@ void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
   // §3.2: the forbidden register keeps a supporting joint where it is for the rest of the cycle
   // (§5.1: "a supporting joint ... cannot be moved with respect to the point of support").
   for (const auto& [ankle, f] : feet_) {
-    if (!f.planted) continue;
+    // A foot that its processor turns this cycle (a dispatched facing or revolution, §6.1) is
+    // left free for it.
+    if (!f.planted || turned_by_processor(ankle, now_)) continue;
     port.forbid(f.leg.ankle, kHeld);
     port.forbid(f.leg.toe, kHeld);
   }
@@ -122,7 +104,6 @@ void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
 void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   Foot& f = feet_[s.joint];
   f.planted = false;
-  const Mat3 stance = port.cross(body::SegmentName::whole_body);
   if (s.kind == Between::jump) {
     // §6: no support: the centre of gravity follows a ballistic path until the landing.
     if (!flight_ || flight_->lift != s.lift) {
@@ -131,39 +112,10 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
     }
     return;
   }
-  SwingState sw;
-  sw.lift = s.lift;
-  sw.end = s.swing_end;
-  sw.p0 = port.position(s.joint);
-  sw.f0 = port.cross(f.leg.foot);
-  sw.f1 = stance * f.flat_local;
-  sw.lands = s.land.has_value();
-  if (sw.lands) {
-    // The landing sign: its displacement from where the centre of gravity will be at onset;
-    // the foot lands half a step ahead of it (Figure 6.1's midpoint rule along a straight path).
-    // Chosen: half a step ahead of where the pelvis will be (the pelvis now plus what is left
-    // of the centre of gravity's path), so that the landing leg reaches.
-    const Vec3 cog = flat(port.position(JointName::center_of_gravity));
-    Vec3 c = flat(port.position(JointName::center_hip));
-    if (active_ && active_->end == *s.land) c += active_->c1 - cog;
-    Vec3 delta(0.0);
-    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-      if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k))
-        delta = displacement_of(*sign_at(k), port);
-    }
-    sw.p1 = c + delta / 2.0 + f.lateral * flat(stance[1]);
-    sw.p1.z = f.spot.z;
-  } else {
-    // Freed (§2.4's left foot at the end): lifted free beside the supporting foot.
-    const Foot* other = nullptr;
-    for (const auto& [a, g] : feet_) {
-      if (a != s.joint && g.planted) other = &g;
-    }
-    const Vec3 base = other ? other->spot - other->lateral * flat(stance[1]) : sw.p0;
-    sw.p1 = base + f.lateral * flat(stance[1]);
-    sw.p1.z = f.spot.z + options_.clearance * leg_length_;
-  }
-  swinging_[s.joint] = sw;
+  // The swing itself was dispatched in advance to the leg's processors with its planned
+  // landing (swing_dispatch.cpp); the foot is theirs until it lands.
+  const std::size_t i = static_cast<std::size_t>(&s - plan_.swings.data());
+  if (const auto p = planned_.find(i); p != planned_.end()) swinging_[s.joint] = p->second;
 }
 
 void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
@@ -205,7 +157,17 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
   for (int round = 0; round < kSettleRounds; ++round) {
     const Vec3 cog = port.position(JointName::center_of_gravity);
     const Vec3 hip = port.position(hip_joint);
-    const Vec3 d = flat(c - cog);
+    Vec3 d = flat(c - cog);
+    if (steer_ && active_ && hip_joint != JointName::center_hip && t <= steer_->until &&
+        steer_->from < steer_->until) {
+      // The pelvis from where the centre of gravity's path puts it toward that path with the
+      // offset the dispatched swing was computed for, all the way there at the landing.
+      const double u = std::clamp(
+          boost::rational_cast<double>((t - steer_->from) / (steer_->until - steer_->from)), 0.0,
+          1.0);
+      const double w = u * u * (3 - 2 * u);
+      d += w * (steer_->offset - flat(port.position(JointName::center_hip) - cog));
+    }
     double dz = 0;
     if (active_ && hip_joint != JointName::center_hip) {
       // §6.1 assumption 1: the supporting leg turns about its fixed end; the hip stays at

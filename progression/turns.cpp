@@ -77,6 +77,9 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
     const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
     for (auto& [a, cc] : centres) {
+      // A foot given the revolution too (§6.1: the revolution signs introduced to the support
+      // joints) is turned by its own processor (swing_dispatch.cpp): it keeps its spot here.
+      if (turned_by_processor(a, t)) continue;
       Foot& f = feet_[a];
       f.spot = cc + q * (f.spot - cc);
       f.frame = body::orthonormalized(q * f.frame);

@@ -1,0 +1,208 @@
+// §6 the progression processor dispatching to the joint processors: the swing of a step as
+// direction instructions to the swinging leg's ankle and end-of-foot processors, determined in
+// advance; the instructions passed on to the support joints' processors (§6.1), and what the
+// processor reads back of the feet they turned (docs/progression.md, "Dispatching").
+#include <algorithm>
+#include <cmath>
+
+#include "actors/body_geometry.hpp"
+#include "progression/progression_processor.hpp"
+
+namespace labansim::progression {
+
+using body::JointName;
+using messages::Rational;
+
+namespace {
+
+Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+
+bool turns(const messages::Instruction& i) {
+  return std::holds_alternative<messages::FacingSign>(i) ||
+         std::holds_alternative<messages::RevolutionSign>(i);
+}
+
+// The cross a joint processor uses when an instruction has no placement modifier
+// (actors::default_cross): up against gravity, forward the stance's made horizontal.
+Mat3 processor_cross(const Mat3& stance) {
+  Vec3 forward = flat(stance[0]);
+  forward = glm::length(forward) > 1e-12 ? glm::normalize(forward) : Vec3(1, 0, 0);
+  const Vec3 up(0, 0, 1);
+  return Mat3(forward, glm::cross(up, forward), up);
+}
+
+// A position direction sign of `joint` from `proximal` that ends at the point `to` of the
+// processor's cross.
+messages::DirectionSign reaching(const Vec3& to, JointName proximal, JointName joint,
+                                 const Rational& duration, actors::BodyPort& port) {
+  const auto chain = actors::body_path(port.rooting(), proximal, joint);
+  const double full = actors::chain_length(port, chain);
+  const double minimum = chain.size() > 2 ? actors::min_reach(port, chain) : full;
+  // The bend covers the back of the leg (its intermediate joint's MOVE realises it).
+  const messages::Surface back{{proximal, joint}, Rational(1, 2), Rational(1, 2)};
+  messages::DirectionSign d;
+  d.duration = duration;
+  d.direction = direction_to(to, full, minimum, back);
+  d.proximal_joint = proximal;
+  d.kind = messages::DescriptionKind::position;
+  return d;
+}
+
+}  // namespace
+
+bool ProgressionProcessor::turned_by_processor(JointName ankle, const Rational& t) const {
+  for (const auto& p : passed_on_) {
+    const auto& d = p.dispatch;
+    if (d.processor == ankle && turns(d.instruction) && d.start <= t &&
+        t < d.start + messages::duration_of(d.instruction))
+      return true;
+  }
+  return false;
+}
+
+void ProgressionProcessor::adopt_turns(const Rational& t, actors::BodyPort& port) {
+  // A planted foot that its processor turned in the last cycle keeps the turn about the
+  // vertical (chosen: its yaw; the foot stays flat on its spot).
+  for (auto& [ankle, f] : feet_) {
+    bool turned = false;
+    for (const auto& p : passed_on_) {
+      const auto& d = p.dispatch;
+      if (d.processor == ankle && turns(d.instruction) && d.start < t &&
+          t <= d.start + messages::duration_of(d.instruction))
+        turned = true;
+    }
+    if (!turned || !f.planted) continue;
+    const Vec3 a0 = flat(f.frame * f.toe), a1 = flat(port.cross(f.leg.foot) * f.toe);
+    if (glm::length(a0) < 1e-9 || glm::length(a1) < 1e-9) continue;
+    const double yaw = std::atan2(glm::cross(a0, a1).z, glm::dot(a0, a1));
+    f.frame = body::orthonormalized(body::rotation_about(Vec3(0, 0, 1), yaw) * f.frame);
+    f.flat_local = glm::transpose(port.cross(body::SegmentName::whole_body)) * f.frame;
+  }
+}
+
+void ProgressionProcessor::pass_on_due(const Rational& t1, std::vector<messages::Dispatch>& out) {
+  // §6.1 passed on in advance: by the cycle before the one they start in.
+  for (std::size_t i = 0; i < passed_on_.size(); ++i) {
+    const auto& p = passed_on_[i];
+    if (passed_[i] || p.dispatch.start > t1) continue;
+    passed_[i] = true;
+    out.push_back(p.dispatch);
+    registers_.interpreted.push_back({p.agent, p.dispatch.start, p.original, {p.dispatch}});
+  }
+}
+
+void ProgressionProcessor::dispatch_swings(const Rational& t, actors::BodyPort& port,
+                                           std::vector<messages::Dispatch>& out) {
+  // §6 "the progression processor must determine a movement in advance of its actual starting
+  // time": a swing is dispatched when the last support sign beginning before its lift-off
+  // begins (as its contacts are issued: §2.4's right foot at 0 for its lift-off at 1/2).
+  for (std::size_t i = 0; i < plan_.swings.size(); ++i) {
+    const Swing& s = plan_.swings[i];
+    if (s.kind == Between::jump || planned_.count(i) || !feet_.count(s.joint)) continue;
+    Rational issue(0);
+    for (const auto& sg : plan_.signs) {
+      if (sg.start < s.lift) issue = sg.start;
+    }
+    if (issue <= t) dispatch_swing(i, port, out);
+  }
+}
+
+void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
+                                          std::vector<messages::Dispatch>& out) {
+  const Swing& s = plan_.swings[i];
+  Foot& f = feet_[s.joint];
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  const Vec3 cog = flat(port.position(JointName::center_of_gravity));
+  const Vec3 hip = port.position(f.leg.hip);
+  // Where the hip will be when the swing ends: carried with the pelvis along the active sign's
+  // path; when the sign ends with the swing, the supporting hip at the pendulum's height over
+  // its planted ankle (support_movements.cpp, settle), which the steering makes exact.
+  Vec3 shift(0.0);
+  bool exact = false;
+  if (active_ && feet_.count(active_->joint)) {
+    const Vec3 support = port.position(feet_[active_->joint].leg.hip);
+    Vec3 end = flat(support) + (active_->c1 - cog);
+    end.z = support.z;
+    if (active_->end == s.swing_end) {
+      const double r = options_.support_reach * reach_;
+      const Vec3 h = end - Vec3(active_->pivot.x, active_->pivot.y, end.z);
+      end.z = active_->pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h)));
+      exact = true;
+    }
+    shift = end - support;
+  }
+  const Vec3 hip_end = hip + shift;
+  SwingState sw;
+  sw.lift = s.lift;
+  sw.end = s.swing_end;
+  sw.p0 = port.position(s.joint);
+  sw.f0 = port.cross(f.leg.foot);
+  sw.f1 = stance * f.flat_local;
+  sw.lands = s.land.has_value();
+  std::size_t source = active_ ? active_->sign : 0;  // the sign whose interpretation it is
+  if (sw.lands) {
+    // The landing sign: its displacement from where the centre of gravity will be at onset;
+    // the foot lands half a step ahead of it (Figure 6.1's midpoint rule along a straight
+    // path). Chosen: half a step ahead of where the pelvis will be, so that the leg reaches.
+    Vec3 c = flat(port.position(JointName::center_hip));
+    if (active_ && active_->end == *s.land) c += active_->c1 - cog;
+    Vec3 delta(0.0);
+    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+      if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k)) {
+        delta = displacement_of(*sign_at(k), port);
+        source = k;
+      }
+    }
+    sw.p1 = c + delta / 2.0 + f.lateral * flat(stance[1]);
+    sw.p1.z = f.spot.z;
+    // Within the leg's reach from where the hip will be (chosen: a step lands shorter rather
+    // than off the floor).
+    const double limit = options_.rear_reach * reach_;
+    const Vec3 d = sw.p1 - hip_end;
+    if (glm::length(d) > limit && std::abs(d.z) < limit) {
+      const Vec3 h = flat(d);
+      const double keep = std::sqrt(limit * limit - d.z * d.z) / glm::length(h);
+      sw.p1 = hip_end + Vec3(h.x * keep, h.y * keep, d.z);
+    }
+    if (exact)
+      steer_ = Steer{flat(port.position(JointName::center_hip)) - cog, s.lift, s.swing_end};
+  } else {
+    // Freed (§2.4's left foot at the end): lifted free beside the supporting foot.
+    const Foot* other = nullptr;
+    for (const auto& [a, g] : feet_) {
+      if (a != s.joint && g.planted) other = &g;
+    }
+    const Vec3 base = other ? other->spot - other->lateral * flat(stance[1]) : sw.p0;
+    sw.p1 = base + f.lateral * flat(stance[1]);
+    sw.p1.z = f.spot.z + options_.clearance * leg_length_;
+  }
+  planned_[i] = sw;
+  // §6.1 "the direction instructions passed on to the ankle processors": the ankle from the
+  // hip to the landing point, in the cross the ankle processor will have at the end; its
+  // clearance a §2.2.1 deviation upward over the whole swing.
+  const Mat3 cross = processor_cross(stance);
+  const Rational duration = s.swing_end - s.lift;
+  const Rational start = std::max(s.lift, now_);
+  messages::DirectionSign ankle =
+      reaching(glm::transpose(cross) * (sw.p1 - hip_end), f.leg.hip, s.joint, duration, port);
+  ankle.modifiers.deviations.push_back(
+      {duration,
+       messages::CoordinateTriple{messages::Horizontal::place, messages::Level::high,
+                                  messages::Sagittal::place},
+       messages::Degree::lesser});
+  // The foot from the ankle to its landing frame: a direction instruction to the end-of-foot
+  // processor (its twist about the foot's own axis stays as the leg carries it).
+  const Vec3 toe = port.position(f.leg.toe) - port.position(s.joint);
+  const Vec3 toe_end = sw.f1 * (glm::transpose(sw.f0) * toe);
+  const messages::DirectionSign foot =
+      reaching(glm::transpose(cross) * toe_end, s.joint, f.leg.toe, duration, port);
+  InterpretedInstruction in;
+  in.agent = plan_.signs.empty() ? s.joint : plan_.signs[source].joint;
+  in.start = plan_.signs.empty() ? s.lift : plan_.signs[source].start;
+  if (sign_at(source)) in.original = *sign_at(source);
+  in.dispatched = {{s.joint, start, ankle}, {f.leg.toe, start, foot}};
+  for (const auto& d : in.dispatched) out.push_back(d);
+  registers_.interpreted.push_back(std::move(in));
+}
+
+}  // namespace labansim::progression
