@@ -189,18 +189,23 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       {duration,
        messages::CoordinateTriple{messages::Horizontal::place, messages::Level::high,
                                   messages::Sagittal::place},
-       messages::Degree::lesser});
-  // The foot from the ankle to its landing frame: a direction instruction to the end-of-foot
-  // processor (its twist about the foot's own axis stays as the leg carries it).
+       messages::Degree::normal});
+  // The foot from the ankle to its landing frame: direction instructions to the end-of-foot
+  // processor, the first bringing it level over the first quarter of the swing (so that the
+  // toes, pointing down at toe-off, clear the floor), the second holding it there while the
+  // leg swings (its twist about the foot's own axis stays as the leg carries it).
   const Vec3 toe = port.position(f.leg.toe) - port.position(s.joint);
-  const Vec3 toe_end = sw.f1 * (glm::transpose(sw.f0) * toe);
-  const messages::DirectionSign foot =
-      reaching(glm::transpose(cross) * toe_end, s.joint, f.leg.toe, duration, port);
+  const Vec3 toe_local = glm::transpose(cross) * (sw.f1 * (glm::transpose(sw.f0) * toe));
+  const Rational level = duration / 4;
+  const messages::DirectionSign foot = reaching(toe_local, s.joint, f.leg.toe, level, port);
+  const messages::DirectionSign hold =
+      reaching(toe_local, s.joint, f.leg.toe, duration - level, port);
   InterpretedInstruction in;
   in.agent = plan_.signs.empty() ? s.joint : plan_.signs[source].joint;
   in.start = plan_.signs.empty() ? s.lift : plan_.signs[source].start;
   if (sign_at(source)) in.original = *sign_at(source);
-  in.dispatched = {{s.joint, start, ankle}, {f.leg.toe, start, foot}};
+  in.dispatched = {
+      {s.joint, start, ankle}, {f.leg.toe, start, foot}, {f.leg.toe, start + level, hold}};
   for (const auto& d : in.dispatched) out.push_back(d);
   registers_.interpreted.push_back(std::move(in));
 }
