@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "progression/dispatch.hpp"
+#include "progression/progression_processor.hpp"
 #include "tests/progression/score_run.hpp"
 
 namespace labansim {
@@ -201,6 +202,49 @@ TEST(Dispatch, TheDirectionToAPointNamesThatPoint) {
       EXPECT_LT(glm::length(p - v), 1e-6) << v.x << " " << v.y << " " << v.z;
     }
   }
+}
+
+}  // namespace
+}  // namespace labansim
+
+namespace labansim {
+namespace {
+
+TEST(Dispatch, AloneTheProgressionProcessorKeepsTheOriginalAndWhatItDispatched) {
+  const auto program = testing::read_example("walk.score");
+  progression::ProgressionProcessor p(program.figures[0].progression);
+  auto db = body::BodyDataBase::standard();
+  actors::DirectBodyPort port(db);
+  const auto start =
+      std::get<messages::ProgressReport>(p.handle(messages::ProgressionStart{}, port));
+  EXPECT_TRUE(start.dispatches.empty());  // nothing of the walk starts at 0 for a joint processor
+  p.handle(messages::BeginCycle{Rational(0), Rational(0)}, port);
+  const auto first = std::get<messages::ProgressReport>(
+      p.handle(messages::Progress{Rational(0), Rational(1, 10)}, port));
+  // At 0, in advance: the right swing, to the ankle (1/2 from 1/2) and the end of the foot
+  // (1/8 from 1/2, then 3/8 from 5/8).
+  ASSERT_EQ(first.dispatches.size(), 3u);
+  EXPECT_EQ(first.dispatches[0].processor, JointName::right_ankle);
+  EXPECT_EQ(first.dispatches[0].start, Rational(1, 2));
+  EXPECT_EQ(messages::duration_of(first.dispatches[0].instruction), Rational(1, 2));
+  const auto& swing = std::get<messages::DirectionSign>(first.dispatches[0].instruction);
+  EXPECT_EQ(swing.proximal_joint, JointName::right_hip);
+  EXPECT_EQ(swing.kind, messages::DescriptionKind::position);
+  ASSERT_EQ(swing.modifiers.deviations.size(), 1u);  // the clearance
+  EXPECT_EQ(first.dispatches[1].processor, JointName::right_end_of_foot);
+  EXPECT_EQ(first.dispatches[1].start, Rational(1, 2));
+  EXPECT_EQ(first.dispatches[2].start, Rational(5, 8));
+  // §6 the registers: the original instruction (the right ankle's sign at 1, whose landing the
+  // swing prepares) and its interpretation for the joint processors.
+  ASSERT_EQ(p.registers().interpreted.size(), 1u);
+  const auto& in = p.registers().interpreted[0];
+  EXPECT_EQ(std::get<JointName>(in.agent), JointName::right_ankle);
+  EXPECT_EQ(in.start, Rational(1));
+  EXPECT_EQ(
+      std::get<messages::DirectionSign>(in.original),
+      std::get<messages::DirectionSign>(
+          program.figures[0].progression.instructions[1].action.substreams[0].instructions[0]));
+  EXPECT_EQ(in.dispatched, first.dispatches);
 }
 
 }  // namespace
