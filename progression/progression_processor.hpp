@@ -10,6 +10,8 @@
 //   BeginCycle       -> CycleReport      §2.3 step 2: its shortest delay (instruction and
 //                                        generated contact times, so both fall on cycles)
 //   Progress         -> ProgressReport   step 3: the support movements of the cycle
+// A ProgressReport also carries the instructions dispatched to joint processors (§6; the
+// monitor passes them on): swings, passed-on facings, introduced revolutions (swing_dispatch).
 //   Balance          -> BalanceReport    step 5: §6.2
 #include <map>
 #include <memory>
