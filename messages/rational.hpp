@@ -28,6 +28,9 @@ std::optional<Rational> checked_add(const Rational& a, const Rational& b);
 std::optional<Rational> checked_sub(const Rational& a, const Rational& b);
 std::optional<Rational> checked_mul(const Rational& a, const Rational& b);
 
+/// The nearest double (for geometry: fractions of a duration, seconds).
+inline double to_double(const Rational& r) { return boost::rational_cast<double>(r); }
+
 /// Exact three-way comparison (-1, 0, 1) without overflow.
 int compare(const Rational& a, const Rational& b);
 

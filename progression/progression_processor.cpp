@@ -9,15 +9,13 @@ namespace labansim::progression {
 
 using body::JointName;
 using messages::Rational;
+using messages::to_double;
 
 namespace {
 
 const Rational kZero(0);
 constexpr JointName kAnkles[] = {JointName::left_ankle, JointName::right_ankle};
 
-double to_double(const Rational& r) {
-  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
-}
 Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 
 std::string text_of(const messages::Instruction& i) {
@@ -40,7 +38,8 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
                                            ProgressionOptions options)
     : stream_(stream), options_(options) {
   plan_ = plan_progression(stream_, {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
-  registers_.interpreted = plan_.signs;
+  passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
+  passed_.assign(passed_on_.size(), false);
   for (const auto& pi : stream_.instructions) {
     actions_.push_back(messages::Stream{{pi.action}});
     starts_.push_back(pi.start);
@@ -224,6 +223,7 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   }
   hold_feet(port);
   for (auto& c : due_contacts(s.time)) report.contacts.push_back(c);
+  pass_on_due(s.time, report.dispatches);  // those that start with the first cycle
   return report;
 }
 
@@ -296,6 +296,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   const Rational t1 = p.time + p.interval;
   free_feet(port);
   lay_shapes(t, port);
+  adopt_turns(t, port);
   // Landings and lift-offs due now.
   for (auto it = swinging_.begin(); it != swinging_.end();) {
     if (it->second.end > t) {
@@ -307,6 +308,8 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
       f.planted = true;
       f.spot = it->second.p1;
       f.frame = it->second.f1;
+      f.rise = it->second.rise;
+      steer_.reset();
     }
     it = swinging_.erase(it);
   }
@@ -326,6 +329,9 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   }
   if (!k) active_.reset();
   if (k && (!active_ || active_->sign != *k)) begin_sign(*k, port);
+  // §6: in advance, the swings the active sign implies and the instructions passed on.
+  dispatch_swings(t, port, report.dispatches);
+  pass_on_due(t1, report.dispatches);
   for (std::size_t i = 0; i < plan_.swings.size(); ++i) {
     if (!swing_begun_[i] && plan_.swings[i].lift <= t) {
       swing_begun_[i] = true;

@@ -11,14 +11,11 @@
 namespace labansim::progression {
 
 using body::JointName;
+using messages::to_double;
 
 namespace {
 
 Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
-
-double to_double(const Rational& r) {
-  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
-}
 
 // Uniform Catmull-Rom between p1 and p2 at u in [0, 1].
 Vec3 catmull_rom(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, double u) {

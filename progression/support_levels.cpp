@@ -11,12 +11,10 @@
 namespace labansim::progression {
 
 using body::JointName;
+using messages::to_double;
 
 namespace {
 
-double to_double(const Rational& r) {
-  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
-}
 Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 
 double smoothstep(double u) { return u * u * (3 - 2 * u); }

@@ -11,6 +11,7 @@ namespace labansim::progression {
 
 using body::JointName;
 using messages::Rational;
+using messages::to_double;
 
 namespace {
 
@@ -19,9 +20,6 @@ const Rational kZero(0);
 constexpr int kSettleRounds = 5;
 const std::vector<Vec3> kHeld = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -1}};
 
-double to_double(const Rational& r) {
-  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
-}
 Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
   const Vec3 f = flat(v);
@@ -84,7 +82,11 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
       place_leg(port, f.leg, spot, frame);
     }
   }
+  // A dispatched swing is the ankle and end-of-foot processors' (swing_dispatch.cpp): nothing
+  // here. A swing under a shape path that turns the stance is not dispatched (its prediction
+  // assumes a stance that does not turn) and is moved here.
   for (auto& [ankle, sw] : swinging_) {
+    if (sw.dispatched) continue;
     Foot& f = feet_.at(ankle);
     const double u = std::clamp(to_double((t - sw.lift) / (sw.end - sw.lift)), 0.0, 1.0);
     const double s = u * u * (3 - 2 * u);
@@ -125,7 +127,9 @@ void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
   // §3.2: the forbidden register keeps a supporting joint where it is for the rest of the cycle
   // (§5.1: "a supporting joint ... cannot be moved with respect to the point of support").
   for (const auto& [ankle, f] : feet_) {
-    if (!f.planted) continue;
+    // A foot that its processor turns this cycle (a dispatched facing or revolution, §6.1) is
+    // left free for it.
+    if (!f.planted || turned_by_processor(ankle, now_)) continue;
     port.forbid(f.leg.ankle, kHeld);
     port.forbid(f.leg.toe, kHeld);
   }
@@ -136,7 +140,6 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   f.planted = false;
   f.rise = 0;  // the swing starts from the foot's pose as it is
   f.rise_from = 0;
-  const Mat3 stance = port.cross(body::SegmentName::whole_body);
   if (s.kind == Between::jump) {
     // §6: no support: the centre of gravity follows a ballistic path until the landing.
     if (!flight_ || flight_->lift != s.lift) {
@@ -146,52 +149,17 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
     }
     return;
   }
-  SwingState sw;
-  sw.lift = s.lift;
-  sw.end = s.swing_end;
-  sw.p0 = port.position(s.joint);
-  sw.f0 = port.cross(f.leg.foot);
-  sw.f1 = stance * f.flat_local;
-  sw.lands = s.land.has_value();
-  if (sw.lands) {
-    // The landing sign: its displacement from where the centre of gravity will be at onset;
-    // the foot lands half a step ahead of it (Figure 6.1's midpoint rule along a straight path).
-    // Chosen: half a step ahead of where the pelvis will be (the pelvis now plus what is left
-    // of the centre of gravity's path), so that the landing leg reaches.
-    const Vec3 cog = flat(port.position(JointName::center_of_gravity));
-    Vec3 c = flat(port.position(JointName::center_hip));
-    if (active_ && active_->end == *s.land) c += active_->c1 - cog;
-    Vec3 delta(0.0);
-    const PathStep* ps = nullptr;
-    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-      if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k)) {
-        delta = displacement_of(*sign_at(k), port);
-        ps = path_step(k);
-        if (support_level(*sign_at(k)) == messages::Level::high) sw.rise = options_.high_rise;
-      }
+  // The swing itself was dispatched in advance to the leg's processors with its planned
+  // landing (swing_dispatch.cpp); the foot is theirs until it lands.
+  const std::size_t i = static_cast<std::size_t>(&s - plan_.swings.data());
+  if (const auto p = planned_.find(i); p != planned_.end()) {
+    SwingState sw = p->second;
+    if (!sw.dispatched) {  // moved here from the foot's pose at the lift-off
+      sw.p0 = port.position(s.joint);
+      sw.f0 = port.cross(f.leg.foot);
     }
-    sw.p1 = c + delta / 2.0 + f.lateral * flat(stance[1]);
-    if (ps) {
-      // §6.1 under a shape path: the foot lands below its step's midpoint (on the path), turned
-      // to the step's facing, at its offset from the centre of gravity turned likewise.
-      const Mat3 q =
-          body::rotation_about(Vec3(0, 0, 1), ps->yaw - std::atan2(stance[0].y, stance[0].x));
-      const Vec3 offset = flat(port.position(JointName::center_hip)) - cog;
-      sw.p1 = ps->mid + q * (offset + f.lateral * flat(stance[1]));
-      sw.f1 = q * sw.f1;
-    }
-    sw.p1.z = f.spot.z;
-  } else {
-    // Freed (§2.4's left foot at the end): lifted free beside the supporting foot.
-    const Foot* other = nullptr;
-    for (const auto& [a, g] : feet_) {
-      if (a != s.joint && g.planted) other = &g;
-    }
-    const Vec3 base = other ? other->spot - other->lateral * flat(stance[1]) : sw.p0;
-    sw.p1 = base + f.lateral * flat(stance[1]);
-    sw.p1.z = f.spot.z + options_.clearance * leg_length_;
+    swinging_[s.joint] = sw;
   }
-  swinging_[s.joint] = sw;
 }
 
 void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
@@ -237,7 +205,17 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
   for (int round = 0; round < kSettleRounds; ++round) {
     const Vec3 cog = port.position(JointName::center_of_gravity);
     const Vec3 hip = port.position(hip_joint);
-    const Vec3 d = flat(c - cog);
+    Vec3 d = flat(c - cog);
+    if (steer_ && active_ && hip_joint != JointName::center_hip && t <= steer_->until &&
+        steer_->from < steer_->until) {
+      // The pelvis from where the centre of gravity's path puts it toward that path with the
+      // offset the dispatched swing was computed for, all the way there at the landing.
+      const double u = std::clamp(
+          boost::rational_cast<double>((t - steer_->from) / (steer_->until - steer_->from)), 0.0,
+          1.0);
+      const double w = u * u * (3 - 2 * u);
+      d += w * (steer_->offset - flat(port.position(JointName::center_hip) - cog));
+    }
     double dz = 0;
     if (active_ && hip_joint != JointName::center_hip) {
       // §6.1 assumption 1: the supporting leg turns about its fixed end; the hip stays at
