@@ -35,7 +35,8 @@ class RegisterState final : public ExecutionState {
   // The first register still running asks first; a direction register begins its step with
   // resolve_with_position (execution.cpp) unless it has bends to make before it.
   const body::Reference* step_query(body::JointName& joint) const override {
-    for (const Registers& r : registers_) {
+    for (const Delayed& delayed : registers_) {
+      const Registers& r = delayed.registers;
       const auto remaining = std::visit([](const auto& x) { return x.duration_remaining; }, r);
       if (remaining <= messages::Rational(0)) continue;
       const auto* d = std::get_if<DirectionRegisters>(&r);

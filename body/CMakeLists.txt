@@ -10,6 +10,7 @@ add_library(labansim_body
   geometry.cpp
   json_locator.cpp
   linkage.cpp
+  one_segment.cpp
   primitives.cpp
   reference.cpp
   skeleton.cpp

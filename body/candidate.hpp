@@ -50,7 +50,13 @@ JointPath chain_between(const Rooting& r, JointName fixed_end, JointName joint);
 /// must run.
 bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end);
 
-/// MOVE without the in-place path (linkage.cpp): what move() does when that path does not
+/// MOVE's in-place path for one segment (one_segment.cpp): true when it applied, with what
+/// the general path would have done (the same pose, bit for bit) and its result in `result`;
+/// false, with nothing changed, when the general path must run.
+bool move_one_in_place(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end,
+                       PrimitiveResult& result);
+
+/// MOVE without the in-place paths (linkage.cpp): what move() does when that path does not
 /// apply. For tests that compare the two.
 PrimitiveResult move_general(BodyDataBase& db, JointName joint, const Vec3& target,
                              JointName fixed_end);

@@ -265,6 +265,7 @@ void BodyDataBase::reroot(JointName root) {
   const Vec3 p = position(root);
   rooting_ = Rooting(root);
   forget_plans();
+  for (OneSegmentPlan& p1 : one_plans_) p1.state = OneSegmentPlan::State::unknown;
   pose_.root_position = p;
   for (int i = 0; i < kBodySegmentCount; ++i) {
     Segment& s = segments_[static_cast<std::size_t>(i)];
@@ -478,6 +479,25 @@ void BodyDataBase::apply_linkage(const TwoSegmentPlan& plan, JointName end, cons
   m.valid = true;
   Location& e = joints_[at(end)].location;
   e.new_ = m.new_ + f2[2] * plan.l2;
+  e.valid = true;
+}
+
+void BodyDataBase::apply_one_segment(const OneSegmentPlan& plan, JointName end,
+                                     std::span<const Mat3> frames,
+                                     std::span<const Relation> changed, const Vec3& end_position) {
+  pose_.frames[at(plan.segment)] = frames[0];
+  for (std::size_t k = 0; k < plan.beyond_count; ++k) {
+    pose_.frames[at(plan.beyond[k])] = frames[k + 1];
+    joints_[at(plan.beyond_joints[k])].location.valid = false;
+  }
+  for (std::size_t c = 0; c < changed.size(); ++c) {
+    Segment& seg = segments_[at(plan.changed[c])];
+    seg.orientation = changed[c].direction * seg.distance;
+    seg.twist.current = changed[c].twist;
+  }
+  joints_[at(JointName::center_of_gravity)].location.valid = false;
+  Location& e = joints_[at(end)].location;
+  e.new_ = end_position;
   e.valid = true;
 }
 

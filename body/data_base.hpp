@@ -8,6 +8,7 @@
 #include <span>
 
 #include "body/joint.hpp"
+#include "body/one_segment_plan.hpp"
 #include "body/segment.hpp"
 #include "body/skeleton.hpp"
 #include "body/two_segment_plan.hpp"
@@ -127,6 +128,20 @@ class BodyDataBase {
   TwoSegmentPlan& two_segment_plan(JointName end) {
     return plans_[static_cast<std::size_t>(index(end))];
   }
+  /// MOVE's one-segment fast path (one_segment.cpp): the new frames of the moved segments
+  /// (plan.slot order: the segment, then plan.beyond), the relation registers of the changed
+  /// segments (plan.changed order) and the moved joint's new location (as position() would
+  /// compute it); the locations of the joints beyond become invalid.
+  void apply_one_segment(const OneSegmentPlan& plan, JointName end, std::span<const Mat3> frames,
+                         std::span<const Relation> changed, const Vec3& end_position);
+  /// MOVE's one-segment plan for a moved joint (one_segment_plan.hpp); made unknown by reroot().
+  OneSegmentPlan& one_segment_plan(JointName end) {
+    return one_plans_[static_cast<std::size_t>(index(end))];
+  }
+  /// A joint's forbidden directions (room unit vectors).
+  const std::vector<Vec3>& forbidden(JointName j) const {
+    return joints_[static_cast<std::size_t>(index(j))].location.forbidden;
+  }
   /// True when a joint has forbidden directions.
   bool has_forbidden(JointName j) const {
     return !joints_[static_cast<std::size_t>(index(j))].location.forbidden.empty();
@@ -151,6 +166,7 @@ class BodyDataBase {
   Pose pose_{};
   Mat3 stance_{1.0};
   std::array<TwoSegmentPlan, kBodyJointCount> plans_{};
+  std::array<OneSegmentPlan, kBodyJointCount> one_plans_{};
 };
 
 /// Twist of a segment's relation: the rotation about the segment's own Z that remains of

@@ -370,6 +370,7 @@ PrimitiveResult translate(BodyDataBase& db, const Vec3& target) {
 
 PrimitiveResult move(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end) {
   if (detail::move_two_in_place(db, joint, target, fixed_end)) return PrimitiveResult{};
+  if (PrimitiveResult r; detail::move_one_in_place(db, joint, target, fixed_end, r)) return r;
   return detail::move_general(db, joint, target, fixed_end);
 }
 

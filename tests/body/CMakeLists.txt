@@ -8,4 +8,5 @@ labansim_add_test(body_tests
     body_file_test.cpp
     collision_test.cpp
     two_segment_test.cpp
+    one_segment_test.cpp
   LIBS labansim_body)
