@@ -287,9 +287,13 @@ void descend(BodyDataBase& db, const Chain& ch, const Vec3& target) {
   const JointName end = ch.joints[k];
   auto distance = [&] { return glm::length(db.position(end) - target); };
   auto try_rotation = [&](std::size_t i, const Mat3& q, bool partial) {
+    // partial_rotation(q, t) with q's axis and angle found once (the same bits for every t).
+    Vec3 axis(0.0);
+    const double angle = partial ? axis_angle(q, axis) : 0.0;
     auto make = [&](double t) {
       Candidate c(db);
-      detail::rotate_beyond(db, c, ch.joints[i + 1], partial ? partial_rotation(q, t) : q, 1);
+      const Mat3 turn = !partial ? q : angle == 0.0 ? Mat3(1.0) : rotation_about(axis, angle * t);
+      detail::rotate_beyond(db, c, ch.joints[i + 1], turn, 1);
       return c;
     };
     if (!partial) {
@@ -308,12 +312,17 @@ void descend(BodyDataBase& db, const Chain& ch, const Vec3& target) {
     return t > 0;
   };
   for (int round = 0; round < 32 && distance() > kReachTolerance; ++round) {
+    bool moved = false;
     for (std::size_t i = k; i-- > 0;) {
       const Vec3 pivot = db.position(ch.joints[i]);
       const Vec3 a = db.position(end) - pivot, b = target - pivot;
       if (glm::length(a) < 1e-9 || glm::length(b) < 1e-9) continue;
-      try_rotation(i, minimal_rotation(glm::normalize(a), glm::normalize(b), Vec3(0, 0, 1)), true);
+      moved |= try_rotation(
+          i, minimal_rotation(glm::normalize(a), glm::normalize(b), Vec3(0, 0, 1)), true);
     }
+    // A round that committed nothing left the data base as it was: every later round would
+    // repeat it exactly.
+    if (!moved) break;
   }
   // The axes tried about chain joint i: the room's, the next segment's own, and the hinge
   // axis when the articulation there is a hinge (the only admissible turn of a hinge).
