@@ -286,6 +286,8 @@ void descend(BodyDataBase& db, const Chain& ch, const Vec3& target) {
   const std::size_t k = ch.segs.size();
   const JointName end = ch.joints[k];
   auto distance = [&] { return glm::length(db.position(end) - target); };
+  // Whether every relation register is what relation_of measures in the current pose.
+  bool measured = false;
   auto try_rotation = [&](std::size_t i, const Mat3& q, bool partial) {
     // partial_rotation(q, t) with q's axis and angle found once (the same bits for every t).
     Vec3 axis(0.0);
@@ -301,14 +303,25 @@ void descend(BodyDataBase& db, const Chain& ch, const Vec3& target) {
       if (!detail::violations(db, c).empty()) return false;
       const double before = distance();
       Pose saved = db.pose();
-      detail::commit(db, c);
-      if (distance() < before - 1e-12) return true;
-      db.commit(saved, std::bitset<kBodySegmentCount>().set());
+      const auto changed = c.changed(db);
+      db.commit(c.pose, changed);
+      if (distance() < before - 1e-12) {
+        measured = false;
+        return true;
+      }
+      // Undone with every relation register measured from the restored pose. When they all
+      // were already (an undo of this pose came before), only those the commit refreshed
+      // differ: refreshing them alone gives the same registers.
+      db.commit(saved, measured ? changed : std::bitset<kBodySegmentCount>().set());
+      measured = true;
       return false;
     }
     std::vector<LimitHit> ignored;
     const double t = detail::admissible_fraction(db, make, ignored);
-    if (t > 0) detail::commit(db, make(t));
+    if (t > 0) {
+      detail::commit(db, make(t));
+      measured = false;
+    }
     return t > 0;
   };
   for (int round = 0; round < 32 && distance() > kReachTolerance; ++round) {
