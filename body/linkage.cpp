@@ -286,10 +286,16 @@ void descend(BodyDataBase& db, const Chain& ch, const Vec3& target) {
   const std::size_t k = ch.segs.size();
   const JointName end = ch.joints[k];
   auto distance = [&] { return glm::length(db.position(end) - target); };
+  // Whether every relation register is what relation_of measures in the current pose.
+  bool measured = false;
   auto try_rotation = [&](std::size_t i, const Mat3& q, bool partial) {
+    // partial_rotation(q, t) with q's axis and angle found once (the same bits for every t).
+    Vec3 axis(0.0);
+    const double angle = partial ? axis_angle(q, axis) : 0.0;
     auto make = [&](double t) {
       Candidate c(db);
-      detail::rotate_beyond(db, c, ch.joints[i + 1], partial ? partial_rotation(q, t) : q, 1);
+      const Mat3 turn = !partial ? q : angle == 0.0 ? Mat3(1.0) : rotation_about(axis, angle * t);
+      detail::rotate_beyond(db, c, ch.joints[i + 1], turn, 1);
       return c;
     };
     if (!partial) {
@@ -297,23 +303,39 @@ void descend(BodyDataBase& db, const Chain& ch, const Vec3& target) {
       if (!detail::violations(db, c).empty()) return false;
       const double before = distance();
       Pose saved = db.pose();
-      detail::commit(db, c);
-      if (distance() < before - 1e-12) return true;
-      db.commit(saved, std::bitset<kBodySegmentCount>().set());
+      const auto changed = c.changed(db);
+      db.commit(c.pose, changed);
+      if (distance() < before - 1e-12) {
+        measured = false;
+        return true;
+      }
+      // Undone with every relation register measured from the restored pose. When they all
+      // were already (an undo of this pose came before), only those the commit refreshed
+      // differ: refreshing them alone gives the same registers.
+      db.commit(saved, measured ? changed : std::bitset<kBodySegmentCount>().set());
+      measured = true;
       return false;
     }
     std::vector<LimitHit> ignored;
     const double t = detail::admissible_fraction(db, make, ignored);
-    if (t > 0) detail::commit(db, make(t));
+    if (t > 0) {
+      detail::commit(db, make(t));
+      measured = false;
+    }
     return t > 0;
   };
   for (int round = 0; round < 32 && distance() > kReachTolerance; ++round) {
+    bool moved = false;
     for (std::size_t i = k; i-- > 0;) {
       const Vec3 pivot = db.position(ch.joints[i]);
       const Vec3 a = db.position(end) - pivot, b = target - pivot;
       if (glm::length(a) < 1e-9 || glm::length(b) < 1e-9) continue;
-      try_rotation(i, minimal_rotation(glm::normalize(a), glm::normalize(b), Vec3(0, 0, 1)), true);
+      moved |= try_rotation(
+          i, minimal_rotation(glm::normalize(a), glm::normalize(b), Vec3(0, 0, 1)), true);
     }
+    // A round that committed nothing left the data base as it was: every later round would
+    // repeat it exactly.
+    if (!moved) break;
   }
   // The axes tried about chain joint i: the room's, the next segment's own, and the hinge
   // axis when the articulation there is a hinge (the only admissible turn of a hinge).
@@ -370,6 +392,7 @@ PrimitiveResult translate(BodyDataBase& db, const Vec3& target) {
 
 PrimitiveResult move(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end) {
   if (detail::move_two_in_place(db, joint, target, fixed_end)) return PrimitiveResult{};
+  if (PrimitiveResult r; detail::move_one_in_place(db, joint, target, fixed_end, r)) return r;
   return detail::move_general(db, joint, target, fixed_end);
 }
 
