@@ -180,8 +180,10 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       sw.dispatched = false;
     }
     sw.p1.z = f.spot.z;
-    // Not resolved: a dispatched landing on the ball of the foot (high level) put the second
-    // landing of high_walk.score 5 cm off its spot, so such a swing is moved here too.
+    // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
+    // landing orientation hits the ankle's stop function at the second landing of
+    // high_walk.score (the end-of-foot processor reports the limit, 4.7 cm not done), the
+    // knee that the ankle's MOVE keeps leaving the shank steeper than place_leg's does.
     if (sw.rise > 0) sw.dispatched = false;
     if (!sw.dispatched) {
       planned_[i] = sw;
