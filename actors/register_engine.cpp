@@ -13,7 +13,10 @@ const Environment& env_of(const Registers& r) {
 // cycle after it).
 class RegisterState final : public ExecutionState {
  public:
-  RegisterState(Interpretation in, ExecutionOptions options)
+  // `scope_floor`: the joint toward the root from the processor's, for a pair whose
+  // registers scope it at the processor's own joint (below).
+  RegisterState(Interpretation in, ExecutionOptions options, body::JointName processor,
+                body::JointName scope_floor)
       : notes_(std::move(in.notes)), options_(options) {
     for (std::size_t k = 0; k < in.registers.size(); ++k)
       registers_.push_back({std::move(in.registers[k]),
@@ -22,6 +25,10 @@ class RegisterState final : public ExecutionState {
     // generated (e.g. guidance's facing of the hand, scoped at the wrist itself).
     fixed_end_ = env_of(registers_.front().registers).fixed_end;
     augmented_scope_joint_ = env_of(registers_.front().registers).augmented_scope_joint;
+    // §4.1.3 a facing's fixed end is "the joint processor itself": the §5.1 scope trees need
+    // the segment into the joint, so such a pair is scoped at the joint's parent (as a refused
+    // one is): one segment more than the facing turns (docs/priorities.md).
+    if (augmented_scope_joint_ == processor) augmented_scope_joint_ = scope_floor;
     local_order_ = actors::local_order(registers_.front().registers);
     std::stable_sort(registers_.begin(), registers_.end(), [](const Delayed& a, const Delayed& b) {
       return actors::local_order(a.registers) < actors::local_order(b.registers);
@@ -127,16 +134,14 @@ std::unique_ptr<ExecutionState> RegisterEngine::interpret(const messages::Instru
   if (std::holds_alternative<messages::NullInstruction>(instruction)) return nullptr;
   if (!cross_) cross_ = ProcessorCross{default_cross(processor), true};
   Interpretation in = actors::interpret(instruction, processor, *cross_, port, interpret_options_);
-  if (in.refused) {
-    // The root has no parent: any neighbour serves as the (unused) scope joint.
-    const auto& rooting = port.rooting();
-    const auto& below = rooting.distal_segments(processor);
-    const body::JointName parent = rooting.parent(processor).value_or(
-        below.empty() ? processor : rooting.distal_of(below.front()));
-    return std::make_unique<RefusedState>(parent, *in.refused);
-  }
+  // The root has no parent: any neighbour serves as the scope joint.
+  const auto& rooting = port.rooting();
+  const auto& below = rooting.distal_segments(processor);
+  const body::JointName parent = rooting.parent(processor).value_or(
+      below.empty() ? processor : rooting.distal_of(below.front()));
+  if (in.refused) return std::make_unique<RefusedState>(parent, *in.refused);
   if (in.registers.empty()) return nullptr;
-  return std::make_unique<RegisterState>(std::move(in), execution_options_);
+  return std::make_unique<RegisterState>(std::move(in), execution_options_, processor, parent);
 }
 
 }  // namespace labansim::actors

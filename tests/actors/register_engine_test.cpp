@@ -103,6 +103,20 @@ TEST(RegisterEngine, GuidanceBeginsAfterItsDelay) {
   for (int k = 5; k < 8; ++k) EXPECT_LT(std::abs(apart[k] - apart[k - 1]), 0.02) << k;
 }
 
+TEST(RegisterEngine, AFacingIsScopedAtItsJointsParent) {
+  // §4.1.3: a facing's fixed end is the processor's own joint; its pair is scoped one joint up
+  // so that §5.1's trees hold the segment (found by the ASan build: a facing passed on to a
+  // supporting ankle reached the paper policy scoped at the ankle itself).
+  auto s = interpret_first(
+      "    facing 1 surface from left wrist to left end of hand displacement 1/2 point 1/4 "
+      "toward place middle forward",
+      body::JointName::left_wrist);
+  ASSERT_TRUE(s);
+  EXPECT_EQ(s->fixed_end(), body::JointName::left_wrist);
+  EXPECT_EQ(s->augmented_scope_joint(), body::JointName::left_elbow);
+  EXPECT_EQ(s->local_order(), 5);
+}
+
 TEST(RegisterEngine, ARefusedInstructionIsScopedAtItsJointsParent) {
   // A fixed end that is not proximal to the processor's joint cannot be executed (the
   // validator keeps it out of scores; a rerooted body can still meet it).
