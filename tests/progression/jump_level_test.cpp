@@ -56,17 +56,6 @@ std::size_t expect_no_slide(const monitor::FigureResult& f) {
   return compared;
 }
 
-void expect_bone_lengths(const monitor::FigureResult& f) {
-  for (const auto& p : f.poses) {
-    for (int i = 0; i < body::kBodySegmentCount; ++i) {
-      const auto s = body::segment_at(i);
-      const auto e = body::anatomical_ends(s);
-      const double l = glm::length(at(p, e.distal) - at(p, e.proximal));
-      EXPECT_NEAR(l / f.standard.segment(s).distance, 1.0, 1e-9) << body::name(s);
-    }
-  }
-}
-
 TEST(TravellingJump, TheCentreOfGravityFliesABallisticPathOneStepForward) {
   const auto r = testing::run_program(testing::read_example("travelling_jump.score"));
   const auto& f = r.figures[0];
@@ -99,7 +88,7 @@ TEST(TravellingJump, TheCentreOfGravityFliesABallisticPathOneStepForward) {
   }
   EXPECT_EQ(land.support_points.size(), lift.support_points.size() + 8);  // lift: none
   EXPECT_GT(expect_no_slide(f), 50u);
-  expect_bone_lengths(f);
+  testing::expect_bone_lengths(f);
 }
 
 // The supporting legs' hip-to-ankle distance, relative to thigh + shank.
@@ -171,7 +160,7 @@ TEST(SupportLevels, HighLiftsTheHeelsLowBendsTheKnees) {
                                      glm::normalize(at(low, JointName::right_ankle) - knee)));
   EXPECT_NEAR(flexion, body::kPi - std::acos((a * a + b * b - d1 * d1) / (2 * a * b)), 1e-3);
   EXPECT_GT(expect_no_slide(f), 500u);
-  expect_bone_lengths(f);
+  testing::expect_bone_lengths(f);
 }
 
 // A walk score and the same walk with every support sign at middle level.
@@ -206,7 +195,7 @@ TEST(SupportLevels, AWalkAtLowLevelGoesOnBentLegs) {
     EXPECT_LT(d, (options.support_reach - options.low_reach) * reach + 5e-3);
   }
   EXPECT_GT(expect_no_slide(fl), 200u);
-  expect_bone_lengths(fl);
+  testing::expect_bone_lengths(fl);
 }
 
 TEST(SupportLevels, AWalkAtHighLevelGoesOnTheBallsOfTheFeet) {
@@ -239,7 +228,7 @@ TEST(SupportLevels, AWalkAtHighLevelGoesOnTheBallsOfTheFeet) {
   }
   EXPECT_GT(checked, 60u);
   EXPECT_GT(expect_no_slide(fh), 100u);
-  expect_bone_lengths(fh);
+  testing::expect_bone_lengths(fh);
 }
 
 }  // namespace

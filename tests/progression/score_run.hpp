@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "actors/register_engine.hpp"
 #include "body/data_base.hpp"
 #include "monitor/simulation.hpp"
@@ -36,8 +38,19 @@ inline monitor::SimulationResult run_program(const messages::Program& program, i
   return r.value();
 }
 
-inline double to_double(const messages::Rational& r) {
-  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
+using messages::to_double;
+
+/// Every bone of every frame keeps the standard body's length to 1e-9 relative.
+inline void expect_bone_lengths(const monitor::FigureResult& f) {
+  for (const auto& p : f.poses) {
+    for (int i = 0; i < body::kBodySegmentCount; ++i) {
+      const auto s = body::segment_at(i);
+      const auto e = body::anatomical_ends(s);
+      const double l = glm::length(p.joints[static_cast<std::size_t>(body::index(e.distal))] -
+                                   p.joints[static_cast<std::size_t>(body::index(e.proximal))]);
+      EXPECT_NEAR(l / f.standard.segment(s).distance, 1.0, 1e-9) << body::name(s);
+    }
+  }
 }
 
 /// A body data base put into a recorded pose (segment crosses and the root's position), so

@@ -36,17 +36,6 @@ body::Vec3 contact_centre(const monitor::FigureResult& f, const monitor::PoseRec
   return sum / static_cast<double>(g.spheres(foot));
 }
 
-void expect_bone_lengths(const monitor::FigureResult& f) {
-  for (const auto& p : f.poses) {
-    for (int i = 0; i < body::kBodySegmentCount; ++i) {
-      const auto s = body::segment_at(i);
-      const auto e = body::anatomical_ends(s);
-      const double l = glm::length(at(p, e.distal) - at(p, e.proximal));
-      EXPECT_NEAR(l / f.standard.segment(s).distance, 1.0, 1e-9) << body::name(s);
-    }
-  }
-}
-
 TEST(FacingTurn, TheFrontOfTheBodyComesToFaceTheRightAQuarterTurnClockwise) {
   const auto r = testing::run_program(testing::read_example("facing_turn.score"));
   const auto& f = r.figures[0];
@@ -70,7 +59,7 @@ TEST(FacingTurn, TheFrontOfTheBodyComesToFaceTheRightAQuarterTurnClockwise) {
     EXPECT_LT(glm::length(c1 - c0), 0.01) << body::name(foot);
   }
   EXPECT_EQ(f.poses.back().supports.size(), f.poses.front().supports.size());
-  expect_bone_lengths(f);
+  testing::expect_bone_lengths(f);
 }
 
 TEST(Pivot, TheBodyTurnsAboutTheSupportingFootsContactCentre) {
@@ -95,7 +84,7 @@ TEST(Pivot, TheBodyTurnsAboutTheSupportingFootsContactCentre) {
   const body::Vec3 l1 = contact_centre(f, f.poses.back(), SegmentName::left_foot) - pivot;
   const body::Vec3 l0 = left0 - pivot;
   EXPECT_NEAR(std::atan2(l1.y, l1.x) - std::atan2(l0.y, l0.x), -body::kPi / 2, 1e-2);
-  expect_bone_lengths(f);
+  testing::expect_bone_lengths(f);
 }
 
 }  // namespace
