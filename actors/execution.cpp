@@ -13,6 +13,10 @@ namespace {
 using body::JointName;
 using body::Vec3;
 
+// Metres: a joint this close to its target is where the MOVE would put it (rounding of the
+// reference cross's round trip is ~1e-16 m).
+constexpr double kUnmovedJoint = 1e-12;
+
 /// Elapsed time, the fraction of this cycle and the time at its end.
 struct Cycle {
   Rational elapsed;
@@ -166,8 +170,13 @@ StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
   // §4.3: "The deviation function is applied to obtain an absolute displacement which is added".
   r.applied_deviation = r.modifiers.deviation.at(c.end);
   target += r.applied_deviation;
-  const JointName fixed = move_fixed_end(port.rooting(), r.env.fixed_end, r.joint);
-  report.add(port.move(r.joint, body::to_room_point(*frame, target), fixed));
+  // A MOVE to where the joint already is (a hold whose reference did not move) would change
+  // nothing: it is not sent (docs/execution.md, "Holds").
+  const Vec3 room_target = body::to_room_point(*frame, target);
+  if (glm::length(room_target - position) > kUnmovedJoint) {
+    const JointName fixed = move_fixed_end(port.rooting(), r.env.fixed_end, r.joint);
+    report.add(port.move(r.joint, room_target, fixed));
+  }
   end_cycle(r.duration_remaining, interval, report);
   return report;
 }

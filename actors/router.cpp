@@ -25,49 +25,6 @@ class MaybeLock {
 
 }  // namespace
 
-Mailbox::Mailbox(bool concurrent) : concurrent_(concurrent) {
-  if (concurrent_) {
-    channel_ = std::make_unique<boost::fibers::buffered_channel<Envelope>>(16);
-  } else {
-    ring_.resize(4);
-  }
-}
-
-void Mailbox::push(Envelope&& e) {
-  if (concurrent_) {
-    channel_->push(std::move(e));
-    return;
-  }
-  if (size_ == ring_.size()) {  // full: unroll into a ring twice the size
-    std::vector<Envelope> bigger(ring_.size() * 2);
-    for (std::size_t i = 0; i < size_; ++i)
-      bigger[i] = std::move(ring_[(head_ + i) % ring_.size()]);
-    ring_ = std::move(bigger);
-    head_ = 0;
-  }
-  ring_[(head_ + size_) % ring_.size()] = std::move(e);
-  ++size_;
-  if (waiting_) {
-    boost::fibers::context* w = waiting_;
-    waiting_ = nullptr;
-    boost::fibers::context::active()->schedule(w);  // ready again, on this thread
-  }
-}
-
-void Mailbox::pop(Envelope& into) {
-  if (concurrent_) {
-    channel_->pop(into);
-    return;
-  }
-  while (size_ == 0) {
-    waiting_ = boost::fibers::context::active();
-    waiting_->suspend();  // until a push schedules it
-  }
-  into = std::move(ring_[head_]);
-  head_ = (head_ + 1) % ring_.size();
-  --size_;
-}
-
 Router::Router(std::size_t actors, bool record, bool concurrent)
     : record_(record), concurrent_(concurrent), counters_(8), taken_(actors, 0) {
   for (std::size_t i = 0; i < actors; ++i)
@@ -97,8 +54,9 @@ void Router::send(Envelope&& e) {
   mailboxes_[e.to]->push(std::move(e));
 }
 
-void Router::receive(messages::ActorId self, Envelope& into) {
-  mailboxes_[self]->pop(into);
+void Router::receive(messages::ActorId self, Envelope& into,
+                     std::optional<messages::ActorId> from) {
+  mailboxes_[self]->pop(into, from);
   MaybeLock lock(mutex_, concurrent_);
   const std::uint64_t order = ++taken_[self];
   if (record_) {

@@ -10,8 +10,6 @@
 //
 // The record keeps compact typed entries (recorded_payload.hpp); payloads are formatted as
 // JSON only when `record()` is asked for, after the run.
-#include <boost/fiber/buffered_channel.hpp>
-#include <boost/fiber/context.hpp>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -19,36 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "actors/mailbox.hpp"
 #include "actors/recorded_payload.hpp"
 #include "messages/network.hpp"
 
 namespace labansim::actors {
-
-/// The conversation a message belongs to (its key without the position).
-struct Conversation {
-  messages::Rational time{0};
-  std::uint64_t cycle = 0;
-  /// §2.3 step of the cycle (1..6) the message belongs to.
-  std::uint8_t phase = 0;
-  /// The conversation slot (see above).
-  std::uint32_t slot = 0;
-};
-
-/// A message with its routing data.
-struct Envelope {
-  messages::ActorId from = messages::kMonitor;
-  messages::ActorId to = messages::kMonitor;
-  Conversation conversation;
-  /// Rank within the conversation, assigned by the router when it accepts the message.
-  std::uint32_t position = 0;
-  messages::NetworkMessage message;
-};
-
-/// `m` from `from` to `to` in `conversation`.
-inline Envelope envelope_of(messages::ActorId from, messages::ActorId to,
-                            const Conversation& conversation, messages::NetworkMessage m) {
-  return Envelope{from, to, conversation, 0, std::move(m)};
-}
 
 /// One recorded message, formatted.
 struct RecordEntry {
@@ -68,26 +41,6 @@ struct RecordEntry {
   /// send). nullopt: never taken (e.g. a Stop to a processor that had already returned).
   std::optional<std::uint64_t> receipt_order;
   std::optional<std::uint64_t> receipt_sequence;
-};
-
-/// An actor's mailbox. Blocks the receiving fiber, not the thread. When every actor of the
-/// router runs on one thread (`concurrent` false), an unbounded ring and the waiting fiber's
-/// context, with no lock or atomic; otherwise a Boost.Fiber channel.
-class Mailbox {
- public:
-  explicit Mailbox(bool concurrent);
-  void push(Envelope&& e);
-  void pop(Envelope& into);
-
- private:
-  bool concurrent_;
-  // One thread: a ring that doubles when full (the protocol keeps at most one message waiting).
-  std::vector<Envelope> ring_;
-  std::size_t head_ = 0;
-  std::size_t size_ = 0;
-  boost::fibers::context* waiting_ = nullptr;
-  // Several threads.
-  std::unique_ptr<boost::fibers::buffered_channel<Envelope>> channel_;
 };
 
 /// An append-only sequence in fixed chunks: growing it never copies what it holds (a vector
@@ -159,8 +112,10 @@ class Router {
   Router(std::size_t actors, bool record, bool concurrent = true);
 
   void send(Envelope&& e);
-  /// The next message of `self`'s mailbox (waits for it), its receipt recorded.
-  void receive(messages::ActorId self, Envelope& into);
+  /// The next message of `self`'s mailbox (waits for it), its receipt recorded: the oldest
+  /// one from `from`, or from anyone.
+  void receive(messages::ActorId self, Envelope& into,
+               std::optional<messages::ActorId> from = std::nullopt);
   /// The record so far, moved out (call when the actors are done).
   Record take_record();
   std::size_t message_count() const;

@@ -82,6 +82,9 @@ class BodyDataBase {
   void begin_cycle();
   /// Sets a joint's forbidden directions (unit vectors, room axes).
   void set_forbidden(JointName j, std::vector<Vec3> directions);
+  /// The monitor begins step 3 or 4 of its cycle: MOVE's two-segment plans (and the
+  /// relations they cache) live for one step (docs/body.md, "MOVE").
+  void begin_step() { forget_plans(); }
 
   /// The centre of gravity from segment masses and centroids (room coordinates).
   Vec3 center_of_gravity() const;

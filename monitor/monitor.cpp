@@ -104,7 +104,7 @@ messages::StepAnswer Monitor::step_answer(const body::Reference& cross, body::Jo
 NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
   actors::Envelope in;
   for (;;) {
-    router_.receive(messages::kMonitor, in);
+    router_.receive(messages::kMonitor, in, from);
     if (std::holds_alternative<messages::Query>(in.message) ||
         std::holds_alternative<messages::Mutation>(in.message) ||
         std::holds_alternative<messages::ContactQuery>(in.message)) {
@@ -157,11 +157,15 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
   pairs_.clear();
   std::optional<Rational> shortest;
   std::vector<body::JointName> still_live;
-  // §2.3 step 2: one conversation per processor, in joint order (slot = actor id).
+  // §2.3 step 2: one conversation per processor (slot = actor id), all opened at once so that
+  // the processors fetch and interpret side by side, then served one at a time in joint
+  // order: what each is told is what the sequential order would tell it, whatever the threads.
   for (body::JointName j : live_) {
     const auto id = messages::processor_actor(j);
     router_.send(envelope(id, 2, id, messages::BeginCycle{time, elapsed}));
-    auto report = std::get<messages::CycleReport>(serve_until_reply(id));
+  }
+  for (body::JointName j : live_) {
+    auto report = std::get<messages::CycleReport>(serve_until_reply(messages::processor_actor(j)));
     note(report.events, time);
     for (auto& p : report.active) pairs_.push_back(std::move(p));
     if (report.shortest_delay && (!shortest || *report.shortest_delay < *shortest)) {
@@ -178,11 +182,14 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
 }
 
 void Monitor::run_cycle(const Rational& interval, bool frame) {
-  slot_ = 1000;                                                        // step 1's conversations
-  if (hooks_.contacts) hooks_.contacts(*this, time_);                  // step 1
-  const auto order = scheduler_(pairs_, db_);                          // step 2, second half
+  slot_ = 1000;                                        // step 1's conversations
+  if (hooks_.contacts) hooks_.contacts(*this, time_);  // step 1
+  const auto order = scheduler_(pairs_, db_);          // step 2, second half
+  // MOVE's plans live for one step (body/data_base.hpp begin_step).
+  db_.begin_step();
   if (hooks_.progression) hooks_.progression(*this, time_, interval);  // step 3
   // Step 4: the pairs in priority order; one conversation (slot) per group.
+  db_.begin_step();
   std::uint32_t slot = 0;
   for (const auto& group : order) {
     if (group.empty()) continue;

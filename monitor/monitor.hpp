@@ -110,6 +110,10 @@ class Monitor {
   void note_contact(const messages::GeneratedContact& c) { contact_notes_.push_back(c); }
   const std::vector<messages::GeneratedContact>& contact_notes() const { return contact_notes_; }
   const std::vector<PoseRecord>& poses() const { return poses_; }
+  /// The step 6 records, moved out (after the run).
+  std::vector<PoseRecord> take_poses() { return std::move(poses_); }
+  /// Room for `frames` step 6 records, so that recording them never copies the earlier ones.
+  void reserve_poses(std::size_t frames) { poses_.reserve(frames); }
   const std::vector<TimedEvent>& events() const { return events_; }
   std::uint64_t cycles() const { return cycle_; }
   const messages::Rational& time() const { return time_; }

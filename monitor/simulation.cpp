@@ -1,5 +1,6 @@
 #include "monitor/simulation.hpp"
 
+#include <algorithm>
 #include <boost/fiber/all.hpp>
 #include <filesystem>
 
@@ -207,6 +208,11 @@ Result<SimulationResult> simulate(
   }
 
   Clock clock(networks.size(), frame_step, options.progress);
+  // The frames the score's end asks for (and the last one), capped: a reservation, not a limit.
+  const Rational frames = score_end(program) / frame_step;
+  const auto expected = static_cast<std::size_t>(
+      std::clamp<std::int64_t>(frames.numerator() / frames.denominator() + 2, 2, 1 << 16));
+  for (auto& n : networks) n.monitor->reserve_poses(expected);
   std::vector<std::vector<std::function<void()>>> groups(networks.size());
   std::vector<Rational> end_times(networks.size(), Rational(0));
   std::vector<std::uint64_t> cycles(networks.size(), 0);
@@ -248,7 +254,7 @@ Result<SimulationResult> simulate(
 
   for (std::size_t f = 0; f < networks.size(); ++f) {
     FigureResult& fr = result.figures[f];
-    fr.poses = networks[f].monitor->poses();
+    fr.poses = networks[f].monitor->take_poses();
     fr.events = networks[f].monitor->events();
     fr.contact_notes = networks[f].monitor->contact_notes();
     fr.record = networks[f].router->take_record();

@@ -365,12 +365,17 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
 }
 
 messages::NetworkMessage ProgressionProcessor::handle(const messages::NetworkMessage& in,
-                                                      actors::BodyPort& port) {
-  if (const auto* s = std::get_if<messages::ProgressionStart>(&in)) return start(*s, port);
-  if (const auto* b = std::get_if<messages::BeginCycle>(&in)) return begin_cycle(*b);
-  if (const auto* p = std::get_if<messages::Progress>(&in)) return progress(*p, port);
-  if (const auto* b = std::get_if<messages::Balance>(&in)) return balance(*b, port);
-  return messages::Stop{};
+                                                      actors::BodyPort& inner) {
+  // The feet's forbidden registers go out only when a primitive needs them or the message is
+  // answered, and only where they changed (actors/forbid_buffer.hpp).
+  actors::ForbidBuffer port(inner, forbidden_sent_);
+  messages::NetworkMessage out = messages::Stop{};
+  if (const auto* s = std::get_if<messages::ProgressionStart>(&in)) out = start(*s, port);
+  if (const auto* b = std::get_if<messages::BeginCycle>(&in)) out = begin_cycle(*b);
+  if (const auto* p = std::get_if<messages::Progress>(&in)) out = progress(*p, port);
+  if (const auto* b = std::get_if<messages::Balance>(&in)) out = balance(*b, port);
+  port.flush();
+  return out;
 }
 
 void ProgressionProcessor::run(actors::Router& router) {

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "actors/body_port.hpp"
+#include "actors/forbid_buffer.hpp"
 #include "actors/program_counters.hpp"
 #include "actors/router.hpp"
 #include "messages/program.hpp"
@@ -73,6 +74,8 @@ class ProgressionProcessor {
   double step_length() const { return step_length_; }
 
  private:
+  // What this processor last set in each foot joint's forbidden register (handle()).
+  actors::ForbiddenSent forbidden_sent_;
   struct Foot {
     Leg leg;
     bool planted = true;

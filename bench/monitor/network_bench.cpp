@@ -162,9 +162,11 @@ void direct_cycles(benchmark::State& state) {
       if (!live) break;
       ledger.update(time);  // step 1
       const auto order = scheduler(pairs, db);
+      db.begin_step();
       auto progress = std::get<messages::ProgressReport>(
           progression.handle(messages::Progress{time, step}, port));  // step 3
       ledger.assimilate(progress.contacts);
+      db.begin_step();
       for (const auto& group : order) {  // step 4
         const auto joint = (group.front() >> 24) - 1;
         processors[joint]->handle(messages::Execute{group, step}, port);
