@@ -1,9 +1,15 @@
 #include "body/collision.hpp"
 
 #include <array>
+#include <bit>
+#include <cstdint>
 
 namespace labansim::body {
 namespace {
+
+/// One bit per body segment (bit i: segment_at(i)).
+using SegmentMask = std::uint32_t;
+static_assert(kBodySegmentCount <= 32, "a SegmentMask holds every body segment");
 
 bool shares_joint(SegmentName a, SegmentName b) {
   const auto ea = anatomical_ends(a), eb = anatomical_ends(b);
@@ -16,22 +22,6 @@ bool is_rigid_link(SegmentName s) {
          s == SegmentName::left_sternal_link || s == SegmentName::right_sternal_link;
 }
 
-std::string nearest_feature(const BodyDataBase& db, SegmentName s, std::size_t sphere,
-                            const Vec3& toward) {
-  const Sphere& sp = db.segment(s).surface[sphere];
-  const Mat3 cross = db.cross(s);
-  std::string best;
-  double best_dot = -2;
-  for (const Feature& f : sp.features) {
-    const double d = glm::dot(cross * f.direction, toward);
-    if (d > best_dot) {
-      best_dot = d;
-      best = f.name;
-    }
-  }
-  return best;
-}
-
 bool adjacent_by_skeleton(SegmentName a, SegmentName b) {
   if (a == b || shares_joint(a, b)) return true;
   for (int i = 0; i < kBodySegmentCount; ++i) {
@@ -41,34 +31,59 @@ bool adjacent_by_skeleton(SegmentName a, SegmentName b) {
   return false;
 }
 
+// The anatomy does not change: for each segment, the mask of the segments adjacent to it,
+// made once.
+const std::array<SegmentMask, kBodySegmentCount>& adjacency() {
+  static const auto table = [] {
+    std::array<SegmentMask, kBodySegmentCount> t{};
+    for (int i = 0; i < kBodySegmentCount; ++i)
+      for (int k = 0; k < kBodySegmentCount; ++k)
+        if (adjacent_by_skeleton(segment_at(i), segment_at(k)))
+          t[static_cast<std::size_t>(i)] |= SegmentMask{1} << k;
+    return t;
+  }();
+  return table;
+}
+
+std::string nearest_feature(const BodyDataBase& db, SegmentName s, std::size_t sphere,
+                            const Vec3& toward) {
+  const Sphere& sp = db.segment(s).surface[sphere];
+  if (sp.features.empty()) return {};
+  const Mat3 cross = db.cross(s);
+  const Feature* best = nullptr;
+  double best_dot = -2;
+  for (const Feature& f : sp.features) {
+    const double d = glm::dot(cross * f.direction, toward);
+    if (d > best_dot) {
+      best_dot = d;
+      best = &f;
+    }
+  }
+  return best != nullptr ? best->name : std::string();
+}
+
 }  // namespace
 
 bool adjacent(SegmentName a, SegmentName b) {
-  // The anatomy does not change: a table of every pair, made once.
-  static const auto table = [] {
-    std::array<std::array<bool, kBodySegmentCount>, kBodySegmentCount> t{};
-    for (int i = 0; i < kBodySegmentCount; ++i)
-      for (int k = 0; k < kBodySegmentCount; ++k)
-        t[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] =
-            adjacent_by_skeleton(segment_at(i), segment_at(k));
-    return t;
-  }();
-  const auto ia = static_cast<std::size_t>(index(a)), ib = static_cast<std::size_t>(index(b));
-  if (ia >= table.size() || ib >= table.size()) return adjacent_by_skeleton(a, b);
-  return table[ia][ib];
+  const int ia = index(a), ib = index(b);
+  if (ia >= kBodySegmentCount || ib >= kBodySegmentCount) return adjacent_by_skeleton(a, b);
+  return (adjacency()[static_cast<std::size_t>(ia)] >> ib & 1U) != 0;
 }
 
 std::vector<Collision> find_collisions(const BodyDataBase& db, double tolerance) {
-  // Every pair of non-adjacent segments is compared (no pair is skipped), but each segment's
-  // enclosure centre and sphere centres are computed once per call instead of once per pair:
-  // the same point_on of the same pose, so the same numbers (tests/body/collision_test.cpp
-  // compares with the pair-by-pair computation on random poses).
+  // Broadphase: each segment's enclosure once per call, adjacency from the table, and only the
+  // pairs whose enclosures overlap go on to their surface spheres. The pairs are visited in
+  // segment order and every number is computed as the pair-by-pair definition computes it
+  // (tests/body/collision_test.cpp compares the two on random poses), so the list is the same.
+  const auto& adjacent_to = adjacency();
   std::array<Vec3, kBodySegmentCount> enclosure{};
+  SegmentMask with_surface = 0;
   for (int i = 0; i < kBodySegmentCount; ++i) {
     const SegmentName a = segment_at(i);
     const Segment& sa = db.segment(a);
-    if (!sa.surface.empty())
-      enclosure[static_cast<std::size_t>(i)] = db.point_on(a, sa.enclosure.origin);
+    if (sa.surface.empty()) continue;
+    enclosure[static_cast<std::size_t>(i)] = db.point_on(a, sa.enclosure.origin);
+    with_surface |= SegmentMask{1} << i;
   }
   // Sphere centres of a segment, computed when one of its pairs first passes the enclosures.
   std::array<std::vector<Vec3>, kBodySegmentCount> centres;
@@ -83,37 +98,40 @@ std::vector<Collision> find_collisions(const BodyDataBase& db, double tolerance)
     return c;
   };
   std::vector<Collision> out;
-  for (int i = 0; i < kBodySegmentCount; ++i) {
+  for (SegmentMask left = with_surface; left != 0; left &= left - 1) {
+    const int i = std::countr_zero(left);
     const SegmentName a = segment_at(i);
     const Segment& sa = db.segment(a);
-    if (sa.surface.empty()) continue;
     const Vec3& ea = enclosure[static_cast<std::size_t>(i)];
-    for (int k = i + 1; k < kBodySegmentCount; ++k) {
+    // The segments after `a` with a surface that are not adjacent to it.
+    SegmentMask others =
+        with_surface & ~adjacent_to[static_cast<std::size_t>(i)] & ~((SegmentMask{2} << i) - 1);
+    for (; others != 0; others &= others - 1) {
+      const int k = std::countr_zero(others);
       const SegmentName b = segment_at(k);
       const Segment& sb = db.segment(b);
-      if (sb.surface.empty() || adjacent(a, b)) continue;
       const Vec3& eb = enclosure[static_cast<std::size_t>(k)];
       if (glm::length(ea - eb) >= sa.enclosure.radius + sb.enclosure.radius) continue;
-      const auto& ca_all = centres_of(i);
-      const auto& cb_all = centres_of(k);
-      Collision deepest;
+      const auto& ca = centres_of(i);
+      const auto& cb = centres_of(k);
+      double deepest = 0;
+      std::size_t best_p = 0, best_q = 0;
       for (std::size_t p = 0; p < sa.surface.size(); ++p) {
-        const Vec3& ca = ca_all[p];
         for (std::size_t q = 0; q < sb.surface.size(); ++q) {
-          const Vec3& cb = cb_all[q];
-          const double depth = sa.surface[p].radius + sb.surface[q].radius - glm::length(ca - cb);
-          if (depth > tolerance && depth > deepest.depth) {
-            deepest = {a,
-                       b,
-                       p,
-                       q,
-                       nearest_feature(db, a, p, cb - ca),
-                       nearest_feature(db, b, q, ca - cb),
-                       depth};
+          const double depth =
+              sa.surface[p].radius + sb.surface[q].radius - glm::length(ca[p] - cb[q]);
+          if (depth > tolerance && depth > deepest) {
+            deepest = depth;
+            best_p = p;
+            best_q = q;
           }
         }
       }
-      if (deepest.depth > 0) out.push_back(deepest);
+      if (deepest > 0) {
+        const Vec3 toward_b = cb[best_q] - ca[best_p];
+        out.push_back({a, b, best_p, best_q, nearest_feature(db, a, best_p, toward_b),
+                       nearest_feature(db, b, best_q, ca[best_p] - cb[best_q]), deepest});
+      }
     }
   }
   return out;
