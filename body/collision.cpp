@@ -82,21 +82,9 @@ std::vector<Collision> find_collisions(const BodyDataBase& db, double tolerance)
     const SegmentName a = segment_at(i);
     const Segment& sa = db.segment(a);
     if (sa.surface.empty()) continue;
-    enclosure[static_cast<std::size_t>(i)] = db.point_on(a, sa.enclosure.origin);
+    enclosure[static_cast<std::size_t>(i)] = db.enclosure_centre(a);
     with_surface |= SegmentMask{1} << i;
   }
-  // Sphere centres of a segment, computed when one of its pairs first passes the enclosures.
-  std::array<std::vector<Vec3>, kBodySegmentCount> centres;
-  auto centres_of = [&](int i) -> const std::vector<Vec3>& {
-    auto& c = centres[static_cast<std::size_t>(i)];
-    const SegmentName s = segment_at(i);
-    if (c.empty()) {
-      const std::size_t n = db.segment(s).surface.size();
-      c.reserve(n);
-      for (std::size_t p = 0; p < n; ++p) c.push_back(db.sphere_centre(s, p));
-    }
-    return c;
-  };
   std::vector<Collision> out;
   for (SegmentMask left = with_surface; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
@@ -112,8 +100,8 @@ std::vector<Collision> find_collisions(const BodyDataBase& db, double tolerance)
       const Segment& sb = db.segment(b);
       const Vec3& eb = enclosure[static_cast<std::size_t>(k)];
       if (glm::length(ea - eb) >= sa.enclosure.radius + sb.enclosure.radius) continue;
-      const auto& ca = centres_of(i);
-      const auto& cb = centres_of(k);
+      const auto ca = db.sphere_centres(a);
+      const auto cb = db.sphere_centres(b);
       double deepest = 0;
       std::size_t best_p = 0, best_q = 0;
       for (std::size_t p = 0; p < sa.surface.size(); ++p) {

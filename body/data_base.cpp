@@ -1,6 +1,7 @@
 #include "body/data_base.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
 
@@ -223,6 +224,15 @@ BodyDataBase BodyDataBase::standard(const BodyOverrides& overrides) {
     }
   }
 
+  // What is kept per segment for the pose (twisted_points(), placed_points()): the segments'
+  // points are final now.
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kBodySegmentCount); ++i) {
+    db.points_at_[i + 1] =
+        db.points_at_[i] + static_cast<std::uint32_t>(db.segments_[i].surface.size() + 2);
+  }
+  db.twisted_.resize(db.points_at_.back());
+  db.placed_.resize(db.points_at_.back());
+
   // Feet flat on the floor: the lowest point of the feet (joints and sphere bottoms) at z = 0.
   for (int i = 0; i < kBodySegmentCount; ++i)
     db.pose_.frames[static_cast<std::size_t>(i)] = db.segments_[static_cast<std::size_t>(i)].frame;
@@ -259,6 +269,12 @@ BodyDataBase BodyDataBase::standard(const BodyOverrides& overrides) {
 
 void BodyDataBase::invalidate_all() const {
   for (Joint& j : joints_) j.location.valid = false;
+  pose_changed();
+}
+
+void BodyDataBase::pose_changed() const {
+  joints_[at(JointName::center_of_gravity)].location.valid = false;
+  placed_valid_ = 0;
 }
 
 void BodyDataBase::reroot(JointName root) {
@@ -296,14 +312,14 @@ std::array<Vec3, kBodyJointCount> BodyDataBase::positions_of(const Pose& p) cons
 }
 
 Vec3 BodyDataBase::locate(JointName j) const {
-  if (j == JointName::center_of_gravity) {
-    Joint& cg = joints_[at(j)];
-    cg.location.new_ = center_of_gravity();
-    cg.location.valid = true;
-    return cg.location.new_;
-  }
   Location& loc = joints_[at(j)].location;
   if (loc.valid) return loc.new_;
+  if (j == JointName::center_of_gravity) {
+    // Kept until the pose changes (pose_changed()): the same segments, the same numbers.
+    loc.new_ = weighted_centroids();
+    loc.valid = true;
+    return loc.new_;
+  }
   const auto s = rooting_.proximal_segment(j);
   if (!s) {
     loc.new_ = pose_.root_position;
@@ -331,18 +347,66 @@ Mat3 BodyDataBase::proximal_cross(SegmentName s) const {
   return pose_.frames[at(s)] * rotation_about(Vec3(0, 0, 1), -segment(s).twist.current);
 }
 
+namespace {
+// Figure 3.7: a point twists in proportion to its distance along the segment.
+Vec3 twisted(const Segment& seg, const Vec3& local) {
+  const double frac = seg.distance > 0 ? local.z / seg.distance : 1.0;
+  const Mat3 twist = rotation_about(Vec3(0, 0, 1), seg.twist.current * (frac - 1.0));
+  return twist * local;
+}
+}  // namespace
+
 Vec3 BodyDataBase::point_on(SegmentName s, const Vec3& local) const {
   if (s == SegmentName::room) return local;
   if (s == SegmentName::whole_body) return position(JointName::center_of_gravity) + stance_ * local;
-  const Segment& seg = segment(s);
-  const double frac = seg.distance > 0 ? local.z / seg.distance : 1.0;
-  // Figure 3.7: a point twists in proportion to its distance along the segment.
-  const Mat3 twist = rotation_about(Vec3(0, 0, 1), seg.twist.current * (frac - 1.0));
-  return position(anatomical_ends(s).proximal) + pose_.frames[at(s)] * (twist * local);
+  return position(anatomical_ends(s).proximal) + pose_.frames[at(s)] * twisted(segment(s), local);
 }
 
 Vec3 BodyDataBase::sphere_centre(SegmentName s, std::size_t sphere) const {
   return point_on(s, segment(s).surface[sphere].origin);
+}
+
+std::span<const Vec3> BodyDataBase::twisted_points(std::size_t i) const {
+  const Segment& seg = segments_[i];
+  const std::uint32_t bit = std::uint32_t{1} << i;
+  Vec3* out = twisted_.data() + points_at_[i];
+  // The same twist (bit for bit), the same points: twisted() depends on nothing else that
+  // changes.
+  if ((twisted_valid_ & bit) == 0 || std::bit_cast<std::uint64_t>(twisted_for_[i]) !=
+                                         std::bit_cast<std::uint64_t>(seg.twist.current)) {
+    const std::size_t n = seg.surface.size();
+    for (std::size_t k = 0; k < n; ++k) out[k] = twisted(seg, seg.surface[k].origin);
+    out[n] = twisted(seg, seg.enclosure.origin);
+    out[n + 1] = twisted(seg, seg.centroid);
+    twisted_for_[i] = seg.twist.current;
+    twisted_valid_ |= bit;
+  }
+  return {out, points_at_[i + 1] - points_at_[i]};
+}
+
+std::span<const Vec3> BodyDataBase::placed_points(std::size_t i) const {
+  const std::uint32_t bit = std::uint32_t{1} << i;
+  Vec3* out = placed_.data() + points_at_[i];
+  const std::size_t count = points_at_[i + 1] - points_at_[i] - 1;  // all but the centroid
+  if ((placed_valid_ & bit) == 0) {
+    const auto local = twisted_points(i);
+    // As point_on: the proximal joint's position plus the frame times the twisted point.
+    const Vec3 origin = position(anatomical_ends(segment_at(static_cast<int>(i))).proximal);
+    const Mat3& frame = pose_.frames[i];
+    for (std::size_t k = 0; k < count; ++k) out[k] = origin + frame * local[k];
+    placed_valid_ |= bit;
+  }
+  return {out, count};
+}
+
+std::span<const Vec3> BodyDataBase::sphere_centres(SegmentName s) const {
+  assert(index(s) < kBodySegmentCount);
+  return placed_points(at(s)).first(segment(s).surface.size());
+}
+
+Vec3 BodyDataBase::enclosure_centre(SegmentName s) const {
+  assert(index(s) < kBodySegmentCount);
+  return placed_points(at(s))[segment(s).surface.size()];
 }
 
 void BodyDataBase::begin_cycle() {
@@ -364,10 +428,15 @@ void BodyDataBase::forget_plans() {
   for (TwoSegmentPlan& p : plans_) p.state = TwoSegmentPlan::State::unknown;
 }
 
-Vec3 BodyDataBase::center_of_gravity() const {
+Vec3 BodyDataBase::weighted_centroids() const {
   Vec3 sum(0.0);
-  for (const Segment& s : segments_) {
-    if (s.mass > 0) sum += s.mass * point_on(s.name, s.centroid);
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    const Segment& s = segments_[i];
+    if (!(s.mass > 0)) continue;
+    // point_on(s.name, s.centroid), with the twisted centroid kept while the twist is the same.
+    const Vec3 centroid =
+        position(anatomical_ends(s.name).proximal) + pose_.frames[i] * twisted_points(i).back();
+    sum += s.mass * centroid;
   }
   return total_mass_ > 0 ? sum / total_mass_ : position(JointName::center_hip);
 }
@@ -471,7 +540,7 @@ void BodyDataBase::apply_linkage(const TwoSegmentPlan& plan, JointName end, cons
     seg.orientation = r.direction * seg.distance;
     seg.twist.current = r.twist;
   }
-  joints_[at(JointName::center_of_gravity)].location.valid = false;
+  pose_changed();
   // What position() would compute (both segments are traversed forward): the fixed end has
   // not moved.
   Location& m = joints_[at(plan.mid)].location;
@@ -495,7 +564,7 @@ void BodyDataBase::apply_one_segment(const OneSegmentPlan& plan, JointName end,
     seg.orientation = changed[c].direction * seg.distance;
     seg.twist.current = changed[c].twist;
   }
-  joints_[at(JointName::center_of_gravity)].location.valid = false;
+  pose_changed();
   Location& e = joints_[at(end)].location;
   e.new_ = end_position;
   e.valid = true;

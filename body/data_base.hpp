@@ -4,8 +4,10 @@
 // orientations). Only the primitives of primitives.hpp change it (§3.3).
 #include <array>
 #include <bitset>
+#include <cstdint>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "body/joint.hpp"
 #include "body/one_segment_plan.hpp"
@@ -60,7 +62,7 @@ class BodyDataBase {
   /// Room position of a joint (center_of_gravity included), brought up to date (§3.2).
   Vec3 position(JointName j) const {
     const Location& loc = joints_[static_cast<std::size_t>(index(j))].location;
-    if (loc.valid && j != JointName::center_of_gravity) return loc.new_;
+    if (loc.valid) return loc.new_;
     return locate(j);
   }
   /// World rotation of a segment's cross at its anatomical distal end (twist included).
@@ -73,6 +75,12 @@ class BodyDataBase {
   Vec3 point_on(SegmentName s, const Vec3& local) const;
   /// Room position of a sphere's centre.
   Vec3 sphere_centre(SegmentName s, std::size_t sphere) const;
+  /// Room positions of all the sphere centres of a body segment, in surface order (what
+  /// sphere_centre gives for each), computed once per pose.
+  std::span<const Vec3> sphere_centres(SegmentName s) const;
+  /// Room position of a body segment's enclosure centre (point_on of the enclosure's origin),
+  /// computed once per pose.
+  Vec3 enclosure_centre(SegmentName s) const;
 
   const Rooting& rooting() const { return rooting_; }
   /// §3: makes `root` the root of the body tree. Changes which joints are proximal, nothing else.
@@ -83,8 +91,9 @@ class BodyDataBase {
   /// Sets a joint's forbidden directions (unit vectors, room axes).
   void set_forbidden(JointName j, std::vector<Vec3> directions);
 
-  /// The centre of gravity from segment masses and centroids (room coordinates).
-  Vec3 center_of_gravity() const;
+  /// The centre of gravity from segment masses and centroids (room coordinates), computed once
+  /// per pose (the location of center_of_gravity).
+  Vec3 center_of_gravity() const { return position(JointName::center_of_gravity); }
   /// The whole_body segment's rotation (the stance: its X is the line of direction).
   const Mat3& stance() const { return stance_; }
 
@@ -152,9 +161,21 @@ class BodyDataBase {
  private:
   BodyDataBase() = default;
   void refresh_relation(SegmentName s);
-  /// position() when the location is not valid (or for center_of_gravity).
+  /// position() when the location is not valid.
   Vec3 locate(JointName j) const;
+  /// The centre of gravity, computed afresh.
+  Vec3 weighted_centroids() const;
   void invalidate_all() const;
+  /// Forgets what is kept for the pose (placed_points(), the centre of gravity's location):
+  /// called by every change of the pose (frames, root position, twists, rooting).
+  void pose_changed() const;
+  /// The fixed points of body segment i that are placed every pose (its sphere origins, its
+  /// enclosure's origin, its centroid), twisted as point_on twists them; kept while the
+  /// segment's twist is the same.
+  std::span<const Vec3> twisted_points(std::size_t i) const;
+  /// Room positions of twisted_points(i) but the centroid (sphere centres, then the enclosure
+  /// centre), as point_on gives them, computed once per pose.
+  std::span<const Vec3> placed_points(std::size_t i) const;
   /// Every two-segment plan becomes unknown (to be decided again by its next MOVE).
   void forget_plans();
 
@@ -162,6 +183,15 @@ class BodyDataBase {
   double total_mass_ = 0;
   std::array<Segment, kBodySegmentCount> segments_{};
   mutable std::array<Joint, kJointCount> joints_{};
+  /// Where body segment i's points start in twisted_ and placed_ (surface size + 2 each).
+  std::array<std::uint32_t, kBodySegmentCount + 1> points_at_{};
+  /// twisted_points(), valid where twisted_valid_ has bit i and the twist is twisted_for_[i].
+  mutable std::vector<Vec3> twisted_;
+  mutable std::array<double, kBodySegmentCount> twisted_for_{};
+  mutable std::uint32_t twisted_valid_ = 0;
+  /// placed_points(), valid where placed_valid_ has bit i.
+  mutable std::vector<Vec3> placed_;
+  mutable std::uint32_t placed_valid_ = 0;
   Rooting rooting_;
   Pose pose_{};
   Mat3 stance_{1.0};

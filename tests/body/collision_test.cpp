@@ -48,8 +48,25 @@ TEST(Collision, EnclosureContainsTheSurface) {
   }
 }
 
+// The feature of a sphere whose direction (room axes) is nearest to `toward`: the first of the
+// best.
+std::string nearest_feature(const BodyDataBase& db, SegmentName s, std::size_t sphere,
+                            const Vec3& toward) {
+  std::string best;
+  double best_dot = -2;
+  for (const Feature& f : db.segment(s).surface[sphere].features) {
+    const double d = glm::dot(db.cross(s) * f.direction, toward);
+    if (d > best_dot) {
+      best_dot = d;
+      best = f.name;
+    }
+  }
+  return best;
+}
+
 // The definition, pair by pair: every non-adjacent pair whose enclosures overlap, every pair
-// of their surface spheres, the centres computed for each pair afresh.
+// of their surface spheres, the centres computed for each pair afresh (point_on, not what the
+// data base keeps for the pose), the features named at every deeper pair.
 std::vector<Collision> brute_force(const BodyDataBase& db, double tolerance = 1e-6) {
   std::vector<Collision> out;
   for (int i = 0; i < kBodySegmentCount; ++i) {
@@ -70,6 +87,8 @@ std::vector<Collision> brute_force(const BodyDataBase& db, double tolerance = 1e
             deepest.sphere_a = p;
             deepest.sphere_b = q;
             deepest.depth = depth;
+            deepest.feature_a = nearest_feature(db, a, p, cb - ca);
+            deepest.feature_b = nearest_feature(db, b, q, ca - cb);
           }
         }
       }
@@ -100,10 +119,55 @@ TEST(Collision, SameAsPairByPairOnRandomPoses) {
       EXPECT_EQ(fast[c].sphere_a, slow[c].sphere_a);
       EXPECT_EQ(fast[c].sphere_b, slow[c].sphere_b);
       EXPECT_EQ(fast[c].depth, slow[c].depth);  // the same arithmetic: the same bits
+      EXPECT_EQ(fast[c].feature_a, slow[c].feature_a);
+      EXPECT_EQ(fast[c].feature_b, slow[c].feature_b);
     }
     if (!fast.empty()) ++with_collisions;
   }
   EXPECT_GT(with_collisions, 50);  // the comparison saw many collisions
+}
+
+// The same with twists, moves and reroots between the frames, and a collision query after
+// each change (what the data base keeps for a pose must follow every change).
+TEST(Collision, SameAsPairByPairAfterTwistsMovesAndReroots) {
+  auto db = BodyDataBase::standard();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int with_collisions = 0, with_features = 0;
+  for (int step = 0; step < 400; ++step) {
+    const JointName j = joint_at(std::uniform_int_distribution<int>(1, kBodyJointCount - 1)(rng));
+    const auto up = db.rooting().parent(j);
+    if (!up) continue;
+    switch (step % 4) {
+      case 0:
+        rotate(db, j, testing::random_unit(rng), (u(rng) - 0.5) * 2 * kPi, *up);
+        break;
+      case 1:
+        twist(db, j, (u(rng) - 0.5) * kPi, *up);
+        break;
+      case 2:
+        move(db, j, db.position(j) + testing::random_unit(rng) * 0.3 * u(rng), *up);
+        break;
+      default:
+        db.reroot(j);
+    }
+    const auto fast = find_collisions(db);
+    const auto slow = brute_force(db);
+    ASSERT_EQ(fast.size(), slow.size()) << "step " << step;
+    for (std::size_t c = 0; c < fast.size(); ++c) {
+      EXPECT_EQ(fast[c].a, slow[c].a);
+      EXPECT_EQ(fast[c].b, slow[c].b);
+      EXPECT_EQ(fast[c].sphere_a, slow[c].sphere_a);
+      EXPECT_EQ(fast[c].sphere_b, slow[c].sphere_b);
+      EXPECT_EQ(fast[c].depth, slow[c].depth);
+      EXPECT_EQ(fast[c].feature_a, slow[c].feature_a);
+      EXPECT_EQ(fast[c].feature_b, slow[c].feature_b);
+      if (!fast[c].feature_a.empty() || !fast[c].feature_b.empty()) ++with_features;
+    }
+    if (!fast.empty()) ++with_collisions;
+  }
+  EXPECT_GT(with_collisions, 50);
+  EXPECT_GT(with_features, 10);  // features were compared, not only empty names
 }
 
 }  // namespace
