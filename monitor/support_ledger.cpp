@@ -5,28 +5,24 @@
 namespace labansim::monitor {
 namespace {
 
-// A sphere touches the floor when its lowest point is within this of z = 0 (1 mm, as the
-// progression processor's kFloorTolerance).
+// A sphere touches the floor when its lowest point is within this of z = 0 (1
+// mm, as the progression processor's kFloorTolerance).
 constexpr double kTouch = 1e-3;
 
-struct Touching {
-  std::vector<body::Vec3> points;
-  bool rear = false, front = false;
-};
-
-Touching touching(const body::BodyDataBase& db, body::JointName joint) {
-  Touching t;
+// Calls touch(centre, k, count) for every surface sphere k (of count) of the
+// joint's distal segments that touches the floor, segment by segment in surface
+// order. The centres are the data base's, computed once per pose for every
+// caller.
+template <class Touch>
+void for_each_touching(const body::BodyDataBase& db, body::JointName joint, Touch&& touch) {
   for (body::SegmentName s : db.rooting().distal_segments(joint)) {
     const auto& spheres = db.segment(s).surface;
+    const auto centres = db.sphere_centres(s);
     for (std::size_t k = 0; k < spheres.size(); ++k) {
-      const body::Vec3 c = db.sphere_centre(s, k);
-      if (c.z - spheres[k].radius > kTouch) continue;
-      t.points.push_back({c.x, c.y, 0.0});
-      if (k == 0) t.rear = true;
-      if (k + 1 == spheres.size()) t.front = true;
+      if (centres[k].z - spheres[k].radius > kTouch) continue;
+      touch(centres[k], k, spheres.size());
     }
   }
-  return t;
 }
 
 }  // namespace
@@ -54,15 +50,22 @@ std::vector<messages::GeneratedContact> SupportLedger::update(const messages::Ra
 std::vector<messages::SupportPoint> SupportLedger::supports(const body::BodyDataBase& db) const {
   std::vector<messages::SupportPoint> out;
   for (const auto& [joint, part] : in_contact_) {
-    for (const auto& p : touching(db, joint).points) out.push_back({joint, p});
+    for_each_touching(db, joint, [&out, j = joint](const body::Vec3& c, std::size_t, std::size_t) {
+      out.push_back({j, {c.x, c.y, 0.0}});
+    });
   }
   return out;
 }
 
 std::vector<body::JointName> SupportLedger::supporting_joints(const body::BodyDataBase& db) const {
+  // The joints of supports() once each: in_contact_ is in joint order, as
+  // supports() is.
   std::vector<body::JointName> out;
-  for (const auto& s : supports(db)) {
-    if (std::find(out.begin(), out.end(), s.joint) == out.end()) out.push_back(s.joint);
+  for (const auto& [joint, part] : in_contact_) {
+    bool any = false;
+    for_each_touching(db, joint,
+                      [&any](const body::Vec3&, std::size_t, std::size_t) { any = true; });
+    if (any) out.push_back(joint);
   }
   return out;
 }
@@ -70,9 +73,14 @@ std::vector<body::JointName> SupportLedger::supporting_joints(const body::BodyDa
 std::vector<std::string> SupportLedger::names(const body::BodyDataBase& db) const {
   std::vector<std::string> out;
   for (const auto& [joint, part] : in_contact_) {
-    const Touching t = touching(db, joint);
-    if (t.points.empty()) continue;
-    const char* where = t.rear && t.front ? "sole" : t.rear ? "heel" : t.front ? "toe" : "sole";
+    bool any = false, rear = false, front = false;
+    for_each_touching(db, joint, [&](const body::Vec3&, std::size_t k, std::size_t count) {
+      any = true;
+      rear |= k == 0;
+      front |= k + 1 == count;
+    });
+    if (!any) continue;
+    const char* where = rear && front ? "sole" : rear ? "heel" : front ? "toe" : "sole";
     out.push_back(std::string(body::name(joint)) + ":" + where);
   }
   return out;

@@ -7,6 +7,7 @@ labansim_add_test(body_tests
     reference_test.cpp
     body_file_test.cpp
     collision_test.cpp
+    pose_cache_test.cpp
     two_segment_test.cpp
     one_segment_test.cpp
   LIBS labansim_body)
