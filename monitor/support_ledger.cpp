@@ -5,14 +5,13 @@
 namespace labansim::monitor {
 namespace {
 
-// A sphere touches the floor when its lowest point is within this of z = 0 (1
-// mm, as the progression processor's kFloorTolerance).
+// A sphere touches the floor when its lowest point is within this of z = 0 (1 mm, as the
+// progression processor's kFloorTolerance).
 constexpr double kTouch = 1e-3;
 
-// Calls touch(centre, k, count) for every surface sphere k (of count) of the
-// joint's distal segments that touches the floor, segment by segment in surface
-// order. The centres are the data base's, computed once per pose for every
-// caller.
+// Calls touch(centre, k, count) for every surface sphere k (of count) of the joint's distal
+// segments that touches the floor, segment by segment in surface order. The centres are the
+// data base's, computed once per pose for every caller.
 template <class Touch>
 void for_each_touching(const body::BodyDataBase& db, body::JointName joint, Touch&& touch) {
   for (body::SegmentName s : db.rooting().distal_segments(joint)) {
@@ -23,6 +22,17 @@ void for_each_touching(const body::BodyDataBase& db, body::JointName joint, Touc
       touch(centres[k], k, spheres.size());
     }
   }
+}
+
+// At most one point per sphere of the distal segments of the joints in contact.
+template <class Map>
+std::size_t sphere_bound(const body::BodyDataBase& db, const Map& in_contact) {
+  std::size_t n = 0;
+  for (const auto& [joint, part] : in_contact) {
+    for (body::SegmentName s : db.rooting().distal_segments(joint))
+      n += db.segment(s).surface.size();
+  }
+  return n;
 }
 
 }  // namespace
@@ -49,6 +59,7 @@ std::vector<messages::GeneratedContact> SupportLedger::update(const messages::Ra
 
 std::vector<messages::SupportPoint> SupportLedger::supports(const body::BodyDataBase& db) const {
   std::vector<messages::SupportPoint> out;
+  out.reserve(sphere_bound(db, in_contact_));  // one allocation, not one per doubling
   for (const auto& [joint, part] : in_contact_) {
     for_each_touching(db, joint, [&out, j = joint](const body::Vec3& c, std::size_t, std::size_t) {
       out.push_back({j, {c.x, c.y, 0.0}});
@@ -58,9 +69,9 @@ std::vector<messages::SupportPoint> SupportLedger::supports(const body::BodyData
 }
 
 std::vector<body::JointName> SupportLedger::supporting_joints(const body::BodyDataBase& db) const {
-  // The joints of supports() once each: in_contact_ is in joint order, as
-  // supports() is.
+  // The joints of supports() once each: in_contact_ is in joint order, as supports() is.
   std::vector<body::JointName> out;
+  out.reserve(in_contact_.size());
   for (const auto& [joint, part] : in_contact_) {
     bool any = false;
     for_each_touching(db, joint,
@@ -72,6 +83,7 @@ std::vector<body::JointName> SupportLedger::supporting_joints(const body::BodyDa
 
 std::vector<std::string> SupportLedger::names(const body::BodyDataBase& db) const {
   std::vector<std::string> out;
+  out.reserve(in_contact_.size());
   for (const auto& [joint, part] : in_contact_) {
     bool any = false, rear = false, front = false;
     for_each_touching(db, joint, [&](const body::Vec3&, std::size_t k, std::size_t count) {
