@@ -112,7 +112,12 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   // Moving the point turns the segment with the arm: with the whole facing due, face and move
   // again until both hold (at most kFacingRounds times; docs/contacts.md).
   for (int k = 0; goal && facing >= 1.0 && k < kFacingRounds; ++k) {
+    const std::size_t before = report.limits.size();
     const double left = face_contact(port, a.contact, fixed_end, *goal, 1.0, true, report);
+    // What the facing left and the limit that stopped it, for the monitor's report (§5.2.1:
+    // a facing the stop function cuts short is said, not silently dropped; docs/contacts.md).
+    out.facing_left = left;
+    if (report.limits.size() > before) out.facing_limit = report.limits.back();
     move_contact_point(port, joint, fixed_end, a.contact, target, report);
     const double off = glm::length(contact_point(port, a.contact) - target);
     if (left < kFacingTolerance * 0.1 && off < 1e-5) break;

@@ -54,6 +54,7 @@ std::vector<exporters::Frame> frames_of(const monitor::SimulationResult& r) {
       ff.segment_crosses = fig.poses[k].crosses;
       ff.contacts = fig.poses[k].contacts;
       ff.supports = fig.poses[k].supports;
+      ff.weights = fig.poses[k].weights;
       f.figures.push_back(std::move(ff));
     }
     out.push_back(std::move(f));
@@ -113,6 +114,8 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
       ce.made = c.status != monitor::ContactRecord::Status::failed;
       ce.status = std::string(monitor::name(c.status));
       ce.distance = c.distance;
+      ce.angle = c.angle;
+      ce.limit = c.limit;
       out.push_back({c.time, fig.name, ce});
     }
     // §6.1: the contacts the progression processor generated, made and broken.

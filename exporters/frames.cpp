@@ -34,6 +34,17 @@ void append_figure(std::string& out, const FigureFrame& f) {
   append_names(out, f.supports);
   out += ",\"contacts\":";
   append_names(out, f.contacts);
+  // §5.2 the weight register, only when a support contact bears weight (docs/outputs.md).
+  if (!f.weights.empty()) {
+    out += ",\"weights\":{";
+    for (std::size_t i = 0; i < f.weights.size(); ++i) {
+      if (i > 0) out += ',';
+      append_json_string(out, f.weights[i].first);
+      out += ':';
+      append_number(out, f.weights[i].second, kWeightDecimals);
+    }
+    out += '}';
+  }
   out += '}';
 }
 

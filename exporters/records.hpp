@@ -6,8 +6,10 @@
 // body data base; docs/outputs.md says how each is written.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -33,6 +35,10 @@ struct FigureFrame {
   std::vector<std::string> supports;
   /// Contacts in force (joint or feature names, "a - b" pairs), in the simulator's order.
   std::vector<std::string> contacts;
+  /// §5.2 the weight register: the newtons each support contact in force bears ("a - b", the
+  /// names of `contacts`), in the simulator's order, each pair once; the supports bearing none
+  /// are left out.
+  std::vector<std::pair<std::string, double>> weights;
 };
 
 /// All figures at one output time (frames come at the fixed frame rate).
@@ -103,6 +109,10 @@ struct ContactEvent {
   /// the plain touches/leaves line), with the distance between the two points in metres.
   std::string status;
   double distance = 0;
+  /// "facing short" (§5.2.1): the angle (radians) the facing left between the contact
+  /// directions, and the limit that stopped it (nullopt: none was reported).
+  double angle = 0;
+  std::optional<body::LimitHit> limit;
 };
 
 /// Anything else the simulator wants in the report, one line of text.

@@ -12,6 +12,8 @@ namespace {
 
 constexpr std::size_t kNameColumn = 24;
 constexpr std::size_t kNumberColumn = 10;
+/// Newtons in the supports' weights.
+constexpr int kWeightDecimals = 3;
 
 void pad_right(std::string& s, std::size_t width) {
   if (s.size() < width) s.append(width - s.size(), ' ');
@@ -68,6 +70,19 @@ struct Describe {
            number_text(c.depth * 1000.0, 3) + " mm deep";
   }
   std::string operator()(const ContactEvent& e) const {
+    if (e.status == "facing short") {
+      // §5.2.1: the facing the limits cut short, with what was left and where.
+      std::string s = e.status + ": " + e.point + " with " + e.with + ", " +
+                      number_text(e.angle / body::kDegree, 3) + " deg left";
+      if (e.limit) {
+        s += ", " + std::string(name(reason_of(e.limit->kind))) + " at " +
+             std::string(body::name(e.limit->joint)) + " (" +
+             std::string(body::name(e.limit->segment)) + ")";
+      } else {
+        s += ", no limit reported";
+      }
+      return s;
+    }
     if (!e.status.empty()) {
       return e.status + ": " + e.point + " with " + e.with + ", distance " +
              number_text(e.distance * 1000.0, 3) + " mm";
@@ -101,6 +116,16 @@ void write_positions(std::ostream& out, const FigureFrame& f, int decimals) {
     out << row << '\n';
   }
   out << "    supports: " << joined(f.supports) << '\n';
+  // §5.2 the weight register of the support contacts bearing weight (docs/outputs.md).
+  if (!f.weights.empty()) {
+    std::vector<std::string> borne;
+    for (const auto& [pair, newtons] : f.weights) {
+      std::string w = pair + " ";
+      append_number(w, newtons, kWeightDecimals);  // 1 mN
+      borne.push_back(w + " N");
+    }
+    out << "    weights: " << joined(borne) << '\n';
+  }
   out << "    contacts: " << joined(f.contacts) << '\n';
 }
 

@@ -109,7 +109,11 @@ std::string payload_json(const NetworkMessage& m) {
                    ",\"place\":" + std::to_string(c.place) +
                    ",\"current_distance\":" + num(c.current_distance) +
                    ",\"influence\":" + num(c.influence) +
-                   ",\"displacement\":" + vec(c.displacement) + "}";
+                   ",\"displacement\":" + vec(c.displacement) +
+                   (c.facing_left ? ",\"facing_left\":" + num(*c.facing_left) : std::string()) +
+                   (c.facing_limit ? ",\"facing_limit\":" + q(body::name(c.facing_limit->joint))
+                                   : std::string()) +
+                   "}";
           },
           [](const AchieveContacts& a) { return "{\"interval\":" + q(rat(a.interval)) + "}"; },
           [](const ProgressionStart& p) { return "{\"time\":" + q(rat(p.time)) + "}"; },

@@ -106,6 +106,11 @@ struct ContactProgress {
   double current_distance = 0;
   double influence = 0;
   body::Vec3 displacement{0.0};
+  /// §5.2.1 the facing, in a cycle where all of it was due (ending at the contact time, in
+  /// maintenance, a further turn): the angle (radians) it left between the contact directions,
+  /// and the last limit its primitives met (nullopt: none). nullopt when no facing was due.
+  std::optional<double> facing_left;
+  std::optional<body::LimitHit> facing_limit;
   bool operator==(const ContactProgress&) const = default;
 };
 /// Processor -> monitor: done, with what happened.

@@ -233,6 +233,7 @@ std::vector<CompiledBlock> compile_contacts(const messages::Program& program,
                   std::get<messages::VirtualContact::BodySource>(cb.block.place_1.source).which));
           if (h2) {
             cb.block.place_2 = body_contact(bodies[*f2], *f2, surfaces_2[j], cb.slide);
+            cb.surface_2 = bodies[*f2].segment(segment_of(cb.block.place_2)).surface;
             cb.name_2 =
                 h2->person + " " +
                 std::string(body::name(

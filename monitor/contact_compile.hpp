@@ -39,6 +39,9 @@ struct CompiledBlock {
   std::optional<TimedDirection> sign_1, sign_2;
   /// The figure of each place (nullopt: an object).
   std::optional<std::size_t> figure_1, figure_2;
+  /// Place 2's segment surface when it is a body place (§3.1 spheres, in the segment's cross):
+  /// where a sliding place 2 finds its point (docs/contacts.md, "Sliding and fixed places").
+  std::vector<body::Sphere> surface_2;
 };
 
 /// A body virtual contact for a §2.2.1 surface of a figure in its standard position: the skin

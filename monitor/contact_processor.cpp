@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "actors/contact_achievement.hpp"
 #include "monitor/monitor.hpp"
 
 namespace labansim::monitor {
@@ -13,8 +14,8 @@ using messages::VirtualContact;
 using Status = ContactRecord::Status;
 
 std::string_view name(Status s) {
-  static constexpr std::string_view names[] = {"made", "failed", "maintained", "broken",
-                                               "released"};
+  static constexpr std::string_view names[] = {"made",   "failed",   "maintained",
+                                               "broken", "released", "facing short"};
   return names[static_cast<int>(s)];
 }
 
@@ -41,23 +42,44 @@ Vec3 ContactProcessor::point_of(Monitor& m, const State& s, int place, const Vec
     return closest_point(room_->objects()[o->object], from).point;
   }
   const auto& b = std::get<VirtualContact::BodySource>(v.source);
-  const auto proximal = body::anatomical_ends(b.which).proximal;
-  Vec3 origin;
-  body::Mat3 cross;
-  if (b.figure == figure_) {
-    origin = m.data_base().position(proximal);
-    cross = m.data_base().cross(b.which);
-  } else {
-    const auto& pose = room_->pose(b.figure, moment, round_);
-    origin = pose.joints[static_cast<std::size_t>(body::index(proximal))];
-    cross = pose.crosses[static_cast<std::size_t>(body::index(b.which))];
+  if (place == 2) {
+    // §5.2 a sliding body place: the nearest point of its segment's surface (docs/contacts.md).
+    if (const auto hit = slid(m, s, from, moment)) return hit->point;
   }
+  const auto [origin, cross] = frame_of(m, b, moment);
   if (s.part && b.using_sphere && b.figure == figure_) {
     // A support part: the lowest point of its sphere (docs/contacts.md).
     const auto& sphere = m.data_base().segment(b.which).surface[*b.using_sphere];
     return origin + cross * sphere.origin - Vec3(0, 0, sphere.radius);
   }
   return origin + cross * v.point;
+}
+
+std::pair<Vec3, body::Mat3> ContactProcessor::frame_of(Monitor& m,
+                                                       const messages::ContactBodySource& b,
+                                                       Room::Moment moment) const {
+  const auto proximal = body::anatomical_ends(b.which).proximal;
+  if (b.figure == figure_) return {m.data_base().position(proximal), m.data_base().cross(b.which)};
+  const auto& pose = room_->pose(b.figure, moment, round_);
+  return {pose.joints[static_cast<std::size_t>(body::index(proximal))],
+          pose.crosses[static_cast<std::size_t>(body::index(b.which))]};
+}
+
+bool ContactProcessor::slides(const State& s) {
+  const VirtualContact& v = s.c.block.place_2;
+  return v.location == VirtualContact::Location::sliding &&
+         std::holds_alternative<VirtualContact::BodySource>(v.source) &&
+         s.c.block.role == messages::ContactBlock::Role::passive && !s.part;
+}
+
+std::optional<SurfaceHit> ContactProcessor::slid(Monitor& m, const State& s, const Vec3& from,
+                                                 Room::Moment moment) const {
+  // §5.2 "location = sliding": after the contact is made the point is free on the segment's
+  // surface; before, the approach aims at the sign's surface point (our choice).
+  if (!s.sliding || !slides(s)) return std::nullopt;
+  const auto& b = std::get<VirtualContact::BodySource>(s.c.block.place_2.source);
+  const auto [origin, cross] = frame_of(m, b, moment);
+  return closest_point_on_spheres(s.c.surface_2, origin, cross, from);
 }
 
 double ContactProcessor::distance_now(Monitor& m, const State& s, Room::Moment moment) const {
@@ -123,6 +145,8 @@ void ContactProcessor::step(Monitor& m, const Rational& time) {
   for (const auto& p : m.pairs()) started_.emplace(p.id, time);
   for (State& s : states_) {
     s.moved_1 = s.moved_2 = false;
+    s.facing_left = {};
+    s.facing_limit = {};
     if (s.finished) continue;
     const auto& b = s.c.block;
     if (s.part && !std::get<VirtualContact::BodySource>(s.c.block.place_1.source).using_sphere) {
@@ -207,6 +231,12 @@ void ContactProcessor::progress(const std::vector<messages::ContactProgress>& re
       b.current_distance = p.current_distance;
       (p.place == 1 ? b.influence_1 : b.influence_2) = p.influence;
       (p.place == 1 ? s.moved_1 : s.moved_2) = true;
+      const auto k = static_cast<std::size_t>(p.place == 1 ? 0 : 1);
+      if (p.facing_left) {
+        s.facing_left[k] = p.facing_left;
+        // The limit met in any round of the cycle (a later round at the limit may meet none).
+        if (p.facing_limit) s.facing_limit[k] = p.facing_limit;
+      }
     }
   }
 }
@@ -279,10 +309,13 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
     s.made = within;
     s.max_distance = d;
     record(s, within ? Status::made : Status::failed, b.at, d);
+    judge_facing(m, s, d);
     if (within && std::holds_alternative<VirtualContact::ObjectSource>(b.place_2.source)) {
       const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
       s.held = point_of(m, s, 2, p1, Room::Moment::settled);
     }
+    // A sliding body place slides from now on (§5.2; docs/contacts.md).
+    if (within && slides(s)) s.sliding = true;
     if (b.until && *b.until == b.at) {
       if (within) record(s, Status::released, b.at, d);
       s.finished = true;
@@ -308,6 +341,23 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
     record(s, Status::broken, end, d);  // §5.2.2: "allowed to drift away naturally"
     s.finished = true;
   }
+}
+
+void ContactProcessor::judge_facing(Monitor& m, const State& s, double d) {
+  // Only where a delegate faced in the cycle ending at `at` (a surround's blocks do not face).
+  if (!s.facing_left[0] && !s.facing_left[1]) return;
+  const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
+  const auto d1 = direction_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
+  const auto d2 = direction_of(m, s, 2, p1, Room::Moment::settled);
+  if (!d1 || !d2) return;
+  const double angle = body::angle_between(*d1, -*d2);
+  if (!(angle > actors::kFacingTolerance)) return;
+  // The limit of the place whose facing left the larger angle (place 1 on a tie).
+  const std::size_t k = s.facing_left[1].value_or(0.0) > s.facing_left[0].value_or(0.0) ? 1 : 0;
+  record(s, Status::facing_short, s.c.block.at, d);
+  if (!s.owner) return;
+  records_.back().angle = angle;
+  records_.back().limit = s.facing_limit[k] ? s.facing_limit[k] : s.facing_limit[1 - k];
 }
 
 bool ContactProcessor::in_force(const State& s) const {

@@ -24,7 +24,16 @@ class Monitor;
 
 /// One contact event for the report.
 struct ContactRecord {
-  enum class Status : std::uint8_t { made, failed, maintained, broken, released } status;
+  /// `facing_short`: at the contact time the contact directions were left more than the facing
+  /// tolerance apart (§5.2.1 facing; docs/contacts.md), with `angle` and `limit`.
+  enum class Status : std::uint8_t {
+    made,
+    failed,
+    maintained,
+    broken,
+    released,
+    facing_short
+  } status;
   messages::Rational time{0};
   std::uint32_t block = 0;
   std::string place_1, place_2;
@@ -33,6 +42,10 @@ struct ContactRecord {
   double distance = 0;
   /// The tolerance it was judged against.
   double lower = 0, upper = 0;
+  /// `facing_short`: the angle (radians) between one contact direction and the opposite of the
+  /// other, and the limit the delegate's facing met (nullopt: it reported none).
+  double angle = 0;
+  std::optional<body::LimitHit> limit;
 };
 std::string_view name(ContactRecord::Status s);
 
@@ -98,12 +111,26 @@ class ContactProcessor {
     std::optional<messages::SupportPart> part;
     double max_distance = 0;
     std::optional<body::Vec3> held;  // a fixed object point once the contact is made
+    bool sliding = false;            // a sliding body place 2 once the contact is made
+    // What each place's facing left in this cycle, and the limit it met (§5.2.1).
+    std::array<std::optional<double>, 2> facing_left{};
+    std::array<std::optional<body::LimitHit>, 2> facing_limit{};
     std::optional<body::JointName> passive_joint;
     messages::Rational finished_at{-1};
   };
 
   body::Vec3 point_of(Monitor& m, const State& s, int place, const body::Vec3& from,
                       Room::Moment moment) const;
+  /// A body place's segment now: its anatomical proximal joint (the cross's origin) and cross.
+  std::pair<body::Vec3, body::Mat3> frame_of(Monitor& m, const messages::ContactBodySource& b,
+                                             Room::Moment moment) const;
+  /// §5.2 `location = sliding` for a body place: place 2 of a block whose place 2 is a passive
+  /// body place (the active places' points are their delegates', fixed on the segment).
+  static bool slides(const State& s);
+  /// A sliding body place 2 once the contact is made: the point of its segment's surface
+  /// nearest `from`, and the normal there (nullopt: not sliding, or no such point).
+  std::optional<SurfaceHit> slid(Monitor& m, const State& s, const body::Vec3& from,
+                                 Room::Moment moment) const;
   /// §5.2 the place's contact direction (room, unit): a body's `direction` register in its
   /// segment's cross, an object's outward normal at its point; nullopt when the block does not
   /// align its directions (contact_facing.hpp).
@@ -127,6 +154,9 @@ class ContactProcessor {
   /// §5.2 the weight register: the body's weight shared among the supports in force.
   void bear_weight(Monitor& m);
   void record(const State& s, ContactRecord::Status status, const messages::Rational& t, double d);
+  /// §5.2.1 at the first judgement: a facing the limits cut short is reported (time, angle,
+  /// joint), not silently left (docs/contacts.md, "Facing").
+  void judge_facing(Monitor& m, const State& s, double d);
 
   std::size_t figure_;
   std::vector<State> states_;

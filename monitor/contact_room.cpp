@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace labansim::monitor {
 
@@ -56,6 +57,30 @@ SurfaceHit closest_point(const AuxiliaryObject& o, const Vec3& p) {
     }
   }
   return {p, {0, 0, 1}};
+}
+
+std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Sphere>& spheres,
+                                                   const Vec3& origin, const body::Mat3& cross,
+                                                   const Vec3& p) {
+  std::optional<std::size_t> best;
+  double gap = std::numeric_limits<double>::infinity();
+  std::vector<Vec3> centres;
+  centres.reserve(spheres.size());
+  for (std::size_t k = 0; k < spheres.size(); ++k) {
+    centres.push_back(origin + cross * spheres[k].origin);
+    // The signed distance from p to sphere k's surface: the least is the nearest surface
+    // outside every sphere, the deepest inside one.
+    const double d = glm::length(p - centres[k]) - spheres[k].radius;
+    if (d < gap) {
+      gap = d;
+      best = k;
+    }
+  }
+  if (!best) return std::nullopt;
+  const Vec3 out = p - centres[*best];
+  if (glm::length(out) < 1e-12) return std::nullopt;
+  const Vec3 n = glm::normalize(out);
+  return SurfaceHit{centres[*best] + spheres[*best].radius * n, n};
 }
 
 std::vector<AuxiliaryObject> objects_of(const messages::Program& program) {

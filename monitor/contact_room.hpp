@@ -11,6 +11,7 @@
 #include <boost/fiber/barrier.hpp>
 
 #include "body/geometry.hpp"
+#include "body/segment.hpp"
 #include "body/skeleton.hpp"
 #include "messages/program.hpp"
 
@@ -34,6 +35,15 @@ struct SurfaceHit {
   body::Vec3 normal{0, 0, 1};
 };
 SurfaceHit closest_point(const AuxiliaryObject& object, const body::Vec3& p);
+
+/// §5.2 a sliding body place: the point of a segment's surface (its overlapping spheres, §3.1,
+/// centres in the segment's cross `cross` with origin `origin`) nearest `p`, and the sphere's
+/// outward normal there (room). Outside every sphere that is the nearest point of their union
+/// (of the sphere whose surface is nearest; docs/contacts.md); `p` inside, the sphere it lies
+/// deepest in. nullopt with no sphere, or `p` at the chosen centre.
+std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Sphere>& spheres,
+                                                   const body::Vec3& origin,
+                                                   const body::Mat3& cross, const body::Vec3& p);
 
 /// The objects of a score: the floor first, then the score's objects in written order.
 std::vector<AuxiliaryObject> objects_of(const messages::Program& program);

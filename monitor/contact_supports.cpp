@@ -143,8 +143,17 @@ std::vector<std::pair<std::string, double>> ContactProcessor::weights() const {
   std::vector<std::pair<std::string, double>> out;
   for (const State& s : states_) {
     const auto& b = s.c.block;
-    if (b.kind == messages::BlockKind::support && b.weight && *b.weight > 0.0)
-      out.emplace_back(s.c.name_1 + " - " + s.c.name_2, *b.weight);
+    if (b.kind != messages::BlockKind::support || !b.weight || !(*b.weight > 0.0)) continue;
+    // Blocks of the same two places (a surround's three, two signs in force) are summed under
+    // one name, so that the frames' object has each key once (docs/contacts.md).
+    const std::string pair = s.c.name_1 + " - " + s.c.name_2;
+    const auto it =
+        std::find_if(out.begin(), out.end(), [&](const auto& w) { return w.first == pair; });
+    if (it != out.end()) {
+      it->second += *b.weight;
+    } else {
+      out.emplace_back(pair, *b.weight);
+    }
   }
   return out;
 }

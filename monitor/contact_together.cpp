@@ -40,6 +40,10 @@ std::optional<Vec3> ContactProcessor::direction_of(Monitor& m, const State& s, i
                         : closest_point(object, from).point;
     return glm::normalize(closest_point(object, at).normal);
   }
+  if (place == 2) {
+    // A sliding body place faces out of the sphere it is on (docs/contacts.md).
+    if (const auto hit = slid(m, s, from, moment)) return hit->normal;
+  }
   const auto& b = std::get<VirtualContact::BodySource>(v.source);
   const body::Mat3 cross = b.figure == figure_
                                ? m.data_base().cross(b.which)

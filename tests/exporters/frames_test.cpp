@@ -87,6 +87,26 @@ TEST(Frames, SeveralFiguresAreNestedInScoreOrder) {
             "left_end_of_hand - zoe:right_end_of_hand");
 }
 
+TEST(Frames, SupportWeightsFollowTheContactsInTheirOrder) {
+  Frame f;
+  f.figures.push_back(testing::rest_of("stander"));
+  f.figures[0].contacts = {"stander right_foot - the floor", "stander left_foot - the floor"};
+  // No support bearing weight: no "weights" key at all.
+  EXPECT_EQ(frame_line(f).find("weights"), std::string::npos);
+  f.figures[0].weights = {{"stander right_foot - the floor", 300.1234564},
+                          {"stander left_foot - the floor", 386.25}};
+  const std::string line = frame_line(f);
+  EXPECT_NE(line.find(R"("weights":{"stander right_foot - the floor":300.123456,)"
+                      R"("stander left_foot - the floor":386.25}}})"),
+            std::string::npos)
+      << line;
+  const auto j = nlohmann::ordered_json::parse(line);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j["figures"]["stander"].items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"joints", "supports", "contacts", "weights"}));
+  EXPECT_EQ(j["figures"]["stander"]["weights"].begin().key(), "stander right_foot - the floor");
+}
+
 TEST(Frames, TheFileHoldsExactlyTheStreamedBytes) {
   const auto frames = testing::sample_motion(3);
   std::ostringstream out;

@@ -53,6 +53,33 @@ TEST(Report, EventLinesNameEverything) {
   EXPECT_EQ(event_line(e[5]), "1           -  note       end of score");
 }
 
+TEST(Report, AFacingCutShortNamesTheAngleLeftAndTheLimit) {
+  ContactEvent c{"dancer right_hand", "rail", true, "facing short", 0.0004};
+  c.angle = 24.1234 * body::kDegree;
+  c.limit = body::LimitHit{body::LimitKind::twist, body::SegmentName::right_hand,
+                           body::JointName::right_end_of_hand};
+  EXPECT_EQ(event_line({Rational(1), "dancer", c}),
+            "1           dancer  contact    facing short: dancer right_hand with rail, 24.123 deg "
+            "left, twist limit at right_end_of_hand (right_hand)");
+  c.limit.reset();
+  EXPECT_EQ(event_line({Rational(1), "dancer", c}),
+            "1           dancer  contact    facing short: dancer right_hand with rail, 24.123 deg "
+            "left, no limit reported");
+}
+
+TEST(Report, SupportWeightsAreListedWithTheSupports) {
+  auto frames = testing::sample_motion(2);
+  frames[1].figures[0].weights = {{"dancer right_foot - the floor", 686.70049}};
+  std::ostringstream out;
+  write_report(out, frames, {});
+  const std::string text = out.str();
+  const auto second = text.find("frame at 0.04 s");
+  ASSERT_NE(second, std::string::npos);
+  EXPECT_EQ(text.find("weights:"),
+            text.find("    weights: dancer right_foot - the floor 686.7 N\n", second));
+  EXPECT_LT(text.find("supports:", second), text.find("weights:", second));
+}
+
 TEST(Report, PositionsPerFrameThenTheEventsLeadingUpToIt) {
   const auto frames = testing::sample_motion(3);  // t = 0, 1/25, 2/25
   std::ostringstream out;
