@@ -78,9 +78,19 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   const auto my_direction = contact_direction(port, a.contact);
   std::optional<Vec3> goal;
   const double facing = c.turn ? 1.0 : facing_fraction(c.end, c.interval, a.at);
+  // With the whole facing due: what it leaves and the last limit its primitives meet, for the
+  // monitor's report (§5.2.1: a facing the limits cut short is said; docs/contacts.md).
+  auto face = [&](double fraction, bool transmit) {
+    const std::size_t before = report.limits.size();
+    const double left = face_contact(port, a.contact, fixed_end, *goal, fraction, transmit, report);
+    if (fraction < 1.0) return left;
+    out.facing_left = left;
+    if (report.limits.size() > before) out.facing_limit = report.limits.back();
+    return left;
+  };
   if (apply && other.direction && my_direction) {
     goal = facing_goal(*my_direction, *other.direction, other.last);
-    face_contact(port, a.contact, fixed_end, *goal, facing, false, report);
+    face(facing, false);
     mine = contact_point(port, a.contact);
   }
   const Difference d = difference_of(mine, other.point);  // step 1
@@ -112,12 +122,7 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   // Moving the point turns the segment with the arm: with the whole facing due, face and move
   // again until both hold (at most kFacingRounds times; docs/contacts.md).
   for (int k = 0; goal && facing >= 1.0 && k < kFacingRounds; ++k) {
-    const std::size_t before = report.limits.size();
-    const double left = face_contact(port, a.contact, fixed_end, *goal, 1.0, true, report);
-    // What the facing left and the limit that stopped it, for the monitor's report (§5.2.1:
-    // a facing the stop function cuts short is said, not silently dropped; docs/contacts.md).
-    out.facing_left = left;
-    if (report.limits.size() > before) out.facing_limit = report.limits.back();
+    const double left = face(1.0, true);
     move_contact_point(port, joint, fixed_end, a.contact, target, report);
     const double off = glm::length(contact_point(port, a.contact) - target);
     if (left < kFacingTolerance * 0.1 && off < 1e-5) break;

@@ -90,7 +90,7 @@ double ContactProcessor::distance_now(Monitor& m, const State& s, Room::Moment m
 void ContactProcessor::record(const State& s, Status status, const Rational& t, double d) {
   if (!s.owner) return;  // judged by every figure it touches, reported by contact 1's
   records_.push_back({status, t, s.c.block.id, s.c.name_1, s.c.name_2, d, s.c.block.lower_limit,
-                      s.c.block.upper_limit});
+                      s.c.block.upper_limit, 0.0, std::nullopt});
 }
 
 void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& time) {

@@ -62,25 +62,42 @@ SurfaceHit closest_point(const AuxiliaryObject& o, const Vec3& p) {
 std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Sphere>& spheres,
                                                    const Vec3& origin, const body::Mat3& cross,
                                                    const Vec3& p) {
-  std::optional<std::size_t> best;
-  double gap = std::numeric_limits<double>::infinity();
-  std::vector<Vec3> centres;
-  centres.reserve(spheres.size());
-  for (std::size_t k = 0; k < spheres.size(); ++k) {
-    centres.push_back(origin + cross * spheres[k].origin);
-    // The signed distance from p to sphere k's surface: the least is the nearest surface
-    // outside every sphere, the deepest inside one.
-    const double d = glm::length(p - centres[k]) - spheres[k].radius;
-    if (d < gap) {
-      gap = d;
-      best = k;
+  if (spheres.empty()) return std::nullopt;
+  // The signed distance from p to the sphere between spheres k and k + 1 at t (centre and
+  // radius interpolated linearly): convex in t, so a ternary search finds its least.
+  auto centre = [&](std::size_t k) { return origin + cross * spheres[k].origin; };
+  auto at = [&](std::size_t k, double t) {
+    const std::size_t n = std::min(k + 1, spheres.size() - 1);
+    return std::pair{centre(k) + t * (centre(n) - centre(k)),
+                     spheres[k].radius + t * (spheres[n].radius - spheres[k].radius)};
+  };
+  auto gap = [&](std::size_t k, double t) {
+    const auto [c, r] = at(k, t);
+    return glm::length(p - c) - r;
+  };
+  double best_gap = std::numeric_limits<double>::infinity();
+  std::pair<Vec3, double> best{centre(0), spheres[0].radius};
+  const std::size_t links = spheres.size() == 1 ? 1 : spheres.size() - 1;
+  for (std::size_t k = 0; k < links; ++k) {
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 100 && spheres.size() > 1; ++i) {
+      const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
+      if (gap(k, a) <= gap(k, b)) {
+        hi = b;
+      } else {
+        lo = a;
+      }
+    }
+    const double t = 0.5 * (lo + hi);
+    if (const double g = gap(k, t); g < best_gap) {
+      best_gap = g;
+      best = at(k, t);
     }
   }
-  if (!best) return std::nullopt;
-  const Vec3 out = p - centres[*best];
+  const Vec3 out = p - best.first;
   if (glm::length(out) < 1e-12) return std::nullopt;
   const Vec3 n = glm::normalize(out);
-  return SurfaceHit{centres[*best] + spheres[*best].radius * n, n};
+  return SurfaceHit{best.first + best.second * n, n};
 }
 
 std::vector<AuxiliaryObject> objects_of(const messages::Program& program) {

@@ -36,11 +36,13 @@ struct SurfaceHit {
 };
 SurfaceHit closest_point(const AuxiliaryObject& object, const body::Vec3& p);
 
-/// §5.2 a sliding body place: the point of a segment's surface (its overlapping spheres, §3.1,
-/// centres in the segment's cross `cross` with origin `origin`) nearest `p`, and the sphere's
-/// outward normal there (room). Outside every sphere that is the nearest point of their union
-/// (of the sphere whose surface is nearest; docs/contacts.md); `p` inside, the sphere it lies
-/// deepest in. nullopt with no sphere, or `p` at the chosen centre.
+/// §5.2 a sliding body place: the point of a segment's surface nearest `p`, and the outward
+/// normal there (room). The surface is that of its §3.1 spheres (centres in the segment's
+/// cross `cross` with origin `origin`) joined in their order: between two consecutive spheres
+/// every sphere whose centre and radius are interpolated linearly (our choice: the body's
+/// spheres are beads along a segment, a forearm's 9 cm apart with 3 cm radii; docs/contacts.md).
+/// Outside the surface this is its nearest point; `p` inside, the point over the sphere it
+/// lies deepest in. nullopt with no sphere, or `p` at that sphere's centre.
 std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Sphere>& spheres,
                                                    const body::Vec3& origin,
                                                    const body::Mat3& cross, const body::Vec3& p);

@@ -3,6 +3,8 @@
 // facing the limits cut short in the report (examples/contact_facing_limit.score).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -47,15 +49,15 @@ TEST(ContactOutputs, TheFramesWeightsSumToTheBodysWeight) {
   std::istringstream lines(slurp(out / "contact_weights.frames.jsonl"));
   int frames = 0, weighed = 0;
   double worst = 0, first_left = 0, last_left = 0;
-  const std::string left = "stander left_foot - the floor";
-  const std::string right = "stander right_foot - the floor";
+  const std::string left = "stander left_hand - the barre";
+  const std::string right = "stander right_hand - the barre";
   for (std::string line; std::getline(lines, line); ++frames) {
     const auto j = nlohmann::ordered_json::parse(line);
     const auto& f = j["figures"]["stander"];
     const double t = j["t"].get<double>();
     if (!f.contains("weights")) {
-      // Before the supports are made (at 1/5 s) nothing bears weight; after, both do.
-      EXPECT_LT(t, 0.2 - 1e-9) << line.substr(0, 60);
+      // Before the supports are made (at 1 s) nothing bears weight; after, both do.
+      EXPECT_LT(t, 1.0 - 1e-9) << line.substr(0, 60);
       continue;
     }
     std::vector<std::string> keys;
@@ -74,12 +76,12 @@ TEST(ContactOutputs, TheFramesWeightsSumToTheBodysWeight) {
     last_left = f["weights"][left].get<double>();
   }
   std::cout << frames << " frames, " << weighed << " with weights; body weight " << body_weight
-            << " N, worst relative error of the sum " << worst << "; left foot " << first_left
-            << " N at 1/5 -> " << last_left << " N at 2\n";
-  EXPECT_EQ(frames, 51);   // 2 s at 25 frames per second
-  EXPECT_EQ(weighed, 46);  // from 1/5 s to 2 s
+            << " N, worst relative error of the sum " << worst << "; left palm " << first_left
+            << " N at 1 -> " << last_left << " N at 3\n";
+  EXPECT_EQ(frames, 76);   // 3 s at 25 frames per second
+  EXPECT_EQ(weighed, 51);  // from 1 s to 3 s
   EXPECT_LT(worst, 1e-6);
-  // Reaching to the left moves the weight onto the left foot.
+  // The leg lifted to the left moves the weight onto the left palm.
   EXPECT_GT(last_left, first_left + 0.05 * body_weight);
   EXPECT_GT(last_left, 0.5 * body_weight);
   // The report lists the weights with each frame's supports.

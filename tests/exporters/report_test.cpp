@@ -28,7 +28,8 @@ std::vector<ReportEvent> sample_events() {
                limit_event_of({body::LimitKind::stop, body::SegmentName::right_forearm,
                                body::JointName::right_wrist},
                               "right_wrist", "(place; high; forward)", 0.0123)});
-  e.push_back({Rational(1, 50), "dancer", ContactEvent{"right_end_of_foot", "floor", true, "", 0}});
+  e.push_back({Rational(1, 50), "dancer",
+               ContactEvent{"right_end_of_foot", "floor", true, "", 0, 0, std::nullopt}});
   e.push_back({Rational(9, 25), "dancer",
                InstructionFinished{"right_wrist", "(place; high; forward)", "walk.ls:3:5", false}});
   e.push_back({Rational(1), "", NoteEvent{"end of score"}});
@@ -54,7 +55,7 @@ TEST(Report, EventLinesNameEverything) {
 }
 
 TEST(Report, AFacingCutShortNamesTheAngleLeftAndTheLimit) {
-  ContactEvent c{"dancer right_hand", "rail", true, "facing short", 0.0004};
+  ContactEvent c{"dancer right_hand", "rail", true, "facing short", 0.0004, 0, std::nullopt};
   c.angle = 24.1234 * body::kDegree;
   c.limit = body::LimitHit{body::LimitKind::twist, body::SegmentName::right_hand,
                            body::JointName::right_end_of_hand};

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "actors/contact_achievement.hpp"
 #include "tests/monitor/contact_run.hpp"
 
 namespace labansim::monitor {
@@ -17,28 +18,47 @@ using body::SegmentName;
 using body::Vec3;
 using messages::Rational;
 using Status = ContactRecord::Status;
-using namespace testing;
+using namespace contact_test;
 
 TEST(ContactSpheres, NearestPointOfASegmentsSurface) {
-  // Two spheres along Z in a cross turned a quarter about X (local Z is room -Y).
-  std::vector<body::Sphere> spheres{{Vec3(0, 0, 0.1), 0.05, {}}, {Vec3(0, 0, 0.3), 0.04, {}}};
+  // Two equal spheres 0.2 m apart along Z of a cross turned a quarter about X (a capsule).
   const body::Mat3 turn = body::rotation_about(Vec3(1, 0, 0), body::kPi / 2);
   const Vec3 o(1, 2, 3);
-  // 0.2 m out along room X (across the segment) from the second centre.
-  const Vec3 c1 = o + turn * spheres[1].origin;
-  EXPECT_NEAR(std::abs(c1.y - o.y), 0.3, 1e-12);
-  const auto hit = closest_point_on_spheres(spheres, o, turn, c1 + Vec3(0.2, 0, 0));
-  ASSERT_TRUE(hit);
-  EXPECT_NEAR(glm::length(hit->point - (c1 + Vec3(0.04, 0, 0))), 0.0, 1e-12);
-  EXPECT_NEAR(glm::length(hit->normal - Vec3(1, 0, 0)), 0.0, 1e-12);
-  // Half-way between the centres, 9 cm out across the segment.
-  const Vec3 q = 0.5 * (o + turn * spheres[0].origin + c1) + Vec3(0.09, 0, 0);
-  const auto mid = closest_point_on_spheres(spheres, o, turn, q);
+  std::vector<body::Sphere> capsule{{Vec3(0, 0, 0.1), 0.03, {}}, {Vec3(0, 0, 0.3), 0.03, {}}};
+  const Vec3 c0 = o + turn * capsule[0].origin, c1 = o + turn * capsule[1].origin;
+  EXPECT_NEAR(glm::length(c1 - c0), 0.2, 1e-12);
+  // Beside the middle, 9 cm across (room X is across the turned Z): on the tube, 3 cm out.
+  const Vec3 q = 0.5 * (c0 + c1) + Vec3(0.09, 0, 0);
+  const auto mid = closest_point_on_spheres(capsule, o, turn, q);
   ASSERT_TRUE(mid);
-  const Vec3 c0 = o + turn * spheres[0].origin;
-  // Both centres 0.1345 m away: the larger sphere's surface is the nearer (84.5 vs 94.5 mm).
-  EXPECT_LT(glm::length(q - c0) - 0.05, glm::length(q - c1) - 0.04 - 0.005);
-  EXPECT_NEAR(glm::length(mid->point - (c0 + 0.05 * glm::normalize(q - c0))), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(mid->point - (0.5 * (c0 + c1) + Vec3(0.03, 0, 0))), 0.0, 1e-9);
+  EXPECT_NEAR(glm::length(mid->normal - Vec3(1, 0, 0)), 0.0, 1e-9);
+  // Beyond an end: the end sphere's point.
+  const auto end = closest_point_on_spheres(capsule, o, turn, c1 + 0.5 * (c1 - c0));
+  ASSERT_TRUE(end);
+  EXPECT_NEAR(glm::length(end->point - (c1 + 0.15 * (c1 - c0))), 0.0, 1e-9);
+  // A tapering chain of three against a dense sampling of the interpolated spheres.
+  std::vector<body::Sphere> taper{
+      {Vec3(0, 0, 0.0), 0.05, {}}, {Vec3(0, 0.01, 0.1), 0.03, {}}, {Vec3(0, 0, 0.25), 0.02, {}}};
+  for (const Vec3 p : {o + Vec3(0.07, -0.05, 0.02), o + Vec3(-0.04, -0.2, 0.06),
+                       o + Vec3(0.01, 0.05, 0.0), o + Vec3(0.0, -0.12, 0.011)}) {
+    double best = 1e9;
+    Vec3 expected(0.0);
+    for (std::size_t k = 0; k + 1 < taper.size(); ++k) {
+      for (int i = 0; i <= 100000; ++i) {
+        const double t = i / 100000.0;
+        const Vec3 c = o + turn * (taper[k].origin + t * (taper[k + 1].origin - taper[k].origin));
+        const double r = taper[k].radius + t * (taper[k + 1].radius - taper[k].radius);
+        if (glm::length(p - c) - r < best) {
+          best = glm::length(p - c) - r;
+          expected = c + r * glm::normalize(p - c);
+        }
+      }
+    }
+    const auto hit = closest_point_on_spheres(taper, o, turn, p);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(glm::length(hit->point - expected), 0.0, 1e-5) << p.x << " " << p.y << " " << p.z;
+  }
   EXPECT_FALSE(closest_point_on_spheres({}, o, turn, q));
 }
 

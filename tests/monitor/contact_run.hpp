@@ -13,7 +13,7 @@
 #include "monitor/simulation.hpp"
 #include "notation/score.hpp"
 
-namespace labansim::monitor::testing {
+namespace labansim::monitor::contact_test {
 
 inline std::string read(const std::string& path) {
   std::ifstream in(path);
@@ -73,4 +73,4 @@ inline body::Vec3 place_direction(const PoseRecord& p, const messages::VirtualCo
   return glm::normalize(cross(p, b.which) * *v.direction);
 }
 
-}  // namespace labansim::monitor::testing
+}  // namespace labansim::monitor::contact_test
