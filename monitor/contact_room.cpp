@@ -63,41 +63,40 @@ std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Spher
                                                    const Vec3& origin, const body::Mat3& cross,
                                                    const Vec3& p) {
   if (spheres.empty()) return std::nullopt;
-  // The signed distance from p to the sphere between spheres k and k + 1 at t (centre and
-  // radius interpolated linearly): convex in t, so a ternary search finds its least.
   auto centre = [&](std::size_t k) { return origin + cross * spheres[k].origin; };
-  auto at = [&](std::size_t k, double t) {
-    const std::size_t n = std::min(k + 1, spheres.size() - 1);
-    return std::pair{centre(k) + t * (centre(n) - centre(k)),
-                     spheres[k].radius + t * (spheres[n].radius - spheres[k].radius)};
-  };
-  auto gap = [&](std::size_t k, double t) {
-    const auto [c, r] = at(k, t);
-    return glm::length(p - c) - r;
-  };
+  // Between spheres a and b (centres c_a, c_b, radii r_a, r_b, length L apart), the sphere at
+  // s along the axis has radius r_a + k s, k = (r_b - r_a) / L; the signed distance from p to it,
+  // sqrt((x - s)^2 + h^2) - r_a - k s (x along the axis, h across it), is convex in s and least
+  // at s = x + k h / sqrt(1 - k^2), clamped to [0, L] (|k| >= 1: one sphere holds the other,
+  // the better end).
   double best_gap = std::numeric_limits<double>::infinity();
-  std::pair<Vec3, double> best{centre(0), spheres[0].radius};
-  const std::size_t links = spheres.size() == 1 ? 1 : spheres.size() - 1;
-  for (std::size_t k = 0; k < links; ++k) {
-    double lo = 0, hi = 1;
-    for (int i = 0; i < 100 && spheres.size() > 1; ++i) {
-      const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
-      if (gap(k, a) <= gap(k, b)) {
-        hi = b;
-      } else {
-        lo = a;
-      }
-    }
-    const double t = 0.5 * (lo + hi);
-    if (const double g = gap(k, t); g < best_gap) {
+  Vec3 best_centre = centre(0);
+  double best_radius = spheres[0].radius;
+  auto consider = [&](const Vec3& c, double r) {
+    if (const double g = glm::length(p - c) - r; g < best_gap) {
       best_gap = g;
-      best = at(k, t);
+      best_centre = c;
+      best_radius = r;
     }
+  };
+  for (std::size_t a = 0; a < spheres.size(); ++a) {
+    consider(centre(a), spheres[a].radius);
+    if (a + 1 == spheres.size()) break;
+    const Vec3 ca = centre(a), d = centre(a + 1) - ca;
+    const double length = glm::length(d);
+    if (length < 1e-12) continue;
+    const Vec3 u = d / length;
+    const double k = (spheres[a + 1].radius - spheres[a].radius) / length;
+    if (std::abs(k) >= 1.0) continue;
+    const double x = glm::dot(p - ca, u);
+    const double h = glm::length(p - ca - x * u);
+    const double s = std::clamp(x + k * h / std::sqrt(1.0 - k * k), 0.0, length);
+    consider(ca + s * u, spheres[a].radius + k * s);
   }
-  const Vec3 out = p - best.first;
+  const Vec3 out = p - best_centre;
   if (glm::length(out) < 1e-12) return std::nullopt;
   const Vec3 n = glm::normalize(out);
-  return SurfaceHit{best.first + best.second * n, n};
+  return SurfaceHit{best_centre + best_radius * n, n};
 }
 
 std::vector<AuxiliaryObject> objects_of(const messages::Program& program) {

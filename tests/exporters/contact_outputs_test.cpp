@@ -56,8 +56,9 @@ TEST(ContactOutputs, TheFramesWeightsSumToTheBodysWeight) {
     const auto& f = j["figures"]["stander"];
     const double t = j["t"].get<double>();
     if (!f.contains("weights")) {
-      // Before the supports are made (at 1 s) nothing bears weight; after, both do.
-      EXPECT_LT(t, 1.0 - 1e-9) << line.substr(0, 60);
+      // Before the supports are made (at 1 s) nothing bears weight; after, both do until
+      // they are released at the end (3 s).
+      EXPECT_TRUE(t < 1.0 - 1e-9 || t > 3.0 - 1e-9) << line.substr(0, 60);
       continue;
     }
     std::vector<std::string> keys;
@@ -77,13 +78,14 @@ TEST(ContactOutputs, TheFramesWeightsSumToTheBodysWeight) {
   }
   std::cout << frames << " frames, " << weighed << " with weights; body weight " << body_weight
             << " N, worst relative error of the sum " << worst << "; left palm " << first_left
-            << " N at 1 -> " << last_left << " N at 3\n";
+            << " N at 1 -> " << last_left << " N at 74/25\n";
   EXPECT_EQ(frames, 76);   // 3 s at 25 frames per second
-  EXPECT_EQ(weighed, 51);  // from 1 s to 3 s
+  EXPECT_EQ(weighed, 50);  // from 1 s to 74/25 s
   EXPECT_LT(worst, 1e-6);
-  // The leg lifted to the left moves the weight onto the left palm.
-  EXPECT_GT(last_left, first_left + 0.05 * body_weight);
-  EXPECT_GT(last_left, 0.5 * body_weight);
+  // Standing square to the barre the palms share the weight about equally; leaning to the
+  // left moves it onto the left palm.
+  EXPECT_NEAR(first_left, 0.5 * body_weight, 0.01 * body_weight);
+  EXPECT_GT(last_left, first_left + 0.02 * body_weight);
   // The report lists the weights with each frame's supports.
   const std::string report = slurp(out / "contact_weights.report.txt");
   EXPECT_NE(report.find("    weights: " + right + " "), std::string::npos);

@@ -76,7 +76,7 @@ TEST(Report, SupportWeightsAreListedWithTheSupports) {
   const std::string text = out.str();
   const auto second = text.find("frame at 0.04 s");
   ASSERT_NE(second, std::string::npos);
-  EXPECT_EQ(text.find("weights:"),
+  EXPECT_EQ(text.find("    weights:"),
             text.find("    weights: dancer right_foot - the floor 686.7 N\n", second));
   EXPECT_LT(text.find("supports:", second), text.find("weights:", second));
 }

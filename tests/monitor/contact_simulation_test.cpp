@@ -44,6 +44,14 @@ SimulationResult run(const std::string& text, int threads = 1) {
   return r.value();
 }
 
+// The judgements of the distance (a "facing short" report may come with them, at `at`).
+std::vector<ContactRecord> judgements(const FigureResult& f) {
+  std::vector<ContactRecord> out;
+  for (const auto& c : f.contacts)
+    if (c.status != Status::facing_short) out.push_back(c);
+  return out;
+}
+
 Vec3 at(const PoseRecord& p, JointName j) {
   return p.joints[static_cast<std::size_t>(body::index(j))];
 }
@@ -195,12 +203,13 @@ figure dancer {
 }
 )");
   const auto& f = r.figures.front();
-  ASSERT_EQ(f.contacts.size(), 1u);
-  EXPECT_EQ(f.contacts[0].status, Status::failed);
-  EXPECT_EQ(f.contacts[0].time, Rational(1));
+  const auto contacts = judgements(f);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].status, Status::failed);
+  EXPECT_EQ(contacts[0].time, Rational(1));
   // The hanging palm is some 0.7 m above the floor; the arm from the shoulder cannot close it.
-  EXPECT_GT(f.contacts[0].distance, 0.4);
-  EXPECT_LT(f.contacts[0].distance, 1.0);
+  EXPECT_GT(contacts[0].distance, 0.4);
+  EXPECT_LT(contacts[0].distance, 1.0);
   expect_rigid_bones(f);
 }
 
@@ -227,9 +236,10 @@ TEST(ContactSimulation, TwoFiguresTouchHands) {
   const auto r = run(kTwo);
   ASSERT_EQ(r.figures.size(), 2u);
   const auto& anna = r.figures[0];
-  ASSERT_EQ(anna.contacts.size(), 1u);
-  EXPECT_EQ(anna.contacts[0].status, Status::made);
-  EXPECT_LT(anna.contacts[0].distance, 1e-3);
+  const auto contacts = judgements(anna);
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_EQ(contacts[0].status, Status::made);
+  EXPECT_LT(contacts[0].distance, 1e-3);
   EXPECT_TRUE(r.figures[1].contacts.empty());  // judged once, by the figure of contact 1
   // Both hands moved toward each other (both are active): each crossed its forward middle.
   const Vec3 a = at(pose_at(anna, Rational(1)), JointName::right_wrist);
