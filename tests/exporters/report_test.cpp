@@ -28,7 +28,8 @@ std::vector<ReportEvent> sample_events() {
                limit_event_of({body::LimitKind::stop, body::SegmentName::right_forearm,
                                body::JointName::right_wrist},
                               "right_wrist", "(place; high; forward)", 0.0123)});
-  e.push_back({Rational(1, 50), "dancer", ContactEvent{"right_end_of_foot", "floor", true, "", 0}});
+  e.push_back({Rational(1, 50), "dancer",
+               ContactEvent{"right_end_of_foot", "floor", true, "", 0, 0, std::nullopt}});
   e.push_back({Rational(9, 25), "dancer",
                InstructionFinished{"right_wrist", "(place; high; forward)", "walk.ls:3:5", false}});
   e.push_back({Rational(1), "", NoteEvent{"end of score"}});
@@ -51,6 +52,33 @@ TEST(Report, EventLinesNameEverything) {
             "9/25        dancer  finished   right_wrist: (place; high; forward) (stopped short)  "
             "[walk.ls:3:5]");
   EXPECT_EQ(event_line(e[5]), "1           -  note       end of score");
+}
+
+TEST(Report, AFacingCutShortNamesTheAngleLeftAndTheLimit) {
+  ContactEvent c{"dancer right_hand", "rail", true, "facing short", 0.0004, 0, std::nullopt};
+  c.angle = 24.1234 * body::kDegree;
+  c.limit = body::LimitHit{body::LimitKind::twist, body::SegmentName::right_hand,
+                           body::JointName::right_end_of_hand};
+  EXPECT_EQ(event_line({Rational(1), "dancer", c}),
+            "1           dancer  contact    facing short: dancer right_hand with rail, 24.123 deg "
+            "left, twist limit at right_end_of_hand (right_hand)");
+  c.limit.reset();
+  EXPECT_EQ(event_line({Rational(1), "dancer", c}),
+            "1           dancer  contact    facing short: dancer right_hand with rail, 24.123 deg "
+            "left, no limit reported");
+}
+
+TEST(Report, SupportWeightsAreListedWithTheSupports) {
+  auto frames = testing::sample_motion(2);
+  frames[1].figures[0].weights = {{"dancer right_foot - the floor", 686.70049}};
+  std::ostringstream out;
+  write_report(out, frames, {});
+  const std::string text = out.str();
+  const auto second = text.find("frame at 0.04 s");
+  ASSERT_NE(second, std::string::npos);
+  EXPECT_EQ(text.find("    weights:"),
+            text.find("    weights: dancer right_foot - the floor 686.7 N\n", second));
+  EXPECT_LT(text.find("supports:", second), text.find("weights:", second));
 }
 
 TEST(Report, PositionsPerFrameThenTheEventsLeadingUpToIt) {
