@@ -4,12 +4,14 @@
 add_library(labansim_body
   anthropometry.cpp
   body_file.cpp
+  chain_descent.cpp
   collision.cpp
   data_base.cpp
   enclosure.cpp
   geometry.cpp
   json_locator.cpp
   linkage.cpp
+  long_chain.cpp
   one_segment.cpp
   primitives.cpp
   reference.cpp

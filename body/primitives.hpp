@@ -1,6 +1,7 @@
 #pragma once
 // §3.3 the data base primitives, the only way anything in the body moves:
-//   MOVE a joint to a point from a given fixed end (one-, two- and three-segment linkages);
+//   MOVE a joint to a point from a given fixed end (one-, two- and three-segment linkages, and
+//     longer chains whose intermediate joints share the rest);
 //   ROTATE a joint by an angle about an axis from a given fixed end;
 //   TWIST a joint by an amount from a given fixed end (overflow twists proximal segments);
 //   BEND a joint to an angle given as a fraction of its full bend.
@@ -29,8 +30,10 @@ struct PrimitiveResult {
 };
 
 /// MOVE `joint` toward room point `target` keeping `fixed_end` in place; `fixed_end` must lie
-/// one to three segments toward the root from `joint`. MOVE of center_of_gravity (fixed end
-/// ignored: the room) translates the whole body.
+/// toward the root from `joint`. §3.3's linkages have one to three segments; over a longer
+/// chain the three segments nearest the joint move first and the joints between the fixed end
+/// and them share what those cannot reach (docs/body.md, "Long chains"). MOVE of
+/// center_of_gravity (fixed end ignored: the room) translates the whole body.
 PrimitiveResult move(BodyDataBase& db, JointName joint, const Vec3& target, JointName fixed_end);
 
 /// ROTATE the body part from `fixed_end` through `joint` rigidly by `angle` radians about the

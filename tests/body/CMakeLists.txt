@@ -9,4 +9,5 @@ labansim_add_test(body_tests
     collision_test.cpp
     two_segment_test.cpp
     one_segment_test.cpp
+    long_chain_test.cpp
   LIBS labansim_body)

@@ -74,10 +74,11 @@ TEST(Move, ThreeSegmentsFromTheClavicle) {
   testing::expect_lengths_kept(db);
 }
 
-TEST(Move, RefusesAFixedEndThatIsNotProximalOrTooFar) {
+TEST(Move, RefusesAFixedEndThatIsNotProximal) {
   auto db = BodyDataBase::standard();
   EXPECT_TRUE(move(db, J::left_wrist, Vec3(0), J::right_shoulder).refused);
-  EXPECT_TRUE(move(db, J::left_wrist, Vec3(0), J::center_shoulder).refused);  // four segments
+  // Four segments are a long chain (long_chain_test.cpp), not a malformed request.
+  EXPECT_FALSE(move(db, J::left_wrist, Vec3(0), J::center_shoulder).refused);
 }
 
 TEST(Move, UnreachableTargetStopsAtTheNearestAndSaysSo) {
