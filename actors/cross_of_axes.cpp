@@ -20,22 +20,28 @@ body::Vec3 room_point_of(const messages::DirectionDescription& d,
 }
 
 body::Direction direction_of(const messages::OrientationDesc& o, BodyPort& port,
-                             messages::CoordinateConvention convention) {
+                             messages::CoordinateConvention convention,
+                             const std::optional<body::Vec3>& path_tangent) {
   return std::visit(
-      Overloaded{
-          [&](const messages::SpaceOrientation& s) -> body::Direction {
-            return body::FixedDirection{body::AbsoluteVector{room_point_of(s.to, convention) -
-                                                             room_point_of(s.from, convention)}};
-          },
-          [](const messages::BodyOrientation& b) -> body::Direction {
-            return body::BodyDirection{b.from, b.to};
-          },
-          [&](const messages::PerpendicularOrientation& p) -> body::Direction {
-            const SurfacePoint sp = surface_point(port, p.surface);
-            const body::Vec3 local = glm::transpose(port.cross(sp.segment)) * sp.normal;
-            return body::FixedDirection{body::LocalVector{sp.segment, local}};
-          },
-          [](const messages::LineOfDirection&) -> body::Direction { return stance_forward(); }},
+      Overloaded{[&](const messages::SpaceOrientation& s) -> body::Direction {
+                   return body::FixedDirection{body::AbsoluteVector{
+                       room_point_of(s.to, convention) - room_point_of(s.from, convention)}};
+                 },
+                 [](const messages::BodyOrientation& b) -> body::Direction {
+                   return body::BodyDirection{b.from, b.to};
+                 },
+                 [&](const messages::PerpendicularOrientation& p) -> body::Direction {
+                   const SurfacePoint sp = surface_point(port, p.surface);
+                   const body::Vec3 local = glm::transpose(port.cross(sp.segment)) * sp.normal;
+                   return body::FixedDirection{body::LocalVector{sp.segment, local}};
+                 },
+                 [&](const messages::LineOfDirection& l) -> body::Direction {
+                   // §4.1.1 `tangent: (real; real)`: the current path's tangent in the floor, fixed
+                   // at interpretation; without a path yet (or no flag), the stance's line.
+                   if (l.tangent && path_tangent)
+                     return body::TangentDirection{path_tangent->x, path_tangent->y};
+                   return stance_forward();
+                 }},
       o);
 }
 
@@ -53,10 +59,33 @@ ProcessorCross initial_cross(body::JointName fixed_end) {
   return ProcessorCross{default_cross(fixed_end), true};
 }
 
+body::Vec3 end_tangent(const DirectionRegisters& r) {
+  if (const auto* p = std::get_if<PositionDestination>(&r.goal)) {
+    const body::Vec3& from = r.env.current_position;
+    if (p->path == PathKind::straight) return p->to - from;
+    // NVRI's rotation (interpolation.cpp): about from x to, or the given axis when opposed.
+    const body::Vec3 c = glm::cross(from, p->to);
+    if (glm::length(c) > 1e-9 * glm::length(from) * glm::length(p->to))
+      return glm::cross(glm::normalize(c), p->to);
+    if (p->axis && glm::dot(from, p->to) < 0) return glm::cross(*p->axis, p->to);
+    return body::Vec3(0.0);
+  }
+  const auto& m = std::get<MovementDestination>(r.goal);
+  return m.hold ? body::Vec3(0.0) : m.toward;
+}
+
+void record_path_tangent(const DirectionRegisters& r, const body::Frame& frame,
+                         ProcessorCross& cross) {
+  body::Vec3 t = body::to_room_direction(frame, end_tangent(r));
+  t.z = 0;  // "given as a vector in the plane of the floor"
+  if (glm::length(t) > 1e-9) cross.path_tangent = glm::normalize(t);
+}
+
 std::optional<body::Reference> cross_from_placement(const messages::PlacementModifier& p,
                                                     body::JointName fixed_end, BodyPort& port,
                                                     messages::CoordinateConvention convention,
-                                                    std::string* why) {
+                                                    std::string* why,
+                                                    const std::optional<body::Vec3>& path_tangent) {
   body::Reference r;
   std::visit(
       Overloaded{
@@ -80,10 +109,11 @@ std::optional<body::Reference> cross_from_placement(const messages::PlacementMod
       p.origin);
   const auto& axes = p.orientation;
   int given = 0;
-  if (axes.right_left) r.left = direction_of(*axes.right_left, port, convention), ++given;
-  if (axes.low_high) r.up = direction_of(*axes.low_high, port, convention), ++given;
+  if (axes.right_left)
+    r.left = direction_of(*axes.right_left, port, convention, path_tangent), ++given;
+  if (axes.low_high) r.up = direction_of(*axes.low_high, port, convention, path_tangent), ++given;
   if (axes.backward_forward)
-    r.forward = direction_of(*axes.backward_forward, port, convention), ++given;
+    r.forward = direction_of(*axes.backward_forward, port, convention, path_tangent), ++given;
   if (given < 2 && !r.up) r.up = gravity_up(), ++given;
   if (given < 2 && !r.forward) r.forward = stance_forward();
   if (!port.resolve(r)) {
@@ -98,8 +128,11 @@ std::optional<body::Reference> cross_for(const std::optional<messages::Placement
                                          BodyPort& port, messages::CoordinateConvention convention,
                                          std::string* why) {
   if (p) {
-    auto r = cross_from_placement(*p, fixed_end, port, convention, why);
-    if (r) current = ProcessorCross{*r, false};
+    auto r = cross_from_placement(*p, fixed_end, port, convention, why, current.path_tangent);
+    if (r) {
+      current.reference = *r;
+      current.is_default = false;
+    }
     return r;
   }
   if (current.is_default) current.reference = default_cross(fixed_end);

@@ -166,8 +166,8 @@ StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
   // §4.3: "The deviation function is applied to obtain an absolute displacement which is added".
   r.applied_deviation = r.modifiers.deviation.at(c.end);
   target += r.applied_deviation;
-  const JointName fixed = move_fixed_end(port.rooting(), r.env.fixed_end, r.joint);
-  report.add(port.move(r.joint, body::to_room_point(*frame, target), fixed));
+  // The instruction's own fixed end: a longer chain's intermediate joints share (body::move).
+  report.add(port.move(r.joint, body::to_room_point(*frame, target), r.env.fixed_end));
   end_cycle(r.duration_remaining, interval, report);
   return report;
 }
@@ -267,8 +267,7 @@ StepReport step(ShapeRegisters& r, const Rational& interval, BodyPort& port,
     // §4.2.2: the movement "distributed evenly over the total length of the path".
     const double s = ease(options.easing, boost::rational_cast<double>(c.end / r.duration));
     const Vec3 target = body::to_room_point(*frame, shape.at(s * shape.length()));
-    const JointName fixed = move_fixed_end(port.rooting(), r.env.fixed_end, r.joint);
-    report.add(port.move(r.joint, target, fixed));
+    report.add(port.move(r.joint, target, r.env.fixed_end));
   }
   r.env.current_position = body::from_room_point(*frame, port.position(r.joint));
   end_cycle(r.duration_remaining, interval, report);

@@ -297,6 +297,8 @@ Interpretation interpret_direction(const messages::DirectionSign& sign, JointNam
   inclusions(c, r, out);
   std::vector<Generated> generated;
   intermediate_joints(c, r, out, generated);
+  // §4.1.1: this path is now the current one, for a later `line of direction tangent`.
+  record_path_tangent(r, *frame, cross);
   out.registers.push_back(std::move(r));
   if (!generated.empty()) out.delays.push_back(Rational{0});
   for (auto& g : generated) {
