@@ -24,8 +24,8 @@ const Rational kTenth{1, 10};
 class LineOfDirection : public ::testing::Test {
  protected:
   void point_arm(const Vec3& u) {
-    ASSERT_TRUE(b.port.move(kWrist, b.at(kShoulder) + arm() * glm::normalize(u), kShoulder)
-                    .completed);
+    ASSERT_TRUE(
+        b.port.move(kWrist, b.at(kShoulder) + arm() * glm::normalize(u), kShoulder).completed);
   }
   double arm() {
     return b.db.segment(body::SegmentName::right_upper_arm).distance +
