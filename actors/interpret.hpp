@@ -21,7 +21,8 @@ struct InterpretOptions {
   double movement_rate = 0.25;
   /// §4.2.2 "a maximum displacement": at most this fraction of the chain's straight length.
   double max_movement = 0.5;
-  /// §4.2.1 90° <= Δ < 180°: the slight deviation's peak, as a fraction of the chain length.
+  /// §4.2.1 90° <= Δ < 180°: the slight deviation's peak, as a fraction of the chain length
+  /// (the least; more where the chain cannot fold as near as the chord passes, docs).
   double straight_path_deviation = 0.1;
   /// §2.2.1 deviation degrees greater / normal / lesser: peak as a fraction of the chain length.
   double deviation_greater = 0.2, deviation_normal = 0.1, deviation_lesser = 0.05;

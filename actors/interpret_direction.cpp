@@ -71,7 +71,14 @@ void position_destination(Context& c, DirectionRegisters& r, const ResolvedDirec
     out_dir -= glm::dot(out_dir, chord) * chord;
     out_dir =
         glm::length(out_dir) > 1e-9 ? glm::normalize(out_dir) : body::any_perpendicular(chord);
-    p.deviation_peak = out_dir * (c.o.straight_path_deviation * c.full);
+    // "(depending on joints and position)", our reading (docs/execution.md): the slight bump,
+    // or more when the chord passes nearer the fixed end than the chain can fold (its minimum
+    // reach, from the intermediate joints' stop functions): then the path's middle is lifted
+    // onto that distance.
+    const Vec3 mid = (current + p.to) / 2.0;
+    const double along = glm::dot(mid, chord), across = std::max(0.0, glm::dot(mid, out_dir));
+    const double needed = std::sqrt(std::max(0.0, minimum * minimum - along * along)) - across;
+    p.deviation_peak = out_dir * std::max(c.o.straight_path_deviation * c.full, needed);
     r.modifiers.deviation.pieces.push_back({Rational{0}, c.sign.duration, p.deviation_peak});
     for (std::size_t i = 1; i + 1 < c.chain.size(); ++i)
       r.modifiers.bends.push_back(make_bend(c, c.chain[i], c.chain[i + 1], Vec3(0.0), Rational{0},
