@@ -171,11 +171,11 @@ StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
   r.applied_deviation = r.modifiers.deviation.at(c.end);
   target += r.applied_deviation;
   // A MOVE to where the joint already is (a hold whose reference did not move) would change
-  // nothing: it is not sent (docs/execution.md, "Holds").
+  // nothing: it is not sent (docs/execution.md, "Holds"). The instruction's own fixed end: a
+  // longer chain's intermediate joints share the movement (body::move).
   const Vec3 room_target = body::to_room_point(*frame, target);
   if (glm::length(room_target - position) > kUnmovedJoint) {
-    const JointName fixed = move_fixed_end(port.rooting(), r.env.fixed_end, r.joint);
-    report.add(port.move(r.joint, room_target, fixed));
+    report.add(port.move(r.joint, room_target, r.env.fixed_end));
   }
   end_cycle(r.duration_remaining, interval, report);
   return report;
@@ -276,8 +276,7 @@ StepReport step(ShapeRegisters& r, const Rational& interval, BodyPort& port,
     // §4.2.2: the movement "distributed evenly over the total length of the path".
     const double s = ease(options.easing, boost::rational_cast<double>(c.end / r.duration));
     const Vec3 target = body::to_room_point(*frame, shape.at(s * shape.length()));
-    const JointName fixed = move_fixed_end(port.rooting(), r.env.fixed_end, r.joint);
-    report.add(port.move(r.joint, target, fixed));
+    report.add(port.move(r.joint, target, r.env.fixed_end));
   }
   r.env.current_position = body::from_room_point(*frame, port.position(r.joint));
   end_cycle(r.duration_remaining, interval, report);

@@ -10,4 +10,5 @@ labansim_add_test(body_tests
     pose_cache_test.cpp
     two_segment_test.cpp
     one_segment_test.cpp
+    long_chain_test.cpp
   LIBS labansim_body)
