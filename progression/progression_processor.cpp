@@ -134,7 +134,11 @@ Vec3 ProgressionProcessor::displacement_of(const messages::DirectionSign& d,
   if (t->horizontal == messages::Horizontal::right) local.y = -1;
   if (glm::length(local) < 1e-12) return Vec3(0.0);
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
-  return flat(stance * glm::normalize(local)) * (step_length_ * factor);
+  // The sagittal part a step length, the side part a side step's (side_steps.cpp).
+  local = glm::normalize(local);
+  local.x *= step_length_;
+  local.y *= options_.side_fraction * leg_length_;
+  return flat(stance * local) * factor;
 }
 
 const messages::DirectionSign* ProgressionProcessor::sign_at(std::size_t k) const {
@@ -207,11 +211,14 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
     const Mat3 stance = port.cross(body::SegmentName::whole_body);
     const Vec3 c = flat(port.position(JointName::center_of_gravity));
     for (auto& [a, f] : feet_) {
-      const Vec3 spot = c + (a == sg.joint ? 0.5 : -0.5) * delta + f.lateral * flat(stance[1]);
+      // The stepping foot where it lands for this step, the other where it landed for the
+      // same step one sign before (forward: half a step ahead and behind; side_steps.cpp).
+      const Vec3 spot = c + landing_offset(f, delta, stance) - (a == sg.joint ? 0.0 : 1.0) * delta;
       f.spot = Vec3(spot.x, spot.y, f.spot.z);
     }
     // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
     Active a;
+    a.sign = k;
     a.pivot = feet_[sg.joint].spot;
     a.joint = sg.joint;
     active_ = a;

@@ -37,6 +37,9 @@ struct ProgressionOptions {
   Rational preparation{1, 2};
   /// Step length as a fraction of leg length (hip joint height); a slow walk (docs).
   double step_fraction = 0.45;
+  /// A side step's displacement of the centre of gravity as a fraction of leg length (chosen;
+  /// docs/progression.md, "Side steps").
+  double side_fraction = 0.15;
   /// Distance hip to ankle of a supporting leg as a fraction of thigh + shank.
   double support_reach = 0.995;
   /// Largest distance hip to ankle of a rear foot before its heel lifts, same fraction.
@@ -99,6 +102,7 @@ class ProgressionProcessor {
     bool lands = true;
     double rise = 0;         // the heel's lift it lands with: a landing at high level (radians)
     bool dispatched = true;  // to the leg's processors; else moved by place_feet
+    bool side = false;       // its landing sign steps to the side (side_steps.cpp)
   };
   struct Flight {
     Rational lift{0}, land{0};
@@ -114,6 +118,15 @@ class ProgressionProcessor {
 
   void measure(actors::BodyPort& port);
   Vec3 displacement_of(const messages::DirectionSign& d, actors::BodyPort& port) const;
+  // Where a stepping foot lands from the centre of gravity's place at the onset, for a step of
+  // displacement `delta` read in `stance`; under a path, from its step's midpoint (side_steps).
+  Vec3 landing_offset(const Foot& f, const Vec3& delta, const Mat3& stance) const;
+  Vec3 path_landing(const PathStep& ps, const Vec3& offset) const;
+  bool steps_aside(const Vec3& delta, const Mat3& stance) const;
+  // The lowest of the heights the hip of `hip_joint` may have, moved by `d`, for each leg to
+  // reach its foot across (while stepping to the side; side_steps.cpp).
+  double reach_across(const Rational& t, body::JointName hip_joint, const Vec3& d,
+                      actors::BodyPort& port) const;
   const messages::DirectionSign* sign_at(std::size_t k) const;
   void begin_sign(std::size_t k, actors::BodyPort& port);
   void begin_swing(const Swing& s, actors::BodyPort& port);

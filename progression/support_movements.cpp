@@ -224,6 +224,8 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
       const Vec3 pivot = sf.rise > 0 ? raised_ankle(sf, sf.rise) : active_->pivot;
       const Vec3 h = flat(hip + d - pivot);
       dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset - hip.z;
+      // Stepping to the side, no higher than every leg reaches across (side_steps.cpp).
+      dz = std::min(dz, reach_across(t, hip_joint, d, port) - hip.z);
     } else if (hip_joint == JointName::center_hip) {
       dz = z_offset - hip.z;  // ballistic: z_offset is the hip's height
     }

@@ -166,20 +166,25 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
         if (support_level(*sign_at(k)) == messages::Level::high) sw.rise = options_.high_rise;
       }
     }
-    sw.p1 = c + delta / 2.0 + f.lateral * flat(stance[1]);
+    sw.p1 = c + landing_offset(f, delta, stance);
     if (ps) {
-      // §6.1 under a shape path: the foot lands below its step's midpoint (on the path), turned
-      // to the step's facing, at its offset from the centre of gravity turned likewise. The
-      // stance turns during such a swing, which the dispatched instruction (computed in the
-      // stance of now) cannot foresee: the progression processor moves this swing itself.
+      // §6.1 under a shape path: the foot lands at its offset from its step's midpoint (on the
+      // path), turned to the step's facing, its part along the step laid along the path
+      // (side_steps.cpp). The stance turns during such a swing, which the dispatched
+      // instruction (computed in the stance of now) cannot foresee: the progression processor
+      // moves this swing itself.
       const Mat3 q =
           body::rotation_about(Vec3(0, 0, 1), ps->yaw - std::atan2(stance[0].y, stance[0].x));
       const Vec3 offset = flat(port.position(JointName::center_hip)) - cog;
-      sw.p1 = ps->mid + q * (offset + f.lateral * flat(stance[1]));
+      sw.p1 = path_landing(*ps, q * (offset + landing_offset(f, delta, stance) - 0.5 * delta));
       sw.f1 = q * sw.f1;
       sw.dispatched = false;
     }
     sw.p1.z = f.spot.z;
+    // A side step is moved here too: the hips sink for the legs to reach across (side_steps.cpp),
+    // which the dispatched instruction, computed for the hip's height without, cannot foresee.
+    sw.side = steps_aside(delta, stance);
+    if (sw.side) sw.dispatched = false;
     // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
     // landing orientation hits the ankle's stop function at the second landing of
     // high_walk.score (the end-of-foot processor reports the limit, 4.7 cm not done), the
