@@ -325,6 +325,8 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
       if (s.kind != Between::jump || s.land != flight_->land) continue;
       feet_[s.joint].planted = true;
       feet_[s.joint].spot += flight_->travel;  // a travelling jump lands on the new spot
+      if (const auto l = flight_->feet.find(s.joint); l != flight_->feet.end())
+        feet_[s.joint].rise = l->second.rise;  // on the balls of the feet (jumps.cpp)
     }
     flight_.reset();
   }
@@ -352,10 +354,11 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   if (flight_ && flight_->lift <= t) {
     const double tau = std::max(0.0, seconds(t1 - flight_->lift));
     const double flight = seconds(flight_->land - flight_->lift);
-    const double z =
-        flight_->z0 + 0.5 * options_.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
     const double done = flight > 0 ? std::min(tau, flight) / flight : 1.0;
+    const double z = flight_->z0 + (flight_->z1 - flight_->z0) * done +
+                     0.5 * options_.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
     settle(t1, flight_->c + done * flight_->travel, JointName::center_hip, z, port);
+    fly_feet(done, port);
   } else if (active_) {
     const auto& a = *active_;
     const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);

@@ -109,6 +109,16 @@ class ProgressionProcessor {
     Vec3 c{0.0};
     double z0 = 0;
     Vec3 travel{0.0};  // a travelling jump's horizontal displacement (jumps.cpp)
+    // A landing at high level (jumps.cpp): the hip's height at the landing, and each foot from
+    // its pose at the take-off to its raised pose at the landing.
+    double z1 = 0;
+    Vec3 hip0{0.0};
+    struct Landing {
+      Vec3 p0{0.0}, p1{0.0};
+      Mat3 f0{1.0}, f1{1.0};
+      double rise = 0;
+    };
+    std::map<body::JointName, Landing> feet{};
   };
 
   messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
@@ -214,6 +224,8 @@ class ProgressionProcessor {
   // Travelling jumps (jumps.cpp).
   Vec3 jump_travel(const Rational& land, actors::BodyPort& port) const;
   bool lands_from_jump(std::size_t sign) const;
+  void plan_landing(actors::BodyPort& port);
+  void fly_feet(double done, actors::BodyPort& port);
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 

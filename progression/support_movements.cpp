@@ -146,6 +146,7 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
       flight_ = Flight{s.lift, *s.land, flat(port.position(JointName::center_of_gravity)),
                        port.position(JointName::center_hip).z};
       flight_->travel = jump_travel(*s.land, port);  // jumps.cpp
+      plan_landing(port);
     }
     return;
   }

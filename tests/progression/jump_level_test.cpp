@@ -32,30 +32,6 @@ double step_length(const monitor::FigureResult& f) {
          f.standard.position(JointName::left_hip).z;
 }
 
-// Every sphere of a supporting foot that touches the floor in two successive frames keeps its
-// floor point within 1 mm; returns how many were compared.
-std::size_t expect_no_slide(const monitor::FigureResult& f) {
-  std::size_t compared = 0;
-  for (std::size_t k = 1; k < f.poses.size(); ++k) {
-    const testing::PoseGeometry g0{f.standard, f.poses[k - 1]}, g1{f.standard, f.poses[k]};
-    for (auto [foot, name] : {std::pair{SegmentName::left_foot, "left_ankle:"},
-                              std::pair{SegmentName::right_foot, "right_ankle:"}}) {
-      bool supports = false;
-      for (const auto& s : f.poses[k].supports) supports = supports || s.rfind(name, 0) == 0;
-      if (!supports) continue;
-      for (std::size_t i = 0; i < g1.spheres(foot); ++i) {
-        const body::Vec3 a = g0.sphere(foot, i), b = g1.sphere(foot, i);
-        const double r = g1.radius(foot, i);
-        if (a.z - r > 1e-3 || b.z - r > 1e-3) continue;
-        ++compared;
-        EXPECT_LT(glm::length(flat(b - a)), 1e-3)
-            << name << i << " at " << testing::to_double(f.poses[k].time);
-      }
-    }
-  }
-  return compared;
-}
-
 TEST(TravellingJump, TheCentreOfGravityFliesABallisticPathOneStepForward) {
   const auto r = testing::run_program(testing::read_example("travelling_jump.score"));
   const auto& f = r.figures[0];
@@ -87,7 +63,7 @@ TEST(TravellingJump, TheCentreOfGravityFliesABallisticPathOneStepForward) {
     EXPECT_NEAR(d.z, 0.0, 1e-3) << body::name(a);
   }
   EXPECT_EQ(land.support_points.size(), lift.support_points.size() + 8);  // lift: none
-  EXPECT_GT(expect_no_slide(f), 50u);
+  EXPECT_GT(testing::expect_no_slide(f), 50u);
   testing::expect_bone_lengths(f);
 }
 
@@ -159,7 +135,7 @@ TEST(SupportLevels, HighLiftsTheHeelsLowBendsTheKnees) {
       body::kPi - std::acos(glm::dot(glm::normalize(at(low, JointName::right_hip) - knee),
                                      glm::normalize(at(low, JointName::right_ankle) - knee)));
   EXPECT_NEAR(flexion, body::kPi - std::acos((a * a + b * b - d1 * d1) / (2 * a * b)), 1e-3);
-  EXPECT_GT(expect_no_slide(f), 500u);
+  EXPECT_GT(testing::expect_no_slide(f), 500u);
   testing::expect_bone_lengths(f);
 }
 
@@ -194,7 +170,7 @@ TEST(SupportLevels, AWalkAtLowLevelGoesOnBentLegs) {
     EXPECT_GT(d, 0.02) << testing::to_double(fl.poses[k].time);
     EXPECT_LT(d, (options.support_reach - options.low_reach) * reach + 5e-3);
   }
-  EXPECT_GT(expect_no_slide(fl), 200u);
+  EXPECT_GT(testing::expect_no_slide(fl), 200u);
   testing::expect_bone_lengths(fl);
 }
 
@@ -227,7 +203,7 @@ TEST(SupportLevels, AWalkAtHighLevelGoesOnTheBallsOfTheFeet) {
     EXPECT_LT(d, 0.1) << t;
   }
   EXPECT_GT(checked, 60u);
-  EXPECT_GT(expect_no_slide(fh), 100u);
+  EXPECT_GT(testing::expect_no_slide(fh), 100u);
   testing::expect_bone_lengths(fh);
 }
 

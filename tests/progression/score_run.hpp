@@ -75,4 +75,28 @@ struct PoseGeometry {
   std::size_t spheres(body::SegmentName s) const { return standard.segment(s).surface.size(); }
 };
 
+// Every sphere of a supporting foot that touches the floor in two successive frames keeps its
+// floor point within 1 mm; returns how many were compared.
+inline std::size_t expect_no_slide(const monitor::FigureResult& f) {
+  std::size_t compared = 0;
+  for (std::size_t k = 1; k < f.poses.size(); ++k) {
+    const PoseGeometry g0{f.standard, f.poses[k - 1]}, g1{f.standard, f.poses[k]};
+    for (auto [foot, name] : {std::pair{body::SegmentName::left_foot, "left_ankle:"},
+                              std::pair{body::SegmentName::right_foot, "right_ankle:"}}) {
+      bool supports = false;
+      for (const auto& s : f.poses[k].supports) supports = supports || s.rfind(name, 0) == 0;
+      if (!supports) continue;
+      for (std::size_t i = 0; i < g1.spheres(foot); ++i) {
+        const body::Vec3 a = g0.sphere(foot, i), b = g1.sphere(foot, i);
+        const double r = g1.radius(foot, i);
+        if (a.z - r > 1e-3 || b.z - r > 1e-3) continue;
+        ++compared;
+        EXPECT_LT(glm::length(body::Vec3(b.x - a.x, b.y - a.y, 0.0)), 1e-3)
+            << name << i << " at " << to_double(f.poses[k].time);
+      }
+    }
+  }
+  return compared;
+}
+
 }  // namespace labansim::testing
