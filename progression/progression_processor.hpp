@@ -213,6 +213,8 @@ class ProgressionProcessor {
   std::vector<LaidPath> paths_;
   std::vector<std::optional<PathStep>> path_steps_;  // parallel to plan_.signs
   std::vector<bool> laid_;                           // parallel to whole_body_
+  double path_rise_ = 0;     // the centre of gravity's rise by the path's z (held after it)
+  double high_lift() const;  // how far the ankles rise at high level (support_levels.cpp)
   // The level of a support sign: low bends the legs, high lifts the heels (support_levels.cpp).
   void update_levels(const Rational& t, const Rational& t1);
   double support_radius() const;

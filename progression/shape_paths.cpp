@@ -41,6 +41,16 @@ Vec3 LaidPath::tangent(double s) const {
   return glm::normalize(samples[i + 1] - samples[i]);
 }
 
+double LaidPath::height(double s) const {
+  if (heights.size() != samples.size() || heights.empty()) return 0.0;
+  if (samples.size() < 2 || s <= 0) return heights.front();
+  if (s >= length()) return heights.back();
+  const std::size_t i = segment_at(*this, s);
+  const double span = arc[i + 1] - arc[i];
+  const double u = span > 0 ? (s - arc[i]) / span : 0.0;
+  return heights[i] + u * (heights[i + 1] - heights[i]);
+}
+
 Vec3 LaidPath::point(double s) const {
   if (samples.empty()) return Vec3(0.0);
   if (samples.size() < 2) return samples.front();
@@ -61,16 +71,19 @@ LaidPath lay_path(const messages::ShapeDescription& shape, const Rational& start
   if (shape.path.empty() || glm::length(f) < 1e-12) return out;
   const Vec3 forward = glm::normalize(f);
   const Vec3 left = glm::cross(Vec3(0, 0, 1), forward);
-  // The first point at the origin; z is not read (the path is its projection on the floor).
+  // The first point at the origin; the points keep their z from the first one's (a path with
+  // every z equal is on the floor, §6.1), laid along with the floor projection.
   std::vector<Vec3> pts;
   const auto& v0 = shape.path.front();
   for (const auto& v : shape.path) {
     // Chosen: a path reaching beyond kMaxPathReach metres from its start is not laid (nothing a
     // figure could walk, and it keeps the arithmetic finite).
-    if (!(std::abs(v.x - v0.x) <= kMaxPathReach && std::abs(v.y - v0.y) <= kMaxPathReach))
+    if (!(std::abs(v.x - v0.x) <= kMaxPathReach && std::abs(v.y - v0.y) <= kMaxPathReach &&
+          std::abs(v.z - v0.z) <= kMaxPathReach))
       return out;
-    const Vec3 p = flat(origin) + (v.x - v0.x) * forward + (v.y - v0.y) * left;
-    if (pts.empty() || glm::length(p - pts.back()) > 1e-9) pts.push_back(p);
+    const Vec3 p =
+        flat(origin) + (v.x - v0.x) * forward + (v.y - v0.y) * left + Vec3(0, 0, v.z - v0.z);
+    if (pts.empty() || glm::length(flat(p - pts.back())) > 1e-9) pts.push_back(p);
   }
   if (pts.size() < 2) return out;
   const std::size_t n = pts.size();
@@ -90,10 +103,13 @@ LaidPath lay_path(const messages::ShapeDescription& shape, const Rational& start
     const auto k = static_cast<std::ptrdiff_t>(i);
     for (int j = 0; j < per; ++j) {
       const double u = static_cast<double>(j) / per;
-      out.samples.push_back(catmull_rom(at(k - 1), at(k), at(k + 1), at(k + 2), u));
+      const Vec3 q = catmull_rom(at(k - 1), at(k), at(k + 1), at(k + 2), u);
+      out.samples.push_back(flat(q));
+      out.heights.push_back(q.z);
     }
   }
-  out.samples.push_back(pts.back());
+  out.samples.push_back(flat(pts.back()));
+  out.heights.push_back(pts.back().z);
   out.arc.push_back(0);
   for (std::size_t i = 1; i < out.samples.size(); ++i)
     out.arc.push_back(out.arc.back() + glm::length(out.samples[i] - out.samples[i - 1]));
@@ -212,6 +228,17 @@ void ProgressionProcessor::follow_path(const Rational& t, const Rational& t1,
   // The whole body turns about the vertical through the centre of gravity; planted feet keep
   // their spot and frame (the legs turn at the hips), the landing foot comes down turned.
   const double f = std::clamp(to_double((t1 - sg->start) / (sg->end - sg->start)), 0.0, 1.0);
+  // §6.1 "the path is defined in three dimensions": the centre of gravity rises or sinks with
+  // the path's z where it is along the step (its station: from half a step before the midpoint
+  // to half a step after, as the pendulum carries it), within what the legs can do (chosen: down to
+  // the low level's bend, up to the high level's rise; docs/progression.md, "Paths that rise").
+  double w = f;  // where the centre of gravity is along its step: the pendulum's parameter
+  if (active_ && &plan_.signs[active_->sign] == sg && std::abs(active_->s1 - active_->s0) > 1e-12)
+    w = (std::sin(active_->theta0 + (active_->theta1 - active_->theta0) * f) - active_->s0) /
+        (active_->s1 - active_->s0);
+  const double station = ps->mid_arc + (w - 0.5) * glm::length(ps->c1 - ps->c0);
+  path_rise_ = std::clamp(paths_.at(ps->path).height(station),
+                          -(options_.support_reach - options_.low_reach) * reach_, high_lift());
   const double target = ps->yaw_begin + (ps->yaw_end - ps->yaw_begin) * f;
   const double now = yaw_of(flat(port.cross(body::SegmentName::whole_body)[0]));
   const double delta = std::remainder(target - now, 2 * body::kPi);

@@ -21,7 +21,10 @@ using messages::Rational;
 struct LaidPath {
   Rational start{0}, end{0};  ///< the shape description's interval
   std::vector<Vec3> samples;  ///< points of the curve in the room, z = 0
-  std::vector<double> arc;    ///< arc length at each sample (metres)
+  std::vector<double> arc;    ///< arc length at each sample (metres), on the floor
+  /// The path's z at each sample, from its first point's (metres): §6.1 "the path is defined in
+  /// three dimensions"; the centre of gravity's rise along the path (shape_paths.cpp).
+  std::vector<double> heights;
 
   double length() const { return arc.empty() ? 0.0 : arc.back(); }
   /// The point at arc length `s`; beyond the ends the path goes on along its end tangents
@@ -29,6 +32,8 @@ struct LaidPath {
   Vec3 point(double s) const;
   /// The unit tangent at arc length `s`.
   Vec3 tangent(double s) const;
+  /// The path's z at arc length `s` from its first point's; beyond the ends the end's.
+  double height(double s) const;
 };
 
 /// Samples per segment of the spline between two of the shape's points (fewer when the shape
@@ -38,9 +43,9 @@ inline constexpr std::size_t kMaxSamples = 1 << 16;
 /// A path whose points reach farther than this from its first point (metres) is not laid.
 inline constexpr double kMaxPathReach = 1e4;
 
-/// Lays `shape` (vectors in the whole body's cross of axes, X forward, Y left; z not read: the
-/// path is its projection onto the floor) so that its first point is `origin`, with the stance
-/// `stance`. A path of fewer than two distinct points has no samples.
+/// Lays `shape` (vectors in the whole body's cross of axes, X forward, Y left, Z up: the samples
+/// are its projection onto the floor, `heights` its z) so that its first point is `origin`,
+/// with the stance `stance`. A path of fewer than two distinct points has no samples.
 LaidPath lay_path(const messages::ShapeDescription& shape, const Rational& start,
                   const Vec3& origin, const Mat3& stance);
 

@@ -39,6 +39,12 @@ Vec3 ProgressionProcessor::raised_ankle(const Foot& f, double rise) const {
   return pivot + body::rotation_about(glm::cross(Vec3(0, 0, 1), fwd), rise) * (f.spot - pivot);
 }
 
+double ProgressionProcessor::high_lift() const {
+  if (feet_.empty()) return 0.0;
+  const Foot& f = feet_.begin()->second;
+  return raised_ankle(f, options_.high_rise).z - f.spot.z;
+}
+
 Mat3 ProgressionProcessor::raised_frame(const Foot& f, double rise) const {
   const Vec3 d = flat(f.frame * f.toe);
   const Vec3 fwd = glm::length(d) > 1e-12 ? glm::normalize(d) : Vec3(1, 0, 0);

@@ -196,7 +196,7 @@ void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
   const Vec3 ankle =
       foot->second.rise > 0 ? raised_ankle(foot->second, foot->second.rise) : a.pivot;
   const Vec3 h = flat(hip - ankle);
-  a.z_offset = hip.z - (ankle.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))));
+  a.z_offset = hip.z - (ankle.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + path_rise_);
   active_ = a;
 }
 
@@ -224,7 +224,8 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
       const Foot& sf = feet_.at(active_->joint);
       const Vec3 pivot = sf.rise > 0 ? raised_ankle(sf, sf.rise) : active_->pivot;
       const Vec3 h = flat(hip + d - pivot);
-      dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset - hip.z;
+      dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset + path_rise_ -
+           hip.z;
       // Stepping to the side, no higher than every leg reaches across (side_steps.cpp).
       dz = std::min(dz, reach_across(t, hip_joint, d, port) - hip.z);
     } else if (hip_joint == JointName::center_hip) {

@@ -135,7 +135,7 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
                              ? raised_ankle(feet_.at(active_->joint), options_.high_rise)
                              : active_->pivot;
       const Vec3 h = end - Vec3(pivot.x, pivot.y, end.z);
-      end.z = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h)));
+      end.z = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + path_rise_;
       exact = true;
     }
     shift = end - support;

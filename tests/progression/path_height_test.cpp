@@ -1,0 +1,129 @@
+// §6.1 a shape path with a vertical component (examples/dip_walk.score: six forward steps along
+// a straight path that sinks 4 cm and rises back), in numbers against the same walk on the
+// path's floor projection: the centre of gravity is lower by the path's depth where it is along
+// the path, the feet stay on the floor and do not slide, the bones keep their lengths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "progression/shape_paths.hpp"
+#include "tests/progression/score_run.hpp"
+
+namespace labansim {
+namespace {
+
+using body::JointName;
+using messages::Rational;
+
+body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
+  return p.joints[static_cast<std::size_t>(body::index(j))];
+}
+
+// The score, and the same score with the path's z scaled by `scale` (0: on the floor).
+messages::Program scaled(double scale) {
+  auto program = testing::read_example("dip_walk.score");
+  for (auto& pi : program.figures[0].progression.instructions) {
+    for (auto& sub : pi.action.substreams) {
+      for (auto& i : sub.instructions) {
+        if (auto* s = std::get_if<messages::ShapeDescription>(&i)) {
+          for (auto& v : s->path) v.z *= scale;
+        }
+      }
+    }
+  }
+  return program;
+}
+
+// The path's depth (metres, negative below) x metres along it, as the processor lays it (the
+// spline through the score's points, progression/shape_paths.cpp).
+double depth(double x) {
+  static const progression::LaidPath path = [] {
+    const auto program = testing::read_example("dip_walk.score");
+    for (const auto& pi : program.figures[0].progression.instructions) {
+      for (const auto& sub : pi.action.substreams) {
+        for (const auto& i : sub.instructions) {
+          if (const auto* s = std::get_if<messages::ShapeDescription>(&i))
+            return progression::lay_path(*s, Rational(0), body::Vec3(0.0), body::Mat3(1.0));
+        }
+      }
+    }
+    throw std::runtime_error("no shape path");
+  }();
+  return path.height(x);
+}
+
+TEST(PathHeight, TheCentreOfGravitySinksAndRisesWithThePath) {
+  const auto dip = testing::run_program(scaled(1)), level = testing::run_program(scaled(0));
+  const auto& fd = dip.figures[0];
+  const auto& fl = level.figures[0];
+  ASSERT_EQ(fd.poses.size(), fl.poses.size());
+  // Chosen: the path's z is laid on the hips (the supporting leg's pendulum height): the pelvis
+  // sinks by the path's depth where the centre of gravity is along it (within 7 mm: measured
+  // 5.6 mm at worst, in the second step, where the pelvis lags the path's descent by that and
+  // catches up by the third; elsewhere within 2 mm), the
+  // centre of gravity by most of it (the knees come forward as they bend: the low walk's hips
+  // go down 4.7 cm, its centre of gravity 4.0 cm).
+  const double x0 = at(fd.poses.front(), JointName::center_of_gravity).x;
+  double worst = 0, deepest = 0, cog_deepest = 0;
+  for (std::size_t k = 0; k < fd.poses.size(); ++k) {
+    if (fd.poses[k].time > Rational(5)) break;  // §2.4: the last step ends over its foot
+    const body::Vec3 hd = at(fd.poses[k], JointName::center_hip),
+                     hl = at(fl.poses[k], JointName::center_hip);
+    const double x = at(fd.poses[k], JointName::center_of_gravity).x;
+    // The same path on the floor: the centre of gravity travels as on the level path.
+    EXPECT_LT(std::abs(x - at(fl.poses[k], JointName::center_of_gravity).x), 1e-2)
+        << testing::to_double(fd.poses[k].time);
+    const double drop = hd.z - hl.z, expected = depth(x - x0);
+    worst = std::max(worst, std::abs(drop - expected));
+    deepest = std::min(deepest, drop);
+    cog_deepest = std::min(cog_deepest, at(fd.poses[k], JointName::center_of_gravity).z -
+                                            at(fl.poses[k], JointName::center_of_gravity).z);
+    EXPECT_NEAR(drop, expected, 7e-3) << testing::to_double(fd.poses[k].time);
+  }
+  EXPECT_LT(deepest, -0.035);
+  EXPECT_LT(cog_deepest, -0.03);
+  std::printf(
+      "path height: pelvis within %.4f m of the path's depth, deepest %.4f, centre of "
+      "gravity deepest %.4f\n",
+      worst, deepest, cog_deepest);
+  // The feet stay on the floor: every supporting foot has a sphere within 1 mm of it.
+  for (const auto& p : fd.poses) {
+    const testing::PoseGeometry g{fd.standard, p};
+    for (auto [foot, name] : {std::pair{body::SegmentName::left_foot, "left_ankle:"},
+                              std::pair{body::SegmentName::right_foot, "right_ankle:"}}) {
+      bool supports = false;
+      for (const auto& s : p.supports) supports = supports || s.rfind(name, 0) == 0;
+      if (!supports) continue;
+      double lowest = 1e9;
+      for (std::size_t i = 0; i < g.spheres(foot); ++i)
+        lowest = std::min(lowest, g.sphere(foot, i).z - g.radius(foot, i));
+      EXPECT_LT(std::abs(lowest), 1e-3) << name << testing::to_double(p.time);
+    }
+  }
+  EXPECT_GT(testing::expect_no_slide(fd), 300u);
+  testing::expect_bone_lengths(fd);
+}
+
+}  // namespace
+}  // namespace labansim
+
+namespace labansim::progression {
+namespace {
+
+TEST(LaidPath, KeepsThePathsHeightFromItsFirstPoint) {
+  messages::ShapeDescription s;
+  s.duration = Rational(2);
+  s.kind = messages::DescriptionKind::movement;
+  s.path = {{0, 0, 0.5}, {1, 0, 0.4}, {2, 0, 0.5}};
+  const LaidPath p = lay_path(s, Rational(0), Vec3(0, 0, 0.9), Mat3(1.0));
+  ASSERT_EQ(p.heights.size(), p.samples.size());
+  EXPECT_NEAR(p.length(), 2.0, 1e-3);  // the floor projection's length
+  EXPECT_NEAR(p.height(0), 0.0, 1e-12);
+  EXPECT_NEAR(p.height(1.0), -0.1, 1e-3);
+  EXPECT_NEAR(p.height(2.0), 0.0, 1e-9);
+  EXPECT_NEAR(p.height(5.0), 0.0, 1e-9);  // beyond the end: the end's
+  for (const auto& v : p.samples) EXPECT_EQ(v.z, 0.0);
+}
+
+}  // namespace
+}  // namespace labansim::progression
