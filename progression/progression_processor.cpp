@@ -134,7 +134,11 @@ Vec3 ProgressionProcessor::displacement_of(const messages::DirectionSign& d,
   if (t->horizontal == messages::Horizontal::right) local.y = -1;
   if (glm::length(local) < 1e-12) return Vec3(0.0);
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
-  return flat(stance * glm::normalize(local)) * (step_length_ * factor);
+  // The sagittal part a step length, the side part a side step's (side_steps.cpp).
+  local = glm::normalize(local);
+  local.x *= step_length_;
+  local.y *= options_.side_fraction * leg_length_;
+  return flat(stance * local) * factor;
 }
 
 const messages::DirectionSign* ProgressionProcessor::sign_at(std::size_t k) const {
@@ -207,11 +211,14 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
     const Mat3 stance = port.cross(body::SegmentName::whole_body);
     const Vec3 c = flat(port.position(JointName::center_of_gravity));
     for (auto& [a, f] : feet_) {
-      const Vec3 spot = c + (a == sg.joint ? 0.5 : -0.5) * delta + f.lateral * flat(stance[1]);
+      // The stepping foot where it lands for this step, the other where it landed for the
+      // same step one sign before (forward: half a step ahead and behind; side_steps.cpp).
+      const Vec3 spot = c + landing_offset(f, delta, stance) - (a == sg.joint ? 0.0 : 1.0) * delta;
       f.spot = Vec3(spot.x, spot.y, f.spot.z);
     }
     // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
     Active a;
+    a.sign = k;
     a.pivot = feet_[sg.joint].spot;
     a.joint = sg.joint;
     active_ = a;
@@ -318,6 +325,8 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
       if (s.kind != Between::jump || s.land != flight_->land) continue;
       feet_[s.joint].planted = true;
       feet_[s.joint].spot += flight_->travel;  // a travelling jump lands on the new spot
+      if (const auto l = flight_->feet.find(s.joint); l != flight_->feet.end())
+        feet_[s.joint].rise = l->second.rise;  // on the balls of the feet (jumps.cpp)
     }
     flight_.reset();
   }
@@ -345,10 +354,11 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   if (flight_ && flight_->lift <= t) {
     const double tau = std::max(0.0, seconds(t1 - flight_->lift));
     const double flight = seconds(flight_->land - flight_->lift);
-    const double z =
-        flight_->z0 + 0.5 * options_.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
     const double done = flight > 0 ? std::min(tau, flight) / flight : 1.0;
+    const double z = flight_->z0 + (flight_->z1 - flight_->z0) * done +
+                     0.5 * options_.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
     settle(t1, flight_->c + done * flight_->travel, JointName::center_hip, z, port);
+    fly_feet(done, port);
   } else if (active_) {
     const auto& a = *active_;
     const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);

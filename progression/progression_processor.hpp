@@ -38,6 +38,9 @@ struct ProgressionOptions {
   Rational preparation{1, 2};
   /// Step length as a fraction of leg length (hip joint height); a slow walk (docs).
   double step_fraction = 0.45;
+  /// A side step's displacement of the centre of gravity as a fraction of leg length (chosen;
+  /// docs/progression.md, "Side steps").
+  double side_fraction = 0.15;
   /// Distance hip to ankle of a supporting leg as a fraction of thigh + shank.
   double support_reach = 0.995;
   /// Largest distance hip to ankle of a rear foot before its heel lifts, same fraction.
@@ -102,12 +105,23 @@ class ProgressionProcessor {
     bool lands = true;
     double rise = 0;         // the heel's lift it lands with: a landing at high level (radians)
     bool dispatched = true;  // to the leg's processors; else moved by place_feet
+    bool side = false;       // its landing sign steps to the side (side_steps.cpp)
   };
   struct Flight {
     Rational lift{0}, land{0};
     Vec3 c{0.0};
     double z0 = 0;
     Vec3 travel{0.0};  // a travelling jump's horizontal displacement (jumps.cpp)
+    // A landing at high level (jumps.cpp): the hip's height at the landing, and each foot from
+    // its pose at the take-off to its raised pose at the landing.
+    double z1 = 0;
+    Vec3 hip0{0.0};
+    struct Landing {
+      Vec3 p0{0.0}, p1{0.0};
+      Mat3 f0{1.0}, f1{1.0};
+      double rise = 0;
+    };
+    std::map<body::JointName, Landing> feet{};
   };
 
   messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
@@ -117,6 +131,15 @@ class ProgressionProcessor {
 
   void measure(actors::BodyPort& port);
   Vec3 displacement_of(const messages::DirectionSign& d, actors::BodyPort& port) const;
+  // Where a stepping foot lands from the centre of gravity's place at the onset, for a step of
+  // displacement `delta` read in `stance`; under a path, from its step's midpoint (side_steps).
+  Vec3 landing_offset(const Foot& f, const Vec3& delta, const Mat3& stance) const;
+  Vec3 path_landing(const PathStep& ps, const Vec3& offset) const;
+  bool steps_aside(const Vec3& delta, const Mat3& stance) const;
+  // The lowest of the heights the hip of `hip_joint` may have, moved by `d`, for each leg to
+  // reach its foot across (while stepping to the side; side_steps.cpp).
+  double reach_across(const Rational& t, body::JointName hip_joint, const Vec3& d,
+                      actors::BodyPort& port) const;
   const messages::DirectionSign* sign_at(std::size_t k) const;
   void begin_sign(std::size_t k, actors::BodyPort& port);
   void begin_swing(const Swing& s, actors::BodyPort& port);
@@ -193,6 +216,8 @@ class ProgressionProcessor {
   std::vector<LaidPath> paths_;
   std::vector<std::optional<PathStep>> path_steps_;  // parallel to plan_.signs
   std::vector<bool> laid_;                           // parallel to whole_body_
+  double path_rise_ = 0;     // the centre of gravity's rise by the path's z (held after it)
+  double high_lift() const;  // how far the ankles rise at high level (support_levels.cpp)
   // The level of a support sign: low bends the legs, high lifts the heels (support_levels.cpp).
   void update_levels(const Rational& t, const Rational& t1);
   double support_radius() const;
@@ -204,6 +229,8 @@ class ProgressionProcessor {
   // Travelling jumps (jumps.cpp).
   Vec3 jump_travel(const Rational& land, actors::BodyPort& port) const;
   bool lands_from_jump(std::size_t sign) const;
+  void plan_landing(actors::BodyPort& port);
+  void fly_feet(double done, actors::BodyPort& port);
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 

@@ -146,6 +146,7 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
       flight_ = Flight{s.lift, *s.land, flat(port.position(JointName::center_of_gravity)),
                        port.position(JointName::center_hip).z};
       flight_->travel = jump_travel(*s.land, port);  // jumps.cpp
+      plan_landing(port);
     }
     return;
   }
@@ -195,7 +196,7 @@ void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
   const Vec3 ankle =
       foot->second.rise > 0 ? raised_ankle(foot->second, foot->second.rise) : a.pivot;
   const Vec3 h = flat(hip - ankle);
-  a.z_offset = hip.z - (ankle.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))));
+  a.z_offset = hip.z - (ankle.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + path_rise_);
   active_ = a;
 }
 
@@ -223,7 +224,10 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
       const Foot& sf = feet_.at(active_->joint);
       const Vec3 pivot = sf.rise > 0 ? raised_ankle(sf, sf.rise) : active_->pivot;
       const Vec3 h = flat(hip + d - pivot);
-      dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset - hip.z;
+      dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset + path_rise_ -
+           hip.z;
+      // Stepping to the side, no higher than every leg reaches across (side_steps.cpp).
+      dz = std::min(dz, reach_across(t, hip_joint, d, port) - hip.z);
     } else if (hip_joint == JointName::center_hip) {
       dz = z_offset - hip.z;  // ballistic: z_offset is the hip's height
     }
