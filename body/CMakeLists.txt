@@ -17,6 +17,7 @@ add_library(labansim_body
   reference.cpp
   skeleton.cpp
   stop_function.cpp
+  surface_points.cpp
   two_segment.cpp
 )
 target_include_directories(labansim_body PUBLIC ${PROJECT_SOURCE_DIR})
