@@ -98,6 +98,22 @@ std::vector<Collision> brute_force(const BodyDataBase& db, double tolerance = 1e
   return out;
 }
 
+// find_collisions as brute_force finds them: the same pairs, spheres, features and depths
+// (the same arithmetic: the same bits).
+void expect_same_as_pair_by_pair(const std::vector<Collision>& fast, const BodyDataBase& db,
+                                 int step) {
+  const auto slow = brute_force(db);
+  ASSERT_EQ(fast.size(), slow.size()) << "step " << step;
+  for (std::size_t c = 0; c < fast.size(); ++c) {
+    EXPECT_EQ(fast[c].a, slow[c].a);
+    EXPECT_EQ(fast[c].b, slow[c].b);
+    EXPECT_EQ(fast[c].sphere_a, slow[c].sphere_a);
+    EXPECT_EQ(fast[c].sphere_b, slow[c].sphere_b);
+    EXPECT_EQ(fast[c].depth, slow[c].depth);
+    EXPECT_EQ(fast[c].feature_a, slow[c].feature_a);
+    EXPECT_EQ(fast[c].feature_b, slow[c].feature_b);
+  }
+}
 TEST(Collision, SameAsPairByPairOnRandomPoses) {
   auto db = BodyDataBase::standard();
   std::mt19937_64 rng(4);
@@ -111,17 +127,7 @@ TEST(Collision, SameAsPairByPairOnRandomPoses) {
     if (!up) continue;
     rotate(db, j, testing::random_unit(rng), (u(rng) - 0.5) * 2 * kPi, *up);
     const auto fast = find_collisions(db);
-    const auto slow = brute_force(db);
-    ASSERT_EQ(fast.size(), slow.size()) << "step " << step;
-    for (std::size_t c = 0; c < fast.size(); ++c) {
-      EXPECT_EQ(fast[c].a, slow[c].a);
-      EXPECT_EQ(fast[c].b, slow[c].b);
-      EXPECT_EQ(fast[c].sphere_a, slow[c].sphere_a);
-      EXPECT_EQ(fast[c].sphere_b, slow[c].sphere_b);
-      EXPECT_EQ(fast[c].depth, slow[c].depth);  // the same arithmetic: the same bits
-      EXPECT_EQ(fast[c].feature_a, slow[c].feature_a);
-      EXPECT_EQ(fast[c].feature_b, slow[c].feature_b);
-    }
+    expect_same_as_pair_by_pair(fast, db, step);
     if (!fast.empty()) ++with_collisions;
   }
   EXPECT_GT(with_collisions, 50);  // the comparison saw many collisions
@@ -152,17 +158,9 @@ TEST(Collision, SameAsPairByPairAfterTwistsMovesAndReroots) {
         db.reroot(j);
     }
     const auto fast = find_collisions(db);
-    const auto slow = brute_force(db);
-    ASSERT_EQ(fast.size(), slow.size()) << "step " << step;
-    for (std::size_t c = 0; c < fast.size(); ++c) {
-      EXPECT_EQ(fast[c].a, slow[c].a);
-      EXPECT_EQ(fast[c].b, slow[c].b);
-      EXPECT_EQ(fast[c].sphere_a, slow[c].sphere_a);
-      EXPECT_EQ(fast[c].sphere_b, slow[c].sphere_b);
-      EXPECT_EQ(fast[c].depth, slow[c].depth);
-      EXPECT_EQ(fast[c].feature_a, slow[c].feature_a);
-      EXPECT_EQ(fast[c].feature_b, slow[c].feature_b);
-      if (!fast[c].feature_a.empty() || !fast[c].feature_b.empty()) ++with_features;
+    expect_same_as_pair_by_pair(fast, db, step);
+    for (const auto& c : fast) {
+      if (!c.feature_a.empty() || !c.feature_b.empty()) ++with_features;
     }
     if (!fast.empty()) ++with_collisions;
   }

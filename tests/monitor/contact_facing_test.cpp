@@ -5,14 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
-#include "actors/register_engine.hpp"
-#include "monitor/contact_compile.hpp"
-#include "monitor/contact_processor.hpp"
-#include "monitor/simulation.hpp"
-#include "notation/score.hpp"
+#include "tests/monitor/contact_run.hpp"
 
 namespace labansim::monitor {
 namespace {
@@ -23,37 +17,9 @@ using body::Vec3;
 using messages::Rational;
 using Status = ContactRecord::Status;
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Outcome {
-  messages::Program program;
-  SimulationResult result;
-  std::vector<CompiledBlock> blocks;
-};
-
-Outcome run(const std::string& text) {
-  auto p = notation::read_score(text, "test.score");
-  EXPECT_TRUE(p) << (p ? "" : p.error().render(text));
-  Outcome out{p.value(), {}, {}};
-  auto r = simulate(
-      out.program, "", SimulationOptions{},
-      [] {
-        return std::make_shared<actors::RegisterEngine>(actors::InterpretOptions{},
-                                                        actors::ExecutionOptions{});
-      },
-      make_policy("paper"));
-  EXPECT_TRUE(r);
-  out.result = r.value();
-  std::vector<body::BodyDataBase> bodies;
-  for (const auto& f : out.result.figures) bodies.push_back(f.standard);
-  out.blocks = compile_contacts(out.program, bodies, objects_of(out.program), Rational(100));
-  return out;
-}
+using contact_test::Outcome;
+using contact_test::read;
+using contact_test::run;
 
 const PoseRecord& pose_at(const FigureResult& f, const Rational& t) {
   for (const auto& p : f.poses)
@@ -62,20 +28,10 @@ const PoseRecord& pose_at(const FigureResult& f, const Rational& t) {
   return f.poses.front();
 }
 
-Vec3 joint(const PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using contact_test::joint;
+using contact_test::place_direction;
+using contact_test::place_point;
 
-// A body place's room point and contact direction in a recorded pose.
-Vec3 place_point(const PoseRecord& p, const messages::VirtualContact& v) {
-  const auto& b = std::get<messages::VirtualContact::BodySource>(v.source);
-  return joint(p, body::anatomical_ends(b.which).proximal) +
-         p.crosses[static_cast<std::size_t>(body::index(b.which))] * v.point;
-}
-Vec3 place_direction(const PoseRecord& p, const messages::VirtualContact& v) {
-  const auto& b = std::get<messages::VirtualContact::BodySource>(v.source);
-  return glm::normalize(p.crosses[static_cast<std::size_t>(body::index(b.which))] * *v.direction);
-}
 double degrees(double radians) { return radians / body::kDegree; }
 
 TEST(ContactFacing, HandClapPalmsFaceEachOtherAndMeetInTheSagittalPlane) {

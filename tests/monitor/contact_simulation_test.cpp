@@ -5,13 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "actors/register_engine.hpp"
 #include "monitor/contact_processor.hpp"
 #include "monitor/simulation.hpp"
 #include "notation/score.hpp"
+#include "tests/monitor/contact_run.hpp"
 
 namespace labansim::monitor {
 namespace {
@@ -21,12 +20,7 @@ using body::Vec3;
 using messages::Rational;
 using Status = ContactRecord::Status;
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using contact_test::read;
 
 SimulationResult run(const std::string& text, int threads = 1) {
   auto p = notation::read_score(text, "test.score");

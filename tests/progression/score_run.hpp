@@ -2,6 +2,7 @@
 // Runs a score of examples/ through the whole network (monitor, joint processors with the
 // RegisterEngine, progression processor), as `labansim run` does, and reads geometry off the
 // recorded poses.
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -76,8 +77,8 @@ struct PoseGeometry {
 };
 
 // Every sphere of a supporting foot that touches the floor in two successive frames keeps its
-// floor point within 1 mm; returns how many were compared.
-inline std::size_t expect_no_slide(const monitor::FigureResult& f) {
+// floor point within 1 mm; returns how many were compared (and the largest slide in `worst`).
+inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst = nullptr) {
   std::size_t compared = 0;
   for (std::size_t k = 1; k < f.poses.size(); ++k) {
     const PoseGeometry g0{f.standard, f.poses[k - 1]}, g1{f.standard, f.poses[k]};
@@ -91,8 +92,9 @@ inline std::size_t expect_no_slide(const monitor::FigureResult& f) {
         const double r = g1.radius(foot, i);
         if (a.z - r > 1e-3 || b.z - r > 1e-3) continue;
         ++compared;
-        EXPECT_LT(glm::length(body::Vec3(b.x - a.x, b.y - a.y, 0.0)), 1e-3)
-            << name << i << " at " << to_double(f.poses[k].time);
+        const double slide = glm::length(body::Vec3(b.x - a.x, b.y - a.y, 0.0));
+        if (worst != nullptr) *worst = std::max(*worst, slide);
+        EXPECT_LT(slide, 1e-3) << name << i << " at " << to_double(f.poses[k].time);
       }
     }
   }

@@ -99,39 +99,8 @@ TEST(ShapePath, TheFrontFollowsTheCirclesTangent) {
 }
 
 TEST(ShapePath, NoSupportingFootSlidesAndEveryBoneKeepsItsLength) {
-  // Every sphere of a supporting foot that touches the floor (its lowest point within 1 mm of
-  // it) in two successive frames keeps its floor point within 1 mm.
-  const auto& poses = circler().poses;
-  std::size_t compared = 0;
-  double worst = 0;
-  for (std::size_t k = 1; k < poses.size(); ++k) {
-    const testing::PoseGeometry g0{circler().standard, poses[k - 1]},
-        g1{circler().standard, poses[k]};
-    for (auto [foot, name] : {std::pair{SegmentName::left_foot, "left_ankle:"},
-                              std::pair{SegmentName::right_foot, "right_ankle:"}}) {
-      bool supports = false;
-      for (const auto& s : poses[k].supports) supports = supports || s.rfind(name, 0) == 0;
-      if (!supports) continue;
-      for (std::size_t i = 0; i < g1.spheres(foot); ++i) {
-        const body::Vec3 a = g0.sphere(foot, i), b = g1.sphere(foot, i);
-        const double r = g1.radius(foot, i);
-        if (a.z - r > 1e-3 || b.z - r > 1e-3) continue;
-        ++compared;
-        worst = std::max(worst, glm::length(flat(b - a)));
-        EXPECT_LT(glm::length(flat(b - a)), 1e-3)
-            << name << i << " at " << testing::to_double(poses[k].time);
-      }
-    }
-  }
-  EXPECT_GT(compared, 500u);
-  for (const auto& p : poses) {
-    for (int i = 0; i < body::kBodySegmentCount; ++i) {
-      const auto s = body::segment_at(i);
-      const auto e = body::anatomical_ends(s);
-      const double l = glm::length(at(p, e.distal) - at(p, e.proximal));
-      EXPECT_NEAR(l / circler().standard.segment(s).distance, 1.0, 1e-9) << body::name(s);
-    }
-  }
+  EXPECT_GT(testing::expect_no_slide(circler()), 500u);
+  testing::expect_bone_lengths(circler());
 }
 
 }  // namespace

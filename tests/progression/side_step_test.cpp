@@ -147,28 +147,8 @@ TEST(SideSteps, EachStepsCentreOfGravityMidpointLiesOnTheCircle) {
 }
 
 TEST(SideSteps, NoSupportingFootSlidesAndEveryBoneKeepsItsLength) {
-  const auto& poses = stepper().poses;
-  std::size_t compared = 0;
   double worst = 0;
-  for (std::size_t k = 1; k < poses.size(); ++k) {
-    const testing::PoseGeometry g0{stepper().standard, poses[k - 1]},
-        g1{stepper().standard, poses[k]};
-    for (auto [foot, name] : {std::pair{SegmentName::left_foot, "left_ankle:"},
-                              std::pair{SegmentName::right_foot, "right_ankle:"}}) {
-      bool supports = false;
-      for (const auto& s : poses[k].supports) supports = supports || s.rfind(name, 0) == 0;
-      if (!supports) continue;
-      for (std::size_t i = 0; i < g1.spheres(foot); ++i) {
-        const body::Vec3 a = g0.sphere(foot, i), b = g1.sphere(foot, i);
-        const double r = g1.radius(foot, i);
-        if (a.z - r > 1e-3 || b.z - r > 1e-3) continue;
-        ++compared;
-        worst = std::max(worst, glm::length(flat(b - a)));
-        EXPECT_LT(glm::length(flat(b - a)), 1e-3)
-            << name << i << " at " << testing::to_double(poses[k].time);
-      }
-    }
-  }
+  const std::size_t compared = testing::expect_no_slide(stepper(), &worst);
   EXPECT_GT(compared, 500u);
   std::printf("side steps: %zu comparisons, worst slide %.6f m\n", compared, worst);
   testing::expect_bone_lengths(stepper());
