@@ -134,7 +134,8 @@ class Monitor {
  private:
   actors::Envelope envelope(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
                             messages::NetworkMessage m) const;
-  /// Serves queries and mutations until the reply from `from` arrives; returns it.
+  /// Serves the queries and mutations of `from` until its reply arrives; returns the reply.
+  /// Other actors' messages wait in their queues of the mailbox.
   messages::NetworkMessage serve_until_reply(messages::ActorId from);
   messages::NetworkMessage answer(const messages::NetworkMessage& request);
   /// The answer to resolve_with_position(cross, joint) now, sent with an Execute.
