@@ -142,6 +142,15 @@ void rotate_transmitted(BodyPort& port, JointName joint, const Vec3& axis, doubl
   report.add(r);
 }
 
+namespace {
+// A transmitted rotation physically forces an inclusion (§4.1.1): the scope grows.
+void widen_augmented_scope(Environment& env, const StepReport& report, BodyPort& port) {
+  const auto& rooting = port.rooting();
+  for (JointName j : report.transmitted_to)
+    if (rooting.depth(j) < rooting.depth(env.augmented_scope_joint)) env.augmented_scope_joint = j;
+}
+}  // namespace
+
 StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
                 const ExecutionOptions& options) {
   StepReport report;
@@ -197,9 +206,10 @@ StepReport step(RevolutionRegisters& r, const Rational& interval, BodyPort& port
     const double sense = glm::dot(axis, along) < 0 ? -1.0 : 1.0;
     report.add(port.twist(r.joint, sense * delta, r.env.fixed_end));
   } else {
-    // The fixed end is the instruction's (§4.1.2): no transmission beyond it; a limit is
-    // reported (docs/execution.md).
-    report.add(port.rotate(r.joint, axis, delta, r.env.fixed_end));
+    // §4.2.1: what a hinge's limit stops passes on toward the root ("universal joint"); a
+    // ball joint absorbs and the rest is reported.
+    rotate_transmitted(port, r.joint, axis, delta, r.env.fixed_end, report);
+    widen_augmented_scope(r.env, report, port);
   }
   end_cycle(r.duration_remaining, interval, report);
   return report;
@@ -229,11 +239,7 @@ StepReport step(FacingRegisters& r, const Rational& interval, BodyPort& port,
       report.add(port.twist(moved, sense * delta, r.env.fixed_end));
     } else {
       rotate_transmitted(port, moved, axis, delta, r.env.fixed_end, report);
-      // A transmitted rotation physically forces an inclusion (§4.1.1): the scope grows.
-      const auto& rooting = port.rooting();
-      for (JointName j : report.transmitted_to)
-        if (rooting.depth(j) < rooting.depth(r.env.augmented_scope_joint))
-          r.env.augmented_scope_joint = j;
+      widen_augmented_scope(r.env, report, port);
     }
   }
   end_cycle(r.duration_remaining, interval, report);

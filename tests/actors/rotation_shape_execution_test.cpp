@@ -53,19 +53,42 @@ TEST(RevolutionExecution, ForearmRotatesAQuarterAboutRightLeft) {
   EXPECT_NEAR(std::get<RevolutionRegisters>(i.registers[0]).change_remaining, 0, 1e-12);
 }
 
-TEST(RevolutionExecution, HyperextensionIsReportedNotHidden) {
+TEST(RevolutionExecution, HyperextensionPassesThroughTheElbowToTheShoulder) {
   Body b;
+  const Vec3 shoulder0 = b.at(kShoulder);
+  // Counterclockwise about the left axis: the forearm would bend backward past the elbow's
+  // stop. §4.2.1: the hinge transmits the rotation to the upper arm, the shoulder absorbs it
+  // up to its own stop, and what is left is reported.
   auto i =
       interpret_ok(revolution(messages::DirectionDescription{triple(H::left, L::middle, S::place)},
                               messages::RevolutionSense::counterclockwise, Rational{1, 4},
                               messages::RevolutionKind::rotate),
                    kWrist, b.port);
   const auto reports = run(i.registers[0], 4, Rational{1, 4}, b.port);
-  EXPECT_FALSE(reports[0].completed);
-  ASSERT_FALSE(reports[0].limits.empty());
-  EXPECT_EQ(reports[0].limits[0].kind, body::LimitKind::stop);
-  EXPECT_EQ(reports[0].limits[0].segment, body::SegmentName::right_forearm);
-  EXPECT_FALSE(describe(reports[0].limits[0]).empty());
+  for (const auto& rep : reports) {
+    ASSERT_FALSE(rep.transmitted_to.empty());
+    EXPECT_EQ(rep.transmitted_to.front(), kShoulder);
+  }
+  // The elbow stayed straight; the whole arm swung backward (-X) about the shoulder.
+  const Vec3 upper = b.at(kElbow) - b.at(kShoulder);
+  const Vec3 fore = b.at(kWrist) - b.at(kElbow);
+  EXPECT_LT(body::angle_between(upper, fore), 1e-6);
+  expect_near(b.at(kShoulder), shoulder0, 1e-9, "the shoulder stays");
+  // The shoulder's backward stop is 60° (AAOS extension, body/anthropometry.cpp): the last 30°
+  // of the quarter turn are refused and reported.
+  const double swing = std::atan2(-upper.x, -upper.z);
+  EXPECT_NEAR(swing * 180 / M_PI, 60, 0.1);
+  bool limited = false;
+  for (const auto& rep : reports)
+    for (const auto& l : rep.limits)
+      if (l.segment == body::SegmentName::right_upper_arm && l.kind == body::LimitKind::stop) {
+        limited = true;
+        EXPECT_FALSE(describe(l).empty());
+      }
+  EXPECT_TRUE(limited);
+  EXPECT_FALSE(reports.back().completed);
+  // A transmitted rotation forces an inclusion (§4.1.1): the scope now starts at the shoulder.
+  EXPECT_EQ(std::get<RevolutionRegisters>(i.registers[0]).env.augmented_scope_joint, kShoulder);
 }
 
 TEST(RevolutionExecution, ForearmTwistsAnEighthTurnsThePalm) {
