@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "actors/body_geometry.hpp"
 #include "actors/interpret.hpp"
@@ -149,6 +150,17 @@ void widen_augmented_scope(Environment& env, const StepReport& report, BodyPort&
   for (JointName j : report.transmitted_to)
     if (rooting.depth(j) < rooting.depth(env.augmented_scope_joint)) env.augmented_scope_joint = j;
 }
+// The signed angle about `along` (right-hand rule) that turns `area` toward `goal` as seen along
+// it; none when either lies along the line (a twist cannot change it).
+std::optional<double> twist_toward(const Vec3& area, const Vec3& goal, const Vec3& along) {
+  const double length = glm::length(along);
+  if (length < 1e-12) return std::nullopt;
+  const Vec3 u = along / length;
+  const Vec3 a = area - glm::dot(area, u) * u;
+  const Vec3 g = goal - glm::dot(goal, u) * u;
+  if (glm::length(a) < 1e-9 || glm::length(g) < 1e-9) return std::nullopt;
+  return std::atan2(glm::dot(glm::cross(a, g), u), glm::dot(a, g));
+}
 }  // namespace
 
 StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
@@ -234,9 +246,11 @@ StepReport step(FacingRegisters& r, const Rational& interval, BodyPort& port,
     const double delta = c.fraction * total;  // NPRI(area, axis, total, fraction)
     const JointName moved = port.segment(r.segment).distal;
     if (r.facing_modifier == messages::RevolutionKind::twist) {
+      // A twist turns only about the segment's own line: the angle is the one between area and
+      // goal seen along that line (both projected onto the plane across it).
       const Vec3 along = port.position(moved) - port.position(r.env.fixed_end);
-      const double sense = glm::dot(axis, along) < 0 ? -1.0 : 1.0;
-      report.add(port.twist(moved, sense * delta, r.env.fixed_end));
+      if (const auto twist = twist_toward(area, goal, along))
+        report.add(port.twist(moved, c.fraction * *twist, r.env.fixed_end));
     } else {
       rotate_transmitted(port, moved, axis, delta, r.env.fixed_end, report);
       widen_augmented_scope(r.env, report, port);

@@ -129,6 +129,43 @@ TEST(FacingExecution, PalmFacesForwardThroughTheUniversalJoints) {
   EXPECT_NE(std::find(transmitted.begin(), transmitted.end(), kShoulder), transmitted.end());
 }
 
+TEST(FacingExecution, AFacingOfKindTwistTurnsOnlyAboutTheSegment) {
+  Body b;
+  // The forearm forward and horizontal (elbow flexed 90°): its twist axis is the room's +X.
+  b.port.rotate(kWrist, Vec3(0, 1, 0), -body::kPi / 2, kElbow);
+  const messages::Surface front{{kElbow, kWrist}, Rational{1, 2}, Rational{0}};
+  const Vec3 front0 = surface_point(b.port, front).normal;
+  // A goal 30° about +X from the front but tilted 40° toward the forearm's line: a twist can
+  // only achieve the part of it seen along the forearm, 30°.
+  const Vec3 along(1, 0, 0);
+  const Vec3 across = body::rotation_about(along, body::kPi / 6) * front0;
+  const Vec3 goal =
+      std::cos(body::kPi * 40 / 180) * across + std::sin(body::kPi * 40 / 180) * along;
+  // §4.1.2: an absolute twist revolution becomes a facing of kind twist of the forearm's front;
+  // its goal is then replaced by the tilted one.
+  auto i = interpret_ok(
+      revolution(messages::DirectionDescription{triple(H::place, L::high, S::place)},
+                 messages::RevolutionSense::clockwise, Rational{0}, messages::RevolutionKind::twist,
+                 messages::RevolutionOrigin::absolute),
+      kWrist, b.port);
+  auto& regs = std::get<FacingRegisters>(i.registers[0]);
+  ASSERT_EQ(regs.segment, body::SegmentName::right_forearm);
+  ASSERT_EQ(regs.facing_modifier, messages::RevolutionKind::twist);
+  ASSERT_EQ(regs.env.fixed_end, kElbow);
+  const auto frame = b.port.resolve(regs.env.cross);
+  ASSERT_TRUE(frame);
+  regs.action.goal = body::from_room_direction(*frame, goal);
+  const Vec3 wrist0 = b.at(kWrist);
+  run(i.registers[0], 4, Rational{1, 4}, b.port, [&](int k, const StepReport& rep) {
+    EXPECT_TRUE(rep.completed) << k;
+    if (k == 2)
+      expect_near(surface_point(b.port, front).normal,
+                  body::rotation_about(along, body::kPi / 12) * front0, 1e-6, "half way, 15°");
+  });
+  expect_near(surface_point(b.port, front).normal, across, 1e-6, "30° about the forearm");
+  expect_near(b.at(kWrist), wrist0, 1e-9, "a twist does not move the wrist");
+}
+
 TEST(FacingAxis, RulesOf413) {
   expect_near(*facing_axis({0, 1, 0}, {1, 0, 0}), Vec3(0, 0, -1), 1e-12, "acute");
   expect_near(*facing_axis({1, 0, 0}, {-1, 0, 0}), Vec3(0, 0, 1), 1e-12, "opposed: Z");
