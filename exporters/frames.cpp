@@ -16,8 +16,9 @@ void append_names(std::string& out, const std::vector<std::string>& names) {
   out += ']';
 }
 
-void append_figure(std::string& out, const FigureFrame& f) {
-  out += "{\"joints\":{";
+// The figure's members, without braces: joints, supports, contacts[, weights].
+void append_figure_members(std::string& out, const FigureFrame& f) {
+  out += "\"joints\":{";
   for (int i = 0; i < body::kJointCount; ++i) {
     if (i > 0) out += ',';
     append_json_string(out, body::name(body::joint_at(i)));
@@ -45,7 +46,6 @@ void append_figure(std::string& out, const FigureFrame& f) {
     }
     out += '}';
   }
-  out += '}';
 }
 
 }  // namespace
@@ -57,12 +57,22 @@ std::string frame_line(const Frame& frame) {
   append_number(out, frame.seconds, kFrameDecimals);
   out += ",\"time\":";
   append_json_string(out, rational_text(frame.time));
+  // One figure: the shape, the figure's members at the top; several: nested by name.
+  if (frame.figures.size() == 1) {
+    out += ",\"figure\":";
+    append_json_string(out, frame.figures[0].figure);
+    out += ',';
+    append_figure_members(out, frame.figures[0]);
+    out += "}\n";
+    return out;
+  }
   out += ",\"figures\":{";
   for (std::size_t i = 0; i < frame.figures.size(); ++i) {
     if (i > 0) out += ',';
     append_json_string(out, frame.figures[i].figure);
-    out += ':';
-    append_figure(out, frame.figures[i]);
+    out += ":{";
+    append_figure_members(out, frame.figures[i]);
+    out += '}';
   }
   out += "}}\n";
   return out;

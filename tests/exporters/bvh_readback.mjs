@@ -68,7 +68,8 @@ let worst = null;
 let joints = 0;
 const world = new THREE.Vector3();
 for (let i = 0; i < frames.length; ++i) {
-  const figureFrame = frames[i].figures[figure];
+  // One figure: its members at the top of the frame; several: nested by name (docs/outputs.md).
+  const figureFrame = frames[i].figures ? frames[i].figures[figure] : (frames[i].figure === figure ? frames[i] : undefined);
   if (!figureFrame) fail(`frame ${i} has no figure ${figure}`);
   action.reset();
   action.play();

@@ -53,7 +53,7 @@ TEST(ContactOutputs, TheFramesWeightsSumToTheBodysWeight) {
   const std::string right = "stander right_hand - the barre";
   for (std::string line; std::getline(lines, line); ++frames) {
     const auto j = nlohmann::ordered_json::parse(line);
-    const auto& f = j["figures"]["stander"];
+    const auto& f = j;  // one figure: its members at the top (docs/outputs.md)
     const double t = j["t"].get<double>();
     if (!f.contains("weights")) {
       // Before the supports are made (at 1 s) nothing bears weight; after, both do until

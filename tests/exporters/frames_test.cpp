@@ -41,20 +41,19 @@ TEST(Frames, OneLinePerFrameInAFixedShape) {
   const auto lines = lines_of(out.str());
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(
-      lines[0].rfind(R"({"t":0,"time":"0","figures":{"dancer":{"joints":{"center_hip":[0,0,)", 0),
-      0u)
+      lines[0].rfind(R"({"t":0,"time":"0","figure":"dancer","joints":{"center_hip":[0,0,)", 0), 0u)
       << lines[0];
   for (std::size_t k = 0; k < lines.size(); ++k) {
     const auto j = nlohmann::ordered_json::parse(lines[k]);
     std::vector<std::string> keys;
     for (const auto& [key, value] : j.items()) keys.push_back(key);
-    EXPECT_EQ(keys, (std::vector<std::string>{"t", "time", "figures"}));
+    // One figure: the issue's {"t", "joints", ...} with the figure's members at the top.
+    EXPECT_EQ(keys,
+              (std::vector<std::string>{"t", "time", "figure", "joints", "supports", "contacts"}));
     EXPECT_DOUBLE_EQ(j["t"].get<double>(), frames[k].seconds);
     EXPECT_EQ(j["time"], rational_text(frames[k].time));
-    const auto& fig = j["figures"]["dancer"];
-    std::vector<std::string> figure_keys;
-    for (const auto& [key, value] : fig.items()) figure_keys.push_back(key);
-    EXPECT_EQ(figure_keys, (std::vector<std::string>{"joints", "supports", "contacts"}));
+    EXPECT_EQ(j["figure"], "dancer");
+    const auto& fig = j;
     ASSERT_EQ(fig["joints"].size(), 25u);
     int i = 0;
     for (const auto& [name, xyz] : fig["joints"].items()) {
@@ -83,6 +82,9 @@ TEST(Frames, SeveralFiguresAreNestedInScoreOrder) {
   EXPECT_EQ(line.rfind(R"({"t":2.333333333,"time":"7/3","figures":{"zoe":{)", 0), 0u) << line;
   const auto j = nlohmann::ordered_json::parse(line);
   EXPECT_EQ(j["figures"].begin().key(), "zoe");
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : j["figures"]["zoe"].items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"joints", "supports", "contacts"}));
   EXPECT_EQ(j["figures"]["al \"the\" second"]["contacts"][0],
             "left_end_of_hand - zoe:right_end_of_hand");
 }
@@ -97,14 +99,15 @@ TEST(Frames, SupportWeightsFollowTheContactsInTheirOrder) {
                           {"stander left_foot - the floor", 386.25}};
   const std::string line = frame_line(f);
   EXPECT_NE(line.find(R"("weights":{"stander right_foot - the floor":300.123456,)"
-                      R"("stander left_foot - the floor":386.25}}})"),
+                      R"("stander left_foot - the floor":386.25}})"),
             std::string::npos)
       << line;
   const auto j = nlohmann::ordered_json::parse(line);
   std::vector<std::string> keys;
-  for (const auto& [key, value] : j["figures"]["stander"].items()) keys.push_back(key);
-  EXPECT_EQ(keys, (std::vector<std::string>{"joints", "supports", "contacts", "weights"}));
-  EXPECT_EQ(j["figures"]["stander"]["weights"].begin().key(), "stander right_foot - the floor");
+  for (const auto& [key, value] : j.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"t", "time", "figure", "joints", "supports", "contacts",
+                                            "weights"}));
+  EXPECT_EQ(j["weights"].begin().key(), "stander right_foot - the floor");
 }
 
 TEST(Frames, TheFileHoldsExactlyTheStreamedBytes) {
