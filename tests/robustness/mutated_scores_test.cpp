@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -150,12 +151,16 @@ TEST(MutatedScores, ReadWithDiagnosticsOrSimulateSoundly) {
       if (!t.number) vocabulary.insert(text.substr(t.begin, t.length));
   }
   const std::vector<std::string> words(vocabulary.begin(), vocabulary.end());
-  constexpr int kPerScore = 12;
+  // 12 per score in the suite; LABANSIM_MUTANTS_PER_SCORE=N for a longer search by hand.
+  const char* per_score = std::getenv("LABANSIM_MUTANTS_PER_SCORE");
+  const int kPerScore = per_score ? std::max(1, std::atoi(per_score)) : 12;
   Tally tally;
   for (std::size_t s = 0; s < scores.size(); ++s) {
     const std::string original = slurp(scores[s]);
     for (int k = 0; k < kPerScore; ++k) {
-      Mutator m(1978u * 1000u + s * kPerScore + static_cast<std::uint64_t>(k), words);
+      Mutator m(
+          1978u * 1000u + s * static_cast<std::uint64_t>(kPerScore) + static_cast<std::uint64_t>(k),
+          words);
       const std::string text = m.mutate(original);
       const std::string what = scores[s].filename().string() + " mutant " + std::to_string(k);
       ++tally.mutants;
