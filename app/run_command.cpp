@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include <unistd.h>
@@ -10,6 +11,7 @@
 #include "actors/register_engine.hpp"
 #include "app/commands.hpp"
 #include "app/progress_bar.hpp"
+#include "exporters/atomic_file.hpp"
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
 #include "exporters/report.hpp"
@@ -183,6 +185,92 @@ std::vector<exporters::MessageRecord> records_of(const monitor::SimulationResult
   return out;
 }
 
+/// The run's output files, each an AtomicFile: opened before the simulation, committed together.
+/// Destroyed uncommitted (any error), the temporaries go, and so does an output folder that this
+/// run created and left empty.
+class Outputs {
+ public:
+  explicit Outputs(const RunOptions& o) : o_(o) {}
+  Outputs(const Outputs&) = delete;
+  Outputs& operator=(const Outputs&) = delete;
+  ~Outputs() {
+    if (committed_) return;
+    frames.reset();
+    bvh.clear();
+    report.reset();
+    trace.reset();
+    std::error_code ec;
+    if (!created_.empty() && fs::is_empty(created_, ec)) fs::remove(created_, ec);
+  }
+
+  /// Creates the output folder if needed and every temporary; false (with a message on stderr)
+  /// when one cannot be made.
+  bool open(const messages::Program& program) {
+    const fs::path out(o_.out);
+    std::error_code ec;
+    if (!fs::exists(out, ec)) {
+      fs::create_directories(out, ec);
+      if (ec) {
+        std::cerr << o_.out << ": error: cannot create the output folder: " << ec.message() << "\n";
+        return false;
+      }
+      created_ = out;
+    }
+    const std::string stem = fs::path(o_.score).stem().string();
+    auto path = [&](const std::string& given, const std::string& name) {
+      return given.empty() ? out / name : fs::path(given);
+    };
+    frames = std::make_unique<exporters::AtomicFile>(path(o_.frames, stem + ".frames.jsonl"));
+    for (const auto& fig : program.figures)
+      bvh.push_back(std::make_unique<exporters::AtomicFile>(
+          exporters::bvh_path_for(path(o_.bvh, stem + ".bvh"), fig.name, program.figures.size())));
+    report = std::make_unique<exporters::AtomicFile>(path(o_.report, stem + ".report.txt"));
+    trace = std::make_unique<exporters::AtomicFile>(path(o_.trace, stem + ".trace.json"));
+    bool ok = true;
+    for (exporters::AtomicFile* f : all()) {
+      if (f->ok()) continue;
+      std::cerr << f->commit().error().render();  // the reason it could not be opened
+      ok = false;
+    }
+    return ok;
+  }
+
+  /// Checks every stream, then renames every temporary over its target.
+  bool commit() {
+    for (exporters::AtomicFile* f : all()) {
+      f->stream().flush();
+      if (!f->stream()) {
+        std::cerr << f->target().string() << ": error: cannot write the output\n";
+        return false;
+      }
+    }
+    for (exporters::AtomicFile* f : all()) {
+      if (auto c = f->commit(); !c) {
+        std::cerr << c.error().render();
+        return false;
+      }
+    }
+    committed_ = true;
+    return true;
+  }
+
+  std::unique_ptr<exporters::AtomicFile> frames, report, trace;
+  std::vector<std::unique_ptr<exporters::AtomicFile>> bvh;
+
+ private:
+  std::vector<exporters::AtomicFile*> all() {
+    std::vector<exporters::AtomicFile*> v{frames.get()};
+    for (auto& b : bvh) v.push_back(b.get());
+    v.push_back(report.get());
+    v.push_back(trace.get());
+    return v;
+  }
+
+  const RunOptions& o_;
+  fs::path created_;
+  bool committed_ = false;
+};
+
 int run(const RunOptions& o) {
   std::ifstream in(o.score, std::ios::binary);
   if (!in) {
@@ -211,6 +299,11 @@ int run(const RunOptions& o) {
     auto rate = messages::make_rational(static_cast<__int128>(o.rate * 1000 + 0.5), 1000);
     options.frame_rate = rate;
   }
+  // Every output is opened (as a temporary beside its target) before the simulation, so that
+  // a path that cannot be written fails at once, and committed together after every one of
+  // them was written: an error leaves no output file (docs/cli.md, "Output files").
+  Outputs outputs(o);
+  if (!outputs.open(program.value())) return 2;
   const std::string dir = fs::path(o.score).parent_path().string();
   ProgressBar bar(std::cerr,
                   o.progress == "always"  ? ProgressMode::always
@@ -228,41 +321,22 @@ int run(const RunOptions& o) {
     return 2;
   }
   const auto& r = result.value();
-  const fs::path out(o.out);
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) {
-    std::cerr << o.out << ": error: cannot create the output folder: " << ec.message() << "\n";
-    return 2;
-  }
-  const std::string stem = fs::path(o.score).stem().string();
-  auto path = [&](const std::string& given, const std::string& name) {
-    return given.empty() ? out / name : fs::path(given);
-  };
   const auto frames = frames_of(r);
   const double fps = static_cast<double>(r.frame_rate.numerator()) /
                      static_cast<double>(r.frame_rate.denominator());
-  std::vector<Result<void>> written;
-  written.push_back(exporters::write_frames_file(path(o.frames, stem + ".frames.jsonl"), frames));
-  for (const auto& fig : r.figures) {
+  if (outputs.bvh.size() != r.figures.size()) return 2;  // one network per figure of the score
+  exporters::write_frames(outputs.frames->stream(), frames);
+  for (std::size_t i = 0; i < r.figures.size(); ++i) {
+    const auto& fig = r.figures[i];
     const auto rest = exporters::figure_frame_of(fig.standard, fig.name);
-    written.push_back(exporters::write_bvh_file(
-        exporters::bvh_path_for(path(o.bvh, stem + ".bvh"), fig.name, r.figures.size()), rest,
-        frames, fig.name, fps));
+    exporters::write_bvh(outputs.bvh[i]->stream(), rest, frames, fig.name, fps);
   }
-  written.push_back(
-      exporters::write_report_file(path(o.report, stem + ".report.txt"), frames, events_of(r)));
+  exporters::write_report(outputs.report->stream(), frames, events_of(r));
   exporters::TraceOptions topt;
   topt.microseconds_per_time_unit = 1e6 * static_cast<double>(r.seconds_per_unit.numerator()) /
                                     static_cast<double>(r.seconds_per_unit.denominator());
-  written.push_back(
-      exporters::write_trace_file(path(o.trace, stem + ".trace.json"), records_of(r), topt));
-  for (const auto& w : written) {
-    if (!w) {
-      std::cerr << w.error().render();
-      return 2;
-    }
-  }
+  exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
+  if (!outputs.commit()) return 2;
   std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << frames.size()
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
   return 0;

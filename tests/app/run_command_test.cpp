@@ -129,6 +129,19 @@ TEST(RunCommand, AnInvalidScoreExitsOneAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(RunCommand, AnUnwritableOutputFailsAtOnceAndLeavesNoOutputAtAll) {
+  const fs::path out = fresh_dir("unwritable");
+  const fs::path report = fresh_dir("unwritable_report") / "r.txt";
+  fs::create_directories(report.parent_path());
+  // The frames' folder does not exist: nothing is simulated, nothing is written, and the
+  // output folder this run would have created is not left behind.
+  EXPECT_EQ(run("run " + kWalk + " --out " + out.string() + " --report " + report.string() +
+                " --frames " + (out / "missing" / "f.jsonl").string() + " --progress never"),
+            2);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_TRUE(fs::is_empty(report.parent_path()));  // no report, no temporary
+}
+
 TEST(RunCommand, ALimitIsReportedWithTimeJointSegmentAndWhatWasNotDone) {
   // The right wrist's last direction sign of the example asks for more than the arm reaches.
   const fs::path out = fresh_dir("limits");
