@@ -36,6 +36,26 @@ body::Vec3 npri(const body::Vec3& current, const body::Vec3& axis, double total,
   return body::rotation_about(glm::normalize(axis), amount * total) * current;
 }
 
+std::vector<body::Vec3> catmull_rom(const std::vector<body::Vec3>& points, int per_span) {
+  if (points.size() < 3 || per_span < 2) return points;
+  std::vector<body::Vec3> out;
+  out.reserve((points.size() - 1) * static_cast<std::size_t>(per_span) + 1);
+  const std::size_t n = points.size();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const body::Vec3& p0 = points[i == 0 ? 0 : i - 1];
+    const body::Vec3& p1 = points[i];
+    const body::Vec3& p2 = points[i + 1];
+    const body::Vec3& p3 = points[i + 2 < n ? i + 2 : n - 1];
+    for (int k = 0; k < per_span; ++k) {
+      const double t = static_cast<double>(k) / per_span, t2 = t * t, t3 = t2 * t;
+      out.push_back(0.5 * ((2.0 * p1) + (p2 - p0) * t + (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) * t2 +
+                           (3.0 * p1 - p0 - 3.0 * p2 + p3) * t3));
+    }
+  }
+  out.push_back(points.back());
+  return out;
+}
+
 double ease(Easing f, double x) {
   x = std::clamp(x, 0.0, 1.0);
   switch (f) {

@@ -6,6 +6,7 @@
 //   NPRI (New Position; Radial Interpolation): the current vector rotated about a given axis by
 //        the fraction of the total rotation (Figure 4.3).
 #include <optional>
+#include <vector>
 
 #include "body/geometry.hpp"
 #include "messages/rational.hpp"
@@ -33,6 +34,15 @@ enum class Easing { identity, smoothstep, smootherstep };
 
 /// F(x) for x clamped to [0, 1].
 double ease(Easing f, double x);
+
+/// §4.2.2 "(Cubic interpolations could be used to "smooth" the path, making the path length that
+/// of the interpolated curve.)": how a shape's points are joined.
+enum class ShapePaths { linear, cubic };
+
+/// The uniform Catmull-Rom curve through `points` (the end points doubled, so it starts and ends
+/// at them), sampled `per_span` times per span: a polyline through every given point whose
+/// length approaches the curve's. Fewer than three points are returned as they are.
+std::vector<body::Vec3> catmull_rom(const std::vector<body::Vec3>& points, int per_span = 32);
 
 /// The fraction of the way from the current value to the destination that one cycle moves
 /// (§4.2: "move (simulation interval / duration remaining) of the way"), generalised to F: with

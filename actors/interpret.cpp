@@ -158,6 +158,8 @@ Interpretation interpret_shape(const messages::ShapeDescription& s, JointName jo
   if (s.path.size() < 2) return refuse("a shape needs at least two points");
   const Vec3 p0(s.path[0].x, s.path[0].y, s.path[0].z);
   for (const auto& v : s.path) r.action.configuration.points.push_back(Vec3(v.x, v.y, v.z) - p0);
+  if (o.shape_paths == ShapePaths::cubic)
+    r.action.configuration.points = catmull_rom(r.action.configuration.points);
   const double length = r.action.configuration.length();
   if (length < 1e-12) return refuse("the shape's path has no length");
   if (s.kind == messages::DescriptionKind::position) {

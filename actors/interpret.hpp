@@ -9,6 +9,7 @@
 
 #include "actors/body_port.hpp"
 #include "actors/cross_of_axes.hpp"
+#include "actors/interpolation.hpp"
 #include "actors/registers.hpp"
 #include "messages/program.hpp"
 
@@ -32,6 +33,8 @@ struct InterpretOptions {
   Rational succession_bend{1, 4};
   /// §4.1.1 guidance: "during an initial fraction of the direction sign".
   Rational guidance_fraction{1, 2};
+  /// §4.2.2 shapes: the points joined by straight lines (the paper's) or a cubic curve.
+  ShapePaths shape_paths = ShapePaths::linear;
 };
 
 /// What interpretation produced.

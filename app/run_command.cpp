@@ -34,6 +34,7 @@ struct RunOptions {
   int threads = 1;
   std::string policy = "paper";
   std::string easing = "identity";
+  std::string shape_paths = "linear";
   std::string progress = "auto";
 };
 
@@ -293,6 +294,8 @@ int run(const RunOptions& o) {
   actors::InterpretOptions interp;
   interp.convention =
       program.value().settings.convention.value_or(messages::CoordinateConvention::cube);
+  interp.shape_paths =
+      o.shape_paths == "cubic" ? actors::ShapePaths::cubic : actors::ShapePaths::linear;
   monitor::SimulationOptions options;
   options.threads = o.threads;
   if (o.rate > 0) {
@@ -364,6 +367,9 @@ void register_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--policy", o->policy, "Priority policy (§5.1)")->check(CLI::IsMember(names));
   cmd->add_option("--easing", o->easing, "§4.2 easing F")
       ->check(CLI::IsMember({"identity", "smoothstep", "smootherstep"}));
+  cmd->add_option("--shape-paths", o->shape_paths,
+                  "§4.2.2 shape paths: linear (straight between the points) or cubic (smoothed)")
+      ->check(CLI::IsMember({"linear", "cubic"}));
   cmd->add_option("--progress", o->progress,
                   "Progress bar on stderr: auto (when stderr is a terminal and the run is long), "
                   "always, never")

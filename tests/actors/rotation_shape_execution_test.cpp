@@ -225,6 +225,61 @@ TEST_F(ShapeExecution, MovementAlongASquareIsEvenInLength) {
   });
 }
 
+// The wrist's track along the 10 cm square of the test above in `cycles` cycles: its largest
+// turn between successive cycles' displacements, the spread of their lengths, its nearest
+// approach to each corner, and where it ends.
+struct Track {
+  double largest_turn = 0, shortest = 1e9, longest = 0;
+  std::vector<double> nearest_corner;
+  Vec3 end;
+};
+
+Track square_track(ShapePaths paths, int cycles) {
+  Body b;
+  EXPECT_TRUE(b.port.rotate(kWrist, {0, 1, 0}, -body::kPi / 2, kElbow).completed);
+  messages::ShapeDescription s;
+  s.duration = Rational{4};
+  s.proximal_joint = kShoulder;
+  s.kind = messages::DescriptionKind::movement;
+  s.path = {{0, 0, 0}, {0.1, 0, 0}, {0.1, 0, 0.1}, {0, 0, 0.1}, {0, 0, 0}};
+  const Vec3 start = b.at(kWrist);
+  InterpretOptions o;
+  o.shape_paths = paths;
+  auto i = interpret_ok(s, kWrist, b.port, o);
+  const std::vector<Vec3> corners{{0.1, 0, 0}, {0.1, 0, 0.1}, {0, 0, 0.1}};
+  Track t;
+  t.nearest_corner.assign(corners.size(), 1e9);
+  Vec3 last = start, last_step(0);
+  run(i.registers[0], cycles, Rational{4, cycles}, b.port, [&](int k, const StepReport& rep) {
+    EXPECT_TRUE(rep.completed) << k;
+    const Vec3 now = b.at(kWrist);
+    const Vec3 step = now - last;
+    t.shortest = std::min(t.shortest, glm::length(step));
+    t.longest = std::max(t.longest, glm::length(step));
+    if (k > 1) t.largest_turn = std::max(t.largest_turn, body::angle_between(last_step, step));
+    for (std::size_t c = 0; c < corners.size(); ++c)
+      t.nearest_corner[c] = std::min(t.nearest_corner[c], glm::length(now - start - corners[c]));
+    last = now;
+    last_step = step;
+  });
+  t.end = last - start;
+  return t;
+}
+
+TEST_F(ShapeExecution, CubicPathsSmoothTheCornersAndStayEvenInLength) {
+  const Track linear = square_track(ShapePaths::linear, 400);
+  const Track cubic = square_track(ShapePaths::cubic, 400);
+  // The paper's straight lines turn 90° at the corners; the cubic curve through the same points
+  // turns a few degrees a cycle (32 samples a span, its curvature highest at the points).
+  EXPECT_GT(linear.largest_turn, body::kPi * 80 / 180);
+  EXPECT_LT(cubic.largest_turn, body::kPi * 10 / 180);
+  // §4.2.2 "distribute the movement evenly over the total length of the path": of the curve.
+  EXPECT_LT(cubic.longest / cubic.shortest, 1.02);
+  // It still passes through every point of the shape and ends at the last one.
+  for (double d : cubic.nearest_corner) EXPECT_LT(d, kMillimetre);
+  expect_near(cubic.end, Vec3(0), 1e-6, "end");
+}
+
 TEST(LocalOrder, DefaultOrderOf43) {
   messages::ShapeDescription sm, sp;
   sm.kind = messages::DescriptionKind::movement;

@@ -159,6 +159,7 @@ TEST(RunCommand, ALimitIsReportedWithTimeJointSegmentAndWhatWasNotDone) {
 TEST(RunCommand, BadOptionsExitTwo) {
   EXPECT_EQ(run("run " + kWalk + " --policy nonsense --out " + fresh_dir("opt").string()), 2);
   EXPECT_EQ(run("run " + kWalk + " --threads 0 --out " + fresh_dir("opt").string()), 2);
+  EXPECT_EQ(run("run " + kWalk + " --shape-paths bezier --out " + fresh_dir("opt").string()), 2);
   EXPECT_EQ(run("run /nonexistent.score --out " + fresh_dir("opt").string()), 2);
   EXPECT_EQ(run("body --body /nonexistent.json"), 2);
   EXPECT_EQ(run("body --height 0"), 2);
