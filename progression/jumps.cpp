@@ -59,7 +59,8 @@ void ProgressionProcessor::plan_landing(actors::BodyPort& port) {
     l.rise = options_.high_rise;
     l.p1 = raised_ankle(landing, l.rise);
     l.f1 = raised_frame(landing, l.rise);
-    up = std::max(up, l.p1.z - landing.spot.z);
+    // From the ankle's height at the take-off (raised too: support_levels.cpp, take_off_rise).
+    up = std::max(up, l.p1.z - l.p0.z);
     fl.feet[sg.joint] = l;
   }
   fl.z1 = fl.z0 + up;

@@ -39,6 +39,16 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
     : stream_(stream), options_(options) {
   plan_ = plan_progression(stream_, {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
   passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
+  // §6.1 "introduce revolution signs to the support joints": not for a turn that a step takes
+  // (turns.cpp): the processor pivots the supporting foot and turns the landing itself.
+  std::erase_if(passed_on_, [&](const PassedOn& p) {
+    if (!std::holds_alternative<messages::WholeBody>(p.agent) ||
+        !std::holds_alternative<messages::RevolutionSign>(p.original))
+      return false;
+    const Rational from = p.dispatch.start;
+    const Rational to = from + messages::duration_of(p.original);
+    return stepping_during(from, to, from, to) > Rational(0);
+  });
   passed_.assign(passed_on_.size(), false);
   for (const auto& pi : stream_.instructions) {
     actions_.push_back(messages::Stream{{pi.action}});
@@ -94,6 +104,13 @@ void ProgressionProcessor::measure(actors::BodyPort& port) {
   leg_length_ = port.position(left.hip).z;
   reach_ = port.segment(left.thigh).distance + port.segment(left.shank).distance;
   step_length_ = options_.step_fraction * leg_length_;
+  double far = -1e300;  // the toe sphere: the foot's farthest from the ankle (toe_pivot)
+  for (const auto& sp : port.segment(left.foot).surface) {
+    if (sp.origin.z > far) {
+      far = sp.origin.z;
+      toe_radius_ = sp.radius;
+    }
+  }
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   const Vec3 cog = port.position(JointName::center_of_gravity);
   for (JointName a : kAnkles) {
@@ -213,7 +230,10 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
     for (auto& [a, f] : feet_) {
       // The stepping foot where it lands for this step, the other where it landed for the
       // same step one sign before (forward: half a step ahead and behind; side_steps.cpp).
-      const Vec3 spot = c + landing_offset(f, delta, stance) - (a == sg.joint ? 0.0 : 1.0) * delta;
+      // (A cross step at the start: only the stepping foot crosses; side_steps.cpp.)
+      const bool cross = !ps && a == sg.joint && crosses(f, delta, stance);
+      const Vec3 spot =
+          c + landing_offset(f, delta, stance, cross) - (a == sg.joint ? 0.0 : 1.0) * delta;
       f.spot = Vec3(spot.x, spot.y, f.spot.z);
     }
     // The supporting leg at its reach, its hip at the pendulum's height over the new spot.

@@ -106,6 +106,8 @@ class ProgressionProcessor {
     double rise = 0;         // the heel's lift it lands with: a landing at high level (radians)
     bool dispatched = true;  // to the leg's processors; else moved by place_feet
     bool side = false;       // its landing sign steps to the side (side_steps.cpp)
+    bool cross = false;      // a cross step: forward (backward) first, across later
+    Vec3 forward{1, 0, 0};   // the stance's forward when it was planned (horizontal)
   };
   struct Flight {
     Rational lift{0}, land{0};
@@ -133,9 +135,16 @@ class ProgressionProcessor {
   Vec3 displacement_of(const messages::DirectionSign& d, actors::BodyPort& port) const;
   // Where a stepping foot lands from the centre of gravity's place at the onset, for a step of
   // displacement `delta` read in `stance`; under a path, from its step's midpoint (side_steps).
-  Vec3 landing_offset(const Foot& f, const Vec3& delta, const Mat3& stance) const;
+  // `cross`: a cross step (crosses(), never under a path).
+  Vec3 landing_offset(const Foot& f, const Vec3& delta, const Mat3& stance,
+                      bool cross = false) const;
   Vec3 path_landing(const PathStep& ps, const Vec3& offset) const;
   bool steps_aside(const Vec3& delta, const Mat3& stance) const;
+  // A step toward the other foot's side with a forward or backward part crosses (side_steps).
+  bool crosses(const Foot& f, const Vec3& delta, const Mat3& stance) const;
+  Vec3 swing_path(const SwingState& sw, const Vec3& p1, double u) const;
+  void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
+  double toe_radius_ = 0;  // the toe sphere's radius (measure())
   // The lowest of the heights the hip of `hip_joint` may have, moved by `d`, for each leg to
   // reach its foot across (while stepping to the side; side_steps.cpp).
   double reach_across(const Rational& t, body::JointName hip_joint, const Vec3& d,
@@ -150,6 +159,13 @@ class ProgressionProcessor {
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
   double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
   void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
+  // §6.1 a whole-body turn "unless a simultaneous step is called for": how long within [a, b)
+  // and [from, to) some foot is in a step's swing (turns.cpp); a turn that overlaps a step is
+  // taken by it: done while a foot swings, about the supporting foot.
+  Rational stepping_during(const Rational& a, const Rational& b, const Rational& from,
+                           const Rational& to) const;
+  bool turn_taken_by_step(const Rational& lift, const Rational& end) const;
+  void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);
   // §6 dispatching to the joint processors (progression/swing_dispatch.cpp).
@@ -220,6 +236,8 @@ class ProgressionProcessor {
   double high_lift() const;  // how far the ankles rise at high level (support_levels.cpp)
   // The level of a support sign: low bends the legs, high lifts the heels (support_levels.cpp).
   void update_levels(const Rational& t, const Rational& t1);
+  // The heel's lift at t1 of a foot whose next swing is a jump landing at high level.
+  double take_off_rise(body::JointName ankle, std::size_t present, const Rational& t1) const;
   double support_radius() const;
   Vec3 raised_ankle(const Foot& f, double rise) const;
   Mat3 raised_frame(const Foot& f, double rise) const;

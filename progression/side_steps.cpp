@@ -20,8 +20,8 @@ Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
 
 }  // namespace
 
-Vec3 ProgressionProcessor::landing_offset(const Foot& f, const Vec3& delta,
-                                          const Mat3& stance) const {
+Vec3 ProgressionProcessor::landing_offset(const Foot& f, const Vec3& delta, const Mat3& stance,
+                                          bool cross) const {
   const Vec3 forward = horizontal_unit(stance[0], Vec3(1, 0, 0));
   const Vec3 left = glm::cross(Vec3(0, 0, 1), forward);
   const Vec3 sagittal = glm::dot(delta, forward) * forward;
@@ -33,7 +33,37 @@ Vec3 ProgressionProcessor::landing_offset(const Foot& f, const Vec3& delta,
   // comes down at the standing width from the other and the centre of gravity stays between
   // the feet, w − Δ/4 from each (w the foot's lateral offset, Δ the side displacement).
   const bool own_side = glm::dot(side, left) * f.lateral > 0;
+  // A cross step (toward the other foot with a forward or backward part: crosses() below) lands
+  // at the other foot's side of the line of travel, mirrored: beyond the other foot by half the
+  // side displacement, half the sagittal part ahead (chosen; docs/progression.md, "Cross steps").
+  if (cross) return 0.5 * sagittal + 0.5 * side - f.lateral * left;
   return 0.5 * sagittal + (own_side ? 1.25 : 0.25) * side + f.lateral * left;
+}
+
+bool ProgressionProcessor::crosses(const Foot& f, const Vec3& delta, const Mat3& stance) const {
+  // Labanotation: a foot passes the other only in a cross step, written with a pin for in front
+  // or behind; the score has no pins: a step toward the other foot's side that also goes
+  // forward (backward) crosses in front (behind); a plain side step toward it closes (chosen).
+  const Vec3 forward = horizontal_unit(stance[0], Vec3(1, 0, 0));
+  const Vec3 left = glm::cross(Vec3(0, 0, 1), forward);
+  const double side = glm::dot(delta, left), sagittal = glm::dot(delta, forward);
+  return side * f.lateral < -1e-9 && std::abs(sagittal) > 1e-9;
+}
+
+Vec3 ProgressionProcessor::swing_path(const SwingState& sw, const Vec3& p1, double u) const {
+  // The ankle's way from its lift-off to p1 (without the clearance): a smoothstep; a cross step
+  // goes forward (backward) first and across later, so that the foot passes the supporting
+  // leg in front of (behind) it (chosen: the sagittal part over the first 60% of the swing, the
+  // lateral over the last 60%).
+  auto smooth = [](double x) {
+    x = std::clamp(x, 0.0, 1.0);
+    return x * x * (3 - 2 * x);
+  };
+  const Vec3 d = p1 - sw.p0;
+  if (!sw.cross) return sw.p0 + smooth(u) * d;
+  const Vec3 along = glm::dot(d, sw.forward) * sw.forward;
+  const Vec3 across = d - along;
+  return sw.p0 + smooth(u / 0.6) * along + smooth((u - 0.4) / 0.6) * across;
 }
 
 Vec3 ProgressionProcessor::path_landing(const PathStep& ps, const Vec3& offset) const {
@@ -82,7 +112,7 @@ double ProgressionProcessor::reach_across(const Rational& t, body::JointName hip
       landing.spot = s.p1;
       landing.frame = s.f1;
       const Vec3 p1 = s.rise > 0 ? raised_ankle(landing, s.rise) : s.p1;
-      at = s.p0 + u * u * (3 - 2 * u) * (p1 - s.p0);
+      at = swing_path(s, p1, u);
     }
     const Vec3 hip = port.position(f.leg.hip) + d;
     const double across = glm::dot(flat(hip - at), left);

@@ -89,7 +89,31 @@ void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) 
     const double target =
         support_level(*sign_at(*own)) == messages::Level::high ? options_.high_rise : 0.0;
     f.rise = f.rise_from + (target - f.rise_from) * progress_in(plan_.signs[*own]);
+    f.rise = std::max(f.rise, take_off_rise(ankle, *own, t1));
   }
+}
+
+double ProgressionProcessor::take_off_rise(JointName ankle, std::size_t present,
+                                           const Rational& t1) const {
+  // A jump that lands at high level takes off from the balls of the feet (chosen; Labanotation
+  // writes the level on the landing support): the heel lifts to high_rise about the toe sphere
+  // over §6.1's preparation phase (assumption 2: a fixed fraction of the previous direction
+  // sign) before the lift-off, so that the toe sphere is the last to leave the floor.
+  for (const auto& s : plan_.swings) {
+    if (s.joint != ankle || s.kind != Between::jump || !s.land || s.lift < t1) continue;
+    bool high = false;
+    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
+      high = high || (plan_.signs[k].joint == ankle && plan_.signs[k].start == *s.land &&
+                      sign_at(k) && support_level(*sign_at(k)) == messages::Level::high);
+    }
+    if (!high) return 0.0;
+    const SignInterval& sg = plan_.signs[present];
+    const Rational prep = options_.preparation * (sg.end - sg.start);
+    const Rational from = s.lift - prep;
+    if (prep <= Rational(0) || t1 <= from) return 0.0;
+    return options_.high_rise * smoothstep(std::clamp(to_double((t1 - from) / prep), 0.0, 1.0));
+  }
+  return 0.0;
 }
 
 }  // namespace labansim::progression

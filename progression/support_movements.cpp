@@ -96,7 +96,7 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     landing.frame = sw.f1;
     const Vec3 p1 = sw.rise > 0 ? raised_ankle(landing, sw.rise) : sw.p1;
     const Mat3 f1 = sw.rise > 0 ? raised_frame(landing, sw.rise) : sw.f1;
-    Vec3 p = sw.p0 + s * (p1 - sw.p0);
+    Vec3 p = swing_path(sw, p1, u);
     p.z += options_.clearance * leg_length_ * std::sin(body::kPi * u);
     // Within the leg's reach (chosen: a step lands shorter rather than off the floor).
     const Vec3 hip = port.position(f.leg.hip);

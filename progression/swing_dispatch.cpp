@@ -51,6 +51,19 @@ messages::DirectionSign reaching(const Vec3& to, JointName proximal, JointName j
 
 }  // namespace
 
+void ProgressionProcessor::keep_clear(JointName joint, const Vec3& delta, SwingState& sw) const {
+  // A cross step's foot passes the supporting one in front (behind): chosen, it lands at least
+  // a foot's length (ankle to toe sphere, plus that sphere's diameter) ahead of (behind) the
+  // other ankle, so that neither the feet nor the legs meet.
+  for (const auto& [a, g] : feet_) {
+    if (a == joint || !g.planted) continue;
+    const double sense = glm::dot(delta, sw.forward) > 0 ? 1.0 : -1.0;
+    const double clear = glm::length(g.toe) + 2 * toe_radius_;
+    const double ahead = sense * glm::dot(sw.p1 - g.spot, sw.forward);
+    if (ahead < clear) sw.p1 += sense * (clear - ahead) * sw.forward;
+  }
+}
+
 bool ProgressionProcessor::turned_by_processor(JointName ankle, const Rational& t) const {
   for (const auto& p : passed_on_) {
     const auto& d = p.dispatch;
@@ -166,7 +179,9 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
         if (support_level(*sign_at(k)) == messages::Level::high) sw.rise = options_.high_rise;
       }
     }
-    sw.p1 = c + landing_offset(f, delta, stance);
+    // A cross step (side_steps.cpp); under a path the chord's side part is the path's bend.
+    sw.cross = !ps && crosses(f, delta, stance);
+    sw.p1 = c + landing_offset(f, delta, stance, sw.cross);
     if (ps) {
       // §6.1 under a shape path: the foot lands at its offset from its step's midpoint (on the
       // path), turned to the step's facing, its part along the step laid along the path
@@ -185,11 +200,21 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     // which the dispatched instruction, computed for the hip's height without, cannot foresee.
     sw.side = steps_aside(delta, stance);
     if (sw.side) sw.dispatched = false;
+    // So is a swing while a side or diagonal step is active: the hips sink under it too.
+    if (active_ && sign_at(active_->sign) &&
+        steps_aside(displacement_of(*sign_at(active_->sign), port), stance))
+      sw.dispatched = false;
+    sw.forward = flat(stance[0]);
+    if (glm::length(sw.forward) > 1e-12) sw.forward = glm::normalize(sw.forward);
+    if (sw.cross) keep_clear(s.joint, delta, sw);
     // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
     // landing orientation hits the ankle's stop function at the second landing of
     // high_walk.score (the end-of-foot processor reports the limit, 4.7 cm not done), the
     // knee that the ankle's MOVE keeps leaving the shank steeper than place_leg's does.
     if (sw.rise > 0) sw.dispatched = false;
+    // A swing during a whole-body turn that the step takes (turns.cpp): its landing turns with
+    // the body while it is in the air, which a dispatched instruction cannot follow.
+    if (turn_taken_by_step(s.lift, s.swing_end)) sw.dispatched = false;
     if (!sw.dispatched) {
       planned_[i] = sw;
       return;
@@ -218,7 +243,16 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     }
     const Vec3 base = other ? other->spot - other->lateral * flat(stance[1]) : sw.p0;
     sw.p1 = base + f.lateral * flat(stance[1]);
+    // After a cross step the freed foot is on the far side of the other: it lifts where it is
+    // (chosen: going round to its own side would pass through the other leg).
+    if (other && glm::dot(f.spot - other->spot, flat(stance[1])) * f.lateral < 0)
+      sw.p1 = f.spot + Vec3(0, 0, options_.clearance * leg_length_);
     sw.p1.z = f.spot.z + options_.clearance * leg_length_;
+    if (turn_taken_by_step(s.lift, s.swing_end)) {
+      sw.dispatched = false;
+      planned_[i] = sw;
+      return;
+    }
   }
   planned_[i] = sw;
   // §6.1 "the direction instructions passed on to the ankle processors": the ankle from the

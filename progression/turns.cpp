@@ -1,6 +1,7 @@
 // §6.1 changes of the whole body's orientation: a revolution or a facing sign of the whole body
 // (a turn about the vertical through the centre of gravity, the feet swivelling on their contact
 // centres), and a revolution of a support joint (a pivot about that foot's contact centre).
+#include <algorithm>
 #include <cmath>
 
 #include "actors/body_geometry.hpp"
@@ -66,6 +67,15 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
       turning_ = i;
       turn_angle_ = turn_angle_of(in, port);  // the whole turn, fixed when the sign begins
     }
+    // §6.1 "These foot movements will appear as swivels (with friction) unless a simultaneous
+    // step is called for": a turn that overlaps a step is taken by the step, while a foot is in
+    // the air, about the supporting foot (chosen; docs/progression.md, "Turns during a step").
+    const Rational stepping = stepping_during(start, start + d, start, start + d);
+    if (stepping > kZero) {
+      const Rational now = stepping_during(t, t + interval, start, start + d);
+      if (now > kZero) turn_on_support(t, turn_angle_ * to_double(now / stepping), port);
+      return;
+    }
     const double delta = turn_angle_ * to_double(interval / d);
     // §6.1: the feet swivel (with friction) about their contact centres unless they step.
     std::map<JointName, Vec3> centres;
@@ -99,6 +109,84 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     place_feet(t, port);
     return;
   }
+}
+
+Rational ProgressionProcessor::stepping_during(const Rational& a, const Rational& b,
+                                               const Rational& from, const Rational& to) const {
+  // The measure of the times in [a, b) ∩ [from, to) at which a step's swing is in the air (the
+  // swings of steps, not of jumps: one foot stays on the floor). Exact: between consecutive
+  // break points a swing covers all or nothing.
+  const Rational lo = std::max(a, from), hi = std::min(b, to);
+  if (hi <= lo) return kZero;
+  std::vector<Rational> cuts = {lo, hi};
+  for (const auto& s : plan_.swings) {
+    if (s.kind == Between::jump) continue;
+    for (const Rational& c : {s.lift, s.swing_end}) {
+      if (lo < c && c < hi) cuts.push_back(c);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  Rational sum(0);
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const Rational mid = (cuts[i] + cuts[i + 1]) / Rational(2);
+    const bool air = std::any_of(plan_.swings.begin(), plan_.swings.end(), [&](const Swing& s) {
+      return s.kind != Between::jump && s.lift <= mid && mid < s.swing_end;
+    });
+    if (air) sum += cuts[i + 1] - cuts[i];
+  }
+  return sum;
+}
+
+bool ProgressionProcessor::turn_taken_by_step(const Rational& lift, const Rational& end) const {
+  for (const auto& [in, start] : whole_body_) {
+    const bool turns = std::holds_alternative<messages::RevolutionSign>(*in) ||
+                       std::holds_alternative<messages::FacingSign>(*in);
+    const Rational to = start + messages::duration_of(*in);
+    if (turns && stepping_during(lift, end, start, to) > kZero) return true;
+  }
+  return false;
+}
+
+void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
+                                           actors::BodyPort& port) {
+  // The supporting foot: the planted one (one foot is in the air).
+  Foot* support = nullptr;
+  for (auto& [a, f] : feet_) {
+    if (f.planted && !swinging_.count(a)) support = &f;
+  }
+  if (!support) return;
+  // The body turns rigidly about the vertical through the supporting foot's contact centre (a
+  // ROTATE about the centre of gravity, then the MOVE that puts that centre back), the foot
+  // pivoting on it; the centre of gravity's path of the active sign, and the landings of the
+  // swings that the processor moves, turn with the body.
+  const Vec3 cc = flat(contact_centre(port, support->leg.foot));
+  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
+  const Vec3 cog = port.position(JointName::center_of_gravity);
+  port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
+  const Vec3 p(cc.x, cc.y, cog.z);
+  port.move(JointName::center_of_gravity,
+            port.position(JointName::center_of_gravity) + (p - cog) - q * (p - cog),
+            JointName::center_of_gravity);
+  auto round = [&](const Vec3& v) { return cc + q * (v - cc); };
+  support->spot = round(support->spot);
+  support->frame = body::orthonormalized(q * support->frame);
+  for (auto& [a, sw] : swinging_) {
+    sw.p1 = round(sw.p1);
+    sw.f1 = body::orthonormalized(q * sw.f1);
+  }
+  for (auto& [i, sw] : planned_) {
+    if (i < swing_begun_.size() && swing_begun_[i]) continue;
+    sw.p1 = round(sw.p1);
+    sw.f1 = body::orthonormalized(q * sw.f1);
+  }
+  if (active_) {
+    Active& a = *active_;
+    a.c0 = flat(round(a.c0));
+    a.c1 = flat(round(a.c1));
+    a.pivot = round(a.pivot);
+    a.along = q * a.along;
+  }
+  place_feet(t, port);
 }
 
 void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,

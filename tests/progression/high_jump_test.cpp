@@ -70,6 +70,36 @@ TEST(HighJump, LandsOnTheBallsOfTheFeetWhereItTookOff) {
   std::printf("high jump: heels at least %.4f m up after the landing\n", lowest_heel);
 }
 
+TEST(HighJump, TakesOffFromTheBallsOfTheFeet) {
+  // The heels lift over the preparation phase (the last half of the take-off sign, §6.1
+  // assumption 2), the toe spheres staying on the floor where they stood, so that at the lift-off
+  // (1) the feet stand on their toes.
+  const auto& f = leaper();
+  const auto& p0 = f.poses.front();
+  std::size_t frames = 0;
+  double previous = -1;
+  for (const auto& p : f.poses) {
+    if (p.time > Rational(1)) break;
+    for (auto [foot, ankle] : {std::pair{SegmentName::left_foot, JointName::left_ankle},
+                               std::pair{SegmentName::right_foot, JointName::right_ankle}}) {
+      const FootHeights h = heights(p, foot, ankle), h0 = heights(p0, foot, ankle);
+      const double t = testing::to_double(p.time);
+      EXPECT_LT(std::abs(h.toe), 1e-3) << body::name(ankle) << " " << t;
+      EXPECT_LT(glm::length(h.toe_floor - h0.toe_floor), 1e-3) << body::name(ankle) << " " << t;
+      if (p.time <= Rational(1, 2)) {
+        EXPECT_LT(std::abs(h.heel), 1e-3) << body::name(ankle) << " " << t;  // flat
+      }
+      if (ankle == JointName::left_ankle && p.time >= Rational(1, 2)) {
+        EXPECT_GE(h.heel, previous - 1e-6) << t;  // rising steadily
+        previous = h.heel;
+        ++frames;
+      }
+    }
+  }
+  EXPECT_GT(frames, 2u);
+  EXPECT_GT(previous, 0.05);  // at the lift-off, the heel well up
+}
+
 TEST(HighJump, TheToesComeDownFirstAndNothingSlides) {
   const auto& f = leaper();
   // In the last half of the flight the feet point: each heel above its toe sphere by 3 cm or

@@ -20,8 +20,8 @@ body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
 }
 
 // The score, and the same score with the path's z scaled by `scale` (0: on the floor).
-messages::Program scaled(double scale) {
-  auto program = testing::read_example("dip_walk.score");
+messages::Program scaled(const std::string& score, double scale) {
+  auto program = testing::read_example(score);
   for (auto& pi : program.figures[0].progression.instructions) {
     for (auto& sub : pi.action.substreams) {
       for (auto& i : sub.instructions) {
@@ -34,58 +34,55 @@ messages::Program scaled(double scale) {
   return program;
 }
 
-// The path's depth (metres, negative below) x metres along it, as the processor lays it (the
-// spline through the score's points, progression/shape_paths.cpp).
-double depth(double x) {
-  static const progression::LaidPath path = [] {
-    const auto program = testing::read_example("dip_walk.score");
-    for (const auto& pi : program.figures[0].progression.instructions) {
-      for (const auto& sub : pi.action.substreams) {
-        for (const auto& i : sub.instructions) {
-          if (const auto* s = std::get_if<messages::ShapeDescription>(&i))
-            return progression::lay_path(*s, Rational(0), body::Vec3(0.0), body::Mat3(1.0));
-        }
+// The path's height (metres, negative below) along it, as the processor lays it (the spline
+// through the score's points, progression/shape_paths.cpp).
+progression::LaidPath laid(const std::string& score) {
+  const auto program = testing::read_example(score);
+  for (const auto& pi : program.figures[0].progression.instructions) {
+    for (const auto& sub : pi.action.substreams) {
+      for (const auto& i : sub.instructions) {
+        if (const auto* s = std::get_if<messages::ShapeDescription>(&i))
+          return progression::lay_path(*s, Rational(0), body::Vec3(0.0), body::Mat3(1.0));
       }
     }
-    throw std::runtime_error("no shape path");
-  }();
-  return path.height(x);
+  }
+  throw std::runtime_error("no shape path");
 }
 
-TEST(PathHeight, TheCentreOfGravitySinksAndRisesWithThePath) {
-  const auto dip = testing::run_program(scaled(1)), level = testing::run_program(scaled(0));
-  const auto& fd = dip.figures[0];
+struct HeightRun {
+  double worst = 0;           // the pelvis's largest difference from the path's height
+  double extreme = 0;         // the pelvis's largest change from the level walk (signed)
+  double cog_extreme = 0;     // the centre of gravity's
+  double highest_sphere = 0;  // a supporting foot's highest sphere off the floor (heel lift)
+  std::vector<double> error;  // per frame up to t = 5, the pelvis's difference from the height
+};
+
+// Runs `score` and the same on the floor, and checks frame by frame: the centre of gravity's x as
+// on the level path, every supporting foot with a sphere on the floor, no sliding, the bones.
+HeightRun run_heights(const std::string& score) {
+  const auto hilly = testing::run_program(scaled(score, 1)),
+             level = testing::run_program(scaled(score, 0));
+  const auto& fd = hilly.figures[0];
   const auto& fl = level.figures[0];
-  ASSERT_EQ(fd.poses.size(), fl.poses.size());
-  // Chosen: the path's z is laid on the hips (the supporting leg's pendulum height): the pelvis
-  // sinks by the path's depth where the centre of gravity is along it (within 7 mm: measured
-  // 5.6 mm at worst, in the second step, where the pelvis lags the path's descent by that and
-  // catches up by the third; elsewhere within 2 mm), the
-  // centre of gravity by most of it (the knees come forward as they bend: the low walk's hips
-  // go down 4.7 cm, its centre of gravity 4.0 cm).
+  EXPECT_EQ(fd.poses.size(), fl.poses.size());
+  const progression::LaidPath path = laid(score);
   const double x0 = at(fd.poses.front(), JointName::center_of_gravity).x;
-  double worst = 0, deepest = 0, cog_deepest = 0;
-  for (std::size_t k = 0; k < fd.poses.size(); ++k) {
+  HeightRun out;
+  for (std::size_t k = 0; k < std::min(fd.poses.size(), fl.poses.size()); ++k) {
     if (fd.poses[k].time > Rational(5)) break;  // §2.4: the last step ends over its foot
     const body::Vec3 hd = at(fd.poses[k], JointName::center_hip),
                      hl = at(fl.poses[k], JointName::center_hip);
     const double x = at(fd.poses[k], JointName::center_of_gravity).x;
-    // The same path on the floor: the centre of gravity travels as on the level path.
     EXPECT_LT(std::abs(x - at(fl.poses[k], JointName::center_of_gravity).x), 1e-2)
         << testing::to_double(fd.poses[k].time);
-    const double drop = hd.z - hl.z, expected = depth(x - x0);
-    worst = std::max(worst, std::abs(drop - expected));
-    deepest = std::min(deepest, drop);
-    cog_deepest = std::min(cog_deepest, at(fd.poses[k], JointName::center_of_gravity).z -
-                                            at(fl.poses[k], JointName::center_of_gravity).z);
-    EXPECT_NEAR(drop, expected, 7e-3) << testing::to_double(fd.poses[k].time);
+    const double change = hd.z - hl.z, expected = path.height(x - x0);
+    out.error.push_back(change - expected);
+    out.worst = std::max(out.worst, std::abs(change - expected));
+    if (std::abs(change) > std::abs(out.extreme)) out.extreme = change;
+    const double cog = at(fd.poses[k], JointName::center_of_gravity).z -
+                       at(fl.poses[k], JointName::center_of_gravity).z;
+    if (std::abs(cog) > std::abs(out.cog_extreme)) out.cog_extreme = cog;
   }
-  EXPECT_LT(deepest, -0.035);
-  EXPECT_LT(cog_deepest, -0.03);
-  std::printf(
-      "path height: pelvis within %.4f m of the path's depth, deepest %.4f, centre of "
-      "gravity deepest %.4f\n",
-      worst, deepest, cog_deepest);
   // The feet stay on the floor: every supporting foot has a sphere within 1 mm of it.
   for (const auto& p : fd.poses) {
     const testing::PoseGeometry g{fd.standard, p};
@@ -94,14 +91,49 @@ TEST(PathHeight, TheCentreOfGravitySinksAndRisesWithThePath) {
       bool supports = false;
       for (const auto& s : p.supports) supports = supports || s.rfind(name, 0) == 0;
       if (!supports) continue;
-      double lowest = 1e9;
-      for (std::size_t i = 0; i < g.spheres(foot); ++i)
+      double lowest = 1e9, highest = -1e9;
+      for (std::size_t i = 0; i < g.spheres(foot); ++i) {
         lowest = std::min(lowest, g.sphere(foot, i).z - g.radius(foot, i));
+        highest = std::max(highest, g.sphere(foot, i).z - g.radius(foot, i));
+      }
+      out.highest_sphere = std::max(out.highest_sphere, highest);
       EXPECT_LT(std::abs(lowest), 1e-3) << name << testing::to_double(p.time);
     }
   }
   EXPECT_GT(testing::expect_no_slide(fd), 300u);
   testing::expect_bone_lengths(fd);
+  return out;
+}
+
+TEST(PathHeight, TheCentreOfGravitySinksAndRisesWithThePath) {
+  // Chosen: the path's z is laid on the hips (the supporting leg's pendulum height): the pelvis
+  // sinks by the path's depth where the centre of gravity is along it (within 7 mm: measured
+  // 5.6 mm at worst, in the second step, where the pelvis lags the path's descent by that and
+  // catches up by the third; elsewhere within 2 mm), the centre of gravity by most of it (the
+  // knees come forward as they bend: the low walk's hips go down 4.7 cm, its centre of gravity
+  // 4.0 cm).
+  const HeightRun r = run_heights("dip_walk.score");
+  for (std::size_t k = 0; k < r.error.size(); ++k) EXPECT_LT(std::abs(r.error[k]), 7e-3) << k;
+  EXPECT_LT(r.extreme, -0.035);
+  EXPECT_LT(r.cog_extreme, -0.03);
+  std::printf(
+      "path height (dip): pelvis within %.4f m of the path's height, deepest %.4f, centre of "
+      "gravity deepest %.4f\n",
+      r.worst, r.extreme, r.cog_extreme);
+}
+
+TEST(PathHeight, TheHipsRiseWithARisingPath) {
+  // examples/rise_walk.score: the same path upside down (up 4 cm, within the high level's 8.2 cm
+  // rise): the pelvis rises by the path's height where the centre of gravity is along it, the
+  // supporting heels lifting where the legs cannot reach the floor flat from there.
+  const HeightRun r = run_heights("rise_walk.score");
+  for (std::size_t k = 0; k < r.error.size(); ++k) EXPECT_LT(std::abs(r.error[k]), 7e-3) << k;
+  EXPECT_GT(r.extreme, 0.035);
+  EXPECT_GT(r.cog_extreme, 0.03);
+  std::printf(
+      "path height (rise): pelvis within %.4f m of the path's height, highest %.4f, centre of "
+      "gravity highest %.4f, a supporting foot's sphere up to %.4f\n",
+      r.worst, r.extreme, r.cog_extreme, r.highest_sphere);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // recorded poses.
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -76,9 +77,22 @@ struct PoseGeometry {
   std::size_t spheres(body::SegmentName s) const { return standard.segment(s).surface.size(); }
 };
 
+// The centre of a foot's spheres' floor points (a foot turning on the spot keeps it).
+inline body::Vec3 floor_centre(const PoseGeometry& g, body::SegmentName foot) {
+  body::Vec3 sum(0.0);
+  for (std::size_t k = 0; k < g.spheres(foot); ++k) {
+    const body::Vec3 c = g.sphere(foot, k);
+    sum += body::Vec3(c.x, c.y, 0.0);
+  }
+  return sum / static_cast<double>(g.spheres(foot));
+}
+
 // Every sphere of a supporting foot that touches the floor in two successive frames keeps its
 // floor point within 1 mm; returns how many were compared (and the largest slide in `worst`).
-inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst = nullptr) {
+// A foot that `pivots` (foot, time of the later frame) may turn on the spot: then the centre of
+// its spheres' floor points keeps within 1 mm instead.
+inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst = nullptr,
+                                   std::function<bool(body::SegmentName, double)> pivots = {}) {
   std::size_t compared = 0;
   for (std::size_t k = 1; k < f.poses.size(); ++k) {
     const PoseGeometry g0{f.standard, f.poses[k - 1]}, g1{f.standard, f.poses[k]};
@@ -87,6 +101,13 @@ inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst
       bool supports = false;
       for (const auto& s : f.poses[k].supports) supports = supports || s.rfind(name, 0) == 0;
       if (!supports) continue;
+      if (pivots && pivots(foot, to_double(f.poses[k].time))) {
+        ++compared;
+        const double slide = glm::length(floor_centre(g1, foot) - floor_centre(g0, foot));
+        if (worst != nullptr) *worst = std::max(*worst, slide);
+        EXPECT_LT(slide, 1e-3) << name << " pivot at " << to_double(f.poses[k].time);
+        continue;
+      }
       for (std::size_t i = 0; i < g1.spheres(foot); ++i) {
         const body::Vec3 a = g0.sphere(foot, i), b = g1.sphere(foot, i);
         const double r = g1.radius(foot, i);
