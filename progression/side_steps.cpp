@@ -115,7 +115,12 @@ double ProgressionProcessor::reach_across(const Rational& t, body::JointName hip
       at = swing_path(s, p1, u);
     }
     const Vec3 hip = port.position(f.leg.hip) + d;
-    const double across = glm::dot(flat(hip - at), left);
+    double across = glm::dot(flat(hip - at), left);
+    // A foot crossing in the air reaches forward (backward) and across at once: all of its
+    // horizontal distance from the hip counts (chosen: the knees bend for a cross step).
+    const auto sw = swinging_.find(ankle);
+    if (!f.planted && sw != swinging_.end() && sw->second.cross)
+      across = glm::length(flat(hip - at));
     top = std::min(top, z + at.z + std::sqrt(std::max(0.0, r * r - across * across)) - hip.z);
   }
   return top;

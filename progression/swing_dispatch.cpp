@@ -206,7 +206,13 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       sw.dispatched = false;
     sw.forward = flat(stance[0]);
     if (glm::length(sw.forward) > 1e-12) sw.forward = glm::normalize(sw.forward);
-    if (sw.cross) keep_clear(s.joint, delta, sw);
+    if (sw.cross) {
+      keep_clear(s.joint, delta, sw);
+      // Chosen: a crossing foot comes down on the ball of the foot (half the high level's
+      // rise) and lowers its heel over its sign (support_levels.cpp): landing flat from the
+      // hip's distance, the nearly straight crossing knee met the supporting one.
+      sw.rise = std::max(sw.rise, 0.5 * options_.high_rise);
+    }
     // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
     // landing orientation hits the ankle's stop function at the second landing of
     // high_walk.score (the end-of-foot processor reports the limit, 4.7 cm not done), the

@@ -90,9 +90,11 @@ inline body::Vec3 floor_centre(const PoseGeometry& g, body::SegmentName foot) {
 // Every sphere of a supporting foot that touches the floor in two successive frames keeps its
 // floor point within 1 mm; returns how many were compared (and the largest slide in `worst`).
 // A foot that `pivots` (foot, time of the later frame) may turn on the spot: then the centre of
-// its spheres' floor points keeps within 1 mm instead.
+// its spheres' floor points keeps within 1 mm instead. A foot that `rolls` is not compared (the
+// caller checks it: a foot turning on its toe sphere).
 inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst = nullptr,
-                                   std::function<bool(body::SegmentName, double)> pivots = {}) {
+                                   std::function<bool(body::SegmentName, double)> pivots = {},
+                                   std::function<bool(body::SegmentName, double)> rolls = {}) {
   std::size_t compared = 0;
   for (std::size_t k = 1; k < f.poses.size(); ++k) {
     const PoseGeometry g0{f.standard, f.poses[k - 1]}, g1{f.standard, f.poses[k]};
@@ -101,6 +103,7 @@ inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst
       bool supports = false;
       for (const auto& s : f.poses[k].supports) supports = supports || s.rfind(name, 0) == 0;
       if (!supports) continue;
+      if (rolls && rolls(foot, to_double(f.poses[k].time))) continue;
       if (pivots && pivots(foot, to_double(f.poses[k].time))) {
         ++compared;
         const double slide = glm::length(floor_centre(g1, foot) - floor_centre(g0, foot));
