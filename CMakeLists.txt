@@ -29,6 +29,11 @@ if(LABANSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Boost.Fiber and Boost.Context linked statically: the fiber runtime's thread-local look-ups
+# (`context::active()`, on every message) then need no __tls_get_addr call through the shared
+# library (docs/performance.md, "Fifth round").
+option(LABANSIM_STATIC_BOOST "Link Boost.Fiber and Boost.Context statically" ON)
+set(Boost_USE_STATIC_LIBS ${LABANSIM_STATIC_BOOST})
 find_package(Boost 1.74 REQUIRED COMPONENTS fiber context)
 find_package(glm REQUIRED)
 find_package(spdlog REQUIRED)

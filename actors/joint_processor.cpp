@@ -314,12 +314,22 @@ messages::NetworkMessage JointProcessor::handle(const messages::NetworkMessage& 
 
 void JointProcessor::run(Router& router) {
   MessageBodyPort port(router, id(), messages::kMonitor);
-  Envelope in;
   for (;;) {
-    router.receive(id(), in);
-    if (std::holds_alternative<messages::Stop>(in.message)) return;
-    port.set_context(in);
-    router.send(envelope_of(id(), in.from, in.conversation, handle(in.message, port)));
+    Letter in = router.take(id(), messages::kMonitor);
+    if (std::holds_alternative<messages::Stop>(in->message)) return;
+    port.set_context(*in);
+    // The reply goes back in the request's own letter, in the same conversation; the two
+    // messages of every cycle straight into it, the rest through handle.
+    if (const auto* b = std::get_if<messages::BeginCycle>(&in->message)) {
+      fill(in->message, begin_cycle(*b, port));
+    } else if (const auto* e = std::get_if<messages::Execute>(&in->message)) {
+      fill(in->message, execute(*e, port));
+    } else {
+      fill(in->message, handle(in->message, port));
+    }
+    in->to = in->from;
+    in->from = id();
+    router.post(std::move(in));
   }
 }
 

@@ -1,19 +1,54 @@
 #include "actors/mailbox.hpp"
 
 #include <algorithm>
-#include <mutex>
+#include <boost/fiber/scheduler.hpp>
 
 namespace labansim::actors {
 
-void Mailbox::put(Envelope&& e) {
-  if (rings_.size() <= e.from) rings_.resize(e.from + 1u);
-  Ring& r = rings_[e.from];
+EnvelopePool::~EnvelopePool() {
+  for (Envelope* e : free_) delete e;
+}
+
+Letter EnvelopePool::letter() {
+  Envelope* e = nullptr;
+  if (concurrent_) mutex_.lock();
+  if (!free_.empty()) {
+    e = free_.back();
+    free_.pop_back();
+  }
+  if (concurrent_) mutex_.unlock();
+  if (e == nullptr) e = new Envelope();
+  return Letter(e, LetterReturn{this});
+}
+
+Letter EnvelopePool::letter_of(Envelope&& e) {
+  Letter l = letter();
+  l->from = e.from;
+  l->to = e.to;
+  l->conversation = e.conversation;
+  l->position = e.position;
+  l->message = std::move(e.message);
+  return l;
+}
+
+void EnvelopePool::give_back(Envelope* e) {
+  if (!concurrent_) {
+    free_.push_back(e);
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  free_.push_back(e);
+}
+
+void Mailbox::put(Letter&& e) {
+  if (rings_.size() <= e->from) rings_.resize(e->from + 1u);
+  Ring& r = rings_[e->from];
   if (r.size == r.slots.size()) {  // full: unroll into a ring twice the size
     const std::size_t n = std::max<std::size_t>(2, r.slots.size() * 2);
-    std::vector<Envelope> slots(n);
+    std::vector<Letter> slots(n);
     std::vector<std::uint64_t> stamps(n);
     for (std::size_t i = 0; i < r.size; ++i) {
-      const std::size_t from = (r.head + i) % r.slots.size();
+      const std::size_t from = (r.head + i) & (r.slots.size() - 1);
       slots[i] = std::move(r.slots[from]);
       stamps[i] = r.stamps[from];
     }
@@ -21,7 +56,7 @@ void Mailbox::put(Envelope&& e) {
     r.stamps = std::move(stamps);
     r.head = 0;
   }
-  const std::size_t at = (r.head + r.size) % r.slots.size();
+  const std::size_t at = (r.head + r.size) & (r.slots.size() - 1);
   r.slots[at] = std::move(e);
   r.stamps[at] = arrivals_++;
   ++r.size;
@@ -37,13 +72,14 @@ Mailbox::Ring* Mailbox::holding(const std::optional<messages::ActorId>& from) {
   return oldest;
 }
 
-void Mailbox::take(Ring& r, Envelope& into) {
-  into = std::move(r.slots[r.head]);
-  r.head = (r.head + 1) % r.slots.size();
+Letter Mailbox::take(Ring& r) {
+  Letter l = std::move(r.slots[r.head]);
+  r.head = (r.head + 1) & (r.slots.size() - 1);
   --r.size;
+  return l;
 }
 
-void Mailbox::push(Envelope&& e) {
+void Mailbox::push(Letter&& e) {
   if (concurrent_) {
     {
       std::lock_guard<boost::fibers::mutex> lock(mutex_);
@@ -52,22 +88,23 @@ void Mailbox::push(Envelope&& e) {
     arrived_.notify_all();
     return;
   }
-  const messages::ActorId from = e.from;
+  const messages::ActorId from = e->from;
   put(std::move(e));
   if (waiting_ != nullptr && (!waiting_for_ || *waiting_for_ == from)) {
     boost::fibers::context* w = waiting_;
     waiting_ = nullptr;
-    boost::fibers::context::active()->schedule(w);  // ready again, on this thread
+    // Ready again. Every fiber of a non-concurrent router runs on one thread, under one
+    // scheduler: what context::schedule does for a context of its own scheduler.
+    w->get_scheduler()->schedule(w);
   }
 }
 
-void Mailbox::pop(Envelope& into, std::optional<messages::ActorId> from) {
+Letter Mailbox::pop(std::optional<messages::ActorId> from) {
   if (concurrent_) {
     std::unique_lock<boost::fibers::mutex> lock(mutex_);
     Ring* r = nullptr;
     arrived_.wait(lock, [&] { return (r = holding(from)) != nullptr; });
-    take(*r, into);
-    return;
+    return take(*r);
   }
   Ring* r = nullptr;
   while ((r = holding(from)) == nullptr) {
@@ -75,7 +112,7 @@ void Mailbox::pop(Envelope& into, std::optional<messages::ActorId> from) {
     waiting_for_ = from;
     waiting_->suspend();  // until a push from the awaited sender schedules it
   }
-  take(*r, into);
+  return take(*r);
 }
 
 }  // namespace labansim::actors

@@ -2,13 +2,6 @@
 
 namespace labansim::actors {
 
-messages::NetworkMessage& MessageBodyPort::ask(messages::NetworkMessage m) {
-  expected_ = nullptr;  // another call came first: the monitor's answer is not for it
-  router_.send(envelope_of(self_, monitor_, context_, std::move(m)));
-  router_.receive(self_, reply_);
-  return reply_.message;
-}
-
 void MessageBodyPort::note_root(body::JointName root) {
   if (!rooting_ || rooting_->root() != root) rooting_ = std::make_unique<body::Rooting>(root);
   root_known_ = true;

@@ -53,7 +53,14 @@ class MessageBodyPort final : public BodyPort {
 
  private:
   /// Sends `m` and waits for the reply (valid until the next call).
-  messages::NetworkMessage& ask(messages::NetworkMessage m);
+  template <typename M>
+  messages::NetworkMessage& ask(M&& m) {
+    expected_ = nullptr;  // another call came first: the monitor's answer is not for it
+    reply_.reset();       // the last reply's envelope back to the pool, to carry this one
+    router_.send(self_, monitor_, context_, std::forward<M>(m));
+    reply_ = router_.take(self_, monitor_);
+    return reply_->message;
+  }
   messages::QueryReply query(messages::Query q);
   void note_root(body::JointName root);
   body::PrimitiveResult mutate(messages::Mutation m);
@@ -62,7 +69,7 @@ class MessageBodyPort final : public BodyPort {
   messages::ActorId self_;
   messages::ActorId monitor_;
   Conversation context_;
-  Envelope reply_;  // the last reply, its storage reused
+  Letter reply_;  // the last reply, until the next call
   // Segment data and rooting handed out by reference live here until the next call.
   std::vector<std::shared_ptr<const body::Segment>> segments_;
   std::unique_ptr<body::Rooting> rooting_;

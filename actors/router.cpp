@@ -26,7 +26,7 @@ class MaybeLock {
 }  // namespace
 
 Router::Router(std::size_t actors, bool record, bool concurrent)
-    : record_(record), concurrent_(concurrent), counters_(8), taken_(actors, 0) {
+    : pool_(concurrent), record_(record), concurrent_(concurrent), counters_(8), taken_(actors, 0) {
   for (std::size_t i = 0; i < actors; ++i)
     mailboxes_.push_back(std::make_unique<Mailbox>(concurrent));
 }
@@ -41,29 +41,40 @@ std::uint32_t Router::next_position(const Conversation& c) {
   return k.next++;
 }
 
-void Router::send(Envelope&& e) {
+void Router::post(Letter&& l) {
   {
     MaybeLock lock(mutex_, concurrent_);
     ++count_;
-    e.position = next_position(e.conversation);
+    l->position = next_position(l->conversation);
     if (record_) {
-      record_data_.sent_.push_back(Record::Sent{e.conversation, e.position, e.from, e.to,
-                                                recorded_payload(e.message, record_data_.lists_)});
+      record_data_.sent_.push_back(Record::Sent{l->conversation, l->position, l->from, l->to,
+                                                recorded_payload(l->message, record_data_.lists_)});
     }
   }
-  mailboxes_[e.to]->push(std::move(e));
+  Mailbox& to = *mailboxes_[l->to];
+  to.push(std::move(l));
+}
+
+Letter Router::take(messages::ActorId self, std::optional<messages::ActorId> from) {
+  Letter l = mailboxes_[self]->pop(from);
+  MaybeLock lock(mutex_, concurrent_);
+  const std::uint64_t order = ++taken_[self];
+  if (record_) {
+    const Conversation& c = l->conversation;
+    record_data_.received_.push_back(
+        Record::Received{c.cycle, c.phase, c.slot, l->position, order});
+  }
+  return l;
 }
 
 void Router::receive(messages::ActorId self, Envelope& into,
                      std::optional<messages::ActorId> from) {
-  mailboxes_[self]->pop(into, from);
-  MaybeLock lock(mutex_, concurrent_);
-  const std::uint64_t order = ++taken_[self];
-  if (record_) {
-    const Conversation& c = into.conversation;
-    record_data_.received_.push_back(
-        Record::Received{c.cycle, c.phase, c.slot, into.position, order});
-  }
+  Letter l = take(self, from);
+  into.from = l->from;
+  into.to = l->to;
+  into.conversation = l->conversation;
+  into.position = l->position;
+  into.message = std::move(l->message);
 }
 
 Record Router::take_record() {

@@ -111,9 +111,26 @@ class Router {
   /// actors run on more than one OS thread (the router's counters are then locked).
   Router(std::size_t actors, bool record, bool concurrent = true);
 
-  void send(Envelope&& e);
-  /// The next message of `self`'s mailbox (waits for it), its receipt recorded: the oldest
-  /// one from `from`, or from anyone.
+  /// `m` (a NetworkMessage or one of its types) from `from` to `to` in `conversation`: put
+  /// into a letter from the pool, recorded and delivered.
+  template <typename M>
+  void send(messages::ActorId from, messages::ActorId to, const Conversation& conversation, M&& m) {
+    Letter l = pool_.letter();
+    l->from = from;
+    l->to = to;
+    l->conversation = conversation;
+    fill(l->message, std::forward<M>(m));
+    post(std::move(l));
+  }
+  void send(Envelope&& e) { post(pool_.letter_of(std::move(e))); }
+  /// A blank letter from the pool (every field to be set), for `post`.
+  Letter letter() { return pool_.letter(); }
+  /// Records and delivers a filled letter (its position is assigned here).
+  void post(Letter&& l);
+  /// The next letter of `self`'s mailbox (waits for it), its receipt recorded: the oldest one
+  /// from `from`, or from anyone. The receiver gives it back by dropping it.
+  Letter take(messages::ActorId self, std::optional<messages::ActorId> from = std::nullopt);
+  /// The same, moved into `into`.
   void receive(messages::ActorId self, Envelope& into,
                std::optional<messages::ActorId> from = std::nullopt);
   /// The record so far, moved out (call when the actors are done).
@@ -128,6 +145,8 @@ class Router {
 
   std::uint32_t next_position(const Conversation& c);
 
+  // Declared before the mailboxes, whose letters go back to it when they are destroyed.
+  EnvelopePool pool_;
   std::vector<std::unique_ptr<Mailbox>> mailboxes_;
   bool record_;
   bool concurrent_;

@@ -9,6 +9,17 @@ namespace labansim::monitor {
 using messages::NetworkMessage;
 using messages::Rational;
 
+namespace {
+
+// a < b, exactly; delays of one cycle mostly share a denominator (boost::rational's operator<
+// runs a continued-fraction comparison every time).
+bool earlier(const Rational& a, const Rational& b) {
+  if (a.denominator() == b.denominator()) return a.numerator() < b.numerator();
+  return a < b;
+}
+
+}  // namespace
+
 Monitor::Monitor(std::string figure, body::BodyDataBase db, std::vector<body::JointName> processors,
                  actors::Router& router, Scheduler scheduler, CycleHooks hooks)
     : figure_(std::move(figure)),
@@ -20,17 +31,12 @@ Monitor::Monitor(std::string figure, body::BodyDataBase db, std::vector<body::Jo
   std::sort(live_.begin(), live_.end());
 }
 
-actors::Envelope Monitor::envelope(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
-                                   NetworkMessage m) const {
-  return actors::envelope_of(messages::kMonitor, to,
-                             actors::Conversation{time_, cycle_, phase, slot}, std::move(m));
-}
-
-NetworkMessage Monitor::answer(const NetworkMessage& request) {
+void Monitor::answer(const NetworkMessage& request, actors::Envelope& reply) {
   using Q = messages::Query::Kind;
   using M = messages::Mutation::Kind;
   if (const auto* q = std::get_if<messages::Query>(&request)) {
-    messages::QueryReply r;
+    // The reply is built in the letter that carries it (a fresh QueryReply each time).
+    messages::QueryReply& r = reply.message.emplace<messages::QueryReply>();
     switch (q->kind) {
       case Q::position:
         r.vector = db_.position(q->joint);
@@ -61,10 +67,10 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
         break;
     }
     r.root = db_.rooting().root();
-    return r;
+    return;
   }
   const auto& m = std::get<messages::Mutation>(request);
-  messages::MutationReply r;
+  messages::MutationReply& r = reply.message.emplace<messages::MutationReply>();
   // §3.3: the monitor applies the primitives, one at a time, in its schedule.
   switch (m.kind) {
     case M::move:
@@ -84,7 +90,6 @@ NetworkMessage Monitor::answer(const NetworkMessage& request) {
       break;
   }
   r.root = db_.rooting().root();
-  return r;
 }
 
 messages::StepAnswer Monitor::step_answer(const body::Reference& cross, body::JointName joint) {
@@ -101,23 +106,27 @@ messages::StepAnswer Monitor::step_answer(const body::Reference& cross, body::Jo
   return a;
 }
 
-NetworkMessage Monitor::serve_until_reply(messages::ActorId from) {
-  actors::Envelope in;
+actors::Letter Monitor::serve_until_reply(messages::ActorId from) {
   for (;;) {
-    router_.receive(messages::kMonitor, in, from);
-    if (std::holds_alternative<messages::Query>(in.message) ||
-        std::holds_alternative<messages::Mutation>(in.message) ||
-        std::holds_alternative<messages::ContactQuery>(in.message)) {
-      const auto* cq = std::get_if<messages::ContactQuery>(&in.message);
-      NetworkMessage reply = cq == nullptr ? answer(in.message)
-                             : contacts_ != nullptr
-                                 ? contacts_->answer(*this, *cq)
-                                 : NetworkMessage(messages::ContactPoint{cq->from, true});
-      router_.send(
-          actors::envelope_of(messages::kMonitor, in.from, in.conversation, std::move(reply)));
-      continue;
+    actors::Letter in = router_.take(messages::kMonitor, from);
+    const NetworkMessage& m = in->message;
+    const bool request = std::holds_alternative<messages::Query>(m) ||
+                         std::holds_alternative<messages::Mutation>(m) ||
+                         std::holds_alternative<messages::ContactQuery>(m);
+    if (!request) return in;
+    actors::Letter reply = router_.letter();
+    reply->from = messages::kMonitor;
+    reply->to = in->from;
+    reply->conversation = in->conversation;
+    if (const auto* cq = std::get_if<messages::ContactQuery>(&m)) {
+      actors::fill(reply->message, contacts_ != nullptr
+                                       ? contacts_->answer(*this, *cq)
+                                       : NetworkMessage(messages::ContactPoint{cq->from, true}));
+    } else {
+      answer(m, *reply);
     }
-    if (in.from == from) return std::move(in.message);
+    in.reset();  // the request's envelope back to the pool
+    router_.post(std::move(reply));
   }
 }
 
@@ -127,14 +136,14 @@ messages::NetworkMessage Monitor::converse(body::JointName processor, std::uint8
   // A dormant processor given an instruction (a generated one, §5.2.1) is live again.
   const auto at = std::lower_bound(live_.begin(), live_.end(), processor);
   if (at == live_.end() || *at != processor) live_.insert(at, processor);
-  router_.send(envelope(id, phase, slot_++, std::move(m)));
-  return serve_until_reply(id);
+  send(id, phase, slot_++, std::move(m));
+  return std::move(serve_until_reply(id)->message);
 }
 
 NetworkMessage Monitor::converse(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
                                  NetworkMessage m) {
-  router_.send(envelope(to, phase, slot, std::move(m)));
-  return serve_until_reply(to);
+  send(to, phase, slot, std::move(m));
+  return std::move(serve_until_reply(to)->message);
 }
 
 void Monitor::wake(body::JointName processor) {
@@ -142,9 +151,7 @@ void Monitor::wake(body::JointName processor) {
   if (at == live_.end() || *at != processor) live_.insert(at, processor);
 }
 
-void Monitor::converse_stop(messages::ActorId to) {
-  router_.send(envelope(to, 6, 0, messages::Stop{}));
-}
+void Monitor::converse_stop(messages::ActorId to) { send(to, 6, 0, messages::Stop{}); }
 
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
   for (const auto& e : events) events_.push_back({time, e});
@@ -156,27 +163,28 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
   db_.begin_cycle();
   pairs_.clear();
   std::optional<Rational> shortest;
-  std::vector<body::JointName> still_live;
+  still_live_.clear();
   // §2.3 step 2: one conversation per processor (slot = actor id), all opened at once so that
   // the processors fetch and interpret side by side, then served one at a time in joint
   // order: what each is told is what the sequential order would tell it, whatever the threads.
   for (body::JointName j : live_) {
     const auto id = messages::processor_actor(j);
-    router_.send(envelope(id, 2, id, messages::BeginCycle{time, elapsed}));
+    send(id, 2, id, messages::BeginCycle{time, elapsed});
   }
   for (body::JointName j : live_) {
-    auto report = std::get<messages::CycleReport>(serve_until_reply(messages::processor_actor(j)));
+    const actors::Letter reply = serve_until_reply(messages::processor_actor(j));
+    auto& report = std::get<messages::CycleReport>(reply->message);
     note(report.events, time);
     for (auto& p : report.active) pairs_.push_back(std::move(p));
-    if (report.shortest_delay && (!shortest || *report.shortest_delay < *shortest)) {
+    if (report.shortest_delay && (!shortest || earlier(*report.shortest_delay, *shortest))) {
       shortest = report.shortest_delay;
     }
-    if (!report.dormant) still_live.push_back(j);
+    if (!report.dormant) still_live_.push_back(j);
   }
-  live_ = std::move(still_live);
+  live_.swap(still_live_);
   if (hooks_.begin) {
     const auto d = hooks_.begin(*this, time, elapsed);
-    if (d && (!shortest || *d < *shortest)) shortest = d;
+    if (d && (!shortest || earlier(*d, *shortest))) shortest = d;
   }
   return shortest;
 }
@@ -184,24 +192,26 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
 void Monitor::run_cycle(const Rational& interval, bool frame) {
   slot_ = 1000;                                        // step 1's conversations
   if (hooks_.contacts) hooks_.contacts(*this, time_);  // step 1
-  const auto order = scheduler_(pairs_, db_);          // step 2, second half
+  auto order = scheduler_(pairs_, db_);                // step 2, second half
   // MOVE's plans live for one step (body/data_base.hpp begin_step).
   db_.begin_step();
   if (hooks_.progression) hooks_.progression(*this, time_, interval);  // step 3
   // Step 4: the pairs in priority order; one conversation (slot) per group.
   db_.begin_step();
   std::uint32_t slot = 0;
-  for (const auto& group : order) {
+  for (auto& group : order) {
     if (group.empty()) continue;
     const auto pair =
         std::find_if(pairs_.begin(), pairs_.end(),
                      [&](const messages::ActivePair& p) { return p.id == group.front(); });
     if (pair == pairs_.end()) continue;
     const auto id = messages::processor_actor(pair->processor);
-    messages::Execute execute{group, interval, std::nullopt};
-    if (pair->query_cross) execute.answer = step_answer(*pair->query_cross, pair->query_joint);
-    router_.send(envelope(id, 4, slot++, std::move(execute)));
-    auto done = std::get<messages::ExecuteDone>(serve_until_reply(id));
+    std::optional<messages::StepAnswer> answer;
+    if (pair->query_cross) answer = step_answer(*pair->query_cross, pair->query_joint);
+    // The group is not needed after this: its ids go with the Execute.
+    send(id, 4, slot++, messages::Execute{std::move(group), interval, answer});
+    const actors::Letter reply = serve_until_reply(id);
+    auto& done = std::get<messages::ExecuteDone>(reply->message);
     note(done.events, time_);
     if (contacts_ != nullptr) contacts_->progress(done.contacts);
   }
@@ -245,7 +255,7 @@ void Monitor::record_pose(const Rational& time) {
 
 void Monitor::stop() {
   for (int i = 0; i < body::kBodyJointCount; ++i) {
-    router_.send(envelope(messages::processor_actor(body::joint_at(i)), 6, 0, messages::Stop{}));
+    send(messages::processor_actor(body::joint_at(i)), 6, 0, messages::Stop{});
   }
   if (hooks_.stop) hooks_.stop(*this);
 }

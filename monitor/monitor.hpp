@@ -132,12 +132,17 @@ class Monitor {
   void note_events(const std::vector<messages::InstructionEvent>& events) { note(events, time_); }
 
  private:
-  actors::Envelope envelope(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
-                            messages::NetworkMessage m) const;
+  /// Sends `m` to `to` in this cycle's conversation (phase, slot).
+  template <typename M>
+  void send(messages::ActorId to, std::uint8_t phase, std::uint32_t slot, M&& m) {
+    router_.send(messages::kMonitor, to, actors::Conversation{time_, cycle_, phase, slot},
+                 std::forward<M>(m));
+  }
   /// Serves the queries and mutations of `from` until its reply arrives; returns the reply.
   /// Other actors' messages wait in their queues of the mailbox.
-  messages::NetworkMessage serve_until_reply(messages::ActorId from);
-  messages::NetworkMessage answer(const messages::NetworkMessage& request);
+  actors::Letter serve_until_reply(messages::ActorId from);
+  /// Answers a query or a mutation (`request`) in `reply`'s message.
+  void answer(const messages::NetworkMessage& request, actors::Envelope& reply);
   /// The answer to resolve_with_position(cross, joint) now, sent with an Execute.
   messages::StepAnswer step_answer(const body::Reference& cross, body::JointName joint);
   void note(const std::vector<messages::InstructionEvent>& events, const messages::Rational& time);
@@ -153,6 +158,7 @@ class Monitor {
   std::uint64_t cycle_ = 0;
   messages::Rational time_{0};
   std::vector<messages::ActivePair> pairs_;
+  std::vector<body::JointName> still_live_;  // step 2's work list, kept for its storage
   std::vector<PoseRecord> poses_;
   std::vector<TimedEvent> events_;
   std::vector<messages::GeneratedContact> contact_notes_;
