@@ -54,9 +54,10 @@ double step_fraction(const messages::Rational& elapsed, const messages::Rational
   const messages::Rational remaining = duration - elapsed;
   // §4.2: "if duration remaining < simulation interval then move all the way".
   if (remaining <= interval || duration <= messages::Rational{0}) return 1.0;
-  if (f == Easing::identity) return boost::rational_cast<double>(interval / remaining);
-  const double s0 = boost::rational_cast<double>(elapsed / duration);
-  const double s1 = boost::rational_cast<double>((elapsed + interval) / duration);
+  // The quotients' doubles without the quotients (messages/rational.hpp: the same bits).
+  if (f == Easing::identity) return messages::quotient_to_double(interval, remaining);
+  const double s0 = messages::quotient_to_double(elapsed, duration);
+  const double s1 = messages::quotient_to_double(elapsed + interval, duration);
   const double f0 = ease(f, s0), f1 = ease(f, s1);
   return f0 >= 1.0 ? 1.0 : (f1 - f0) / (1.0 - f0);
 }

@@ -75,27 +75,41 @@ std::vector<Collision> find_collisions(const BodyDataBase& db, double tolerance)
   // pairs whose enclosures overlap go on to their surface spheres. The pairs are visited in
   // segment order and every number is computed as the pair-by-pair definition computes it
   // (tests/body/collision_test.cpp compares the two on random poses), so the list is the same.
+  // A pair is computed again only when the centres of one of its segments have other bits
+  // than at the last call (placed_generation): the same centres give the same numbers; the
+  // features, which also depend on the frames, are named anew for every colliding pair.
   const auto& adjacent_to = adjacency();
+  CollisionMemo& memo = db.collision_memo();
+  const bool reuse = memo.valid && std::bit_cast<std::uint64_t>(memo.tolerance) ==
+                                       std::bit_cast<std::uint64_t>(tolerance);
   std::array<Vec3, kBodySegmentCount> enclosure{};
-  SegmentMask with_surface = 0;
+  SegmentMask with_surface = 0, moved = 0;
   for (int i = 0; i < kBodySegmentCount; ++i) {
+    const auto at = static_cast<std::size_t>(i);
     const SegmentName a = segment_at(i);
-    const Segment& sa = db.segment(a);
-    if (sa.surface.empty()) continue;
-    enclosure[static_cast<std::size_t>(i)] = db.enclosure_centre(a);
+    if (db.segment(a).surface.empty()) continue;
+    enclosure[at] = db.enclosure_centre(a);
     with_surface |= SegmentMask{1} << i;
+    if (!reuse || memo.generation[at] != db.placed_generation(at)) moved |= SegmentMask{1} << i;
+    memo.generation[at] = db.placed_generation(at);
   }
-  std::vector<Collision> out;
+  memo.valid = true;
+  memo.tolerance = tolerance;
   for (SegmentMask left = with_surface; left != 0; left &= left - 1) {
     const int i = std::countr_zero(left);
     const SegmentName a = segment_at(i);
     const Segment& sa = db.segment(a);
     const Vec3& ea = enclosure[static_cast<std::size_t>(i)];
-    // The segments after `a` with a surface that are not adjacent to it.
+    // The segments after `a` with a surface that are not adjacent to it, of which those whose
+    // pair with `a` may have changed.
     SegmentMask others =
         with_surface & ~adjacent_to[static_cast<std::size_t>(i)] & ~((SegmentMask{2} << i) - 1);
+    if ((moved >> i & 1U) == 0) others &= moved;
+    SegmentMask& colliding = memo.colliding[static_cast<std::size_t>(i)];
     for (; others != 0; others &= others - 1) {
       const int k = std::countr_zero(others);
+      const SegmentMask bit = SegmentMask{1} << k;
+      colliding &= ~bit;
       const SegmentName b = segment_at(k);
       const Segment& sb = db.segment(b);
       const Vec3& eb = enclosure[static_cast<std::size_t>(k)];
@@ -116,10 +130,21 @@ std::vector<Collision> find_collisions(const BodyDataBase& db, double tolerance)
         }
       }
       if (deepest > 0) {
-        const Vec3 toward_b = cb[best_q] - ca[best_p];
-        out.push_back({a, b, best_p, best_q, nearest_feature(db, a, best_p, toward_b),
-                       nearest_feature(db, b, best_q, ca[best_p] - cb[best_q]), deepest});
+        colliding |= bit;
+        memo.deepest[static_cast<std::size_t>(i * kBodySegmentCount + k)] = {
+            deepest, static_cast<std::uint32_t>(best_p), static_cast<std::uint32_t>(best_q)};
       }
+    }
+  }
+  std::vector<Collision> out;
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    for (SegmentMask c = memo.colliding[static_cast<std::size_t>(i)]; c != 0; c &= c - 1) {
+      const int k = std::countr_zero(c);
+      const SegmentName a = segment_at(i), b = segment_at(k);
+      const auto& d = memo.deepest[static_cast<std::size_t>(i * kBodySegmentCount + k)];
+      const Vec3 pa = db.sphere_centres(a)[d.sphere_a], pb = db.sphere_centres(b)[d.sphere_b];
+      out.push_back({a, b, d.sphere_a, d.sphere_b, nearest_feature(db, a, d.sphere_a, pb - pa),
+                     nearest_feature(db, b, d.sphere_b, pa - pb), d.depth});
     }
   }
   return out;

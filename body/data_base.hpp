@@ -44,6 +44,21 @@ struct LimitHit {
   bool operator==(const LimitHit&) const = default;
 };
 
+/// find_collisions' results per segment pair (collision.cpp), valid for the centres of the
+/// generations (BodyDataBase::placed_generation) it saw.
+struct CollisionMemo {
+  struct Deepest {
+    double depth = 0;
+    std::uint32_t sphere_a = 0, sphere_b = 0;
+  };
+  bool valid = false;
+  double tolerance = 0;
+  std::array<std::uint32_t, kBodySegmentCount> generation{};
+  /// Bit k of colliding[i]: the pair (segment_at(i), segment_at(k)), i < k, collides.
+  std::array<std::uint32_t, kBodySegmentCount> colliding{};
+  std::array<Deepest, kBodySegmentCount * kBodySegmentCount> deepest{};
+};
+
 class BodyDataBase {
  public:
   /// The standard position of §3, dimensioned from the published tables (anthropometry.hpp)
@@ -81,6 +96,11 @@ class BodyDataBase {
   /// Room position of a body segment's enclosure centre (point_on of the enclosure's origin),
   /// computed once per pose.
   Vec3 enclosure_centre(SegmentName s) const;
+  /// Changes whenever body segment i's sphere and enclosure centres are computed with other
+  /// bits than they had (read them first: it counts the computations made so far).
+  std::uint32_t placed_generation(std::size_t i) const { return placed_generation_[i]; }
+  /// What find_collisions (collision.cpp) keeps from its last call.
+  CollisionMemo& collision_memo() const { return collision_memo_; }
 
   const Rooting& rooting() const { return rooting_; }
   /// §3: makes `root` the root of the body tree. Changes which joints are proximal, nothing else.
@@ -195,6 +215,8 @@ class BodyDataBase {
   /// placed_points(), valid where placed_valid_ has bit i.
   mutable std::vector<Vec3> placed_;
   mutable std::uint32_t placed_valid_ = 0;
+  mutable std::array<std::uint32_t, kBodySegmentCount> placed_generation_{};
+  mutable CollisionMemo collision_memo_;
   Rooting rooting_;
   Pose pose_{};
   Mat3 stance_{1.0};

@@ -4,6 +4,7 @@
 // contacts call most.
 #include <bit>
 #include <cassert>
+#include <cstring>
 
 #include "body/data_base.hpp"
 
@@ -60,7 +61,14 @@ std::span<const Vec3> BodyDataBase::placed_points(std::size_t i) const {
     // As point_on: the proximal joint's position plus the frame times the twisted point.
     const Vec3 origin = position(anatomical_ends(segment_at(static_cast<int>(i))).proximal);
     const Mat3& frame = pose_.frames[i];
-    for (std::size_t k = 0; k < count; ++k) out[k] = origin + frame * local[k];
+    bool changed = false;
+    for (std::size_t k = 0; k < count; ++k) {
+      const Vec3 v = origin + frame * local[k];
+      changed |= std::memcmp(&v, &out[k], sizeof(Vec3)) != 0;
+      out[k] = v;
+    }
+    // The same bits as before: what was computed from them (find_collisions) still holds.
+    if (changed) ++placed_generation_[i];
     placed_valid_ |= bit;
   }
   return {out, count};

@@ -6,6 +6,75 @@
 
 #include <boost/rational.hpp>
 
+// boost 1.74's rational<int64_t>, faster with the same values (docs/performance.md, "Fifth
+// round"). Explicit specialisations of its members, seen by every translation unit (this header
+// is the only one that includes boost/rational.hpp), so every comparison and sum of Rationals
+// uses them. tests/messages/rational_test.cpp checks them against their definitions.
+namespace boost {
+
+/// a < b exactly by the products of int64 parts in 128 bits (denominators are positive),
+/// instead of boost's continued-fraction expansion (a division per step).
+template <>
+constexpr bool rational<std::int64_t>::operator<(const rational<std::int64_t>& r) const {
+  return static_cast<__int128>(num) * r.den < static_cast<__int128>(r.num) * den;
+}
+
+/// boost's own sum (Mladenov's algorithm: g = gcd(den, r.den), the numerator's gcd with g),
+/// without the gcds that are 1 or known: either denominator 1, or the same denominator. The
+/// operations that remain are boost's, in its order.
+template <>
+constexpr rational<std::int64_t>& rational<std::int64_t>::operator+=(
+    const rational<std::int64_t>& r) {
+  const std::int64_t r_num = r.num, r_den = r.den;
+  if (r_den == 1) {
+    num = num + r_num * den;  // g = 1
+  } else if (den == 1) {
+    num = num * r_den + r_num;  // g = 1
+    den = r_den;
+  } else if (den == r_den) {
+    num = num + r_num;  // g = den: den / g = 1, r_den / g = 1
+    const std::int64_t g = integer::gcd(num, r_den);
+    num /= g;
+    den = r_den / g;
+  } else {
+    std::int64_t g = integer::gcd(den, r_den);
+    den /= g;
+    num = num * (r_den / g) + r_num * den;
+    g = integer::gcd(num, g);
+    num /= g;
+    den *= r_den / g;
+  }
+  return *this;
+}
+
+/// The same for a difference.
+template <>
+constexpr rational<std::int64_t>& rational<std::int64_t>::operator-=(
+    const rational<std::int64_t>& r) {
+  const std::int64_t r_num = r.num, r_den = r.den;
+  if (r_den == 1) {
+    num = num - r_num * den;
+  } else if (den == 1) {
+    num = num * r_den - r_num;
+    den = r_den;
+  } else if (den == r_den) {
+    num = num - r_num;
+    const std::int64_t g = integer::gcd(num, r_den);
+    num /= g;
+    den = r_den / g;
+  } else {
+    std::int64_t g = integer::gcd(den, r_den);
+    den /= g;
+    num = num * (r_den / g) - r_num * den;
+    g = integer::gcd(num, g);
+    num /= g;
+    den *= r_den / g;
+  }
+  return *this;
+}
+
+}  // namespace boost
+
 namespace labansim::messages {
 
 /// A rational number of time units, or a fraction (of a distance, of a full turn). Always
@@ -30,6 +99,22 @@ std::optional<Rational> checked_mul(const Rational& a, const Rational& b);
 
 /// The nearest double (for geometry: fractions of a duration, seconds).
 inline double to_double(const Rational& r) { return boost::rational_cast<double>(r); }
+
+/// to_double(a / b) without building the quotient: when a.num * b.den and a.den * b.num are
+/// exact in a double (at most 2^53), their IEEE quotient is the correctly rounded a / b, which
+/// is what the reduced quotient's parts (exact too, being smaller) give. b must not be zero.
+inline double quotient_to_double(const Rational& a, const Rational& b) {
+  constexpr __int128 kExact = __int128{1} << 53;
+  __int128 n = static_cast<__int128>(a.numerator()) * b.denominator();
+  __int128 d = static_cast<__int128>(a.denominator()) * b.numerator();
+  if (d < 0) {
+    n = -n;
+    d = -d;
+  }
+  if (d == 0 || d > kExact || n > kExact || n < -kExact) return to_double(a / b);
+  return static_cast<double>(static_cast<std::int64_t>(n)) /
+         static_cast<double>(static_cast<std::int64_t>(d));
+}
 
 /// Exact three-way comparison (-1, 0, 1) without overflow.
 int compare(const Rational& a, const Rational& b);

@@ -1,16 +1,42 @@
 #include "monitor/scheduler.hpp"
 
-#include <mutex>
+#include <limits>
 
 namespace labansim::monitor {
+namespace {
+
+// What §5.1's order reads of a pair: all of it but the id (and the kind and query, which the
+// policies do not read).
+struct PairShape {
+  body::JointName processor;
+  body::JointName fixed_end;
+  body::JointName augmented_scope_joint;
+  std::uint8_t local_order;
+  bool operator==(const PairShape&) const = default;
+};
+
+PairShape shape_of(const messages::ActivePair& p) {
+  return {p.processor, p.fixed_end, p.augmented_scope_joint, p.local_order};
+}
+
+// A cached order's entry: the position of the pair in the cycle's pairs, or (never for an
+// order made from these pairs) an id kept as it is.
+constexpr std::uint32_t kKeptId = std::numeric_limits<std::uint32_t>::max();
+struct Entry {
+  std::uint32_t position = kKeptId;
+  std::uint32_t id = 0;
+};
+
+}  // namespace
 
 Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
                          std::function<ContactContext()> contacts) {
   struct Cache {
-    std::vector<messages::ActivePair> pairs;
+    std::vector<PairShape> pairs;
     body::JointName root = body::JointName::center_hip;
     ContactContext contacts;
-    std::vector<std::vector<std::uint32_t>> order;
+    /// The order's groups, each as positions in the pairs it was made for.
+    std::vector<std::vector<Entry>> order;
     bool valid = false;
   };
   // One cache per scheduler; each figure's monitor gets its own scheduler (a copy of this
@@ -20,35 +46,28 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
                                    const body::BodyDataBase& db) {
     const body::JointName root = db.rooting().root();
     const ContactContext now = contacts ? contacts() : ContactContext{};
+    std::vector<std::vector<std::uint32_t>> out;
     if (cache->valid && cache->root == root && cache->pairs.size() == pairs.size() &&
         cache->contacts.supporting_joints == now.supporting_joints &&
         cache->contacts.passive_contact_points == now.passive_contact_points) {
       bool same = true;
-      for (std::size_t i = 0; i < pairs.size() && same; ++i) {
-        const auto& a = pairs[i];
-        const auto& b = cache->pairs[i];
-        same = a.processor == b.processor && a.fixed_end == b.fixed_end &&
-               a.augmented_scope_joint == b.augmented_scope_joint && a.local_order == b.local_order;
-      }
+      for (std::size_t i = 0; i < pairs.size() && same; ++i)
+        same = shape_of(pairs[i]) == cache->pairs[i];
       if (same) {
-        // Same structure, possibly new ids: map the cached order by position.
-        std::vector<std::vector<std::uint32_t>> out = cache->order;
-        for (auto& g : out) {
-          for (auto& id : g) {
-            for (std::size_t i = 0; i < pairs.size(); ++i) {
-              if (cache->pairs[i].id == id) {
-                id = pairs[i].id;
-                break;
-              }
-            }
-          }
+        // Same structure, possibly new ids: the cached order by position (pair ids are unique,
+        // so an id's position is the pair's).
+        out.reserve(cache->order.size());
+        for (const auto& g : cache->order) {
+          std::vector<std::uint32_t>& ids = out.emplace_back();
+          ids.reserve(g.size());
+          for (const Entry& e : g)
+            ids.push_back(e.position == kKeptId ? e.id : pairs[e.position].id);
         }
-        cache->pairs = pairs;
-        cache->order = out;
         return out;
       }
     }
     std::vector<ScopedInstruction> scoped;
+    scoped.reserve(pairs.size());
     for (const auto& p : pairs) {
       ScopedInstruction s;
       s.id = static_cast<int>(p.id);
@@ -60,13 +79,30 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
     }
     const PriorityContext context{db.rooting(), now.supporting_joints, now.passive_contact_points};
     const ExecutionOrder order = policy->order(scoped, context);
-    std::vector<std::vector<std::uint32_t>> out;
+    cache->order.clear();
     for (const auto& g : order.groups) {
       std::vector<std::uint32_t> ids;
-      for (int id : g.ids) ids.push_back(static_cast<std::uint32_t>(id));
+      std::vector<Entry> entries;
+      for (int id : g.ids) {
+        const auto u = static_cast<std::uint32_t>(id);
+        ids.push_back(u);
+        Entry e{kKeptId, u};
+        for (std::size_t i = 0; i < pairs.size(); ++i) {
+          if (pairs[i].id == u) {
+            e.position = static_cast<std::uint32_t>(i);
+            break;
+          }
+        }
+        entries.push_back(e);
+      }
       out.push_back(std::move(ids));
+      cache->order.push_back(std::move(entries));
     }
-    *cache = {pairs, root, now, out, true};
+    cache->pairs.clear();
+    for (const auto& p : pairs) cache->pairs.push_back(shape_of(p));
+    cache->root = root;
+    cache->contacts = now;
+    cache->valid = true;
     return out;
   };
 }

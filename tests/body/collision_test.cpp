@@ -168,5 +168,68 @@ TEST(Collision, SameAsPairByPairAfterTwistsMovesAndReroots) {
   EXPECT_GT(with_features, 10);  // features were compared, not only empty names
 }
 
+// What find_collisions keeps between calls (the pairs of segments whose centres kept their
+// bits, collision.cpp) gives what the definition computes: after single limbs move (the other
+// pairs come from the memo), after no change at all, after a copy goes its own way and after
+// the data base is assigned an earlier copy (its own memo and generations come with it).
+TEST(Collision, MemoIsThePairByPairDefinition) {
+  auto db = BodyDataBase::standard();
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0, 1);
+  BodyDataBase saved = db;
+  int with_collisions = 0, unchanged = 0;
+  for (int step = 0; step < 400; ++step) {
+    const JointName j = joint_at(std::uniform_int_distribution<int>(1, kBodyJointCount - 1)(rng));
+    const auto up = db.rooting().parent(j);
+    if (!up) continue;
+    std::array<std::uint32_t, kBodySegmentCount> before{};
+    for (std::size_t i = 0; i < before.size(); ++i) before[i] = db.placed_generation(i);
+    const int kind = step % 6;
+    if (kind == 0 || kind == 1) {
+      rotate(db, j, testing::random_unit(rng), (u(rng) - 0.5) * 2 * kPi, *up);
+    } else if (kind == 2) {
+      twist(db, j, (u(rng) - 0.5) * kPi, *up);
+    } else if (kind == 3) {
+      // Nothing changes: every pair comes from the memo, and no centre got other bits.
+      db.begin_cycle();
+      db.begin_step();
+    } else if (kind == 4) {
+      saved = db;
+      rotate(saved, j, testing::random_unit(rng), 1.0, *up);
+      expect_same_as_pair_by_pair(find_collisions(saved), saved, step);
+    } else if (step % 12 == 5) {
+      db = saved;
+    } else {
+      db.reroot(j);
+    }
+    const auto fast = find_collisions(db);
+    expect_same_as_pair_by_pair(fast, db, step);
+    if (kind == 3) {
+      for (std::size_t i = 0; i < before.size(); ++i)
+        EXPECT_EQ(db.placed_generation(i), before[i]) << "step " << step;
+      ++unchanged;
+    }
+    if (!fast.empty()) ++with_collisions;
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(with_collisions, 50);
+  EXPECT_GT(unchanged, 50);
+  // A limb's rotation gives other bits to its own segments only.
+  auto still = BodyDataBase::standard();
+  find_collisions(still);
+  const std::uint32_t leg =
+      still.placed_generation(static_cast<std::size_t>(index(SegmentName::right_shank)));
+  const std::uint32_t hand =
+      still.placed_generation(static_cast<std::size_t>(index(SegmentName::left_hand)));
+  ASSERT_TRUE(
+      rotate(still, JointName::left_wrist, Vec3(0, 1, 0), -1.0, JointName::left_elbow).completed);
+  find_collisions(still);
+  EXPECT_EQ(still.placed_generation(static_cast<std::size_t>(index(SegmentName::right_shank))),
+            leg);
+  EXPECT_NE(still.placed_generation(static_cast<std::size_t>(index(SegmentName::left_hand))), hand);
+  // Another tolerance is computed afresh.
+  EXPECT_EQ(find_collisions(still, 1e-3).size(), brute_force(still, 1e-3).size());
+}
+
 }  // namespace
 }  // namespace labansim::body

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <random>
 
 namespace labansim::messages {
 namespace {
@@ -38,6 +39,76 @@ TEST(Rational, LiteralBound) {
   EXPECT_TRUE(within_literal_bound(Rational(kLiteralBound, kLiteralBound - 1)));
   EXPECT_FALSE(within_literal_bound(Rational(kLiteralBound + 1)));
   EXPECT_FALSE(make_rational(1, 0));
+}
+
+// Random rationals of every size that time takes: cycle counts over frame rates, durations,
+// and parts up to 2^40 (so that sums and products of two need 128 bits).
+Rational random_rational(std::mt19937_64& rng) {
+  const int bits = std::uniform_int_distribution<int>(1, 40)(rng);
+  const std::int64_t top = std::int64_t{1} << bits;
+  std::uniform_int_distribution<std::int64_t> n(-top, top), d(1, top);
+  switch (std::uniform_int_distribution<int>(0, 3)(rng)) {
+    case 0:
+      return Rational(n(rng));  // an integer
+    case 1:
+      return Rational(n(rng) % 1000, 250);  // a multiple of a frame interval
+    default:
+      return Rational(n(rng), d(rng));
+  }
+}
+
+// The specialised operators (messages/rational.hpp) against their definitions: the sign of the
+// exact difference, and the sum or difference reduced by make_rational (128-bit parts, its own
+// gcd); quotient_to_double against the reduced quotient's double.
+TEST(Rational, SpecialisedOperatorsAreTheirDefinitions) {
+  std::mt19937_64 rng(7);
+  int sums = 0;
+  for (int step = 0; step < 200000; ++step) {
+    const Rational a = random_rational(rng);
+    const Rational b =
+        step % 5 == 0 ? Rational(a.numerator() + 1, a.denominator()) : random_rational(rng);
+    using i128 = __int128;
+    const i128 l = static_cast<i128>(a.numerator()) * b.denominator();
+    const i128 r = static_cast<i128>(b.numerator()) * a.denominator();
+    ASSERT_EQ(a < b, l < r) << step;
+    ASSERT_EQ(a > b, l > r) << step;
+    ASSERT_EQ(a <= b, l <= r) << step;
+    ASSERT_EQ(std::min(a, b) == a, l <= r) << step;
+    const i128 den = static_cast<i128>(a.denominator()) * b.denominator();
+    if (const auto sum = make_rational(l + r, den);
+        sum && within_literal_bound(a) && within_literal_bound(b)) {
+      Rational s = a;
+      s += b;
+      ASSERT_EQ(s, *sum) << step;
+      ASSERT_EQ(a + b, *sum) << step;
+      ++sums;
+    }
+    if (const auto diff = make_rational(l - r, den);
+        diff && within_literal_bound(a) && within_literal_bound(b)) {
+      ASSERT_EQ(a - b, *diff) << step;
+    }
+    if (b.numerator() != 0) {
+      const auto q = make_rational(static_cast<i128>(a.numerator()) * b.denominator(),
+                                   static_cast<i128>(a.denominator()) * b.numerator());
+      if (q) {
+        const double expected =
+            static_cast<double>(q->numerator()) / static_cast<double>(q->denominator());
+        ASSERT_EQ(quotient_to_double(a, b), expected) << step;
+      }
+    }
+  }
+  EXPECT_GT(sums, 50000);  // many sums were compared
+  // The fast paths: integer operands, one integer, equal denominators.
+  EXPECT_EQ(Rational(3) + Rational(4), Rational(7));
+  EXPECT_EQ(Rational(3) - Rational(1, 4), Rational(11, 4));
+  EXPECT_EQ(Rational(1, 4) + Rational(3), Rational(13, 4));
+  EXPECT_EQ(Rational(1, 6) + Rational(1, 6), Rational(1, 3));
+  EXPECT_EQ(Rational(1, 6) - Rational(1, 6), Rational(0));
+  EXPECT_EQ(Rational(5, 6) + Rational(1, 6), Rational(1));
+  EXPECT_EQ(Rational(-1, 250) + Rational(1, 250), Rational(0));
+  EXPECT_EQ(Rational(0) - Rational(1, 250), Rational(-1, 250));
+  EXPECT_EQ(quotient_to_double(Rational(1, 250), Rational(3)), 1.0 / 750.0);
+  EXPECT_EQ(quotient_to_double(Rational(-1, 3), Rational(-2, 3)), 0.5);
 }
 
 }  // namespace
