@@ -30,6 +30,10 @@ void rotate_beyond(const BodyDataBase& db, Candidate& c, JointName top, const Ma
 /// Limits violated by a candidate (empty: admissible).
 std::vector<LimitHit> violations(const BodyDataBase& db, const Candidate& c);
 
+/// violations(db, c).empty(), deciding at the first limit violated (the same checks in the
+/// same order, without the list).
+bool admissible(const BodyDataBase& db, const Candidate& c);
+
 /// Commits a candidate.
 void commit(BodyDataBase& db, const Candidate& c);
 

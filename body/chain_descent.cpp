@@ -40,7 +40,7 @@ void descend(BodyDataBase& db, const Chain& ch, const Vec3& target) {
     };
     if (!partial) {
       Candidate c = make(1.0);
-      if (!detail::violations(db, c).empty()) return false;
+      if (!detail::admissible(db, c)) return false;
       const double before = distance();
       Pose saved = db.pose();
       const auto changed = c.changed(db);

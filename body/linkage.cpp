@@ -223,7 +223,7 @@ bool solve_swivel(const BodyDataBase& db, const Chain& ch, Points p, const Vec3&
       if (std::max(f1, f2) >= -1e-11) break;
     }
     Candidate c = build(f1 > f2 ? x1 : x2);
-    if (detail::violations(db, c).empty()) {
+    if (detail::admissible(db, c)) {
       out = std::move(c);
       return true;
     }

@@ -41,6 +41,42 @@ std::vector<LimitHit> violations(const BodyDataBase& db, const Candidate& c) {
   return hits;
 }
 
+bool admissible(const BodyDataBase& db, const Candidate& c) {
+  // BodyDataBase::check's tests, returning at the first that fails.
+  constexpr double kTolerance = 1e-9;
+  const auto changed = c.changed(db);
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    if (!changed[static_cast<std::size_t>(i)]) continue;
+    const SegmentName s = segment_at(i);
+    const Segment& seg = db.segment(s);
+    const BodyDataBase::Relation r = db.relation_of(c.pose, s);
+    if (!seg.stop(r.direction, kTolerance)) return false;
+    if (seg.stop.kind != StopKind::free && (r.twist > seg.twist.positive_limit + kTolerance ||
+                                            r.twist < seg.twist.negative_limit - kTolerance))
+      return false;
+  }
+  // A joint can have moved only if its proximal segment moved (or the root moved).
+  const bool root_moved = c.pose.root_position != db.pose().root_position;
+  bool any_forbidden = false;
+  for (int i = 0; i < kBodyJointCount && !any_forbidden; ++i) {
+    const JointName j = joint_at(i);
+    if (!db.has_forbidden(j)) continue;
+    const auto s = db.rooting().proximal_segment(j);
+    any_forbidden = root_moved || (s && c.group[at(*s)] != 0);
+  }
+  if (!any_forbidden) return true;
+  const auto after = db.positions_of(c.pose);
+  for (int i = 0; i < kBodyJointCount; ++i) {
+    const JointName j = joint_at(i);
+    if (!db.has_forbidden(j)) continue;
+    const Vec3 d = after[static_cast<std::size_t>(i)] - db.position(j);
+    for (const Vec3& f : db.forbidden(j)) {
+      if (glm::dot(d, f) > 1e-9) return false;
+    }
+  }
+  return true;
+}
+
 void commit(BodyDataBase& db, const Candidate& c) { db.commit(c.pose, c.changed(db)); }
 
 double admissible_fraction(const BodyDataBase& db, const std::function<Candidate(double)>& make,
@@ -51,7 +87,7 @@ double admissible_fraction(const BodyDataBase& db, const std::function<Candidate
   double lo = 0.0, hi = 1.0;
   for (int k = 0; k < 40; ++k) {
     const double mid = (lo + hi) / 2;
-    if (violations(db, make(mid)).empty())
+    if (admissible(db, make(mid)))
       lo = mid;
     else
       hi = mid;

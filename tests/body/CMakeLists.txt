@@ -11,4 +11,5 @@ labansim_add_test(body_tests
     two_segment_test.cpp
     one_segment_test.cpp
     long_chain_test.cpp
+    admissible_test.cpp
   LIBS labansim_body)
