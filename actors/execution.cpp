@@ -26,8 +26,14 @@ struct Cycle {
 Cycle begin_cycle(const Rational& duration, const Rational& remaining, const Rational& interval,
                   Easing easing) {
   const Rational elapsed = duration - remaining;
-  return {elapsed, std::min(duration, elapsed + interval),
-          step_fraction(elapsed, interval, duration, easing)};
+  // Without easing, step_fraction(elapsed, interval, duration) with its `duration - elapsed`
+  // known: `remaining` (exact).
+  const double fraction = easing != Easing::identity
+                              ? step_fraction(elapsed, interval, duration, easing)
+                          : remaining <= interval || duration <= Rational{0}
+                              ? 1.0
+                              : messages::quotient_to_double(interval, remaining);
+  return {elapsed, std::min(duration, elapsed + interval), fraction};
 }
 void end_cycle(Rational& remaining, const Rational& interval, StepReport& report) {
   remaining = remaining > interval ? remaining - interval : Rational{0};

@@ -73,7 +73,8 @@ class RegisterState final : public ExecutionState {
       Registers& r = d.registers;
       const auto remaining = std::visit([](const auto& x) { return x.duration_remaining; }, r);
       if (remaining <= messages::Rational(0)) continue;  // a generated register already done
-      const messages::Rational part = end - std::max(elapsed_, d.delay);
+      // end - max(elapsed_, delay): the interval itself once the register has begun (exact).
+      const messages::Rational part = elapsed_ < d.delay ? end - d.delay : interval;
       const StepReport report = actors::step(r, std::min(part, remaining), port, options_);
       for (const auto& hit : report.limits) {
         events.push_back({messages::InstructionEvent::Kind::limit,
