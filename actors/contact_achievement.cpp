@@ -50,6 +50,21 @@ Vec3 contact_point(BodyPort& port, const messages::VirtualContact& contact) {
   return port.position(ends.proximal) + port.cross(b->which) * contact.point;
 }
 
+bool free_on_sphere(const messages::VirtualContact& contact) {
+  const auto* b = std::get_if<messages::VirtualContact::BodySource>(&contact.source);
+  return b != nullptr && b->using_sphere &&
+         contact.location == messages::VirtualContact::Location::sliding && !contact.direction;
+}
+
+Vec3 sphere_point_toward(const body::Sphere& sphere, const Vec3& origin, const body::Mat3& cross,
+                         const Vec3& toward) {
+  const Vec3 centre = origin + cross * sphere.origin;
+  const Vec3 d = toward - centre;
+  const double length = glm::length(d);
+  if (length < 1e-12) return centre;
+  return centre + d * (sphere.radius / length);
+}
+
 void move_contact_point(BodyPort& port, body::JointName joint, body::JointName fixed_end,
                         const messages::VirtualContact& contact, const Vec3& target,
                         StepReport& report) {
@@ -71,18 +86,33 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   messages::ContactProgress out;
   out.block = a.block;
   out.place = a.place;
-  Vec3 mine = contact_point(port, a.contact);
-  const messages::ContactPoint other = port.contact_point({a.block, a.place, mine});
+  // The place as this cycle uses it: a place free on its sphere (§5.2) takes the sphere's point
+  // nearest the other place, held on the segment for this cycle's moves.
+  messages::VirtualContact own = a.contact;
+  Vec3 mine = contact_point(port, own);
+  const bool free = free_on_sphere(own);
+  const auto* src = std::get_if<messages::VirtualContact::BodySource>(&own.source);
+  const Vec3 origin = src ? port.position(body::anatomical_ends(src->which).proximal) : Vec3(0.0);
+  const body::Mat3 cross = src ? port.cross(src->which) : body::Mat3(1.0);
+  const body::Sphere* sphere = nullptr;
+  if (free && *src->using_sphere < port.segment(src->which).surface.size())
+    sphere = &port.segment(src->which).surface[*src->using_sphere];
+  const Vec3 from = sphere ? origin + cross * sphere->origin : mine;
+  const messages::ContactPoint other = port.contact_point({a.block, a.place, from});
+  if (sphere) {
+    mine = sphere_point_toward(*sphere, origin, cross, other.point);
+    own.point = glm::transpose(cross) * (mine - origin);
+  }
   // §5.2.1 the facing that aligns the contact directions, before step 1 ("The facing
   // instructions will insure that the actual contact directions line up").
-  const auto my_direction = contact_direction(port, a.contact);
+  const auto my_direction = contact_direction(port, own);
   std::optional<Vec3> goal;
   const double facing = c.turn ? 1.0 : facing_fraction(c.end, c.interval, a.at);
   // With the whole facing due: what it leaves and the last limit its primitives meet, for the
   // monitor's report (§5.2.1: a facing the limits cut short is said; docs/contacts.md).
   auto face = [&](double fraction, bool transmit) {
     const std::size_t before = report.limits.size();
-    const double left = face_contact(port, a.contact, fixed_end, *goal, fraction, transmit, report);
+    const double left = face_contact(port, own, fixed_end, *goal, fraction, transmit, report);
     if (fraction < 1.0) return left;
     out.facing_left = left;
     if (report.limits.size() > before) out.facing_limit = report.limits.back();
@@ -91,7 +121,7 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   if (apply && other.direction && my_direction) {
     goal = facing_goal(*my_direction, *other.direction, other.last);
     face(facing, false);
-    mine = contact_point(port, a.contact);
+    mine = contact_point(port, own);
   }
   const Difference d = difference_of(mine, other.point);  // step 1
   out.difference_vector = d.vector;
@@ -118,13 +148,13 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   out.displacement = contact_displacement(d.vector, d.distance, a.lower_limit, influence);  // 5
   const Vec3 target = mine + out.displacement;
   if (apply && glm::length(out.displacement) > 0)
-    move_contact_point(port, joint, fixed_end, a.contact, target, report);
+    move_contact_point(port, joint, fixed_end, own, target, report);
   // Moving the point turns the segment with the arm: with the whole facing due, face and move
   // again until both hold (at most kFacingRounds times; docs/contacts.md).
   for (int k = 0; goal && facing >= 1.0 && k < kFacingRounds; ++k) {
     const double left = face(1.0, true);
-    move_contact_point(port, joint, fixed_end, a.contact, target, report);
-    const double off = glm::length(contact_point(port, a.contact) - target);
+    move_contact_point(port, joint, fixed_end, own, target, report);
+    const double off = glm::length(contact_point(port, own) - target);
     if (left < kFacingTolerance * 0.1 && off < 1e-5) break;
   }
   return out;

@@ -51,6 +51,17 @@ body::Vec3 contact_displacement(const body::Vec3& difference, double current_dis
 /// the segment's cross times `point`.
 body::Vec3 contact_point(BodyPort& port, const messages::VirtualContact& contact);
 
+/// §5.2 "a sliding location will allow a contact to occur anywhere on the sphere": the
+/// delegate's place is free on its sphere when it is a sliding body place with a sphere and no
+/// contact direction (the monitor sends a place that must keep the sign's point as fixed, and
+/// the direction only when the block aligns: docs/contacts.md, "Sliding and fixed places").
+bool free_on_sphere(const messages::VirtualContact& contact);
+
+/// The point (room) of `sphere` (its centre in the cross `cross` with origin `origin`) nearest
+/// `toward`: the centre pushed out by the radius toward it (the centre itself when it is there).
+body::Vec3 sphere_point_toward(const body::Sphere& sphere, const body::Vec3& origin,
+                               const body::Mat3& cross, const body::Vec3& toward);
+
 /// Moves the virtual contact point to `target` by MOVEs of `joint` from `fixed_end` (the MOVE
 /// fixed end of execution.hpp), repeated while the point approaches (at most 6 times: the
 /// segments beyond the joint turn with it, so one MOVE by the displacement is not exact).

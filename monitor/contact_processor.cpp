@@ -47,6 +47,17 @@ Vec3 ContactProcessor::point_of(Monitor& m, const State& s, int place, const Vec
     if (const auto hit = slid(m, s, from, moment)) return hit->point;
   }
   const auto [origin, cross] = frame_of(m, b, moment);
+  if (free_on_sphere(s, place)) {
+    // The sphere's point nearest the object (§5.2; for the floor, its lowest point).
+    const auto& sphere = m.data_base().segment(b.which).surface[*b.using_sphere];
+    const VirtualContact& w = place == 1 ? s.c.block.place_2 : s.c.block.place_1;
+    const auto& object = room_->objects()[std::get<VirtualContact::ObjectSource>(w.source).object];
+    const Vec3 centre = origin + cross * sphere.origin;
+    const Vec3 toward = s.held && w.location == VirtualContact::Location::fixed
+                            ? *s.held
+                            : closest_point(object, centre).point;
+    return actors::sphere_point_toward(sphere, origin, cross, toward);
+  }
   if (s.part && b.using_sphere && b.figure == figure_) {
     // A support part: the lowest point of its sphere (docs/contacts.md).
     const auto& sphere = m.data_base().segment(b.which).surface[*b.using_sphere];
@@ -82,9 +93,24 @@ std::optional<SurfaceHit> ContactProcessor::slid(Monitor& m, const State& s, con
   return closest_point_on_spheres(s.c.surface_2, origin, cross, from);
 }
 
-double ContactProcessor::distance_now(Monitor& m, const State& s, Room::Moment moment) const {
+bool ContactProcessor::free_on_sphere(const State& s, int place) {
+  const VirtualContact& v = place == 1 ? s.c.block.place_1 : s.c.block.place_2;
+  const VirtualContact& w = place == 1 ? s.c.block.place_2 : s.c.block.place_1;
+  const auto* b = std::get_if<VirtualContact::BodySource>(&v.source);
+  return b != nullptr && b->using_sphere && v.location == VirtualContact::Location::sliding &&
+         !s.part && !aligns_directions(s.c.block) &&
+         std::holds_alternative<VirtualContact::ObjectSource>(w.source);
+}
+
+std::pair<Vec3, Vec3> ContactProcessor::points_now(Monitor& m, const State& s,
+                                                   Room::Moment moment) const {
   const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), moment);
-  return glm::length(point_of(m, s, 2, p1, moment) - p1);
+  return {p1, point_of(m, s, 2, p1, moment)};
+}
+
+double ContactProcessor::distance_now(Monitor& m, const State& s, Room::Moment moment) const {
+  const auto [p1, p2] = points_now(m, s, moment);
+  return glm::length(p2 - p1);
 }
 
 void ContactProcessor::record(const State& s, Status status, const Rational& t, double d) {
@@ -102,6 +128,10 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   a.sign = b.sign;
   a.place = static_cast<std::uint8_t>(place);
   a.contact = place == 1 ? b.place_1 : b.place_2;
+  // The delegate's copy: the direction only when the block aligns, and sliding only when the
+  // place is free (docs/contacts.md, "Sliding and fixed places").
+  if (!aligns_directions(b)) a.contact.direction.reset();
+  if (!free_on_sphere(s, place)) a.contact.location = VirtualContact::Location::fixed;
   a.at = b.at;
   a.until = b.until;
   a.lower_limit = b.lower_limit;

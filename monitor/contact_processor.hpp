@@ -59,6 +59,10 @@ inline constexpr double kGravity = 9.81;
 /// proportion to their horizontal distances from it. The shares sum to 1.
 std::vector<double> weight_shares(const std::vector<body::Vec3>& supports, const body::Vec3& cg);
 
+/// §5.2 "The 'direction' registers (when non-nil) define the desired alignment": our choice,
+/// touch blocks align (docs/contacts.md, "Facing").
+bool aligns_directions(const messages::ContactBlock& b);
+
 class ContactProcessor {
  public:
   /// `blocks`: every compiled block of the score (this processor keeps those with a place on
@@ -127,6 +131,13 @@ class ContactProcessor {
   /// §5.2 `location = sliding` for a body place: place 2 of a block whose place 2 is a passive
   /// body place (the active places' points are their delegates', fixed on the segment).
   static bool slides(const State& s);
+  /// §5.2 "a sliding location will allow a contact to occur anywhere on the sphere": a sliding
+  /// body place with a sphere, in a block that does not align its directions, whose other place
+  /// is an object, uses the point of its sphere nearest the object (docs/contacts.md).
+  static bool free_on_sphere(const State& s, int place);
+  /// The two places' points now (place 1 first), each as seen from the other.
+  std::pair<body::Vec3, body::Vec3> points_now(Monitor& m, const State& s,
+                                               Room::Moment moment) const;
   /// A sliding body place 2 once the contact is made: the point of its segment's surface
   /// nearest `from`, and the normal there (nullopt: not sliding, or no such point).
   std::optional<SurfaceHit> slid(Monitor& m, const State& s, const body::Vec3& from,

@@ -14,22 +14,18 @@ using body::Vec3;
 using messages::Rational;
 using messages::VirtualContact;
 
-namespace {
-
 // §5.2 "The 'direction' registers (when non-nil) define the desired alignment": our choice,
 // touch blocks align (touching surfaces face each other); near, relate and support do not
 // (a support's foot is placed by the progression processor, §6.1).
-bool aligns(const messages::ContactBlock& b) {
+bool aligns_directions(const messages::ContactBlock& b) {
   if (b.kind != messages::BlockKind::touch || !b.place_1.direction) return false;
   return std::holds_alternative<VirtualContact::ObjectSource>(b.place_2.source) ||
          b.place_2.direction.has_value();
 }
 
-}  // namespace
-
 std::optional<Vec3> ContactProcessor::direction_of(Monitor& m, const State& s, int place,
                                                    const Vec3& from, Room::Moment moment) const {
-  if (!aligns(s.c.block)) return std::nullopt;
+  if (!aligns_directions(s.c.block)) return std::nullopt;
   const VirtualContact& v = place == 1 ? s.c.block.place_1 : s.c.block.place_2;
   if (const auto* o = std::get_if<VirtualContact::ObjectSource>(&v.source)) {
     // An object's contact direction: its outward normal at the point (our reading of "the
