@@ -339,7 +339,7 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
     s.made = within;
     s.max_distance = d;
     record(s, within ? Status::made : Status::failed, b.at, d);
-    judge_facing(m, s, d);
+    judge_facing(m, s, d, b.at);
     if (within && std::holds_alternative<VirtualContact::ObjectSource>(b.place_2.source)) {
       const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
       s.held = point_of(m, s, 2, p1, Room::Moment::settled);
@@ -356,6 +356,9 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
     return;
   }
   s.max_distance = std::max(s.max_distance, d);
+  // §5.2.3 "the maintenance process is exactly the same as that used to achieve the actual
+  // contact": the facing is judged in each of its cycles too.
+  if (b.until && s.c.maintain && end <= *b.until) judge_facing(m, s, d, end);
   if (b.until) {
     if (s.made && !within) {
       record(s, Status::broken, end, d);  // a maintained contact lost: reported, still pursued
@@ -373,18 +376,22 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
   }
 }
 
-void ContactProcessor::judge_facing(Monitor& m, const State& s, double d) {
-  // Only where a delegate faced in the cycle ending at `at` (a surround's blocks do not face).
+void ContactProcessor::judge_facing(Monitor& m, State& s, double d, const Rational& time) {
+  // Only where a delegate faced in the cycle ending now (a surround's blocks do not face).
   if (!s.facing_left[0] && !s.facing_left[1]) return;
   const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
   const auto d1 = direction_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
   const auto d2 = direction_of(m, s, 2, p1, Room::Moment::settled);
   if (!d1 || !d2) return;
   const double angle = body::angle_between(*d1, -*d2);
-  if (!(angle > actors::kFacingTolerance)) return;
+  const bool short_now = angle > actors::kFacingTolerance;
+  // In a maintenance, once for each run of cycles cut short (at its first cycle).
+  const bool report = short_now && (time == s.c.block.at || !s.facing_short);
+  s.facing_short = short_now;
+  if (!report) return;
   // The limit of the place whose facing left the larger angle (place 1 on a tie).
   const std::size_t k = s.facing_left[1].value_or(0.0) > s.facing_left[0].value_or(0.0) ? 1 : 0;
-  record(s, Status::facing_short, s.c.block.at, d);
+  record(s, Status::facing_short, time, d);
   if (!s.owner) return;
   records_.back().angle = angle;
   records_.back().limit = s.facing_limit[k] ? s.facing_limit[k] : s.facing_limit[1 - k];

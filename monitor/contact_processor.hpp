@@ -95,8 +95,14 @@ class ContactProcessor {
   /// The contacts in force now, "place - place", for the frames.
   std::vector<std::string> active_contacts() const;
 
-  /// §5.2 the weight register of the support blocks in force, "place - place" with newtons
-  /// (the blocks bearing none left out), for the frames.
+  /// §5.2 the weight register, at a frame: the body's weight shared among the support blocks in
+  /// force and the progression processor's supporting feet (`progression`: its support
+  /// ledger's points, several per joint), each foot at the centre of its points
+  /// (docs/contacts.md, "The weight register").
+  void weigh(Monitor& m, std::vector<messages::SupportPoint> progression);
+  /// The weights the last `weigh` or cycle shared, "place - place" with newtons (those bearing
+  /// none left out): the progression processor's feet in joint order, then the support
+  /// blocks, for the frames.
   std::vector<std::pair<std::string, double>> weights() const;
 
   const std::vector<ContactRecord>& records() const { return records_; }
@@ -119,6 +125,7 @@ class ContactProcessor {
     // What each place's facing left in this cycle, and the limit it met (§5.2.1).
     std::array<std::optional<double>, 2> facing_left{};
     std::array<std::optional<body::LimitHit>, 2> facing_limit{};
+    bool facing_short = false;  // the last judged facing was cut short (reported)
     std::optional<body::JointName> passive_joint;
     messages::Rational finished_at{-1};
   };
@@ -162,12 +169,14 @@ class ContactProcessor {
   void attach(Monitor& m, State& s, int place, const messages::Rational& time);
   void judge(Monitor& m, State& s, const messages::Rational& end);
   bool in_force(const State& s) const;
-  /// §5.2 the weight register: the body's weight shared among the supports in force.
+  /// §5.2 the weight register: the body's weight shared among the supports in force (the
+  /// blocks and the feet of `progression_`).
   void bear_weight(Monitor& m);
   void record(const State& s, ContactRecord::Status status, const messages::Rational& t, double d);
-  /// §5.2.1 at the first judgement: a facing the limits cut short is reported (time, angle,
-  /// joint), not silently left (docs/contacts.md, "Facing").
-  void judge_facing(Monitor& m, const State& s, double d);
+  /// §5.2.1 at the first judgement, and in every cycle of a maintenance (§5.2.3): a facing the
+  /// limits cut short is reported (time, angle, joint), not silently left; in a maintenance
+  /// once for each run of cycles cut short, at its first (docs/contacts.md, "Facing").
+  void judge_facing(Monitor& m, State& s, double d, const messages::Rational& time);
 
   std::size_t figure_;
   std::vector<State> states_;
@@ -179,6 +188,10 @@ class ContactProcessor {
   /// The round of the contacts between figures whose published poses answers read.
   int round_ = 0;
   std::vector<ContactRecord> records_;
+  /// The progression processor's support points at the last frame, and the weights its feet
+  /// bear ("place - place", joint order).
+  std::vector<messages::SupportPoint> progression_;
+  std::vector<std::pair<std::string, double>> feet_weights_;
   /// The two places of a simultaneous block as they stood before its delegates moved: what
   /// ContactQuery answers while they move (§5.2.2 "each contact takes half").
   struct Snapshot {

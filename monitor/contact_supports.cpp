@@ -118,29 +118,64 @@ std::vector<double> weight_shares(const std::vector<Vec3>& supports, const Vec3&
   return share;
 }
 
+void ContactProcessor::weigh(Monitor& m, std::vector<messages::SupportPoint> progression) {
+  progression_ = std::move(progression);
+  bear_weight(m);
+}
+
 void ContactProcessor::bear_weight(Monitor& m) {
   // §5.2 "support contacts indicate the weight they currently bear, since the monitor obtains
   // this information when computing the body center of gravity": the body's weight (newtons)
-  // shared among the support blocks in force (docs/contacts.md: the paper gives no rule).
+  // shared among the supports in force (docs/contacts.md: the paper gives no rule): the
+  // progression processor's supporting feet and the score's support blocks.
   std::vector<State*> in;
   std::vector<Vec3> at;
+  std::set<std::string> named;
   for (State& s : states_) {
     auto& b = s.c.block;
     if (b.kind != messages::BlockKind::support) continue;
     b.weight = 0.0;
     if (!in_force(s) || s.finished) continue;  // a released support bears nothing
-    const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
     in.push_back(&s);
-    at.push_back(p1);
+    at.push_back(points_now(m, s, Room::Moment::settled).first);
+    named.insert(s.c.name_1 + " - " + s.c.name_2);
   }
-  if (in.empty()) return;
+  // The feet of the ledger, one place each at the centre of its support points (the ledger's
+  // points are in joint order); a foot a support block in force already names with the floor
+  // is that block's (our choice: one place for one foot on the floor).
+  std::vector<std::pair<std::string, Vec3>> feet;
+  std::vector<int> count;
+  for (const auto& sp : progression_) {
+    const auto seg = segment_below(sp.joint);
+    if (!seg) continue;
+    std::string key = m.figure() + " " + std::string(body::name(*seg)) + " - the floor";
+    if (named.contains(key)) continue;
+    if (feet.empty() || feet.back().first != key) {
+      feet.emplace_back(std::move(key), Vec3(0.0));
+      count.push_back(0);
+    }
+    feet.back().second += sp.point;
+    ++count.back();
+  }
+  std::vector<Vec3> places;
+  for (std::size_t i = 0; i < feet.size(); ++i)
+    places.push_back(feet[i].second / static_cast<double>(count[i]));
+  places.insert(places.end(), at.begin(), at.end());
+  feet_weights_.clear();
+  if (places.empty()) return;
   const double total = m.data_base().total_mass() * kGravity;
-  const std::vector<double> share = weight_shares(at, m.data_base().center_of_gravity());
-  for (std::size_t i = 0; i < in.size(); ++i) in[i]->c.block.weight = total * share[i];
+  const std::vector<double> share = weight_shares(places, m.data_base().center_of_gravity());
+  for (std::size_t i = 0; i < feet.size(); ++i)
+    feet_weights_.emplace_back(feet[i].first, total * share[i]);
+  for (std::size_t i = 0; i < in.size(); ++i)
+    in[i]->c.block.weight = total * share[feet.size() + i];
 }
 
 std::vector<std::pair<std::string, double>> ContactProcessor::weights() const {
   std::vector<std::pair<std::string, double>> out;
+  for (const auto& w : feet_weights_) {
+    if (w.second > 0.0) out.push_back(w);
+  }
   for (const State& s : states_) {
     const auto& b = s.c.block;
     if (b.kind != messages::BlockKind::support || !b.weight || !(*b.weight > 0.0)) continue;

@@ -237,6 +237,7 @@ void Monitor::record_pose(const Rational& time) {
   if (hooks_.support_points) p.support_points = hooks_.support_points(*this);
   if (contacts_ != nullptr) {
     p.contacts = contacts_->active_contacts();
+    contacts_->weigh(*this, p.support_points);  // §5.2 the weight register, with the ledger's
     p.weights = contacts_->weights();
     for (const auto& sp : contacts_->supports()) p.supports.emplace_back(body::name(sp.joint));
   }

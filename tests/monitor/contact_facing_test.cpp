@@ -157,7 +157,8 @@ TEST(ContactFacing, SlidingPalmFollowsTheRailAndAFixedOneStaysPut) {
 }
 
 // The palm supports the figure on the rail from 1, maintained to the end of the score: the
-// support block bears the body's whole weight every frame from 1, none before.
+// support block shares the body's weight with the feet (the progression processor's) every
+// frame from 1; before, and at 3 when it is released, the feet bear it all.
 TEST(ContactWeight, ASupportBlockBearsTheBodysWeight) {
   const Outcome r = run(rail_score("", true).replace(rail_score("", true).find("point 1/4 touch"),
                                                      15, "point 1/4 support maintain"));
@@ -167,15 +168,24 @@ TEST(ContactWeight, ASupportBlockBearsTheBodysWeight) {
   ASSERT_FALSE(f.contacts.empty());
   EXPECT_EQ(f.contacts[0].status, Status::made);
   const double total = f.standard.total_mass() * kGravity;
+  const std::vector<std::string> feet{"dancer left_foot - the floor",
+                                      "dancer right_foot - the floor"};
   int frames = 0;
   for (const auto& p : f.poses) {
+    double sum = 0;
+    std::vector<std::string> names;
+    for (const auto& [n, w] : p.weights) {
+      names.push_back(n);
+      sum += w;
+      EXPECT_GT(w, 0.0) << n << " " << p.time;
+    }
+    EXPECT_NEAR(sum, total, 1e-9 * total) << p.time;
     if (p.time < Rational(1) || p.time == Rational(3)) {
-      EXPECT_TRUE(p.weights.empty()) << p.time;  // before, and released at the end (until = 3)
+      EXPECT_EQ(names, feet) << p.time;  // before, and released at the end (until = 3)
       continue;
     }
-    ASSERT_EQ(p.weights.size(), 1u) << p.time;
-    EXPECT_EQ(p.weights[0].first, "dancer right_hand - rail");
-    EXPECT_NEAR(p.weights[0].second, total, 1e-9);
+    ASSERT_EQ(names.size(), 3u) << p.time;
+    EXPECT_EQ(names[2], "dancer right_hand - rail");
     ++frames;
   }
   EXPECT_EQ(frames, 50);  // every frame from 1 to 74/25
