@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "actors/contact_achievement.hpp"
 #include "tests/monitor/contact_run.hpp"
 
 namespace labansim::monitor {
@@ -154,6 +155,47 @@ TEST(ContactFacing, SlidingPalmFollowsTheRailAndAFixedOneStaysPut) {
       EXPECT_NE(c.status, Status::failed) << c.time;
     }
   }
+}
+
+// §5.2.3 a facing cut short during a maintenance: the palm made on the rail at 1 (faced within
+// tolerance), held on its spot to the end of the score (3) while the arm is told to swing out
+// to the right: the hand's twist limit leaves the palm turned from the rail's normal before 3,
+// and the report says so at the first cycle cut short, once, with the angle the pose shows.
+TEST(ContactFacingShort, AFacingCutShortDuringMaintenanceIsReported) {
+  const Outcome r = run(rail_score("maintain", true));
+  ASSERT_EQ(r.blocks.size(), 1u);
+  const auto& f = r.result.figures.front();
+  const auto& place = r.blocks[0].block.place_1;
+  std::vector<const ContactRecord*> shorts;
+  for (const auto& c : f.contacts) {
+    if (c.status == Status::facing_short) shorts.push_back(&c);
+    EXPECT_NE(c.status, Status::failed) << c.time;
+  }
+  ASSERT_EQ(shorts.size(), 1u);  // once for the run of cycles cut short
+  const ContactRecord& c = *shorts[0];
+  EXPECT_GT(c.time, Rational(1));
+  EXPECT_LE(c.time, Rational(3));
+  // The rail's normal at the fixed point where the contact was made (its spot at 1).
+  const Vec3 held = rail_normal(place_point(pose_at(f, Rational(1)), place));
+  auto angle_at = [&](const Rational& t) {
+    return body::angle_between(place_direction(pose_at(f, t), place), -held);
+  };
+  const double shown = angle_at(c.time);
+  std::cout << "maintenance: facing short at " << c.time << ", " << degrees(c.angle)
+            << " deg left (pose: " << degrees(shown)
+            << " deg; the frame before: " << degrees(angle_at(c.time - Rational(1, 25)))
+            << " deg), limit " << (c.limit ? std::string(body::name(c.limit->joint)) : "none")
+            << "\n";
+  EXPECT_GT(c.angle, actors::kFacingTolerance);
+  EXPECT_NEAR(c.angle, shown, 0.01 * body::kDegree);
+  // The first cycle cut short: the frame before was within the tolerance.
+  EXPECT_LE(angle_at(c.time - Rational(1, 25)), actors::kFacingTolerance);
+  ASSERT_TRUE(c.limit);
+  EXPECT_EQ(c.limit->joint, JointName::right_end_of_hand);
+  EXPECT_EQ(c.place_1, "dancer right_hand");
+  EXPECT_EQ(c.place_2, "rail");
+  // Faced within tolerance at the contact time: nothing reported then.
+  EXPECT_LE(angle_at(Rational(1)), actors::kFacingTolerance);
 }
 
 // The palm supports the figure on the rail from 1, maintained to the end of the score: the
