@@ -47,6 +47,17 @@ Vec3 ContactProcessor::point_of(Monitor& m, const State& s, int place, const Vec
     if (const auto hit = slid(m, s, from, moment)) return hit->point;
   }
   const auto [origin, cross] = frame_of(m, b, moment);
+  if (free_on_sphere(s, place)) {
+    // The sphere's point nearest the object (§5.2; for the floor, its lowest point).
+    const auto& sphere = m.data_base().segment(b.which).surface[*b.using_sphere];
+    const VirtualContact& w = place == 1 ? s.c.block.place_2 : s.c.block.place_1;
+    const auto& object = room_->objects()[std::get<VirtualContact::ObjectSource>(w.source).object];
+    const Vec3 centre = origin + cross * sphere.origin;
+    const Vec3 toward = s.held && w.location == VirtualContact::Location::fixed
+                            ? *s.held
+                            : closest_point(object, centre).point;
+    return actors::sphere_point_toward(sphere, origin, cross, toward);
+  }
   if (s.part && b.using_sphere && b.figure == figure_) {
     // A support part: the lowest point of its sphere (docs/contacts.md).
     const auto& sphere = m.data_base().segment(b.which).surface[*b.using_sphere];
@@ -82,9 +93,24 @@ std::optional<SurfaceHit> ContactProcessor::slid(Monitor& m, const State& s, con
   return closest_point_on_spheres(s.c.surface_2, origin, cross, from);
 }
 
-double ContactProcessor::distance_now(Monitor& m, const State& s, Room::Moment moment) const {
+bool ContactProcessor::free_on_sphere(const State& s, int place) {
+  const VirtualContact& v = place == 1 ? s.c.block.place_1 : s.c.block.place_2;
+  const VirtualContact& w = place == 1 ? s.c.block.place_2 : s.c.block.place_1;
+  const auto* b = std::get_if<VirtualContact::BodySource>(&v.source);
+  return b != nullptr && b->using_sphere && v.location == VirtualContact::Location::sliding &&
+         !s.part && !aligns_directions(s.c.block) &&
+         std::holds_alternative<VirtualContact::ObjectSource>(w.source);
+}
+
+std::pair<Vec3, Vec3> ContactProcessor::points_now(Monitor& m, const State& s,
+                                                   Room::Moment moment) const {
   const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), moment);
-  return glm::length(point_of(m, s, 2, p1, moment) - p1);
+  return {p1, point_of(m, s, 2, p1, moment)};
+}
+
+double ContactProcessor::distance_now(Monitor& m, const State& s, Room::Moment moment) const {
+  const auto [p1, p2] = points_now(m, s, moment);
+  return glm::length(p2 - p1);
 }
 
 void ContactProcessor::record(const State& s, Status status, const Rational& t, double d) {
@@ -102,6 +128,10 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   a.sign = b.sign;
   a.place = static_cast<std::uint8_t>(place);
   a.contact = place == 1 ? b.place_1 : b.place_2;
+  // The delegate's copy: the direction only when the block aligns, and sliding only when the
+  // place is free (docs/contacts.md, "Sliding and fixed places").
+  if (!aligns_directions(b)) a.contact.direction.reset();
+  if (!free_on_sphere(s, place)) a.contact.location = VirtualContact::Location::fixed;
   a.at = b.at;
   a.until = b.until;
   a.lower_limit = b.lower_limit;
@@ -309,7 +339,7 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
     s.made = within;
     s.max_distance = d;
     record(s, within ? Status::made : Status::failed, b.at, d);
-    judge_facing(m, s, d);
+    judge_facing(m, s, d, b.at);
     if (within && std::holds_alternative<VirtualContact::ObjectSource>(b.place_2.source)) {
       const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
       s.held = point_of(m, s, 2, p1, Room::Moment::settled);
@@ -326,6 +356,9 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
     return;
   }
   s.max_distance = std::max(s.max_distance, d);
+  // §5.2.3 "the maintenance process is exactly the same as that used to achieve the actual
+  // contact": the facing is judged in each of its cycles too.
+  if (b.until && s.c.maintain && end <= *b.until) judge_facing(m, s, d, end);
   if (b.until) {
     if (s.made && !within) {
       record(s, Status::broken, end, d);  // a maintained contact lost: reported, still pursued
@@ -343,18 +376,22 @@ void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {
   }
 }
 
-void ContactProcessor::judge_facing(Monitor& m, const State& s, double d) {
-  // Only where a delegate faced in the cycle ending at `at` (a surround's blocks do not face).
+void ContactProcessor::judge_facing(Monitor& m, State& s, double d, const Rational& time) {
+  // Only where a delegate faced in the cycle ending now (a surround's blocks do not face).
   if (!s.facing_left[0] && !s.facing_left[1]) return;
   const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
   const auto d1 = direction_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
   const auto d2 = direction_of(m, s, 2, p1, Room::Moment::settled);
   if (!d1 || !d2) return;
   const double angle = body::angle_between(*d1, -*d2);
-  if (!(angle > actors::kFacingTolerance)) return;
+  const bool short_now = angle > actors::kFacingTolerance;
+  // In a maintenance, once for each run of cycles cut short (at its first cycle).
+  const bool report = short_now && (time == s.c.block.at || !s.facing_short);
+  s.facing_short = short_now;
+  if (!report) return;
   // The limit of the place whose facing left the larger angle (place 1 on a tie).
   const std::size_t k = s.facing_left[1].value_or(0.0) > s.facing_left[0].value_or(0.0) ? 1 : 0;
-  record(s, Status::facing_short, s.c.block.at, d);
+  record(s, Status::facing_short, time, d);
   if (!s.owner) return;
   records_.back().angle = angle;
   records_.back().limit = s.facing_limit[k] ? s.facing_limit[k] : s.facing_limit[1 - k];
