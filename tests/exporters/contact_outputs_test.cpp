@@ -114,7 +114,7 @@ TEST(ContactOutputs, TheWalksFeetBearTheBodysWeight) {
   double worst = 0;
   for (std::string line; std::getline(lines, line); ++frames) {
     const auto j = nlohmann::ordered_json::parse(line);
-    const auto& f = j["figures"]["walker"];
+    const auto& f = j;  // one figure: its members at the top (docs/outputs.md)
     ASSERT_TRUE(f.contains("weights")) << line.substr(0, 60);
     double sum = 0;
     std::vector<std::string> feet;
