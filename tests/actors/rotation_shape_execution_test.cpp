@@ -206,14 +206,20 @@ TEST_F(ShapeExecution, PositionFitsTheSegmentsFromTheFixedEnd) {
   expect_near(b.at(kWrist) - b.at(kElbow), Vec3(0, 0, fore()), kMillimetre, "wrist");
 }
 
-TEST_F(ShapeExecution, MovementAlongASquareIsEvenInLength) {
-  // The forearm forward (elbow flexed 90°), then a 10 cm square in the sagittal plane.
-  ASSERT_TRUE(b.port.rotate(kWrist, {0, 1, 0}, -body::kPi / 2, kElbow).completed);
+// A 10 cm square in the sagittal plane, a shape movement of the wrist in 4 time units.
+messages::ShapeDescription square_movement() {
   messages::ShapeDescription s;
   s.duration = Rational{4};
   s.proximal_joint = kShoulder;
   s.kind = messages::DescriptionKind::movement;
   s.path = {{0, 0, 0}, {0.1, 0, 0}, {0.1, 0, 0.1}, {0, 0, 0.1}, {0, 0, 0}};
+  return s;
+}
+
+TEST_F(ShapeExecution, MovementAlongASquareIsEvenInLength) {
+  // The forearm forward (elbow flexed 90°), then a 10 cm square in the sagittal plane.
+  ASSERT_TRUE(b.port.rotate(kWrist, {0, 1, 0}, -body::kPi / 2, kElbow).completed);
+  const messages::ShapeDescription s = square_movement();
   const Vec3 start = b.at(kWrist);
   auto i = interpret_ok(s, kWrist, b.port);
   const std::vector<Vec3> corners{{0.1, 0, 0}, {0.1, 0, 0.1}, {0, 0, 0.1}, {0, 0, 0}};
@@ -237,11 +243,7 @@ struct Track {
 Track square_track(ShapePaths paths, int cycles) {
   Body b;
   EXPECT_TRUE(b.port.rotate(kWrist, {0, 1, 0}, -body::kPi / 2, kElbow).completed);
-  messages::ShapeDescription s;
-  s.duration = Rational{4};
-  s.proximal_joint = kShoulder;
-  s.kind = messages::DescriptionKind::movement;
-  s.path = {{0, 0, 0}, {0.1, 0, 0}, {0.1, 0, 0.1}, {0, 0, 0.1}, {0, 0, 0}};
+  const messages::ShapeDescription s = square_movement();
   const Vec3 start = b.at(kWrist);
   InterpretOptions o;
   o.shape_paths = paths;

@@ -15,16 +15,9 @@ using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 
-const monitor::PoseRecord& pose_at(const monitor::FigureResult& f, const Rational& t) {
-  for (const auto& p : f.poses) {
-    if (p.time == t) return p;
-  }
-  throw std::runtime_error("no pose");
-}
+using testing::pose_at;
 
 bool left_leg(SegmentName s) {
   return s == SegmentName::left_thigh || s == SegmentName::left_shank ||

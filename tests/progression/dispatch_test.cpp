@@ -18,9 +18,7 @@ using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 
 // The yaw of a foot (degrees): the direction from its ankle to its end, on the floor.
 double foot_yaw(const monitor::PoseRecord& p, JointName ankle, JointName end) {
@@ -28,12 +26,7 @@ double foot_yaw(const monitor::PoseRecord& p, JointName ankle, JointName end) {
   return std::atan2(v.y, v.x) / body::kDegree;
 }
 
-const monitor::PoseRecord& pose_at(const monitor::FigureResult& f, const Rational& t) {
-  for (const auto& p : f.poses) {
-    if (p.time == t) return p;
-  }
-  throw std::runtime_error("no pose");
-}
+using testing::pose_at;
 
 std::vector<actors::RecordEntry> dispatches_to(const monitor::FigureResult& f, JointName j) {
   std::vector<actors::RecordEntry> out;

@@ -15,17 +15,10 @@ using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
-const monitor::PoseRecord& pose_at(const monitor::FigureResult& f, const Rational& t) {
-  for (const auto& p : f.poses) {
-    if (p.time == t) return p;
-  }
-  throw std::runtime_error("no pose at " + std::to_string(testing::to_double(t)));
-}
+using testing::pose_at;
 
 double step_length(const monitor::FigureResult& f) {
   return progression::ProgressionOptions{}.step_fraction *

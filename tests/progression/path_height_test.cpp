@@ -15,9 +15,7 @@ namespace {
 using body::JointName;
 using messages::Rational;
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 
 // The score, and the same score with the path's z scaled by `scale` (0: on the floor).
 messages::Program scaled(const std::string& score, double scale) {

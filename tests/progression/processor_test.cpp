@@ -14,9 +14,7 @@ namespace {
 using body::JointName;
 using messages::Rational;
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 
 TEST(ProgressionProcessor, AloneItIssuesTheWalksContactsInAdvanceAndKeepsTheSupportingAnkle) {
   const auto program = testing::read_example("walk.score");

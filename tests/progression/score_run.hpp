@@ -42,6 +42,20 @@ inline monitor::SimulationResult run_program(const messages::Program& program, i
 
 using messages::to_double;
 
+/// A joint's room position in a recorded pose.
+inline body::Vec3 at(const monitor::PoseRecord& p, body::JointName j) {
+  return p.joints[static_cast<std::size_t>(body::index(j))];
+}
+
+/// The recorded pose at exactly time `t`.
+inline const monitor::PoseRecord& pose_at(const monitor::FigureResult& f,
+                                          const messages::Rational& t) {
+  for (const auto& p : f.poses) {
+    if (p.time == t) return p;
+  }
+  throw std::runtime_error("no pose at " + std::to_string(to_double(t)));
+}
+
 /// Every bone of every frame keeps the standard body's length to 1e-9 relative.
 inline void expect_bone_lengths(const monitor::FigureResult& f) {
   for (const auto& p : f.poses) {

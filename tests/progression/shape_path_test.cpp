@@ -18,9 +18,7 @@ using messages::Rational;
 
 constexpr double kRadius = 1.5;
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
 double pelvis_yaw(const monitor::PoseRecord& p) {

@@ -14,9 +14,7 @@ using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 
 double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
 
@@ -29,12 +27,7 @@ double foot_yaw(const monitor::PoseRecord& p, JointName ankle, JointName end) {
   return yaw_of(at(p, end) - at(p, ankle));
 }
 
-const monitor::PoseRecord& pose_at(const monitor::FigureResult& f, const Rational& t) {
-  for (const auto& p : f.poses) {
-    if (p.time == t) return p;
-  }
-  throw std::runtime_error("no pose");
-}
+using testing::pose_at;
 
 TEST(TurnStep, AQuarterTurnDuringAForwardStepIsTakenByTheStep) {
   const auto r = testing::run_program(testing::read_example("turn_step.score"));

@@ -14,9 +14,7 @@ using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 
 double pelvis_yaw(const monitor::PoseRecord& p) {
   const body::Mat3& pelvis = p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))];

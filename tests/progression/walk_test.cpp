@@ -16,9 +16,7 @@ const monitor::SimulationResult& walk() {
   return r;
 }
 
-body::Vec3 at(const monitor::PoseRecord& p, JointName j) {
-  return p.joints[static_cast<std::size_t>(body::index(j))];
-}
+using testing::at;
 
 bool lists(const monitor::PoseRecord& p, const std::string& joint) {
   for (const auto& s : p.supports) {
