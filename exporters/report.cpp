@@ -4,7 +4,6 @@
 #include <array>
 #include <vector>
 
-#include "exporters/atomic_file.hpp"
 #include "exporters/number_format.hpp"
 
 namespace labansim::exporters {
@@ -194,12 +193,6 @@ void write_report(std::ostream& out, std::span<const Frame> frames,
     out << (k == 0 ? " " : ", ") << kKinds[k] << ' ' << counts[k];
   }
   out << '\n';
-}
-
-Result<void> write_report_file(const std::filesystem::path& path, std::span<const Frame> frames,
-                               std::span<const ReportEvent> events, const ReportOptions& options) {
-  return write_file_atomically(
-      path, [&](std::ostream& out) { write_report(out, frames, events, options); });
 }
 
 }  // namespace labansim::exporters

@@ -4,7 +4,6 @@
 // contacts, then the events since the previous frame (instructions started and finished,
 // limits hit, collisions, contacts, notes); a summary closes it. Layout in docs/outputs.md,
 // "Report".
-#include <filesystem>
 #include <ostream>
 #include <span>
 #include <string>
@@ -31,8 +30,5 @@ std::string event_line(const ReportEvent& e);
 /// Events keep their given order within one time (stable by time).
 void write_report(std::ostream& out, std::span<const Frame> frames,
                   std::span<const ReportEvent> events, const ReportOptions& options = {});
-Result<void> write_report_file(const std::filesystem::path& path, std::span<const Frame> frames,
-                               std::span<const ReportEvent> events,
-                               const ReportOptions& options = {});
 
 }  // namespace labansim::exporters

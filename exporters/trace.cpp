@@ -8,7 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "exporters/atomic_file.hpp"
 #include "exporters/number_format.hpp"
 
 namespace labansim::exporters {
@@ -185,12 +184,6 @@ void write_trace(std::ostream& out, std::span<const MessageRecord> records,
     emit(out, first, flow);
   }
   out << "\n]}\n";
-}
-
-Result<void> write_trace_file(const std::filesystem::path& path,
-                              std::span<const MessageRecord> records, const TraceOptions& options) {
-  return write_file_atomically(path,
-                               [&](std::ostream& out) { write_trace(out, records, options); });
 }
 
 }  // namespace labansim::exporters

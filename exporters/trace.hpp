@@ -10,7 +10,6 @@
 // are spread evenly over the interval up to the next recorded time, in record order, each
 // slice 80% of its share; the last time gets the previous interval (1 unit if it is the only
 // one). So slices never overlap on a track and the picture is the same on every run.
-#include <filesystem>
 #include <ostream>
 #include <span>
 
@@ -28,8 +27,5 @@ struct TraceOptions {
 /// every handled record whose send is in `records`; unmatched ones get their slice only.
 void write_trace(std::ostream& out, std::span<const MessageRecord> records,
                  const TraceOptions& options = {});
-Result<void> write_trace_file(const std::filesystem::path& path,
-                              std::span<const MessageRecord> records,
-                              const TraceOptions& options = {});
 
 }  // namespace labansim::exporters
