@@ -2,6 +2,8 @@
 // bends of inclusions and intermediate-joints modifiers (docs/execution.md, "Direction signs").
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 
 #include "actors/body_geometry.hpp"
 #include "actors/direction_vector.hpp"
@@ -182,11 +184,39 @@ void inclusions(Context& c, DirectionRegisters& r, Interpretation& out) {
 /// A small bend toward `toward` over the first half of [begin, begin + w], cancelled over the
 /// second half (§4.1.1: "small bending movements followed by bends in the opposite sense").
 void bend_and_cancel(Context& c, DirectionRegisters& r, JointName location, JointName distal,
-                     const Vec3& toward, Rational begin, Rational w) {
-  r.modifiers.bends.push_back(make_bend(c, location, distal, toward, begin, w / 2,
-                                        c.o.succession_bend, BendRole::succession));
+                     const Vec3& toward, Rational begin, Rational w, Rational achieve) {
+  r.modifiers.bends.push_back(
+      make_bend(c, location, distal, toward, begin, w / 2, achieve, BendRole::succession));
   r.modifiers.bends.push_back(make_bend(c, location, distal, toward, begin + w / 2, w / 2,
                                         Rational{0}, BendRole::succession));
+}
+
+// A surface's point leads (or follows) by its place along its segment (our choice, the paper
+// is silent; docs/execution.md): the bend that makes a point foremost in the travel tilts the
+// segment's far end toward the travel when the point lies in the far half (as a joint at the
+// end does), the near end when it lies in the near half, by (2u - 1) of the succession bend for
+// the point at u of the segment from its articulation. A point at the middle gets no bend.
+struct SurfaceBend {
+  JointName location;
+  JointName distal;
+  double sign;
+  Rational achieve;
+};
+
+std::optional<SurfaceBend> surface_bend(Context& c, const messages::Surface& surface) {
+  const SurfacePoint sp = surface_point(c.port, surface);
+  if (sp.segment == body::SegmentName::room) return std::nullopt;
+  const JointName j = c.port.segment(sp.segment).distal;
+  const auto p = c.port.rooting().parent(j);
+  if (!p) return std::nullopt;
+  const Vec3 a = c.port.position(*p), b = c.port.position(j);
+  const double length = glm::length(b - a);
+  const double u =
+      length > 1e-12 ? std::clamp(glm::dot(sp.point - a, b - a) / (length * length), 0.0, 1.0) : 1;
+  // The size in 1/1024 steps: a bend fraction is a Rational register (docs/execution.md).
+  const auto steps = static_cast<std::int64_t>(std::llround(std::abs(2 * u - 1) * 1024));
+  if (steps == 0) return std::nullopt;
+  return SurfaceBend{*p, j, u > 0.5 ? 1.0 : -1.0, c.o.succession_bend * Rational{steps, 1024}};
 }
 
 // A register the processor generated, with its delay after the direction sign's start.
@@ -200,25 +230,26 @@ void intermediate_joints(Context& c, DirectionRegisters& r, Interpretation& out,
   const auto& rooting = c.port.rooting();
   for (const auto& ij : c.sign.modifiers.intermediate_joints) {
     const Rational w = c.sign.duration - ij.delay;
-    if (const auto* lead = std::get_if<messages::Leading>(&ij.kind)) {
-      for (const auto& part : lead->parts) {
-        JointName j =
-            std::holds_alternative<JointName>(part)
-                ? std::get<JointName>(part)
-                : c.port.segment(surface_point(c.port, std::get<messages::Surface>(part)).segment)
-                      .distal;
-        if (const auto p = rooting.parent(j))
-          bend_and_cancel(c, r, *p, j, c.travel_room, ij.delay, w);
-      }
-    } else if (const auto* follow = std::get_if<messages::Following>(&ij.kind)) {
-      for (const auto& part : follow->parts) {
-        JointName j =
-            std::holds_alternative<JointName>(part)
-                ? std::get<JointName>(part)
-                : c.port.segment(surface_point(c.port, std::get<messages::Surface>(part)).segment)
-                      .distal;
-        if (const auto p = rooting.parent(j))
-          bend_and_cancel(c, r, *p, j, -c.travel_room, ij.delay, w);
+    const auto* lead = std::get_if<messages::Leading>(&ij.kind);
+    const auto* follow = std::get_if<messages::Following>(&ij.kind);
+    if (lead || follow) {
+      // Leading: the part goes first; following: it trails (against the travel).
+      const double sense = lead ? 1.0 : -1.0;
+      for (const auto& part : lead ? lead->parts : follow->parts) {
+        if (const auto* j = std::get_if<JointName>(&part)) {
+          if (const auto p = rooting.parent(*j))
+            bend_and_cancel(c, r, *p, *j, sense * c.travel_room, ij.delay, w, c.o.succession_bend);
+          continue;
+        }
+        const auto b = surface_bend(c, std::get<messages::Surface>(part));
+        if (!b) {
+          out.notes.push_back(
+              "a surface at the middle of its segment leads or follows by its "
+              "facing, not by a bend: nothing bent");
+          continue;
+        }
+        bend_and_cancel(c, r, b->location, b->distal, sense * b->sign * c.travel_room, ij.delay, w,
+                        b->achieve);
       }
     } else if (std::holds_alternative<messages::Outward>(ij.kind) ||
                std::holds_alternative<messages::Inward>(ij.kind)) {
@@ -235,7 +266,7 @@ void intermediate_joints(Context& c, DirectionRegisters& r, Interpretation& out,
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = outward ? k : n - 1 - k;
         bend_and_cancel(c, r, c.chain[i], c.chain[i + 1], toward,
-                        ij.delay + slot * static_cast<std::int64_t>(k), slot);
+                        ij.delay + slot * static_cast<std::int64_t>(k), slot, c.o.succession_bend);
       }
     } else {
       // §4.1.1 guidance: "a facing sign is generated ... to orient the surface toward the

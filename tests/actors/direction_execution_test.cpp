@@ -253,6 +253,60 @@ TEST_F(DirectionExecution, LeadingGuidanceAndSuccessionRegisters) {
   expect_near(wrist_from_shoulder(), Vec3(arm(), 0, 0), 5 * kMillimetre, "end");
 }
 
+// §4.1.1 leading/following of a surface: the point's place along the hand decides which end of
+// the hand goes first (docs/execution.md). The arm rises from forward middle to place high over
+// 2; the bend peaks at 1 and is cancelled at 2. Measured: how far the hand tips toward the
+// travel, (hand direction - forearm direction) . travel, at the peak.
+TEST_F(DirectionExecution, ASurfaceLeadsByItsPlaceAlongTheSegment) {
+  const Vec3 travel = glm::normalize(Vec3(-1, 0, 1));
+  auto tip_at_peak = [&](std::optional<decltype(messages::IntermediateJoints::kind)> kind,
+                         Vec3* end) {
+    Body fresh;
+    b.db = fresh.db;
+    point_arm({1, 0, 0});
+    auto sign = direction(Rational{2}, triple(H::place, L::high, S::place), kShoulder);
+    if (kind) sign.modifiers.intermediate_joints.push_back({Rational{0}, *kind});
+    auto i = interpret_ok(sign, kWrist, b.port);
+    double tip = 0;
+    run(i.registers[0], 20, kTenth, b.port, [&](int k, const StepReport&) {
+      if (k != 10) return;
+      const Vec3 hand = glm::normalize(b.at(JointName::right_end_of_hand) - b.at(kWrist));
+      const Vec3 forearm = glm::normalize(b.at(kWrist) - b.at(JointName::right_elbow));
+      tip = glm::dot(hand - forearm, travel);
+    });
+    *end = b.at(JointName::right_end_of_hand);
+    return tip;
+  };
+  auto surface = [](int eighths) {
+    return messages::Surface{
+        {kWrist, JointName::right_end_of_hand}, Rational{eighths, 8}, Rational{0}};
+  };
+  using messages::Following;
+  using messages::Leading;
+  Vec3 plain_end, joint_end, far_end, near_end, follow_end, middle_end;
+  const double plain = tip_at_peak(std::nullopt, &plain_end);
+  const double joint = tip_at_peak(Leading{{JointName::right_end_of_hand}}, &joint_end) - plain;
+  const double far = tip_at_peak(Leading{{surface(7)}}, &far_end) - plain;    // u = 7/8
+  const double near = tip_at_peak(Leading{{surface(1)}}, &near_end) - plain;  // u = 1/8
+  const double follow = tip_at_peak(Following{{surface(7)}}, &follow_end) - plain;
+  Vec3 joint_follow_end;
+  const double joint_follow =
+      tip_at_peak(Following{{JointName::right_end_of_hand}}, &joint_follow_end) - plain;
+  const double middle = tip_at_peak(Leading{{surface(4)}}, &middle_end) - plain;  // u = 1/2
+  EXPECT_GT(joint, 0.05);  // the end of the hand leads: the hand tips toward the travel
+  EXPECT_GT(far, 0.0);     // a point near the end leads the same way, 3/4 as far
+  EXPECT_NEAR(far / joint, 0.75, 0.08);
+  // A point near the wrist: the wrist goes first, the hand trails, 3/4 of the joint's
+  // following (the bend is a fraction of the wrist's limit on that side, not the same angle).
+  EXPECT_LT(joint_follow, -0.05);
+  EXPECT_NEAR(near / joint_follow, 0.75, 0.08);
+  EXPECT_NEAR(follow, near, 1e-9);  // following the far point is leading the near one
+  EXPECT_NEAR(middle, 0.0, 1e-9);   // the middle: no bend
+  // Every bend is cancelled: the same end as without the modifier.
+  for (const Vec3& e : {joint_end, far_end, near_end, follow_end, middle_end, joint_follow_end})
+    expect_near(e, plain_end, kMillimetre, "cancelled");
+}
+
 TEST_F(DirectionExecution, RefusesAFixedEndThatIsNotProximal) {
   ProcessorCross cross = initial_cross(kShoulder);
   const auto i = interpret(
