@@ -223,6 +223,34 @@ class Reader {
   JsonLocations where_;
 };
 
+// nlohmann's message, "... syntax error while parsing value - invalid number; expected digit
+// after '.'; last read: '0..'", as our parts: what is wrong, what was expected, what was found.
+void describe_syntax_error(const std::string& what, Diagnostic& x) {
+  x.message = "not valid JSON";
+  x.expected = "a JSON value (an object, array, string, number, true, false or null)";
+  const auto dash = what.find(" - ");
+  if (dash == std::string::npos) {
+    x.found = what;
+    return;
+  }
+  std::string rest = what.substr(dash + 3);
+  while (!rest.empty()) {
+    const auto semi = rest.find("; ");
+    const std::string part = rest.substr(0, semi);
+    rest = semi == std::string::npos ? "" : rest.substr(semi + 2);
+    if (part.rfind("expected ", 0) == 0) {
+      x.expected = part.substr(9);
+    } else if (part.rfind("last read: ", 0) == 0) {
+      x.found = part.substr(11);
+    } else if (part.rfind("unexpected ", 0) == 0) {
+      if (x.found.empty()) x.found = part.substr(11);
+    } else {
+      x.message += ": " + part;  // "invalid number", "invalid literal", ...
+    }
+  }
+  if (x.found.empty()) x.found = "something else";
+}
+
 }  // namespace
 
 Result<BodyOverrides> parse_body_file(std::string_view text, const std::string& file) {
@@ -234,10 +262,7 @@ Result<BodyOverrides> parse_body_file(std::string_view text, const std::string& 
     Diagnostic x;
     x.file = file;
     x.position = position_of_offset(text, e.byte > 0 ? e.byte - 1 : 0);
-    x.message = "not valid JSON";
-    std::string what = e.what();
-    const auto colon = what.rfind(": ");
-    x.found = colon == std::string::npos ? what : what.substr(colon + 2);
+    describe_syntax_error(e.what(), x);
     d.add(std::move(x));
     return failure(std::move(d));
   }

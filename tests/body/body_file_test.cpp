@@ -52,6 +52,19 @@ TEST(BodyFile, NotJson) {
   EXPECT_EQ(d.message, "not valid JSON");
   EXPECT_EQ(d.position.line, 3);
   EXPECT_EQ(d.position.column, 13);
+  EXPECT_EQ(d.expected, "'[', '{', or a literal");
+  EXPECT_EQ(d.found, "','");
+}
+
+TEST(BodyFile, NotJsonSaysWhatWasExpected) {
+  const auto d = only_error("{\"labansim_body\": 1, \"height\": 1..6}");
+  EXPECT_EQ(d.message, "not valid JSON: invalid number");
+  EXPECT_EQ(d.expected, "digit after '.'");
+  EXPECT_EQ(d.found, "'1..'");
+  const auto e = only_error("{\"labansim_body\": 1,\n \"height\": 1.6");
+  EXPECT_EQ(e.message, "not valid JSON");
+  EXPECT_EQ(e.expected, "'}'");
+  EXPECT_EQ(e.found, "end of input");
 }
 
 TEST(BodyFile, MissingVersion) {
