@@ -168,6 +168,8 @@ TEST(MutatedScores, ReadWithDiagnosticsOrSimulateSoundly) {
       if (!program) {
         // Diagnostics name the file, a line and a column.
         EXPECT_NE(program.error().render(text).find(what + ":"), std::string::npos) << what;
+        EXPECT_NE(program.error().render(text).find("expected"), std::string::npos)
+            << program.error().render(text);
         ++tally.unreadable;
         continue;
       }
