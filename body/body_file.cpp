@@ -36,13 +36,13 @@ class Reader {
     d.message = std::move(message);
     d.expected = std::move(expected);
     d.found = std::move(found);
-    const auto& table = at_key ? where_.key : where_.value;
-    auto it = table.find(pointer);
-    if (it == table.end()) it = where_.value.find(pointer);
-    if (it != where_.value.end() || it != where_.key.end()) {
-      if (it != table.end() || where_.value.count(pointer)) {
-        d.position = position_of_offset(text_, it->second);
-      }
+    // The key's place when asked for and known, else the value's (each table searched with its
+    // own iterators).
+    const auto key = at_key ? where_.key.find(pointer) : where_.key.end();
+    if (key != where_.key.end()) {
+      d.position = position_of_offset(text_, key->second);
+    } else if (const auto value = where_.value.find(pointer); value != where_.value.end()) {
+      d.position = position_of_offset(text_, value->second);
     }
     diags.add(std::move(d));
   }
