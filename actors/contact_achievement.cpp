@@ -1,5 +1,6 @@
 #include "actors/contact_achievement.hpp"
 
+#include "actors/contact_achievement_slide.hpp"
 #include "actors/contact_facing.hpp"
 
 #include <algorithm>
@@ -65,24 +66,43 @@ Vec3 sphere_point_toward(const body::Sphere& sphere, const Vec3& origin, const b
   return centre + d * (sphere.radius / length);
 }
 
-void move_contact_point(BodyPort& port, body::JointName joint, body::JointName fixed_end,
+bool slides_on_segment(const messages::VirtualContact& contact) {
+  return std::holds_alternative<messages::VirtualContact::BodySource>(contact.source) &&
+         contact.location == messages::VirtualContact::Location::sliding && contact.direction;
+}
+
+void move_contact_point(BodyPort& port, body::JointName joint, const ContactChain& chain,
                         const messages::VirtualContact& contact, const Vec3& target,
                         StepReport& report) {
-  // §5.2.2: "as if the joint itself were situated at the virtual contact point".
-  const body::JointName fixed = move_fixed_end(port.rooting(), fixed_end, joint);
+  // §5.2.2: "as if the joint itself were situated at the virtual contact point": from the
+  // near fixed end; what that MOVE leaves, from the whole augmented scope (contact_chain).
+  int moves = 6;
   double last = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 6; ++k) {
+  for (int k = 0; k < moves; ++k) {
     const Vec3 residual = target - contact_point(port, contact);
     const double r = glm::length(residual);
     if (r < 1e-11 || r > last * 0.999) break;
     last = r;
-    report.add(port.move(joint, port.position(joint) + residual, fixed));
+    const Vec3 goal = port.position(joint) + residual;
+    body::PrimitiveResult result = port.move(joint, goal, chain.near);
+    const bool out_of_reach =
+        std::any_of(result.limits.begin(), result.limits.end(),
+                    [](const body::LimitHit& h) { return h.kind == body::LimitKind::reach; });
+    if (out_of_reach && !result.refused && chain.whole != chain.near) {
+      // Out of the near chain's reach: the whole chain goes on from where it left the joint.
+      // With the torso leaning the segment turns more with each MOVE, so the point approaches
+      // more slowly: more MOVEs (our choice).
+      result = port.move(joint, goal, chain.whole);
+      moves = kLongChainMoves;
+    }
+    report.add(result);
   }
 }
 
 messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
-                                       body::JointName fixed_end, const messages::AttachContact& a,
-                                       const ContactCycle& c, StepReport& report, bool apply) {
+                                       body::JointName fixed_end, const ContactChain& chain,
+                                       const messages::AttachContact& a, const ContactCycle& c,
+                                       StepReport& report, bool apply) {
   messages::ContactProgress out;
   out.block = a.block;
   out.place = a.place;
@@ -98,21 +118,42 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   if (free && *src->using_sphere < port.segment(src->which).surface.size())
     sphere = &port.segment(src->which).surface[*src->using_sphere];
   const Vec3 from = sphere ? origin + cross * sphere->origin : mine;
-  const messages::ContactPoint other = port.contact_point({a.block, a.place, from});
+  // §5.2 a sliding active body place after the contact time: the point of its segment's
+  // surface nearest the other place (docs/contacts.md, "Sliding active places"); the facing
+  // keeps turning the sign's own direction, so the segment keeps its orientation.
+  const bool slide = src != nullptr && slides_on_segment(own) && c.end > a.at;
+  const messages::VirtualContact facing_place = a.contact;
+  messages::ContactPoint other;
+  auto slide_now = [&] {
+    const Vec3 o = port.position(body::anatomical_ends(src->which).proximal);
+    const body::Mat3 x = port.cross(src->which);
+    mine = slide_on_spheres(port.segment(src->which).surface, o, x, contact_point(port, a.contact),
+                            [&](const Vec3& p) {
+                              return port.contact_point({a.block, a.place, p}).point;
+                            });
+    own.point = glm::transpose(x) * (mine - o);
+    other = port.contact_point({a.block, a.place, mine});
+  };
+  if (slide) {
+    slide_now();
+  } else {
+    other = port.contact_point({a.block, a.place, from});
+  }
   if (sphere) {
     mine = sphere_point_toward(*sphere, origin, cross, other.point);
     own.point = glm::transpose(cross) * (mine - origin);
   }
   // §5.2.1 the facing that aligns the contact directions, before step 1 ("The facing
   // instructions will insure that the actual contact directions line up").
-  const auto my_direction = contact_direction(port, own);
+  const auto my_direction = contact_direction(port, slide ? facing_place : own);
   std::optional<Vec3> goal;
   const double facing = c.turn ? 1.0 : facing_fraction(c.end, c.interval, a.at);
   // With the whole facing due: what it leaves and the last limit its primitives meet, for the
   // monitor's report (§5.2.1: a facing the limits cut short is said; docs/contacts.md).
   auto face = [&](double fraction, bool transmit) {
     const std::size_t before = report.limits.size();
-    const double left = face_contact(port, own, fixed_end, *goal, fraction, transmit, report);
+    const double left = face_contact(port, slide ? facing_place : own, fixed_end, *goal, fraction,
+                                     transmit, report);
     if (fraction < 1.0) return left;
     out.facing_left = left;
     if (report.limits.size() > before) out.facing_limit = report.limits.back();
@@ -121,7 +162,11 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   if (apply && other.direction && my_direction) {
     goal = facing_goal(*my_direction, *other.direction, other.last);
     face(facing, false);
-    mine = contact_point(port, own);
+    if (slide) {
+      slide_now();  // the segment turned: its nearest point again
+    } else {
+      mine = contact_point(port, own);
+    }
   }
   const Difference d = difference_of(mine, other.point);  // step 1
   out.difference_vector = d.vector;
@@ -148,14 +193,22 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   out.displacement = contact_displacement(d.vector, d.distance, a.lower_limit, influence);  // 5
   const Vec3 target = mine + out.displacement;
   if (apply && glm::length(out.displacement) > 0)
-    move_contact_point(port, joint, fixed_end, own, target, report);
+    move_contact_point(port, joint, chain, own, target, report);
   // Moving the point turns the segment with the arm: with the whole facing due, face and move
   // again until both hold (at most kFacingRounds times; docs/contacts.md).
   for (int k = 0; goal && facing >= 1.0 && k < kFacingRounds; ++k) {
     const double left = face(1.0, true);
-    move_contact_point(port, joint, fixed_end, own, target, report);
+    move_contact_point(port, joint, chain, own, target, report);
     const double off = glm::length(contact_point(port, own) - target);
     if (left < kFacingTolerance * 0.1 && off < 1e-5) break;
+  }
+  // A sliding point moved with the whole influence: the segment's surface nearest the other
+  // place is found again and moved onto it while they are apart (the segment turned with the
+  // moves, so another part of it may now be nearest, or inside; docs/contacts.md).
+  for (int k = 0; apply && slide && influence >= 1.0 && k < kSlideMoves; ++k) {
+    slide_now();
+    if (glm::length(other.point - mine) < 1e-7) break;
+    move_contact_point(port, joint, chain, own, other.point, report);
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "actors/body_port.hpp"
+#include "actors/contact_achievement_slide.hpp"
 #include "actors/execution.hpp"
 #include "messages/contact_block.hpp"
 #include "messages/network.hpp"
@@ -19,6 +20,14 @@ inline constexpr double kMinimumInfluence = 0.01;
 /// (our tolerance: 2°), and the face-and-move rounds of the cycle in which the facing is due.
 inline constexpr double kFacingTolerance = 2.0 * 3.14159265358979323846 / 180.0;
 inline constexpr int kFacingRounds = 4;
+
+/// The MOVEs that carry a contact displacement once the whole chain moved (the near chain
+/// alone: 6), while the point approaches its target.
+inline constexpr int kLongChainMoves = 24;
+
+/// The rounds in which a sliding active place, once moved, finds its nearest point again and
+/// moves it onto the other place (docs/contacts.md, "Sliding active places").
+inline constexpr int kSlideMoves = 4;
 
 /// §5.2.2 step 1: the difference vector (from my point to the other) and its length.
 struct Difference {
@@ -62,10 +71,16 @@ bool free_on_sphere(const messages::VirtualContact& contact);
 body::Vec3 sphere_point_toward(const body::Sphere& sphere, const body::Vec3& origin,
                                const body::Mat3& cross, const body::Vec3& toward);
 
-/// Moves the virtual contact point to `target` by MOVEs of `joint` from `fixed_end` (the MOVE
-/// fixed end of execution.hpp), repeated while the point approaches (at most 6 times: the
-/// segments beyond the joint turn with it, so one MOVE by the displacement is not exact).
-void move_contact_point(BodyPort& port, body::JointName joint, body::JointName fixed_end,
+/// A body place that slides over its segment's surface after the contact time: sliding with a
+/// contact direction (the monitor sends the location as sliding only then, or when the place is
+/// free on its sphere, which has no direction: docs/contacts.md, "Sliding active places").
+bool slides_on_segment(const messages::VirtualContact& contact);
+
+/// Moves the virtual contact point to `target` by MOVEs of `joint` from `chain.near`, and,
+/// when the target is out of its reach, on from `chain.whole` (contact_chain), repeated while the point
+/// approaches (at most 6 times, kLongChainMoves once the whole chain moved: the segments
+/// beyond the joint turn with it, so one MOVE by the displacement is not exact).
+void move_contact_point(BodyPort& port, body::JointName joint, const ContactChain& chain,
                         const messages::VirtualContact& contact, const body::Vec3& target,
                         StepReport& report);
 
@@ -84,9 +99,11 @@ struct ContactCycle {
 /// §5.2.2 steps 1-5 and the move, for one attached block: approach until the contact time
 /// (influence from steps 2-4; 1 on the last cycle for the processor moving last), then
 /// §5.2.3 maintenance (influence 1 for the last mover, 1/2 for the first).
-/// With `apply` false the displacement is computed and reported, not applied.
+/// With `apply` false the displacement is computed and reported, not applied. `fixed_end` is
+/// the direction instruction's (the facing's twists), `chain` the chains that move the point
+/// (contact_chain).
 messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
-                                       body::JointName fixed_end,
+                                       body::JointName fixed_end, const ContactChain& chain,
                                        const messages::AttachContact& attached,
                                        const ContactCycle& cycle, StepReport& report,
                                        bool apply = true);

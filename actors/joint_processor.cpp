@@ -201,8 +201,8 @@ messages::ExecuteDone JointProcessor::execute(const messages::Execute& e, BodyPo
         continue;
       StepReport undo;
       const body::Vec3 p = contact_point(port, c.block.contact);
-      move_contact_point(port, joint_, it->state->fixed_end(), c.block.contact, p - c.applied,
-                         undo);
+      move_contact_point(port, joint_, contact_chain(port.rooting(), *it->state, joint_),
+                         c.block.contact, p - c.applied, undo);
       c.applied = body::Vec3(0.0);
     }
     std::vector<messages::InstructionEvent> events;
@@ -246,8 +246,9 @@ void JointProcessor::run_contacts(const Active& a, const messages::Rational& int
       Attached& c = *mine[k];
       ContactCycle cycle{time_ + interval, interval, std::nullopt, turn != nullptr && further};
       if (c.generated) cycle.generated_remaining = a.remaining;
-      done.contacts.push_back(
-          contact_step(port, joint_, a.state->fixed_end(), c.block, cycle, report, j - i == 1));
+      done.contacts.push_back(contact_step(port, joint_, a.state->fixed_end(),
+                                           contact_chain(port.rooting(), *a.state, joint_), c.block,
+                                           cycle, report, j - i == 1));
       const body::Vec3 d = done.contacts.back().displacement;
       sum += d;
       if (j - i == 1 && !c.generated && cycle.end < c.block.at) c.applied += d;
@@ -255,8 +256,8 @@ void JointProcessor::run_contacts(const Active& a, const messages::Rational& int
     if (j - i > 1) {
       const body::Vec3 average = sum / static_cast<double>(j - i);
       const body::Vec3 p = contact_point(port, mine[i]->block.contact);
-      move_contact_point(port, joint_, a.state->fixed_end(), mine[i]->block.contact, p + average,
-                         report);
+      move_contact_point(port, joint_, contact_chain(port.rooting(), *a.state, joint_),
+                         mine[i]->block.contact, p + average, report);
       // Taken back before the next step by the first block of the sign alone.
       if (!mine[i]->generated && time_ + interval < mine[i]->block.at) mine[i]->applied += average;
     }

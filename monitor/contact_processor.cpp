@@ -47,6 +47,11 @@ Vec3 ContactProcessor::point_of(Monitor& m, const State& s, int place, const Vec
     if (const auto hit = slid(m, s, from, moment)) return hit->point;
   }
   const auto [origin, cross] = frame_of(m, b, moment);
+  if (place == 1 && active_slides(s) && now_ > s.c.block.at) {
+    return actors::slide_on_spheres(m.data_base().segment(b.which).surface, origin, cross,
+                                    origin + cross * v.point,
+                                    [&](const Vec3& p) { return point_of(m, s, 2, p, moment); });
+  }
   if (free_on_sphere(s, place)) {
     // The sphere's point nearest the object (§5.2; for the floor, its lowest point).
     const auto& sphere = m.data_base().segment(b.which).surface[*b.using_sphere];
@@ -93,6 +98,14 @@ std::optional<SurfaceHit> ContactProcessor::slid(Monitor& m, const State& s, con
   return closest_point_on_spheres(s.c.surface_2, origin, cross, from);
 }
 
+bool ContactProcessor::active_slides(const State& s) {
+  const VirtualContact& v = s.c.block.place_1;
+  const auto* b = std::get_if<VirtualContact::BodySource>(&v.source);
+  return b != nullptr && v.location == VirtualContact::Location::sliding && !s.part &&
+         aligns_directions(s.c.block) && v.direction &&
+         std::holds_alternative<VirtualContact::ObjectSource>(s.c.block.place_2.source);
+}
+
 bool ContactProcessor::free_on_sphere(const State& s, int place) {
   const VirtualContact& v = place == 1 ? s.c.block.place_1 : s.c.block.place_2;
   const VirtualContact& w = place == 1 ? s.c.block.place_2 : s.c.block.place_1;
@@ -129,9 +142,10 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   a.place = static_cast<std::uint8_t>(place);
   a.contact = place == 1 ? b.place_1 : b.place_2;
   // The delegate's copy: the direction only when the block aligns, and sliding only when the
-  // place is free (docs/contacts.md, "Sliding and fixed places").
+  // place is free or slides as an active place (docs/contacts.md, "Sliding and fixed places").
   if (!aligns_directions(b)) a.contact.direction.reset();
-  if (!free_on_sphere(s, place)) a.contact.location = VirtualContact::Location::fixed;
+  if (!free_on_sphere(s, place) && !(place == 1 && active_slides(s)))
+    a.contact.location = VirtualContact::Location::fixed;
   a.at = b.at;
   a.until = b.until;
   a.lower_limit = b.lower_limit;

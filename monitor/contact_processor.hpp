@@ -138,6 +138,10 @@ class ContactProcessor {
   /// §5.2 `location = sliding` for a body place: place 2 of a block whose place 2 is a passive
   /// body place (the active places' points are their delegates', fixed on the segment).
   static bool slides(const State& s);
+  /// §5.2 `location = sliding` for an active body place: place 1 of a touch (it faces) whose
+  /// place 2 is an object, after the contact time: the point of its segment's surface nearest
+  /// the object, by the delegate's rounds (actors::slide_on_spheres; docs/contacts.md).
+  static bool active_slides(const State& s);
   /// §5.2 "a sliding location will allow a contact to occur anywhere on the sphere": a sliding
   /// body place with a sphere, in a block that does not align its directions, whose other place
   /// is an object, uses the point of its sphere nearest the object (docs/contacts.md).

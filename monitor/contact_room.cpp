@@ -59,46 +59,6 @@ SurfaceHit closest_point(const AuxiliaryObject& o, const Vec3& p) {
   return {p, {0, 0, 1}};
 }
 
-std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Sphere>& spheres,
-                                                   const Vec3& origin, const body::Mat3& cross,
-                                                   const Vec3& p) {
-  if (spheres.empty()) return std::nullopt;
-  auto centre = [&](std::size_t k) { return origin + cross * spheres[k].origin; };
-  // Between spheres a and b (centres c_a, c_b, radii r_a, r_b, length L apart), the sphere at
-  // s along the axis has radius r_a + k s, k = (r_b - r_a) / L; the signed distance from p to it,
-  // sqrt((x - s)^2 + h^2) - r_a - k s (x along the axis, h across it), is convex in s and least
-  // at s = x + k h / sqrt(1 - k^2), clamped to [0, L] (|k| >= 1: one sphere holds the other,
-  // the better end).
-  double best_gap = std::numeric_limits<double>::infinity();
-  Vec3 best_centre = centre(0);
-  double best_radius = spheres[0].radius;
-  auto consider = [&](const Vec3& c, double r) {
-    if (const double g = glm::length(p - c) - r; g < best_gap) {
-      best_gap = g;
-      best_centre = c;
-      best_radius = r;
-    }
-  };
-  for (std::size_t a = 0; a < spheres.size(); ++a) {
-    consider(centre(a), spheres[a].radius);
-    if (a + 1 == spheres.size()) break;
-    const Vec3 ca = centre(a), d = centre(a + 1) - ca;
-    const double length = glm::length(d);
-    if (length < 1e-12) continue;
-    const Vec3 u = d / length;
-    const double k = (spheres[a + 1].radius - spheres[a].radius) / length;
-    if (std::abs(k) >= 1.0) continue;
-    const double x = glm::dot(p - ca, u);
-    const double h = glm::length(p - ca - x * u);
-    const double s = std::clamp(x + k * h / std::sqrt(1.0 - k * k), 0.0, length);
-    consider(ca + s * u, spheres[a].radius + k * s);
-  }
-  const Vec3 out = p - best_centre;
-  if (glm::length(out) < 1e-12) return std::nullopt;
-  const Vec3 n = glm::normalize(out);
-  return SurfaceHit{best_centre + best_radius * n, n};
-}
-
 std::vector<AuxiliaryObject> objects_of(const messages::Program& program) {
   std::vector<AuxiliaryObject> out;
   out.push_back({AuxiliaryObject::Shape::floor, "the floor", {}, {}, 0});

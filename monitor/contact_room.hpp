@@ -10,6 +10,7 @@
 
 #include <boost/fiber/barrier.hpp>
 
+#include "actors/contact_achievement_slide.hpp"
 #include "body/geometry.hpp"
 #include "body/segment.hpp"
 #include "body/skeleton.hpp"
@@ -30,22 +31,12 @@ struct AuxiliaryObject {
 };
 
 /// The closest point of an object's surface to `p`, and the outward normal there.
-struct SurfaceHit {
-  body::Vec3 point{0.0};
-  body::Vec3 normal{0, 0, 1};
-};
+using actors::SurfaceHit;
 SurfaceHit closest_point(const AuxiliaryObject& object, const body::Vec3& p);
 
-/// §5.2 a sliding body place: the point of a segment's surface nearest `p`, and the outward
-/// normal there (room). The surface is that of its §3.1 spheres (centres in the segment's
-/// cross `cross` with origin `origin`) joined in their order: between two consecutive spheres
-/// every sphere whose centre and radius are interpolated linearly (our choice: the body's
-/// spheres are beads along a segment, a forearm's 9 cm apart with 3 cm radii; docs/contacts.md).
-/// Outside the surface this is its nearest point; `p` inside, the point over the sphere it
-/// lies deepest in. nullopt with no sphere, or `p` at that sphere's centre.
-std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Sphere>& spheres,
-                                                   const body::Vec3& origin,
-                                                   const body::Mat3& cross, const body::Vec3& p);
+/// §5.2 a sliding body place: actors/contact_achievement_slide.hpp (the delegate of a sliding
+/// active place finds its point too).
+using actors::closest_point_on_spheres;
 
 /// The objects of a score: the floor first, then the score's objects in written order.
 std::vector<AuxiliaryObject> objects_of(const messages::Program& program);

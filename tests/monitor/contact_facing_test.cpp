@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "actors/contact_achievement.hpp"
+#include "actors/contact_achievement_slide.hpp"
 #include "tests/monitor/contact_run.hpp"
 
 namespace labansim::monitor {
@@ -125,10 +126,24 @@ TEST(ContactFacing, SlidingPalmFollowsTheRailAndAFixedOneStaysPut) {
   double worst_slide = 0, worst_fixed = 0, drift_fixed = 0;
   const Vec3 held = palm(fixed, Rational(1));
   int cycles = 0;
+  // The sliding palm's point after 1 is the hand's surface point nearest the rail
+  // (docs/contacts.md, "Sliding active places").
+  const auto which = std::get<messages::VirtualContact::BodySource>(place.source).which;
+  const auto& spheres = slide.result.figures.front().standard.segment(which).surface;
+  auto rail_point = [](const Vec3& p) {
+    const Vec3 axis(0.5, p.y, 1.25);
+    return axis + 0.02 * glm::normalize(p - axis);
+  };
+  auto slid = [&](const PoseRecord& p) {
+    if (p.time <= Rational(1)) return place_point(p, place);
+    return actors::slide_on_spheres(spheres, contact_test::origin(p, which),
+                                    contact_test::cross(p, which), place_point(p, place),
+                                    rail_point);
+  };
   for (const auto& p : slide.result.figures.front().poses) {
     if (p.time < Rational(1) || p.time > end) continue;
     ++cycles;
-    worst_slide = std::max(worst_slide, std::abs(to_rail(place_point(p, place))));
+    worst_slide = std::max(worst_slide, std::abs(to_rail(slid(p))));
   }
   for (const auto& p : fixed.result.figures.front().poses) {
     if (p.time < Rational(1) || p.time > end) continue;
@@ -136,7 +151,8 @@ TEST(ContactFacing, SlidingPalmFollowsTheRailAndAFixedOneStaysPut) {
     drift_fixed = std::max(drift_fixed, glm::length(place_point(p, place) - held));
   }
   // Along the rail (Y) the sliding palm goes as far as the free arm's palm goes in the same time.
-  const double moved = palm(slide, end).y - palm(slide, Rational(1)).y;
+  const double moved =
+      slid(pose_at(slide.result.figures.front(), end)).y - palm(slide, Rational(1)).y;
   const double expected = palm(free, end).y - palm(free, Rational(1)).y;
   std::cout << "slide: " << cycles << " frames, worst " << worst_slide * 1000 << " mm, moved "
             << moved * 1000 << " mm along the rail, free " << expected * 1000
