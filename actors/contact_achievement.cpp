@@ -188,7 +188,9 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   } else {
     influence = other.last ? 1.0 : 0.5;  // §5.2.3 maintenance
   }
-  if (c.turn) influence = 1.0;
+  // A further round: the whole relation, half of it each when the other moves in the same
+  // round (two figures' places, docs/contacts.md "Two figures").
+  if (c.turn) influence = other.last ? 1.0 : 0.5;
   out.influence = influence;
   out.displacement = contact_displacement(d.vector, d.distance, a.lower_limit, influence);  // 5
   const Vec3 target = mine + out.displacement;

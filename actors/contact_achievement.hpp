@@ -77,8 +77,8 @@ body::Vec3 sphere_point_toward(const body::Sphere& sphere, const body::Vec3& ori
 bool slides_on_segment(const messages::VirtualContact& contact);
 
 /// Moves the virtual contact point to `target` by MOVEs of `joint` from `chain.near`, and,
-/// when the target is out of its reach, on from `chain.whole` (contact_chain), repeated while the point
-/// approaches (at most 6 times, kLongChainMoves once the whole chain moved: the segments
+/// when the target is out of its reach, on from `chain.whole` (contact_chain), repeated while the
+/// point approaches (at most 6 times, kLongChainMoves once the whole chain moved: the segments
 /// beyond the joint turn with it, so one MOVE by the displacement is not exact).
 void move_contact_point(BodyPort& port, body::JointName joint, const ContactChain& chain,
                         const messages::VirtualContact& contact, const body::Vec3& target,
@@ -92,7 +92,8 @@ struct ContactCycle {
   /// For a generated instruction (§5.2.1): its duration remaining before this cycle; nullopt for
   /// a direction instruction of the score.
   std::optional<messages::Rational> generated_remaining;
-  /// Another turn after step 4 (AchieveContacts with blocks): influence 1.
+  /// Another turn after step 4 (AchieveContacts with blocks): influence 1, ½ when the other
+  /// place moves in the same round.
   bool turn = false;
 };
 

@@ -299,8 +299,8 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
     room_->publish_and_wait(figure_, pose(), Room::Moment::executed, round_);
     // Contacts with other figures: every figure's delegates move at once, against the others'
     // positions after step 4 (docs/contacts.md, "Two figures"); when one is due, further
-    // rounds in turn (place 1, then place 2), each with influence 1, the same number for every
-    // figure (the barrier counts them).
+    // rounds, both places moving at once in each, the same number for every figure (the
+    // barrier counts them).
     constexpr int kRounds = 8;
     const int rounds = room_->due(time + interval) ? 1 + kRounds : 1;
     for (int r = 0; r < rounds; ++r) {
@@ -309,8 +309,10 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
       for (const State& s : states_) {
         const bool cross = s.c.figure_1 && s.c.figure_2 && *s.c.figure_1 != *s.c.figure_2;
         if (!cross || s.finished) continue;
-        const bool one = s.mine_1 && s.pair_1 != 0 && (r == 0 || r % 2 == 1);
-        const bool two = s.mine_2 && s.pair_2 != 0 && (r == 0 || r % 2 == 0);
+        // Every round both places at once, against the poses of the round before (½ each:
+        // docs/contacts.md, "Two figures").
+        const bool one = s.mine_1 && s.pair_1 != 0;
+        const bool two = s.mine_2 && s.pair_2 != 0;
         if (one) delegates.insert(*s.c.block.delegate_1);
         if (two) delegates.insert(*s.c.block.delegate_2);
         if (one || two) turn.push_back(s.c.block.id);

@@ -240,6 +240,14 @@ TEST(ContactSimulation, TwoFiguresTouchHands) {
   const Vec3 b = at(pose_at(r.figures[1], Rational(1)), JointName::left_wrist);
   EXPECT_GT(a.y, -0.15);
   EXPECT_LT(b.y, 0.15);
+  // The further rounds move both places at once, half each (docs/contacts.md, "Two figures"):
+  // the two figures stand on the same spot, so the wrists meet as mirror images in the sagittal
+  // plane (the rounds in turn, place 1 then place 2, left them 13 mm and 19.5 mm apart).
+  std::cout << "two figures: wrists y " << (a.y + b.y) * 1000 << " mm, x " << (a.x - b.x) * 1000
+            << " mm, z " << (a.z - b.z) * 1000 << " mm from mirror images\n";
+  EXPECT_NEAR(a.y + b.y, 0.0, 1e-4);
+  EXPECT_NEAR(a.x, b.x, 1e-4);
+  EXPECT_NEAR(a.z, b.z, 1e-4);
   EXPECT_FALSE(pose_at(r.figures[1], Rational(1)).contacts.empty());
   expect_rigid_bones(anna);
   expect_rigid_bones(r.figures[1]);
