@@ -4,9 +4,83 @@
 #include <boost/fiber/algo/round_robin.hpp>
 #include <boost/fiber/algo/shared_work.hpp>
 #include <boost/fiber/all.hpp>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
+#include <utility>
 
 namespace labansim::actors {
+namespace {
+
+// Boost.Fiber's round_robin keeps the scheduler's dispatcher context in the ready queue like
+// any fiber, so that the queue is never empty: with one fiber ready at a time (a request, then
+// its reply) every other switch went through the dispatcher (its remote-ready, sleeper and
+// terminated queues, and one more stack switch), about 28 of the 79 switches of a holds cycle
+// (docs/performance.md, "Sixth round"). This order is round_robin's for the worker fibers; the
+// dispatcher runs when no worker is ready, or after kDispatcherEvery worker turns in a row (so
+// that wake-ups from other threads and sleepers are still taken in while workers keep busy).
+// Which ready fiber runs first never changes what is computed (runtime.hpp).
+class WorkersFirst final : public boost::fibers::algo::algorithm {
+ public:
+  void awakened(boost::fibers::context* ctx) noexcept override {
+    if (ctx->is_context(boost::fibers::type::dispatcher_context)) {
+      dispatcher_ = ctx;
+      return;
+    }
+    ctx->ready_link(ready_);
+  }
+  boost::fibers::context* pick_next() noexcept override {
+    if (!ready_.empty() && (dispatcher_ == nullptr || turns_ < kDispatcherEvery)) {
+      boost::fibers::context* next = &ready_.front();
+      ready_.pop_front();
+      ++turns_;
+      return next;
+    }
+    turns_ = 0;
+    return std::exchange(dispatcher_, nullptr);
+  }
+  bool has_ready_fibers() const noexcept override {
+    return !ready_.empty() || dispatcher_ != nullptr;
+  }
+  void suspend_until(std::chrono::steady_clock::time_point const& until) noexcept override {
+    // As round_robin: sleep until notified or `until`.
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (until == std::chrono::steady_clock::time_point::max()) {
+      woken_.wait(lock, [&] { return notified_; });
+    } else {
+      woken_.wait_until(lock, until, [&] { return notified_; });
+    }
+    notified_ = false;
+  }
+  void notify() noexcept override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      notified_ = true;
+    }
+    woken_.notify_all();
+  }
+
+ private:
+  static constexpr int kDispatcherEvery = 64;
+  boost::fibers::scheduler::ready_queue_type ready_;
+  boost::fibers::context* dispatcher_ = nullptr;
+  int turns_ = 0;
+  std::mutex mutex_;
+  std::condition_variable woken_;
+  bool notified_ = false;
+};
+
+// Installs WorkersFirst on the calling thread once (the benchmark runs many simulations on one
+// thread; a thread that installed another algorithm keeps it).
+void use_workers_first() {
+  thread_local bool installed = false;
+  if (installed) return;
+  installed = true;
+  boost::fibers::use_scheduling_algorithm<WorkersFirst>();
+}
+
+}  // namespace
 
 void run_fibers(const std::vector<std::function<void()>>& actors, int threads) {
   if (threads <= 1) {
@@ -51,6 +125,7 @@ void run_fiber_groups(const std::vector<std::vector<std::function<void()>>>& gro
   const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)),
                                               std::max<std::size_t>(groups.size(), 1));
   auto run_share = [&](std::size_t index) {
+    use_workers_first();
     std::vector<boost::fibers::fiber> fibers;
     for (std::size_t g = index; g < groups.size(); g += n)
       for (const auto& a : groups[g]) fibers.emplace_back(a);

@@ -160,8 +160,7 @@ Result<SimulationResult> simulate(
         pose.crosses[static_cast<std::size_t>(i)] = bodies[f].cross(body::segment_at(i));
       room->set_pose(f, pose);
     }
-    FigureResult fr{fig.name, body::BodyDataBase::standard(), {}, {}, {}, {}, 0, {}};
-    fr.standard = db.value();
+    FigureResult fr{fig.name, db.value(), {}, {}, {}, {}, 0, {}};
     result.figures.push_back(std::move(fr));
     Network n;
     // A network's fibers all run on one thread (run_fiber_groups): its router needs no lock.
