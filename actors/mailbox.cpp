@@ -9,7 +9,7 @@ EnvelopePool::~EnvelopePool() {
   for (Envelope* e : free_) delete e;
 }
 
-Letter EnvelopePool::letter() {
+Letter EnvelopePool::letter_locked() {
   Envelope* e = nullptr;
   if (concurrent_) mutex_.lock();
   if (!free_.empty()) {
@@ -31,87 +31,57 @@ Letter EnvelopePool::letter_of(Envelope&& e) {
   return l;
 }
 
-void EnvelopePool::give_back(Envelope* e) {
-  if (!concurrent_) {
-    free_.push_back(e);
-    return;
-  }
+void EnvelopePool::give_back_locked(Envelope* e) {
   std::lock_guard<std::mutex> lock(mutex_);
   free_.push_back(e);
 }
 
-void Mailbox::put(Letter&& e) {
-  if (rings_.size() <= e->from) rings_.resize(e->from + 1u);
-  Ring& r = rings_[e->from];
-  if (r.size == r.slots.size()) {  // full: unroll into a ring twice the size
-    const std::size_t n = std::max<std::size_t>(2, r.slots.size() * 2);
-    std::vector<Letter> slots(n);
-    std::vector<std::uint64_t> stamps(n);
-    for (std::size_t i = 0; i < r.size; ++i) {
-      const std::size_t from = (r.head + i) & (r.slots.size() - 1);
-      slots[i] = std::move(r.slots[from]);
-      stamps[i] = r.stamps[from];
-    }
-    r.slots = std::move(slots);
-    r.stamps = std::move(stamps);
-    r.head = 0;
-  }
-  const std::size_t at = (r.head + r.size) & (r.slots.size() - 1);
-  r.slots[at] = std::move(e);
-  r.stamps[at] = arrivals_++;
-  ++r.size;
+void Mailbox::grow(Ring& r) {
+  // Full: unroll into a ring twice the size.
+  const std::size_t n = std::max<std::size_t>(2, r.slots.size() * 2);
+  std::vector<Slot> slots(n);
+  for (std::size_t i = 0; i < r.size; ++i)
+    slots[i] = std::move(r.slots[(r.head + i) & (r.slots.size() - 1)]);
+  r.slots = std::move(slots);
+  r.head = 0;
 }
 
-Mailbox::Ring* Mailbox::holding(const std::optional<messages::ActorId>& from) {
-  if (from) return *from < rings_.size() && rings_[*from].size > 0 ? &rings_[*from] : nullptr;
+Mailbox::Ring* Mailbox::oldest() {
   Ring* oldest = nullptr;
   for (Ring& r : rings_) {
-    if (r.size > 0 && (oldest == nullptr || r.stamps[r.head] < oldest->stamps[oldest->head]))
+    if (r.size > 0 &&
+        (oldest == nullptr || r.slots[r.head].stamp < oldest->slots[oldest->head].stamp))
       oldest = &r;
   }
   return oldest;
 }
 
-Letter Mailbox::take(Ring& r) {
-  Letter l = std::move(r.slots[r.head]);
-  r.head = (r.head + 1) & (r.slots.size() - 1);
-  --r.size;
-  return l;
+void Mailbox::wake() {
+  boost::fibers::context* w = waiting_;
+  waiting_ = nullptr;
+  // Ready again. Every fiber of a non-concurrent router runs on one thread, under one
+  // scheduler: what context::schedule does for a context of its own scheduler.
+  w->get_scheduler()->schedule(w);
 }
 
-void Mailbox::push(Letter&& e) {
-  if (concurrent_) {
-    {
-      std::lock_guard<boost::fibers::mutex> lock(mutex_);
-      put(std::move(e));
-    }
-    arrived_.notify_all();
-    return;
-  }
-  const messages::ActorId from = e->from;
-  put(std::move(e));
-  if (waiting_ != nullptr && (!waiting_for_ || *waiting_for_ == from)) {
-    boost::fibers::context* w = waiting_;
-    waiting_ = nullptr;
-    // Ready again. Every fiber of a non-concurrent router runs on one thread, under one
-    // scheduler: what context::schedule does for a context of its own scheduler.
-    w->get_scheduler()->schedule(w);
-  }
+void Mailbox::wait(const std::optional<messages::ActorId>& from) {
+  waiting_ = boost::fibers::context::active();
+  waiting_for_ = from;
+  waiting_->suspend();  // until a push from the awaited sender schedules it
 }
 
-Letter Mailbox::pop(std::optional<messages::ActorId> from) {
-  if (concurrent_) {
-    std::unique_lock<boost::fibers::mutex> lock(mutex_);
-    Ring* r = nullptr;
-    arrived_.wait(lock, [&] { return (r = holding(from)) != nullptr; });
-    return take(*r);
+void Mailbox::push_locked(Letter&& e) {
+  {
+    std::lock_guard<boost::fibers::mutex> lock(mutex_);
+    put(std::move(e));
   }
+  arrived_.notify_all();
+}
+
+Letter Mailbox::pop_locked(const std::optional<messages::ActorId>& from) {
+  std::unique_lock<boost::fibers::mutex> lock(mutex_);
   Ring* r = nullptr;
-  while ((r = holding(from)) == nullptr) {
-    waiting_ = boost::fibers::context::active();
-    waiting_for_ = from;
-    waiting_->suspend();  // until a push from the awaited sender schedules it
-  }
+  arrived_.wait(lock, [&] { return (r = holding(from)) != nullptr; });
   return take(*r);
 }
 

@@ -68,12 +68,23 @@ class EnvelopePool {
   ~EnvelopePool();
 
   /// A letter whose envelope holds anything (the sender sets every field).
-  Letter letter();
+  Letter letter() {
+    if (concurrent_ || free_.empty()) return letter_locked();
+    Envelope* e = free_.back();
+    free_.pop_back();
+    return Letter(e, LetterReturn{this});
+  }
   /// A letter holding `e`.
   Letter letter_of(Envelope&& e);
-  void give_back(Envelope* e);
+  void give_back(Envelope* e) {
+    if (concurrent_) return give_back_locked(e);
+    free_.push_back(e);
+  }
 
  private:
+  Letter letter_locked();
+  void give_back_locked(Envelope* e);
+
   bool concurrent_;
   std::mutex mutex_;
   std::vector<Envelope*> free_;
@@ -99,24 +110,64 @@ void fill(messages::NetworkMessage& slot, M&& m) {
 /// no lock or atomic; otherwise the rings under a fiber mutex and condition variable.
 class Mailbox {
  public:
-  explicit Mailbox(bool concurrent) : concurrent_(concurrent) {}
-  void push(Letter&& e);
+  /// `senders`: the actor ids that will write to it are below this (rings made at once;
+  /// another sender gets its ring when it first writes).
+  explicit Mailbox(bool concurrent, std::size_t senders = 0)
+      : concurrent_(concurrent), rings_(senders) {}
+  void push(Letter&& e) {
+    if (concurrent_) return push_locked(std::move(e));
+    const messages::ActorId from = e->from;
+    put(std::move(e));
+    if (waiting_ != nullptr && (!waiting_for_ || *waiting_for_ == from)) wake();
+  }
   /// The oldest message from `from` (from anyone: nullopt), waiting until there is one.
-  Letter pop(std::optional<messages::ActorId> from);
+  Letter pop(std::optional<messages::ActorId> from) {
+    if (concurrent_) return pop_locked(from);
+    Ring* r = nullptr;
+    while ((r = holding(from)) == nullptr) wait(from);
+    return take(*r);
+  }
 
  private:
+  struct Slot {
+    Letter letter;
+    std::uint64_t stamp = 0;  // arrival rank in the whole mailbox
+  };
   // One sender's letters in arrival order: a ring (a power of two) that doubles when full.
   struct Ring {
-    std::vector<Letter> slots;
-    std::vector<std::uint64_t> stamps;  // arrival rank in the whole mailbox
+    std::vector<Slot> slots;
     std::size_t head = 0;
     std::size_t size = 0;
   };
 
-  void put(Letter&& e);
+  // The one-thread path is inline (a message's cost is mostly calls; docs/performance.md
+  // "Sixth round"); growing, waiting and the locked path are not.
+  void put(Letter&& e) {
+    if (rings_.size() <= e->from) rings_.resize(e->from + 1u);
+    Ring& r = rings_[e->from];
+    if (r.size == r.slots.size()) grow(r);
+    Slot& s = r.slots[(r.head + r.size) & (r.slots.size() - 1)];
+    s.letter = std::move(e);
+    s.stamp = arrivals_++;
+    ++r.size;
+  }
   // The ring holding the wanted message, nullptr if none is there yet.
-  Ring* holding(const std::optional<messages::ActorId>& from);
-  static Letter take(Ring& r);
+  Ring* holding(const std::optional<messages::ActorId>& from) {
+    if (from) return *from < rings_.size() && rings_[*from].size > 0 ? &rings_[*from] : nullptr;
+    return oldest();
+  }
+  static Letter take(Ring& r) {
+    Letter l = std::move(r.slots[r.head].letter);
+    r.head = (r.head + 1) & (r.slots.size() - 1);
+    --r.size;
+    return l;
+  }
+  static void grow(Ring& r);
+  Ring* oldest();
+  void wake();
+  void wait(const std::optional<messages::ActorId>& from);
+  void push_locked(Letter&& e);
+  Letter pop_locked(const std::optional<messages::ActorId>& from);
 
   bool concurrent_;
   std::vector<Ring> rings_;  // by sender id

@@ -19,8 +19,9 @@ NetworkMessage default_of(std::size_t index) {
   return default_of(index, std::make_index_sequence<std::variant_size_v<NetworkMessage>>{});
 }
 
-template <typename T>
-void keep_ids(const std::vector<T>& items, RecordedPayload& p, RecordedLists& lists) {
+template <typename Items>
+void keep_ids(const Items& items, RecordedPayload& p, RecordedLists& lists) {
+  using T = typename Items::value_type;
   p.list_begin = static_cast<std::uint32_t>(lists.ids.size());
   p.list_size = static_cast<std::uint32_t>(items.size());
   for (const auto& i : items) {
@@ -113,7 +114,8 @@ std::string recorded_json(const RecordedPayload& p, const RecordedLists& lists) 
           if (p.has_r1) x.shortest_delay = p.r1;
           x.dormant = p.flag;
         } else if constexpr (std::is_same_v<T, messages::Execute>) {
-          x.ids = ids();
+          const auto v = ids();
+          x.ids.assign(v.begin(), v.end());
           x.interval = p.r1;
           if (p.flag) x.answer = messages::StepAnswer{true, {}, body::Mat3(1.0), p.vector, {}};
         } else if constexpr (std::is_same_v<T, messages::ExecuteDone>) {

@@ -26,22 +26,19 @@ class MaybeLock {
 }  // namespace
 
 Router::Router(std::size_t actors, bool record, bool concurrent)
-    : pool_(concurrent), record_(record), concurrent_(concurrent), counters_(8), taken_(actors, 0) {
+    : pool_(concurrent), record_(record), concurrent_(concurrent), taken_(actors, 0) {
   for (std::size_t i = 0; i < actors; ++i)
-    mailboxes_.push_back(std::make_unique<Mailbox>(concurrent));
-}
-
-std::uint32_t Router::next_position(const Conversation& c) {
-  // Within one (cycle, phase, slot) messages strictly alternate, so counting them in arrival
-  // order is deterministic; a counter is valid for the cycle it names.
-  auto& phase = counters_[std::min<std::size_t>(c.phase, counters_.size() - 1)];
-  if (phase.size() <= c.slot) phase.resize(c.slot + 1);
-  Counter& k = phase[c.slot];
-  if (k.cycle != c.cycle) k = Counter{c.cycle, 0};
-  return k.next++;
+    mailboxes_.push_back(std::make_unique<Mailbox>(concurrent, actors));
 }
 
 void Router::post(Letter&& l) {
+  if (!concurrent_ && !record_) {  // one thread, no record: count, rank, deliver
+    ++count_;
+    l->position = next_position(l->conversation);
+    Mailbox& to = *mailboxes_[l->to];
+    to.push(std::move(l));
+    return;
+  }
   {
     MaybeLock lock(mutex_, concurrent_);
     ++count_;
@@ -57,6 +54,10 @@ void Router::post(Letter&& l) {
 
 Letter Router::take(messages::ActorId self, std::optional<messages::ActorId> from) {
   Letter l = mailboxes_[self]->pop(from);
+  if (!concurrent_ && !record_) {
+    ++taken_[self];
+    return l;
+  }
   MaybeLock lock(mutex_, concurrent_);
   const std::uint64_t order = ++taken_[self];
   if (record_) {

@@ -10,6 +10,8 @@
 //
 // The record keeps compact typed entries (recorded_payload.hpp); payloads are formatted as
 // JSON only when `record()` is asked for, after the run.
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -143,7 +145,15 @@ class Router {
     std::uint32_t next = 0;
   };
 
-  std::uint32_t next_position(const Conversation& c);
+  std::uint32_t next_position(const Conversation& c) {
+    // Within one (cycle, phase, slot) messages strictly alternate, so counting them in arrival
+    // order is deterministic; a counter is valid for the cycle it names.
+    auto& phase = counters_[std::min<std::size_t>(c.phase, kPhases - 1)];
+    if (phase.size() <= c.slot) phase.resize(c.slot + 1);
+    Counter& k = phase[c.slot];
+    if (k.cycle != c.cycle) k = Counter{c.cycle, 0};
+    return k.next++;
+  }
 
   // Declared before the mailboxes, whose letters go back to it when they are destroyed.
   EnvelopePool pool_;
@@ -153,7 +163,8 @@ class Router {
   mutable std::mutex mutex_;
   Record record_data_;
   // Next position per (phase, slot), valid for the cycle it names.
-  std::vector<std::vector<Counter>> counters_;
+  static constexpr std::size_t kPhases = 8;
+  std::array<std::vector<Counter>, kPhases> counters_;
   // Messages taken so far, per actor.
   std::vector<std::uint64_t> taken_;
   std::uint64_t count_ = 0;

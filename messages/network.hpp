@@ -2,6 +2,7 @@
 // The messages of the processor network (§2.1, §2.3): every exchange between a joint
 // processor and the monitor is one of these, routed through one recording point
 // (actors/router.hpp). Plain data.
+#include <boost/container/small_vector.hpp>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -48,6 +49,13 @@ struct ActivePair {
   bool operator==(const ActivePair&) const = default;
 };
 
+/// A processor's active pairs of one cycle: one in almost every cycle, kept inline (no
+/// allocation per processor per cycle; docs/performance.md "Sixth round").
+using ActivePairs = boost::container::small_vector<ActivePair, 1>;
+/// The pair ids of one priority group (one processor's pairs of one priority): inline for the
+/// usual one to three.
+using PairIds = boost::container::small_vector<std::uint32_t, 3>;
+
 /// Something that happened to an instruction, for the report.
 struct InstructionEvent {
   enum class Kind : std::uint8_t { started, finished, limit, refused } kind = Kind::started;
@@ -71,7 +79,7 @@ struct BeginCycle {
 };
 /// Processor -> monitor: the active pairs and the shortest non-zero program-counter delay.
 struct CycleReport {
-  std::vector<ActivePair> active;
+  ActivePairs active;
   std::optional<Rational> shortest_delay;
   bool dormant = false;
   std::vector<InstructionEvent> events;
@@ -91,7 +99,7 @@ struct StepAnswer {
 };
 /// Monitor -> processor, §2.3 step 4: execute these pairs now (same priority, one processor).
 struct Execute {
-  std::vector<std::uint32_t> ids;
+  PairIds ids;
   Rational interval{0};
   std::optional<StepAnswer> answer{};
   bool operator==(const Execute&) const = default;

@@ -17,7 +17,7 @@ namespace labansim::monitor {
 
 /// §2.3 step 2: the monitor's priority ordering of the cycle's pairs, as groups of pair ids
 /// (one processor per group; groups in execution order).
-using Scheduler = std::function<std::vector<std::vector<std::uint32_t>>(
+using Scheduler = std::function<std::vector<messages::PairIds>(
     const std::vector<messages::ActivePair>& pairs, const body::BodyDataBase& db)>;
 
 class Monitor;

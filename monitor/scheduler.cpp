@@ -46,7 +46,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
                                    const body::BodyDataBase& db) {
     const body::JointName root = db.rooting().root();
     const ContactContext now = contacts ? contacts() : ContactContext{};
-    std::vector<std::vector<std::uint32_t>> out;
+    std::vector<messages::PairIds> out;
     if (cache->valid && cache->root == root && cache->pairs.size() == pairs.size() &&
         cache->contacts.supporting_joints == now.supporting_joints &&
         cache->contacts.passive_contact_points == now.passive_contact_points) {
@@ -58,8 +58,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
         // so an id's position is the pair's).
         out.reserve(cache->order.size());
         for (const auto& g : cache->order) {
-          std::vector<std::uint32_t>& ids = out.emplace_back();
-          ids.reserve(g.size());
+          messages::PairIds& ids = out.emplace_back();
           for (const Entry& e : g)
             ids.push_back(e.position == kKeptId ? e.id : pairs[e.position].id);
         }
@@ -81,7 +80,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
     const ExecutionOrder order = policy->order(scoped, context);
     cache->order.clear();
     for (const auto& g : order.groups) {
-      std::vector<std::uint32_t> ids;
+      messages::PairIds ids;
       std::vector<Entry> entries;
       for (int id : g.ids) {
         const auto u = static_cast<std::uint32_t>(id);
