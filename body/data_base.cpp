@@ -110,6 +110,18 @@ BodyDataBase BodyDataBase::standard(double height, double mass) {
 }
 
 BodyDataBase BodyDataBase::standard(const BodyOverrides& overrides) {
+  // The default figure (no body file, height or mass) is built once per process and copied
+  // after: building runs the enclosures' Badoiu-Clarkson iterations for 23 segments, a few
+  // million instructions, every simulation (docs/performance.md "Sixth round"). A copy of the
+  // data base is the data base (simulations copy it already).
+  if (overrides == BodyOverrides{}) {
+    static const BodyDataBase kDefault = built(overrides);
+    return kDefault;
+  }
+  return built(overrides);
+}
+
+BodyDataBase BodyDataBase::built(const BodyOverrides& overrides) {
   BodyDataBase db;
   const double H = overrides.height;
   db.height_ = H;

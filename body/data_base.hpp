@@ -182,6 +182,10 @@ class BodyDataBase {
   void set_stance(const Mat3& stance) { stance_ = stance; }
 
  private:
+  // What standard(overrides) returns, built from the tables (standard() keeps the default
+  // figure's once built: it is the same every time).
+  static BodyDataBase built(const BodyOverrides& overrides);
+
   BodyDataBase() = default;
   void refresh_relation(SegmentName s);
   /// position() when the location is not valid.

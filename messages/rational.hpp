@@ -10,6 +10,31 @@
 // round"). Explicit specialisations of its members, seen by every translation unit (this header
 // is the only one that includes boost/rational.hpp), so every comparison and sum of Rationals
 // uses them. tests/messages/rational_test.cpp checks them against their definitions.
+namespace labansim::messages::detail {
+
+/// gcd(|a|, |b|) by Stein's binary algorithm (shifts and subtractions; boost's gcd divides, and
+/// a 64-bit division takes tens of cycles): the same number. gcd(0, 0) = 0.
+constexpr std::int64_t binary_gcd(std::int64_t a, std::int64_t b) {
+  std::uint64_t u = a < 0 ? 0 - static_cast<std::uint64_t>(a) : static_cast<std::uint64_t>(a);
+  std::uint64_t v = b < 0 ? 0 - static_cast<std::uint64_t>(b) : static_cast<std::uint64_t>(b);
+  if (u == 0) return static_cast<std::int64_t>(v);
+  if (v == 0) return static_cast<std::int64_t>(u);
+  const int shift = __builtin_ctzll(u | v);
+  u >>= __builtin_ctzll(u);
+  do {
+    v >>= __builtin_ctzll(v);
+    if (u > v) {
+      const std::uint64_t t = u;
+      u = v;
+      v = t;
+    }
+    v -= u;
+  } while (v != 0);
+  return static_cast<std::int64_t>(u << shift);
+}
+
+}  // namespace labansim::messages::detail
+
 namespace boost {
 
 /// a < b exactly by the products of int64 parts in 128 bits (denominators are positive),
@@ -21,7 +46,7 @@ constexpr bool rational<std::int64_t>::operator<(const rational<std::int64_t>& r
 
 /// boost's own sum (Mladenov's algorithm: g = gcd(den, r.den), the numerator's gcd with g),
 /// without the gcds that are 1 or known: either denominator 1, or the same denominator. The
-/// operations that remain are boost's, in its order.
+/// operations that remain are boost's, in its order; the gcds by binary_gcd.
 template <>
 constexpr rational<std::int64_t>& rational<std::int64_t>::operator+=(
     const rational<std::int64_t>& r) {
@@ -33,14 +58,14 @@ constexpr rational<std::int64_t>& rational<std::int64_t>::operator+=(
     den = r_den;
   } else if (den == r_den) {
     num = num + r_num;  // g = den: den / g = 1, r_den / g = 1
-    const std::int64_t g = integer::gcd(num, r_den);
+    const std::int64_t g = labansim::messages::detail::binary_gcd(num, r_den);
     num /= g;
     den = r_den / g;
   } else {
-    std::int64_t g = integer::gcd(den, r_den);
+    std::int64_t g = labansim::messages::detail::binary_gcd(den, r_den);
     den /= g;
     num = num * (r_den / g) + r_num * den;
-    g = integer::gcd(num, g);
+    g = labansim::messages::detail::binary_gcd(num, g);
     num /= g;
     den *= r_den / g;
   }
@@ -59,14 +84,14 @@ constexpr rational<std::int64_t>& rational<std::int64_t>::operator-=(
     den = r_den;
   } else if (den == r_den) {
     num = num - r_num;
-    const std::int64_t g = integer::gcd(num, r_den);
+    const std::int64_t g = labansim::messages::detail::binary_gcd(num, r_den);
     num /= g;
     den = r_den / g;
   } else {
-    std::int64_t g = integer::gcd(den, r_den);
+    std::int64_t g = labansim::messages::detail::binary_gcd(den, r_den);
     den /= g;
     num = num * (r_den / g) - r_num * den;
-    g = integer::gcd(num, g);
+    g = labansim::messages::detail::binary_gcd(num, g);
     num /= g;
     den *= r_den / g;
   }
