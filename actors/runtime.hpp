@@ -1,9 +1,10 @@
 #pragma once
 // The fiber runtime: every actor is a Boost.Fiber. With one thread the fibers share the
-// calling thread under Boost.Fiber's round_robin scheduler. With N threads:
+// calling thread under a worker-first algorithm (round_robin's order for the actors, the
+// dispatcher when none is ready: runtime.cpp). With N threads:
 // `run_fiber_groups` gives each group of actors (a figure's network) to one of N OS threads,
-// where its fibers stay (round_robin on each thread), so that a message never crosses threads
-// and only the clock, shared by the networks, synchronises them; `run_fibers` runs loose
+// where its fibers stay (the same algorithm on each thread), so that a message never crosses
+// threads and only the clock, shared by the networks, synchronises them; `run_fibers` runs loose
 // actors under the shared_work scheduler (fibers migrate between threads; idle threads sleep).
 // Determinism does not depend on the scheduler: every exchange is a request and its reply
 // through the monitor, and the record is ordered by its key (router.hpp).

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <numeric>
 #include <random>
 
 namespace labansim::messages {
@@ -60,6 +61,26 @@ Rational random_rational(std::mt19937_64& rng) {
 // The specialised operators (messages/rational.hpp) against their definitions: the sign of the
 // exact difference, and the sum or difference reduced by make_rational (128-bit parts, its own
 // gcd); quotient_to_double against the reduced quotient's double.
+TEST(Rational, BinaryGcdIsTheGcd) {
+  // The sums' gcd (detail::binary_gcd) against std::gcd: signs, zeros, powers of two, the
+  // time denominators of a score (multiples of 1/250) and random 62-bit parts.
+  using detail::binary_gcd;
+  EXPECT_EQ(binary_gcd(0, 0), 0);
+  EXPECT_EQ(binary_gcd(0, -250), 250);
+  EXPECT_EQ(binary_gcd(-12, 0), 12);
+  EXPECT_EQ(binary_gcd(-12, -18), 6);
+  EXPECT_EQ(binary_gcd(1024, 96), 32);
+  EXPECT_EQ(binary_gcd(997, 250), 1);
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<std::int64_t> small(-5000, 5000),
+      big(-(std::int64_t{1} << 62), std::int64_t{1} << 62);
+  for (int i = 0; i < 100000; ++i) {
+    const std::int64_t a = i % 2 == 0 ? small(rng) : big(rng);
+    const std::int64_t b = i % 3 == 0 ? 250 * small(rng) : (i % 3 == 1 ? small(rng) : big(rng));
+    ASSERT_EQ(binary_gcd(a, b), std::gcd(a, b)) << a << " " << b;
+  }
+}
+
 TEST(Rational, SpecialisedOperatorsAreTheirDefinitions) {
   std::mt19937_64 rng(7);
   int sums = 0;
