@@ -97,34 +97,6 @@ double ProgressionProcessor::seconds(const Rational& r) const {
   return to_double(r * options_.seconds_per_unit);
 }
 
-void ProgressionProcessor::measure(actors::BodyPort& port) {
-  if (measured_) return;
-  measured_ = true;
-  const Leg left = leg_of(JointName::left_ankle);
-  leg_length_ = port.position(left.hip).z;
-  reach_ = port.segment(left.thigh).distance + port.segment(left.shank).distance;
-  step_length_ = options_.step_fraction * leg_length_;
-  double far = -1e300;  // the toe sphere: the foot's farthest from the ankle (toe_pivot)
-  for (const auto& sp : port.segment(left.foot).surface) {
-    if (sp.origin.z > far) {
-      far = sp.origin.z;
-      toe_radius_ = sp.radius;
-    }
-  }
-  const Mat3 stance = port.cross(body::SegmentName::whole_body);
-  const Vec3 cog = port.position(JointName::center_of_gravity);
-  for (JointName a : kAnkles) {
-    Foot f;
-    f.leg = leg_of(a);
-    f.spot = port.position(a);
-    f.frame = port.cross(f.leg.foot);
-    f.flat_local = glm::transpose(stance) * f.frame;
-    f.lateral = glm::dot(f.spot - cog, stance[1]);
-    f.toe = glm::transpose(f.frame) * (toe_pivot(port, f.leg.foot) - f.spot);
-    feet_[a] = f;
-  }
-}
-
 Vec3 ProgressionProcessor::displacement_of(const messages::DirectionSign& d,
                                            actors::BodyPort& port) const {
   // §2.4: "moved forward from its present location by a fixed amount depending on the step
@@ -180,78 +152,6 @@ std::vector<messages::GeneratedContact> ProgressionProcessor::due_contacts(const
     }
   }
   return out;
-}
-
-messages::ProgressReport ProgressionProcessor::start(const messages::ProgressionStart& s,
-                                                     actors::BodyPort& port) {
-  measure(port);
-  now_ = s.time;
-  messages::ProgressReport report;
-  free_feet(port);
-  // Chosen: the figure stands with soft knees: each knee flexed by a tenth of its range and
-  // the body lowered until hip and ankle are a supporting leg's distance apart, so that the
-  // two-segment MOVE of the legs (which keeps the knee nearest where it was) bends them
-  // forward, in their hinge plane, and never from the straight leg's degenerate circle (the
-  // knee must lie off the line from hip to ankle: the thigh first swings a little forward).
-  const Vec3 left_axis = port.cross(body::SegmentName::whole_body)[1];
-  for (auto& [a, f] : feet_) {
-    const body::JointName knee =
-        a == JointName::left_ankle ? JointName::left_knee : JointName::right_knee;
-    port.rotate(knee, left_axis, -0.15, f.leg.hip);  // the thigh a little forward
-    port.bend(knee, a, 0.1, std::nullopt);
-  }
-  {
-    const Foot& f = feet_.begin()->second;
-    const double drop = port.position(f.leg.hip).z - f.spot.z - options_.support_reach * reach_;
-    const Vec3 cog = port.position(JointName::center_of_gravity);
-    port.move(JointName::center_of_gravity, cog - Vec3(0, 0, std::max(0.0, drop)),
-              JointName::center_of_gravity);
-    for (auto& [a, g] : feet_) place_leg(port, g.leg, g.spot, g.frame);
-  }
-  lay_shapes(s.time, port);
-  // The figure stands on every foot at the start.
-  for (JointName a : kAnkles) {
-    report.contacts.push_back(
-        {messages::GeneratedContact::Action::make, a, messages::SupportPart::sole, s.time});
-  }
-  // §2.4: "the left heel strike actually occurs at the start of the segment; therefore, the
-  // position at this time will appear to be in the midst of the walk": a step that begins at
-  // the start has its foot already half a step ahead of the centre of gravity, the others
-  // half a step behind.
-  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-    const auto& sg = plan_.signs[k];
-    if (sg.start != s.time || !sign_at(k) || !feet_.count(sg.joint)) continue;
-    const PathStep* ps = path_step(k);  // under a shape path: the step's chord (§6.1)
-    const Vec3 delta = ps ? ps->c1 - ps->c0 : displacement_of(*sign_at(k), port);
-    if (glm::length(delta) < 1e-12) break;
-    free_feet(port);
-    const Mat3 stance = port.cross(body::SegmentName::whole_body);
-    const Vec3 c = flat(port.position(JointName::center_of_gravity));
-    for (auto& [a, f] : feet_) {
-      // The stepping foot where it lands for this step, the other where it landed for the
-      // same step one sign before (forward: half a step ahead and behind; side_steps.cpp).
-      // (A cross step at the start: only the stepping foot crosses; side_steps.cpp.)
-      const bool cross = !ps && a == sg.joint && crosses(f, delta, stance);
-      const Vec3 spot =
-          c + landing_offset(f, delta, stance, cross) - (a == sg.joint ? 0.0 : 1.0) * delta;
-      f.spot = Vec3(spot.x, spot.y, f.spot.z);
-    }
-    // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
-    Active a;
-    a.sign = k;
-    a.pivot = feet_[sg.joint].spot;
-    a.joint = sg.joint;
-    active_ = a;
-    settle(s.time, c, feet_[sg.joint].leg.hip, 0.0, port);
-    active_.reset();
-    report.contacts.push_back(
-        {messages::GeneratedContact::Action::make, sg.joint, messages::SupportPart::heel, s.time});
-    break;
-  }
-  hold_feet(port);
-  for (auto& c : due_contacts(s.time)) report.contacts.push_back(c);
-  pass_on_due(s.time, report.dispatches);  // those that start with the first cycle
-  return report;
 }
 
 bool ProgressionProcessor::supported_at(const Rational& t) const {
