@@ -236,6 +236,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
       f.spot = it->second.p1;
       f.frame = it->second.f1;
       f.rise = it->second.rise;
+      f.crossed = it->second.cross;
       steer_.reset();
     }
     it = swinging_.erase(it);

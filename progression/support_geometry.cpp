@@ -58,11 +58,13 @@ Vec3 toe_pivot(actors::BodyPort& port, SegmentName foot) {
   return best;
 }
 
-bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame) {
-  return leg_residual(port, leg, ankle, frame) < 1e-6;
+bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame,
+               double swivel_offset) {
+  return leg_residual(port, leg, ankle, frame, swivel_offset) < 1e-6;
 }
 
-double leg_residual(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame) {
+double leg_residual(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame,
+                    double swivel_offset) {
   const auto m = port.move(leg.ankle, ankle, leg.hip);
   {
     const Vec3 h = port.position(leg.hip);
@@ -74,7 +76,8 @@ double leg_residual(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, c
       const Vec3 u = fwd - glm::dot(fwd, axis) * axis;
       const Vec3 v = (k - h) - glm::dot(k - h, axis) * axis;
       if (glm::length(u) > 1e-6 && glm::length(v) > 1e-6) {
-        const double swivel = std::atan2(glm::dot(axis, glm::cross(v, u)), glm::dot(v, u));
+        const double swivel =
+            std::atan2(glm::dot(axis, glm::cross(v, u)), glm::dot(v, u)) + swivel_offset;
         if (std::abs(swivel) > 1e-9) port.rotate(leg.ankle, axis, swivel, leg.hip);
       }
     }

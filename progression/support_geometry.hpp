@@ -41,9 +41,13 @@ Vec3 toe_pivot(actors::BodyPort& port, body::SegmentName foot);
 /// forward (the swivel of the two-segment linkage, chosen: the knee points over the toes);
 /// then ROTATE the foot about the ankle to the world frame `frame`. Returns what was not done:
 /// metres of the MOVE plus radians of the foot's ROTATE (0 when both completed).
-double leg_residual(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame);
+/// `swivel_offset` turns the knee that many radians about the line from hip to ankle beyond
+/// that (positive: counterclockwise seen from the hip toward the ankle).
+double leg_residual(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame,
+                    double swivel_offset = 0);
 /// leg_residual(...) below 1e-6.
-bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame);
+bool place_leg(actors::BodyPort& port, const Leg& leg, const Vec3& ankle, const Mat3& frame,
+               double swivel_offset = 0);
 
 /// Convex hull of points' horizontal projections, counter-clockwise (z = 0).
 std::vector<Vec3> convex_hull(std::vector<Vec3> points);

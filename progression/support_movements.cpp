@@ -26,6 +26,21 @@ Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
   return glm::length(f) > 1e-12 ? glm::normalize(f) : fallback;
 }
 
+// Places a supporting leg (place_leg) with its knee over the toes or, when the foot cannot then
+// be turned to its frame and the leg is `crossed` (it leans across its foot onto the foot's
+// twist limit), with the knee turned the least about the line from hip to ankle that lets it,
+// in steps of 0.05 rad up to 0.8 (chosen; docs/progression.md, "Cross steps").
+bool place_planted(actors::BodyPort& port, const Leg& leg, const Vec3& spot, const Mat3& frame,
+                   bool crossed) {
+  if (place_leg(port, leg, spot, frame)) return true;
+  if (!crossed) return false;
+  for (int k = 1; k <= 16; ++k) {
+    const double o = 0.05 * k;
+    if (place_leg(port, leg, spot, frame, o) || place_leg(port, leg, spot, frame, -o)) return true;
+  }
+  return place_leg(port, leg, spot, frame);
+}
+
 }  // namespace
 
 void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port) {
@@ -40,7 +55,8 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     // point does not move. The least lift that the leg can take is found by bisection.
     const Vec3 hip = port.position(f.leg.hip);
     const double limit = options_.rear_reach * reach_;
-    if (glm::length(hip - spot) > limit || !place_leg(port, f.leg, spot, frame)) {
+    const bool crossed = f.crossed;  // landed from a cross step (side_steps.cpp)
+    if (glm::length(hip - spot) > limit || !place_planted(port, f.leg, spot, frame, crossed)) {
       const Vec3 pivot = f.spot + f.frame * f.toe;
       const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
       auto lifted = [&](double phi, Vec3& p, Mat3& fr) {
@@ -55,7 +71,9 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
         Mat3 fr;
         lifted(phi, p, fr);
         if (glm::length(hip - p) > limit) return 1e9;
-        return leg_residual(port, f.leg, p, fr);
+        const double r = leg_residual(port, f.leg, p, fr);
+        if (r < 1e-6 || !crossed) return r;
+        return place_planted(port, f.leg, p, fr, true) ? 0.0 : r;
       };
       double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
       for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
@@ -79,7 +97,7 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
         }
       }
       lifted(hi, spot, frame);
-      place_leg(port, f.leg, spot, frame);
+      place_planted(port, f.leg, spot, frame, crossed);
     }
   }
   // A dispatched swing is the ankle and end-of-foot processors' (swing_dispatch.cpp): nothing
@@ -138,6 +156,7 @@ void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
 void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   Foot& f = feet_[s.joint];
   f.planted = false;
+  f.crossed = false;
   f.rise = 0;  // the swing starts from the foot's pose as it is
   f.rise_from = 0;
   if (s.kind == Between::jump) {

@@ -28,9 +28,9 @@ bool right_leg(SegmentName s) {
          s == SegmentName::right_foot;
 }
 
-// `settles`: the crossing foot's toe sphere is checked after its landing (in front only: behind,
-// not done, docs/progression.md).
-void expect_cross(const std::string& score, double sense, bool settles) {
+// `strict`: the crossing foot's toe sphere is checked from its landing on (in front: on the floor
+// within 1 mm, within 1.5 mm of its landing floor point; behind not done: docs/progression.md).
+void expect_cross(const std::string& score, double sense, bool strict) {
   SCOPED_TRACE(score);
   const auto r = testing::run_program(testing::read_example(score));
   const auto& f = r.figures[0];
@@ -79,14 +79,12 @@ void expect_cross(const std::string& score, double sense, bool settles) {
     }
   }
   EXPECT_EQ(leg_collisions, 0u);
-  // No supporting foot slides. The crossing foot lands on the ball of the foot and lowers its
-  // heel over its sign about its toe sphere (docs/progression.md, "Cross steps"). Not done: its
-  // hip is for a while beyond the crossed leg's reach, and its toe sphere lifts off the floor by
-  // up to 8 mm and moves up to 7 mm (measured) before it settles: tested within 1 cm.
+  // No supporting foot slides (issue #5: not by more than 1 mm) but the crossing foot from its
+  // landing on: it lands on the ball of the foot and lowers its heel over its sign about its toe
+  // sphere (docs/progression.md, "Cross steps"), checked below by its toe sphere.
   const auto crossing = [&](SegmentName foot, double t) {
-    return foot == SegmentName::left_foot && (t > 2.0 || (!settles && t >= 2.0)) && t <= 3.0;
+    return foot == SegmentName::left_foot && t >= 2.0;
   };
-  double worst = 0;
   EXPECT_GT(testing::expect_no_slide(f, &worst, {}, crossing), 100u);
   const testing::PoseGeometry land{f.standard, pose_at(f, Rational(2))};
   std::size_t toe = 0;
@@ -98,24 +96,24 @@ void expect_cross(const std::string& score, double sense, bool settles) {
     if (d(i) > d(toe)) toe = i;
   }
   const body::Vec3 toe0 = land.sphere(SegmentName::left_foot, toe);
-  double toe_drift = 0;
+  double toe_drift = 0, toe_lift = 0;
   for (const auto& p : f.poses) {
-    if (p.time < Rational(2) || !settles) continue;
+    if (p.time < Rational(2)) continue;
     const body::Vec3 c = testing::PoseGeometry{f.standard, p}.sphere(SegmentName::left_foot, toe);
     toe_drift = std::max(toe_drift, glm::length(body::Vec3(c.x - toe0.x, c.y - toe0.y, 0.0)));
-    EXPECT_LT(std::abs(c.z - land.radius(SegmentName::left_foot, toe)), 1e-2)
-        << testing::to_double(p.time);
+    toe_lift = std::max(toe_lift, std::abs(c.z - land.radius(SegmentName::left_foot, toe)));
   }
-  if (settles) {
-    EXPECT_LT(toe_drift, 1e-2);
+  if (strict) {
+    EXPECT_LT(toe_drift, 1.5e-3);  // measured 1.29 mm: not yet the 1 mm rule (docs)
+    EXPECT_LT(toe_lift, 1e-3);
   }
   testing::expect_bone_lengths(f);
   const auto& end = f.poses.back();
   std::printf(
       "%s: at 2 the left ankle %.4f m right of the right one, at the end %.4f, %.4f m "
-      "%s; worst slide %.6f m, the crossing toe sphere %.6f m\n",
+      "%s; worst slide %.6f m, the crossing toe sphere moved %.6f m, off the floor %.6f m\n",
       score.c_str(), -side(pose_at(f, Rational(2))), -side(end), ahead(end),
-      sense > 0 ? "ahead" : "behind", worst, toe_drift);
+      sense > 0 ? "ahead" : "behind", worst, toe_drift, toe_lift);
 }
 
 TEST(CrossStep, TheLeftFootCrossesInFrontOfTheRight) {
