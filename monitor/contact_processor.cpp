@@ -337,7 +337,8 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
     if (!s.finished && simultaneous(s)) achieve_together(m, s, interval);
   }
   for (State& s : states_) judge(m, s, now_);
-  bear_weight(m);
+  // The weights are shared when a frame is recorded (Monitor::record_pose calls weigh(), after
+  // step 5's balance): nothing reads them between frames.
 }
 
 void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {

@@ -145,15 +145,21 @@ void ContactProcessor::bear_weight(Monitor& m) {
   // is that block's (our choice: one place for one foot on the floor).
   std::vector<std::pair<std::string, Vec3>> feet;
   std::vector<int> count;
+  std::optional<body::SegmentName> last;  // the ledger's points come foot by foot
+  bool skip = false;
   for (const auto& sp : progression_) {
     const auto seg = segment_below(sp.joint);
     if (!seg) continue;
-    std::string key = m.figure() + " " + std::string(body::name(*seg)) + " - the floor";
-    if (named.contains(key)) continue;
-    if (feet.empty() || feet.back().first != key) {
-      feet.emplace_back(std::move(key), Vec3(0.0));
-      count.push_back(0);
+    if (seg != last) {
+      last = seg;
+      std::string key = m.figure() + " " + std::string(body::name(*seg)) + " - the floor";
+      skip = named.contains(key);
+      if (!skip) {
+        feet.emplace_back(std::move(key), Vec3(0.0));
+        count.push_back(0);
+      }
     }
+    if (skip) continue;
     feet.back().second += sp.point;
     ++count.back();
   }

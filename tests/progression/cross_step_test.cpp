@@ -85,6 +85,7 @@ void expect_cross(const std::string& score, double sense, bool strict) {
   const auto crossing = [&](SegmentName foot, double t) {
     return foot == SegmentName::left_foot && t >= 2.0;
   };
+  double worst = 0;
   EXPECT_GT(testing::expect_no_slide(f, &worst, {}, crossing), 100u);
   const testing::PoseGeometry land{f.standard, pose_at(f, Rational(2))};
   std::size_t toe = 0;
