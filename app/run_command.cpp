@@ -1,5 +1,6 @@
 // `labansim run SCORE`: simulate a score with the processor network and write the frames,
 // BVH, report and trace (docs/cli.md, docs/outputs.md).
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -299,7 +300,7 @@ int run(const RunOptions& o) {
   monitor::SimulationOptions options;
   options.threads = o.threads;
   if (o.rate > 0) {
-    auto rate = messages::make_rational(static_cast<__int128>(o.rate * 1000 + 0.5), 1000);
+    auto rate = messages::make_rational(static_cast<__int128>(std::llround(o.rate * 1000)), 1000);
     options.frame_rate = rate;
   }
   // Every output is opened (as a temporary beside its target) before the simulation, so that

@@ -45,7 +45,8 @@ bool place_planted(actors::BodyPort& port, const Leg& leg, const Vec3& spot, con
 
 void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port) {
   if (flight_ && flight_->lift <= t && t < flight_->land) return;  // in the air
-  for (auto& [ankle, f] : feet_) {
+  for (auto& entry : feet_) {
+    Foot& f = entry.second;  // not a binding: the lambdas below capture it (clang 14)
     if (!f.planted) continue;
     // A support at high level stands on the balls of the feet (support_levels.cpp).
     Vec3 spot = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
