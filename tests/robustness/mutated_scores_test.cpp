@@ -16,24 +16,16 @@
 #include <string>
 #include <vector>
 
-#include "actors/register_engine.hpp"
-#include "body/data_base.hpp"
-#include "monitor/simulation.hpp"
 #include "notation/score.hpp"
+#include "tests/robustness/robustness_support.hpp"
 
 namespace labansim {
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kExamples = fs::path(LABANSIM_SOURCE_DIR) / "examples";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::kExamples;
+using testing::simulate;
+using testing::slurp;
 
 struct Token {
   std::size_t begin, length;
@@ -108,36 +100,6 @@ struct Tally {
   int mutants = 0, unreadable = 0, too_long = 0, ran = 0, refused = 0, threaded = 0;
 };
 
-Result<monitor::SimulationResult> simulate(const messages::Program& program, int threads) {
-  monitor::SimulationOptions o;
-  o.record = false;
-  o.max_cycles = 3000;
-  o.threads = threads;
-  actors::InterpretOptions interp;
-  interp.convention = program.settings.convention.value_or(messages::CoordinateConvention::cube);
-  return monitor::simulate(
-      program, kExamples.string(), o,
-      [&] { return std::make_shared<actors::RegisterEngine>(interp, actors::ExecutionOptions{}); },
-      monitor::make_policy("paper"));
-}
-
-// Every bone of every recorded pose keeps the standard body's length; every position is finite.
-void expect_sound(const monitor::FigureResult& f, const std::string& what) {
-  int bad = 0;
-  for (const auto& p : f.poses) {
-    for (const auto& j : p.joints)
-      if (!std::isfinite(j.x) || !std::isfinite(j.y) || !std::isfinite(j.z)) ++bad;
-    for (int i = 0; i < body::kBodySegmentCount; ++i) {
-      const auto s = body::segment_at(i);
-      const auto e = body::anatomical_ends(s);
-      const double l = glm::length(p.joints[static_cast<std::size_t>(body::index(e.distal))] -
-                                   p.joints[static_cast<std::size_t>(body::index(e.proximal))]);
-      if (!(std::abs(l / f.standard.segment(s).distance - 1.0) <= 1e-9)) ++bad;
-    }
-  }
-  EXPECT_EQ(bad, 0) << what << ": non-finite positions or changed bone lengths";
-}
-
 TEST(MutatedScores, ReadWithDiagnosticsOrSimulateSoundly) {
   std::vector<fs::path> scores;
   for (const auto& e : fs::directory_iterator(kExamples))
@@ -185,7 +147,10 @@ TEST(MutatedScores, ReadWithDiagnosticsOrSimulateSoundly) {
         continue;
       }
       ++tally.ran;
-      for (const auto& f : r.value().figures) expect_sound(f, what);
+      for (const auto& f : r.value().figures) {
+        std::string first;
+        EXPECT_EQ(testing::unsound_poses(f, &first), 0) << what << ": " << first;
+      }
       // Odd input is no excuse for nondeterminism: every fourth mutant again on two threads.
       if (k % 4 == 0) {
         auto again = simulate(program.value(), 2);

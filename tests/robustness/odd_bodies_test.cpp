@@ -16,25 +16,19 @@
 #include <string>
 #include <vector>
 
-#include "actors/register_engine.hpp"
 #include "body/body_file.hpp"
 #include "body/data_base.hpp"
-#include "monitor/simulation.hpp"
 #include "notation/score.hpp"
+#include "tests/robustness/robustness_support.hpp"
 
 namespace labansim {
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kExamples = fs::path(LABANSIM_SOURCE_DIR) / "examples";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::kExamples;
+using testing::simulate;
+using testing::slurp;
+using testing::unsound_poses;
 
 class BodyWriter {
  public:
@@ -115,46 +109,6 @@ class BodyWriter {
 
   std::mt19937_64 rng_;
 };
-
-// Every bone of every pose keeps this body's length (below); every position is finite. Returns the
-// unsound poses and describes the first.
-int unsound_poses(const monitor::FigureResult& f, std::string* first) {
-  int bad = 0;
-  for (std::size_t k = 0; k < f.poses.size(); ++k) {
-    const auto& p = f.poses[k];
-    std::string why;
-    for (const auto& j : p.joints)
-      if (!std::isfinite(j.x + j.y + j.z)) why = "a position is not finite";
-    for (int i = 0; i < body::kBodySegmentCount && why.empty(); ++i) {
-      const auto s = body::segment_at(i);
-      const auto e = body::anatomical_ends(s);
-      const double l = glm::length(p.joints[static_cast<std::size_t>(body::index(e.distal))] -
-                                   p.joints[static_cast<std::size_t>(body::index(e.proximal))]);
-      const double standard = f.standard.segment(s).distance;
-      // 1e-9 relative, as the issue asks; with a 0.1 mm bone among 1 m ones that is below
-      // what doubles hold at room coordinates (1e-13 m, 500 ulps of 1.5 m), so the floor is
-      // 1e-12 m (seen: 1.2e-13 m on a 0.0001 m forearm after a two-segment MOVE).
-      if (!(std::abs(l - standard) <= std::max(1e-9 * standard, 1e-12)))
-        why = std::string(body::name(s)) + ": relative length error " +
-              (std::ostringstream() << (l / standard - 1.0) << " of " << standard << " m").str();
-    }
-    if (why.empty()) continue;
-    if (bad++ == 0) *first = "pose " + std::to_string(k) + ": " + why;
-  }
-  return bad;
-}
-
-Result<monitor::SimulationResult> simulate(const messages::Program& program) {
-  monitor::SimulationOptions o;
-  o.record = false;
-  o.max_cycles = 3000;
-  actors::InterpretOptions interp;
-  interp.convention = program.settings.convention.value_or(messages::CoordinateConvention::cube);
-  return monitor::simulate(
-      program, kExamples.string(), o,
-      [&] { return std::make_shared<actors::RegisterEngine>(interp, actors::ExecutionOptions{}); },
-      monitor::make_policy("paper"));
-}
 
 int count(const char* variable, int fallback) {
   const char* v = std::getenv(variable);
