@@ -20,12 +20,7 @@ using contact_test::Outcome;
 using contact_test::place_point;
 using contact_test::run;
 
-const PoseRecord& pose_at(const FigureResult& f, const Rational& t) {
-  for (const auto& p : f.poses)
-    if (p.time == t) return p;
-  ADD_FAILURE() << "no pose at " << t;
-  return f.poses.front();
-}
+using contact_test::pose_at;
 
 // A rail along Y at x, z m high; the right arm to forward middle from the shoulder (straight,
 // or bent 1/3), the upper body included (the thorax bends toward the travel: the augmented scope

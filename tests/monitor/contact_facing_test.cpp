@@ -23,12 +23,7 @@ using contact_test::Outcome;
 using contact_test::read;
 using contact_test::run;
 
-const PoseRecord& pose_at(const FigureResult& f, const Rational& t) {
-  for (const auto& p : f.poses)
-    if (p.time == t) return p;
-  ADD_FAILURE() << "no pose at " << t;
-  return f.poses.front();
-}
+using contact_test::pose_at;
 
 using contact_test::joint;
 using contact_test::place_direction;

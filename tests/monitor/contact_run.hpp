@@ -73,4 +73,12 @@ inline body::Vec3 place_direction(const PoseRecord& p, const messages::VirtualCo
   return glm::normalize(cross(p, b.which) * *v.direction);
 }
 
+/// The recorded pose at exactly `t` (a failure, and the first pose, when there is none).
+inline const PoseRecord& pose_at(const FigureResult& f, const messages::Rational& t) {
+  for (const auto& p : f.poses)
+    if (p.time == t) return p;
+  ADD_FAILURE() << "no pose at " << t;
+  return f.poses.front();
+}
+
 }  // namespace labansim::monitor::contact_test

@@ -50,12 +50,7 @@ Vec3 at(const PoseRecord& p, JointName j) {
   return p.joints[static_cast<std::size_t>(body::index(j))];
 }
 
-const PoseRecord& pose_at(const FigureResult& f, const Rational& t) {
-  for (const auto& p : f.poses)
-    if (p.time == t) return p;
-  ADD_FAILURE() << "no pose at " << t;
-  return f.poses.front();
-}
+using contact_test::pose_at;
 
 void expect_rigid_bones(const FigureResult& f) {
   double worst = 0;
