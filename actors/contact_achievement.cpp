@@ -160,7 +160,8 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
     return left;
   };
   if (apply && other.direction && my_direction) {
-    goal = facing_goal(*my_direction, *other.direction, other.last);
+    goal = other.addressing ? -*other.direction
+                            : facing_goal(*my_direction, *other.direction, other.last);
     face(facing, false);
     if (slide) {
       slide_now();  // the segment turned: its nearest point again
@@ -169,6 +170,10 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
     }
   }
   const Difference d = difference_of(mine, other.point);  // step 1
+  // The distance aimed at: the lower limit (§5.2.2 step 5), or for a relate block, which
+  // holds anywhere within its limits, the nearest distance within them (our choice).
+  const double aim =
+      a.addressing ? std::clamp(d.distance, a.lower_limit, a.upper_limit) : a.lower_limit;
   out.difference_vector = d.vector;
   out.current_distance = d.distance;
   double influence = 0;
@@ -178,7 +183,7 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
       influence = std::min(1.0, boost::rational_cast<double>(c.interval / *c.generated_remaining));
       if (!other.last) influence *= 0.5;
     } else {
-      const double di = distance_influence(a.initial_distance, d.distance, a.lower_limit);
+      const double di = distance_influence(a.initial_distance, d.distance, aim);
       const double ti = time_influence(a.at - c.end, a.duration_interval);
       influence = combined_influence(di, ti);  // steps 2-4
     }
@@ -192,7 +197,7 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   // round (two figures' places, docs/contacts.md "Two figures").
   if (c.turn) influence = other.last ? 1.0 : 0.5;
   out.influence = influence;
-  out.displacement = contact_displacement(d.vector, d.distance, a.lower_limit, influence);  // 5
+  out.displacement = contact_displacement(d.vector, d.distance, aim, influence);  // 5
   const Vec3 target = mine + out.displacement;
   if (apply && glm::length(out.displacement) > 0)
     move_contact_point(port, joint, chain, own, target, report);

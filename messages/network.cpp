@@ -102,7 +102,8 @@ std::string payload_json(const NetworkMessage& m) {
                    ",\"place\":" + std::to_string(c.place) + ",\"from\":" + vec(c.from) + "}";
           },
           [](const ContactPoint& c) {
-            return "{\"point\":" + vec(c.point) + ",\"last\":" + (c.last ? "true" : "false") + "}";
+            return "{\"point\":" + vec(c.point) + ",\"last\":" + (c.last ? "true" : "false") +
+                   (c.addressing ? ",\"addressing\":true" : "") + "}";
           },
           [](const ContactProgress& c) {
             return "{\"block\":" + std::to_string(c.block) +

@@ -151,6 +151,10 @@ struct AttachContact {
   std::optional<Rational> until;
   Rational duration_interval{0};
   double lower_limit = 0;
+  double upper_limit = 0;
+  /// A relate block (§2.2.4 "addressing"): its relationship holds anywhere within its limits,
+  /// so the displacement aims at the nearest distance within them, not at the lower limit.
+  bool addressing = false;
   double initial_distance = 0;
   /// Achieved after every figure's step 4 (AchieveContacts): the other contact is on another
   /// figure, or both are moved by this figure (moved at once from the same state, §5.2.2).
@@ -180,6 +184,9 @@ struct ContactPoint {
   /// §5.2 the other contact's direction (room, unit) when the two are to be aligned (§5.2.1
   /// facing); nullopt: no alignment.
   std::optional<body::Vec3> direction = std::nullopt;
+  /// A relate block's addressing (§2.2.4): the asker faces toward the point, each place on its
+  /// own (no half-way turn); `direction` is then the unit vector from the point to the asker.
+  bool addressing = false;
   bool operator==(const ContactPoint&) const = default;
 };
 /// Monitor -> processor, after every figure's step 4: achieve the contacts with other

@@ -149,6 +149,8 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   a.at = b.at;
   a.until = b.until;
   a.lower_limit = b.lower_limit;
+  a.upper_limit = b.upper_limit;
+  a.addressing = b.kind == messages::BlockKind::relate;
   const auto other = place == 1 ? s.c.figure_2 : s.c.figure_1;
   a.other_figure = (other && *other != figure_) || simultaneous(s);
   const auto& rooting = m.data_base().rooting();
@@ -254,10 +256,20 @@ messages::NetworkMessage ContactProcessor::answer(Monitor& m, const messages::Co
     if (snapshot_ && snapshot_->block == q.block) {
       // Both delegates move from the same state: neither moves last (§5.2.2, half each).
       const auto k = static_cast<std::size_t>(other - 1);
-      return messages::ContactPoint{snapshot_->point[k], false, snapshot_->direction[k]};
+      r = messages::ContactPoint{snapshot_->point[k], false, snapshot_->direction[k]};
+    } else {
+      r.point = point_of(m, s, other, q.from, Room::Moment::executed);
+      r.direction = direction_of(m, s, other, q.from, Room::Moment::executed);
     }
-    r.point = point_of(m, s, other, q.from, Room::Moment::executed);
-    r.direction = direction_of(m, s, other, q.from, Room::Moment::executed);
+    if (addresses(s.c.block)) {
+      // Addressing: the direction the asker is to face is toward the other place's point;
+      // sent as the direction from that point to the asker (its goal is the opposite).
+      const Vec3 back = q.from - r.point;
+      r.direction =
+          glm::length(back) < 1e-12 ? std::nullopt : std::optional<Vec3>(glm::normalize(back));
+      r.addressing = true;
+    }
+    if (snapshot_ && snapshot_->block == q.block) return r;
     const bool passive = other == 2 && s.c.block.role == messages::ContactBlock::Role::passive;
     const bool other_here = other == 1 ? s.mine_1 : s.mine_2;
     r.last = passive || (other_here && (other == 1 ? s.moved_1 : s.moved_2));
@@ -397,10 +409,12 @@ void ContactProcessor::judge_facing(Monitor& m, State& s, double d, const Ration
   // Only where a delegate faced in the cycle ending now (a surround's blocks do not face).
   if (!s.facing_left[0] && !s.facing_left[1]) return;
   const Vec3 p1 = point_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
-  const auto d1 = direction_of(m, s, 1, Vec3(0.0), Room::Moment::settled);
-  const auto d2 = direction_of(m, s, 2, p1, Room::Moment::settled);
-  if (!d1 || !d2) return;
-  const double angle = body::angle_between(*d1, -*d2);
+  const Vec3 p2 = point_of(m, s, 2, p1, Room::Moment::settled);
+  const auto off =
+      misfacing(s.c.block, p1, p2, direction_of(m, s, 1, Vec3(0.0), Room::Moment::settled),
+                direction_of(m, s, 2, p1, Room::Moment::settled));
+  if (!off) return;
+  const double angle = *off;
   const bool short_now = angle > actors::kFacingTolerance;
   // In a maintenance, once for each run of cycles cut short (at its first cycle).
   const bool report = short_now && (time == s.c.block.at || !s.facing_short);

@@ -62,6 +62,15 @@ std::vector<double> weight_shares(const std::vector<body::Vec3>& supports, const
 /// §5.2 "The 'direction' registers (when non-nil) define the desired alignment": our choice,
 /// touch blocks align (docs/contacts.md, "Facing").
 bool aligns_directions(const messages::ContactBlock& b);
+/// A relate block that aligns: its places turn toward each other's points (§2.2.4 "mutual
+/// addressing"), not to oppose each other's directions.
+bool addresses(const messages::ContactBlock& b);
+/// The angle (radians) by which a block's places miss their alignment: touching directions
+/// against opposition, addressing ones against the line to the other's point; nullopt when
+/// there is nothing to align.
+std::optional<double> misfacing(const messages::ContactBlock& b, const body::Vec3& p1,
+                                const body::Vec3& p2, const std::optional<body::Vec3>& d1,
+                                const std::optional<body::Vec3>& d2);
 
 class ContactProcessor {
  public:

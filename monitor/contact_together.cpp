@@ -15,12 +15,53 @@ using messages::Rational;
 using messages::VirtualContact;
 
 // §5.2 "The 'direction' registers (when non-nil) define the desired alignment": our choice,
-// touch blocks align (touching surfaces face each other); near, relate and support do not
-// (a support's foot is placed by the progression processor, §6.1).
+// touch blocks align (touching surfaces face each other), and so do support blocks of a body
+// place off the feet (a palm bearing weight on a barre); a support's foot is placed by the
+// progression processor (§6.1). Relate blocks ("mutual addressing", §2.2.4) turn each active
+// place's direction toward the other place's point; near blocks do not align (docs/contacts.md).
+namespace {
+bool on_a_foot(const VirtualContact& v) {
+  const auto* b = std::get_if<VirtualContact::BodySource>(&v.source);
+  return b != nullptr &&
+         (b->which == body::SegmentName::left_foot || b->which == body::SegmentName::right_foot);
+}
+}  // namespace
+
 bool aligns_directions(const messages::ContactBlock& b) {
-  if (b.kind != messages::BlockKind::touch || !b.place_1.direction) return false;
+  if (!b.place_1.direction) return false;
+  switch (b.kind) {
+    case messages::BlockKind::near:
+      return false;
+    case messages::BlockKind::relate:
+      return true;
+    case messages::BlockKind::support:
+      if (on_a_foot(b.place_1)) return false;
+      break;
+    case messages::BlockKind::touch:
+      break;
+  }
   return std::holds_alternative<VirtualContact::ObjectSource>(b.place_2.source) ||
          b.place_2.direction.has_value();
+}
+
+bool addresses(const messages::ContactBlock& b) {
+  return b.kind == messages::BlockKind::relate && aligns_directions(b);
+}
+
+std::optional<double> misfacing(const messages::ContactBlock& b, const Vec3& p1, const Vec3& p2,
+                                const std::optional<Vec3>& d1, const std::optional<Vec3>& d2) {
+  if (!addresses(b)) {
+    if (!d1 || !d2) return std::nullopt;
+    return body::angle_between(*d1, -*d2);
+  }
+  // Addressing: each turning place's direction against the line to the other's point.
+  const Vec3 line = p2 - p1;
+  if (!d1 || glm::length(line) < 1e-12) return std::nullopt;
+  double angle = body::angle_between(*d1, line);
+  const bool second_turns = b.role != messages::ContactBlock::Role::passive &&
+                            std::holds_alternative<VirtualContact::BodySource>(b.place_2.source);
+  if (second_turns && d2) angle = std::max(angle, body::angle_between(*d2, -line));
+  return angle;
 }
 
 std::optional<Vec3> ContactProcessor::direction_of(Monitor& m, const State& s, int place,
@@ -104,9 +145,9 @@ void ContactProcessor::achieve_together(Monitor& m, State& s, const Rational& in
       const double d = glm::length(snap.point[1] - snap.point[0]);
       const bool near =
           d >= b.lower_limit - 0.1 * kAchievedSlack && d <= b.upper_limit + 0.1 * kAchievedSlack;
-      const bool faced = !snap.direction[0] || !snap.direction[1] ||
-                         body::angle_between(*snap.direction[0], -*snap.direction[1]) <
-                             0.5 * actors::kFacingTolerance;
+      const auto off =
+          misfacing(b, snap.point[0], snap.point[1], snap.direction[0], snap.direction[1]);
+      const bool faced = !off || *off < 0.5 * actors::kFacingTolerance;
       if (near && faced) break;
     }
     snapshot_ = snap;

@@ -91,9 +91,11 @@ TEST(ContactOutputs, TheFramesWeightsSumToTheBodysWeight) {
   EXPECT_EQ(frames, 76);      // 3 s at 25 frames per second
   EXPECT_EQ(with_palms, 50);  // from 1 s to 74/25 s
   EXPECT_LT(worst, 1e-6);
-  // Standing square to the barre the palms share equally; leaning to the left moves weight
-  // onto the left palm and the left foot.
-  EXPECT_NEAR(first_left, first_right, 1e-6 * body_weight);
+  // Standing square to the barre the palms share nearly equally (their facings of the barre,
+  // cut short by the hands' twist limits at 13.04 and 11.46 degrees, are not mirror images:
+  // 0.062 N apart; docs/contacts.md); leaning to the left moves weight onto the left palm and
+  // the left foot.
+  EXPECT_NEAR(first_left, first_right, 2e-4 * body_weight);
   EXPECT_GT(last_left, first_left);
   EXPECT_GT(last_left_foot, 0.5 * (body_weight - 2 * first_left));
   // The report lists the weights with each frame's supports.
