@@ -32,12 +32,47 @@ JointName agent_joint(const messages::Agent& a) {
   return j ? *j : JointName::center_of_gravity;
 }
 
+// An instruction of a support joint made of revolution signs only.
+bool turns_only(const messages::ProgressionInstruction& pi) {
+  if (!std::holds_alternative<JointName>(pi.agent)) return false;
+  bool any = false;
+  for (const auto& sub : pi.action.substreams) {
+    for (const auto& i : sub.instructions) {
+      if (!std::holds_alternative<messages::RevolutionSign>(i)) return false;
+      any = true;
+    }
+  }
+  return any;
+}
+
+// Chosen (the paper is silent): an instruction of revolution signs only for a support joint whose
+// foot the plan made without such instructions has in the air at its start (a freed foot, or
+// one in a swing) is a gesture of the lifted leg, not a support: it is left out of the plan
+// (registers) and passed on to the joint's processor (docs/progression.md, "Revolution of a
+// lifted foot").
+messages::ProgressionStream without_lifted_turns(const messages::ProgressionStream& stream,
+                                                 const Rational& preparation) {
+  messages::ProgressionStream base = stream;
+  std::erase_if(base.instructions, turns_only);
+  const Plan p0 = plan_progression(base, {kAnkles[0], kAnkles[1]}, kZero, preparation);
+  messages::ProgressionStream out = stream;
+  std::erase_if(out.instructions, [&](const messages::ProgressionInstruction& pi) {
+    if (!turns_only(pi)) return false;
+    const JointName j = std::get<JointName>(pi.agent);
+    return std::any_of(p0.swings.begin(), p0.swings.end(), [&](const Swing& s) {
+      return s.joint == j && s.lift <= pi.start && (!s.land || pi.start < *s.land);
+    });
+  });
+  return out;
+}
+
 }  // namespace
 
 ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
                                            ProgressionOptions options)
     : stream_(stream), options_(options) {
-  plan_ = plan_progression(stream_, {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
+  plan_ = plan_progression(without_lifted_turns(stream_, options_.preparation),
+                           {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
   passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
   // §6.1 "introduce revolution signs to the support joints": not for a turn that a step takes
   // (turns.cpp): the processor pivots the supporting foot and turns the landing itself.
@@ -47,7 +82,8 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
       return false;
     const Rational from = p.dispatch.start;
     const Rational to = from + messages::duration_of(p.original);
-    return stepping_during(from, to, from, to) > Rational(0);
+    return stepping_during(from, to, from, to) > Rational(0) ||
+           flying_during(from, to, from, to) > Rational(0);
   });
   passed_.assign(passed_on_.size(), false);
   for (const auto& pi : stream_.instructions) {
@@ -77,8 +113,16 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
     if (!joint || pi.action.substreams.empty()) continue;
     Rational t = pi.start;
     for (const auto& i : pi.action.substreams.front().instructions) {
-      if (const auto* r = std::get_if<messages::RevolutionSign>(&i))
-        pivots_.push_back({r, t, *joint});
+      if (const auto* r = std::get_if<messages::RevolutionSign>(&i)) {
+        // A revolution of a lifted foot turns the foot (a leg gesture): passed on to its
+        // processor; only a supporting foot pivots the body (turns.cpp, lifted_at).
+        if (lifted_at(*joint, t)) {
+          passed_on_.push_back({pi.agent, i, {*joint, t, i}});
+          passed_.push_back(false);
+        } else {
+          pivots_.push_back({r, t, *joint});
+        }
+      }
       t += messages::duration_of(i);
     }
   }

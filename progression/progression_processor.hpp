@@ -108,6 +108,7 @@ class ProgressionProcessor {
     bool dispatched = true;  // to the leg's processors; else moved by place_feet
     bool side = false;       // its landing sign steps to the side (side_steps.cpp)
     bool cross = false;      // a cross step: forward (backward) first, across later
+    bool uncross = false;    // from the other foot's side back to its own: across first
     Vec3 forward{1, 0, 0};   // the stance's forward when it was planned (horizontal)
   };
   struct Flight {
@@ -144,6 +145,8 @@ class ProgressionProcessor {
   // A step toward the other foot's side with a forward or backward part crosses (side_steps).
   bool crosses(const Foot& f, const Vec3& delta, const Mat3& stance) const;
   Vec3 swing_path(const SwingState& sw, const Vec3& p1, double u) const;
+  // Whether a foot stands at the other foot's side (after a cross step: side_steps.cpp).
+  bool on_other_side(body::JointName joint, const Mat3& stance) const;
   void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
   double toe_radius_ = 0;  // the toe sphere's radius (measure())
   // The lowest of the heights the hip of `hip_joint` may have, moved by `d`, for each leg to
@@ -166,6 +169,13 @@ class ProgressionProcessor {
   Rational stepping_during(const Rational& a, const Rational& b, const Rational& from,
                            const Rational& to) const;
   bool turn_taken_by_step(const Rational& lift, const Rational& end) const;
+  // A turn that overlaps a jump's flight is done in the air (turns.cpp): how long within
+  // [a, b) and [from, to) the body flies; the turn of one cycle in the air.
+  Rational flying_during(const Rational& a, const Rational& b, const Rational& from,
+                         const Rational& to) const;
+  void turn_in_air(double delta, actors::BodyPort& port);
+  // Whether the foot of `ankle` is in the air at t by the plan (a swing lifted and not landed).
+  bool lifted_at(body::JointName ankle, const Rational& t) const;
   void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);

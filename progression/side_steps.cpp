@@ -50,6 +50,20 @@ bool ProgressionProcessor::crosses(const Foot& f, const Vec3& delta, const Mat3&
   return side * f.lateral < -1e-9 && std::abs(sagittal) > 1e-9;
 }
 
+bool ProgressionProcessor::on_other_side(body::JointName joint, const Mat3& stance) const {
+  // Chosen: a foot stands at the other foot's side when its offset from every other planted
+  // foot along the stance's left is against its own lateral offset (after a cross step).
+  const Foot& f = feet_.at(joint);
+  const Vec3 left = glm::cross(Vec3(0, 0, 1), horizontal_unit(stance[0], Vec3(1, 0, 0)));
+  bool other = false;
+  for (const auto& [a, g] : feet_) {
+    if (a == joint || !g.planted) continue;
+    if (glm::dot(f.spot - g.spot, left) * f.lateral >= 0) return false;
+    other = true;
+  }
+  return other;
+}
+
 Vec3 ProgressionProcessor::swing_path(const SwingState& sw, const Vec3& p1, double u) const {
   // The ankle's way from its lift-off to p1 (without the clearance): a smoothstep; a cross step
   // goes forward (backward) first and across later, so that the foot passes the supporting
@@ -60,9 +74,12 @@ Vec3 ProgressionProcessor::swing_path(const SwingState& sw, const Vec3& p1, doub
     return x * x * (3 - 2 * x);
   };
   const Vec3 d = p1 - sw.p0;
-  if (!sw.cross) return sw.p0 + smooth(u) * d;
+  if (!sw.cross && !sw.uncross) return sw.p0 + smooth(u) * d;
   const Vec3 along = glm::dot(d, sw.forward) * sw.forward;
   const Vec3 across = d - along;
+  // Uncrossing (from the other foot's side back to its own), the reverse: across first, so
+  // that the foot passes behind (in front of) the crossed one, which stands ahead (behind).
+  if (sw.uncross) return sw.p0 + smooth(u / 0.6) * across + smooth((u - 0.4) / 0.6) * along;
   return sw.p0 + smooth(u / 0.6) * along + smooth((u - 0.4) / 0.6) * across;
 }
 
@@ -119,7 +136,7 @@ double ProgressionProcessor::reach_across(const Rational& t, body::JointName hip
     // A foot crossing in the air reaches forward (backward) and across at once: all of its
     // horizontal distance from the hip counts (chosen: the knees bend for a cross step).
     const auto sw = swinging_.find(ankle);
-    if (!f.planted && sw != swinging_.end() && sw->second.cross)
+    if (!f.planted && sw != swinging_.end() && (sw->second.cross || sw->second.uncross))
       across = glm::length(flat(hip - at));
     top = std::min(top, z + at.z + std::sqrt(std::max(0.0, r * r - across * across)) - hip.z);
   }

@@ -101,6 +101,10 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
       const Vec3 spot =
           c + landing_offset(f, delta, stance, cross) - (a == sg.joint ? 0.0 : 1.0) * delta;
       f.spot = Vec3(spot.x, spot.y, f.spot.z);
+      f.crossed = cross;  // planted across: its knee may turn (support_movements.cpp)
+      // On the ball of the foot, as a cross step lands (swing_dispatch.cpp): its heel lowers
+      // over the sign (support_levels.cpp).
+      if (cross) f.rise = 0.5 * options_.high_rise;
     }
     // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
     Active a;

@@ -30,10 +30,34 @@ Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
 // be turned to its frame and the leg is `crossed` (it leans across its foot onto the foot's
 // twist limit), with the knee turned the least about the line from hip to ankle that lets it,
 // in steps of 0.05 rad up to 0.8 (chosen; docs/progression.md, "Cross steps").
+// At a crossing foot's landing on the ball of the foot (`raised`), before that, the foot turned the
+// least about the line from its ankle to its toe sphere's centre, which leaves the toe sphere where
+// it is: the crossed leg's foot stopped by its twist limit turned about its own long axis (chosen,
+// in steps of 0.05 rad up to 0.4; docs/progression.md, "Cross steps").
 bool place_planted(actors::BodyPort& port, const Leg& leg, const Vec3& spot, const Mat3& frame,
-                   bool crossed) {
+                   bool crossed, bool raised = false) {
   if (place_leg(port, leg, spot, frame)) return true;
   if (!crossed) return false;
+  if (raised) {
+    const auto& surface = port.segment(leg.foot).surface;
+    Vec3 toe(0.0);
+    double far = -1e300;
+    for (const auto& sp : surface) {
+      if (sp.origin.z > far) {
+        far = sp.origin.z;
+        toe = sp.origin;
+      }
+    }
+    const Vec3 axis = frame * toe;
+    if (glm::length(axis) > 1e-9) {
+      for (int k = 1; k <= 8; ++k) {
+        for (const double sense : {1.0, -1.0}) {
+          const Mat3 turned = body::rotation_about(glm::normalize(axis), sense * 0.05 * k) * frame;
+          if (place_leg(port, leg, spot, turned)) return true;
+        }
+      }
+    }
+  }
   for (int k = 1; k <= 16; ++k) {
     const double o = 0.05 * k;
     if (place_leg(port, leg, spot, frame, o) || place_leg(port, leg, spot, frame, -o)) return true;
@@ -131,7 +155,17 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
       f.rise = sw.rise;
     }
     const Mat3 frame = body::partial_rotation(f1 * glm::transpose(sw.f0), s) * sw.f0;
-    place_leg(port, f.leg, p, frame);
+    // A foot crossing in front lands as it will stand (place_planted: on the ball of the foot;
+    // behind, the turn about its long axis left the later placements worse: docs).
+    bool in_front = sw.cross && sw.rise > 0;
+    for (const auto& [a, g] : feet_) {
+      if (a != ankle && g.planted) in_front = in_front && glm::dot(sw.p1 - g.spot, sw.forward) > 0;
+    }
+    if (u >= 1 && in_front) {
+      place_planted(port, f.leg, p, frame, true, true);
+    } else {
+      place_leg(port, f.leg, p, frame);
+    }
   }
 }
 

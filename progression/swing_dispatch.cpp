@@ -213,6 +213,10 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       // hip's distance, the nearly straight crossing knee met the supporting one.
       sw.rise = std::max(sw.rise, 0.5 * options_.high_rise);
     }
+    // The step after a cross (uncrossing, side_steps.cpp): a foot lifting at the other foot's
+    // side goes round it, across first; moved here, with the hips sinking as for a cross.
+    sw.uncross = !sw.cross && !ps && on_other_side(s.joint, stance);
+    if (sw.uncross) sw.dispatched = false;
     // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
     // landing orientation hits the ankle's stop function at the second landing of
     // high_walk.score (the end-of-foot processor reports the limit, 4.7 cm not done), the

@@ -67,6 +67,16 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
       turning_ = i;
       turn_angle_ = turn_angle_of(in, port);  // the whole turn, fixed when the sign begins
     }
+    // A turn during a jump's flight is done in the air: the whole body turns about the
+    // vertical through its centre of gravity while no foot is on the floor, by the sign's
+    // amount times the cycle's time in the air over the sign's (chosen; docs/progression.md,
+    // "Turns in the air").
+    const Rational flying = flying_during(start, start + d, start, start + d);
+    if (flying > kZero) {
+      const Rational now = flying_during(t, t + interval, start, start + d);
+      if (now > kZero) turn_in_air(turn_angle_ * to_double(now / flying), port);
+      return;
+    }
     // §6.1 "These foot movements will appear as swivels (with friction) unless a simultaneous
     // step is called for": a turn that overlaps a step is taken by the step, while a foot is in
     // the air, about the supporting foot (chosen; docs/progression.md, "Turns during a step").
@@ -135,6 +145,57 @@ Rational ProgressionProcessor::stepping_during(const Rational& a, const Rational
     if (air) sum += cuts[i + 1] - cuts[i];
   }
   return sum;
+}
+
+Rational ProgressionProcessor::flying_during(const Rational& a, const Rational& b,
+                                             const Rational& from, const Rational& to) const {
+  // The measure of [a, b) ∩ [from, to) ∩ the jumps' flights [lift, land), exact (the flights
+  // of one jump share their times; distinct jumps do not overlap).
+  const Rational lo = std::max(a, from), hi = std::min(b, to);
+  Rational sum(0);
+  std::vector<std::pair<Rational, Rational>> seen;
+  for (const auto& s : plan_.swings) {
+    if (s.kind != Between::jump || !s.land) continue;
+    const std::pair<Rational, Rational> f{s.lift, *s.land};
+    if (std::find(seen.begin(), seen.end(), f) != seen.end()) continue;
+    seen.push_back(f);
+    const Rational l = std::max(lo, f.first), h = std::min(hi, f.second);
+    if (l < h) sum += h - l;
+  }
+  return sum;
+}
+
+bool ProgressionProcessor::lifted_at(JointName ankle, const Rational& t) const {
+  for (const auto& s : plan_.swings) {
+    if (s.joint == ankle && s.lift <= t && (!s.land || t < *s.land)) return true;
+  }
+  return false;
+}
+
+void ProgressionProcessor::turn_in_air(double delta, actors::BodyPort& port) {
+  // The body turns rigidly about the vertical through its centre of gravity (the legs keep
+  // their pose); where the feet will land turns with it about the flight's path, and so does
+  // a high landing's planned pose (jumps.cpp). The jump's travel, read in the stance at the
+  // take-off, is kept (chosen).
+  if (!flight_) return;
+  Flight& fl = *flight_;
+  port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
+  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
+  const auto round = [&](const Vec3& v, const Vec3& c) {
+    const Vec3 cc(c.x, c.y, v.z);
+    return cc + q * (v - cc);
+  };
+  for (auto& [a, f] : feet_) {
+    f.spot = round(f.spot, fl.c);
+    f.frame = body::orthonormalized(q * f.frame);
+  }
+  fl.hip0 = round(fl.hip0, fl.c);
+  for (auto& [a, l] : fl.feet) {
+    l.p0 = round(l.p0, fl.c);
+    l.f0 = body::orthonormalized(q * l.f0);
+    l.p1 = round(l.p1, fl.c + fl.travel);
+    l.f1 = body::orthonormalized(q * l.f1);
+  }
 }
 
 bool ProgressionProcessor::turn_taken_by_step(const Rational& lift, const Rational& end) const {

@@ -29,7 +29,7 @@ bool right_leg(SegmentName s) {
 }
 
 // `strict`: the crossing foot's toe sphere is checked from its landing on (in front: on the floor
-// within 1 mm, within 1.5 mm of its landing floor point; behind not done: docs/progression.md).
+// within 1 mm, within 1 mm of its landing floor point; behind not done: docs/progression.md).
 void expect_cross(const std::string& score, double sense, bool strict) {
   SCOPED_TRACE(score);
   const auto r = testing::run_program(testing::read_example(score));
@@ -105,7 +105,7 @@ void expect_cross(const std::string& score, double sense, bool strict) {
     toe_lift = std::max(toe_lift, std::abs(c.z - land.radius(SegmentName::left_foot, toe)));
   }
   if (strict) {
-    EXPECT_LT(toe_drift, 1.5e-3);  // measured 1.29 mm: not yet the 1 mm rule (docs)
+    EXPECT_LT(toe_drift, 1e-3);  // issue #5's rule (1.29 mm before the landing's foot turn)
     EXPECT_LT(toe_lift, 1e-3);
   }
   testing::expect_bone_lengths(f);
