@@ -123,9 +123,15 @@ TEST(JumpTurn, TheBodyTurnsAQuarterInTheAirAndLandsFacingRight) {
     EXPECT_NEAR(foot_yaw(f.poses.back(), foot), -90.0, 1.0) << body::name(foot);
   }
   EXPECT_EQ(f.poses.back().supports.size(), f.poses.front().supports.size());
+  // In the air the centre of gravity keeps its vertical (a jump in place; the turn is about it).
   const body::Vec3 c1 = at(pose_from(f, Rational(1)), JointName::center_of_gravity);
-  const body::Vec3 c2 = at(land, JointName::center_of_gravity);
-  EXPECT_LT(glm::length(body::Vec3(c2.x - c1.x, c2.y - c1.y, 0.0)), 0.01);
+  double drift = 0;
+  for (const auto& p : f.poses) {
+    if (p.time <= Rational(1) || p.time >= Rational(2)) continue;
+    const body::Vec3 c = at(p, JointName::center_of_gravity);
+    drift = std::max(drift, glm::length(body::Vec3(c.x - c1.x, c.y - c1.y, 0.0)));
+  }
+  EXPECT_LT(drift, 1e-3);
   // The left foot lands at the body's left, now +X (facing -Y).
   EXPECT_GT(at(land, JointName::left_ankle).x - at(land, JointName::right_ankle).x, 0.1);
   double worst = 0;
@@ -133,10 +139,9 @@ TEST(JumpTurn, TheBodyTurnsAQuarterInTheAirAndLandsFacingRight) {
   testing::expect_bone_lengths(f);
   std::printf(
       "jump_turn: pelvis %.3f deg at the landing, %.3f at the end; feet %.3f / %.3f deg; "
-      "centre of gravity %.6f m from its take-off; worst slide %.6f m\n",
+      "centre of gravity within %.6f m of its vertical in the air; worst slide %.6f m\n",
       pelvis_yaw(land), pelvis_yaw(f.poses.back()), foot_yaw(land, SegmentName::left_foot),
-      foot_yaw(land, SegmentName::right_foot),
-      glm::length(body::Vec3(c2.x - c1.x, c2.y - c1.y, 0.0)), worst);
+      foot_yaw(land, SegmentName::right_foot), drift, worst);
 }
 
 }  // namespace
