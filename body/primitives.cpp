@@ -190,6 +190,29 @@ PrimitiveResult revolve(BodyDataBase& db, const Vec3& axis, double angle) {
   return finish(std::abs(angle) * (1 - t), 1e-9, std::move(hits));
 }
 
+// ROTATE of the root from center_of_gravity: the body tree turns rigidly about the room axis
+// through the root, the stance (the whole_body segment) kept: only the root segments' relation
+// to the stance changes (§4.2.1 the twist of the center hip; progression/hip_twist.cpp).
+PrimitiveResult revolve_tree(BodyDataBase& db, const Vec3& axis, double angle) {
+  const Vec3 centre = db.position(db.rooting().root());
+  const Vec3 u = glm::normalize(axis);
+  auto make = [&](double t) {
+    Candidate c(db);
+    const Mat3 q = rotation_about(u, angle * t);
+    for (int i = 0; i < kBodySegmentCount; ++i) {
+      auto& f = c.pose.frames[static_cast<std::size_t>(i)];
+      f = orthonormalized(q * f);
+      c.group[static_cast<std::size_t>(i)] = 1;
+    }
+    c.pose.root_position = centre + q * (c.pose.root_position - centre);
+    return c;
+  };
+  std::vector<LimitHit> hits;
+  const double t = detail::admissible_fraction(db, make, hits);
+  detail::commit(db, make(t));
+  return finish(std::abs(angle) * (1 - t), 1e-9, std::move(hits));
+}
+
 }  // namespace
 
 PrimitiveResult rotate(BodyDataBase& db, JointName joint, const Vec3& axis, double angle,
@@ -197,6 +220,10 @@ PrimitiveResult rotate(BodyDataBase& db, JointName joint, const Vec3& axis, doub
   if (joint == JointName::center_of_gravity) {
     if (glm::length(axis) < 1e-12) return refuse("rotation axis is the zero vector");
     return revolve(db, axis, angle);
+  }
+  if (fixed_end == JointName::center_of_gravity && joint == db.rooting().root()) {
+    if (glm::length(axis) < 1e-12) return refuse("rotation axis is the zero vector");
+    return revolve_tree(db, axis, angle);
   }
   const auto chain = detail::chain_between(db.rooting(), fixed_end, joint);
   if (chain.size() < 2) {

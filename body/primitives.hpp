@@ -38,7 +38,9 @@ PrimitiveResult move(BodyDataBase& db, JointName joint, const Vec3& target, Join
 
 /// ROTATE the body part from `fixed_end` through `joint` rigidly by `angle` radians about the
 /// room direction `axis` through `fixed_end`. ROTATE of center_of_gravity (fixed end ignored)
-/// turns the whole body and its stance about `axis` through the centre of gravity.
+/// turns the whole body and its stance about `axis` through the centre of gravity. ROTATE of the
+/// root with fixed end center_of_gravity turns the body tree about `axis` through the root and
+/// keeps the stance (the twist of the hips, §4.2.1).
 PrimitiveResult rotate(BodyDataBase& db, JointName joint, const Vec3& axis, double angle,
                        JointName fixed_end);
 

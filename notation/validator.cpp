@@ -219,6 +219,9 @@ void Validator::progression(const m::ProgressionStream& p, const std::string& pa
                "'center of gravity'");
         distal.reset();
       }
+      // §4.2.1 the twist of the center hip over the supports (docs/progression.md, "The twist
+      // of the hips between fixed feet"): its proximal joint is not checked (chosen).
+      if (*j == body::JointName::center_hip) distal.reset();
     }
     if (pi.start.numerator() < 0) {
       report(pp + "/start", "a start time cannot be negative", "a time >= 0", print(pi.start));

@@ -77,8 +77,12 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
     if (!joint || pi.action.substreams.empty()) continue;
     Rational t = pi.start;
     for (const auto& i : pi.action.substreams.front().instructions) {
-      if (const auto* r = std::get_if<messages::RevolutionSign>(&i))
-        pivots_.push_back({r, t, *joint});
+      if (const auto* r = std::get_if<messages::RevolutionSign>(&i)) {
+        if (*joint == JointName::center_hip)
+          hip_twists_.push_back({r, t});  // §4.2.1 (hip_twist.cpp)
+        else
+          pivots_.push_back({r, t, *joint});
+      }
       t += messages::duration_of(i);
     }
   }
@@ -194,6 +198,7 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
   for (const auto& sg : plan_.signs) times.push_back(sg.end);
   for (const auto& [i, t] : whole_body_) times.push_back(t + messages::duration_of(*i));
   for (const auto& pv : pivots_) times.push_back(pv.start + pv.sign->duration);
+  for (const auto& h : hip_twists_) times.push_back(h.start + h.sign->duration);
   for (const auto& c : plan_.contacts) times.push_back(c.at);
   for (const auto& s : plan_.swings) times.push_back(s.swing_end);
   for (const auto& t : times) {
@@ -270,6 +275,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   }
   turn(t, p.interval, port);
   pivot(t, p.interval, port);
+  twist_hips(t, p.interval, port, report.events);
   follow_path(t, t1, port);
   update_levels(t, t1);
   if (flight_ && flight_->lift <= t) {

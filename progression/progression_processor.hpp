@@ -205,6 +205,24 @@ class ProgressionProcessor {
     body::JointName joint = body::JointName::right_ankle;
   };
   std::vector<Pivot> pivots_;
+  // §4.2.1 the twist of the hips between the supports: a revolution of the agent center hip
+  // (progression/hip_twist.cpp).
+  struct HipTwist {
+    const messages::RevolutionSign* sign = nullptr;
+    Rational start{0};
+  };
+  std::vector<HipTwist> hip_twists_;
+  std::optional<std::size_t> twisting_;  // index into hip_twists_
+  double twist_amount_ = 0;              // the sign's whole twist (radians, about +Z)
+  double twist_done_ = 0;                // how much of it is done
+  bool twist_reported_ = false;          // its limit reported
+  void twist_hips(const Rational& t, const Rational& interval, actors::BodyPort& port,
+                  std::vector<messages::InstructionEvent>& events);
+  // Turns the hips by `a` about the vertical through `centre` and re-places the supporting legs;
+  // nullopt when they all reach their feet, else the residual and the limit met.
+  std::optional<std::pair<double, std::optional<body::LimitHit>>> twist_by(double a,
+                                                                           const Vec3& centre,
+                                                                           actors::BodyPort& port);
   // §6.1 instructions passed on to the support joints' processors, and whether sent yet.
   std::vector<PassedOn> passed_on_;
   std::vector<bool> passed_;

@@ -1,0 +1,160 @@
+// §4.2.1 the twist of the hips between fixed feet (progression/hip_twist.cpp): a revolution of
+// the agent center hip in the progression stream turns the hip line over the feet, the knees
+// recomputed from hip and ankle; with one foot supporting, the body turns over that foot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "actors/execution.hpp"
+#include "notation/score.hpp"
+#include "tests/progression/score_run.hpp"
+
+namespace labansim {
+namespace {
+
+using body::JointName;
+using body::SegmentName;
+using messages::Rational;
+
+using testing::at;
+
+double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
+
+// The hip line's yaw: the direction from the right hip to the left hip, turned to the front.
+double hip_line(const monitor::PoseRecord& p) {
+  return yaw_of(at(p, JointName::left_hip) - at(p, JointName::right_hip)) - 90.0;
+}
+double shoulder_line(const monitor::PoseRecord& p) {
+  return yaw_of(at(p, JointName::left_shoulder) - at(p, JointName::right_shoulder)) - 90.0;
+}
+
+const body::Mat3& cross_of(const monitor::PoseRecord& p, SegmentName s) {
+  return p.crosses[static_cast<std::size_t>(body::index(s))];
+}
+
+// The angle (degrees) of the rotation from one cross to another.
+double turned(const body::Mat3& a, const body::Mat3& b) {
+  body::Vec3 axis;
+  return body::axis_angle(b * glm::transpose(a), axis) / body::kDegree;
+}
+
+messages::Program read_text(const std::string& text) {
+  auto p = notation::read_score(text, "inline.score");
+  if (!p) throw std::runtime_error("inline score does not read");
+  return p.value();
+}
+
+std::string twist_score(const std::string& amount) {
+  return "seconds per time unit 1\nconvention cube\nfigure twister {\n  progression {\n"
+         "    agent center hip start 0 {\n"
+         "      revolution 1 proximal center hip axis place high place clockwise " +
+         amount + " from current rotate\n    }\n  }\n}\n";
+}
+
+struct Leg {
+  JointName hip, knee, ankle;
+  SegmentName thigh, shank, foot;
+};
+const Leg kLegs[] = {
+    {JointName::left_hip, JointName::left_knee, JointName::left_ankle, SegmentName::left_thigh,
+     SegmentName::left_shank, SegmentName::left_foot},
+    {JointName::right_hip, JointName::right_knee, JointName::right_ankle, SegmentName::right_thigh,
+     SegmentName::right_shank, SegmentName::right_foot}};
+
+// Every frame: both feet where they stood at the start (ankle within 1 mm, frame within 1°),
+// each knee at its thigh's length from the hip and its shank's from the ankle (on the circle
+// that hip and ankle leave it). Returns the worst ankle drift (m) and foot turn (degrees).
+std::pair<double, double> expect_feet_fixed(const monitor::FigureResult& f) {
+  double drift = 0, turn = 0;
+  const auto& p0 = f.poses.front();
+  for (const auto& p : f.poses) {
+    for (const Leg& l : kLegs) {
+      const double d = glm::length(at(p, l.ankle) - at(p0, l.ankle));
+      const double a = turned(cross_of(p0, l.foot), cross_of(p, l.foot));
+      drift = std::max(drift, d);
+      turn = std::max(turn, a);
+      EXPECT_LT(d, 1e-3) << body::name(l.ankle) << " at " << to_double(p.time);
+      EXPECT_LT(a, 1.0) << body::name(l.foot) << " at " << to_double(p.time);
+      const double thigh = f.standard.segment(l.thigh).distance;
+      const double shank = f.standard.segment(l.shank).distance;
+      EXPECT_NEAR(glm::length(at(p, l.knee) - at(p, l.hip)) / thigh, 1.0, 1e-9);
+      EXPECT_NEAR(glm::length(at(p, l.knee) - at(p, l.ankle)) / shank, 1.0, 1e-9);
+    }
+  }
+  return {drift, turn};
+}
+
+std::size_t limits_of(const monitor::FigureResult& f) {
+  std::size_t n = 0;
+  for (const auto& e : f.events) {
+    if (e.event.kind == messages::InstructionEvent::Kind::limit &&
+        e.event.processor == JointName::center_hip)
+      ++n;
+  }
+  return n;
+}
+
+TEST(HipTwist, AnEighthTurnsTheHipLineBetweenTheFixedFeet) {
+  const auto r = testing::run_program(testing::read_example("hip_twist.score"));
+  const auto& f = r.figures[0];
+  ASSERT_GT(f.poses.size(), 10u);
+  const auto& p0 = f.poses.front();
+  const auto& p1 = testing::pose_at(f, Rational(1));
+  const auto& p2 = testing::pose_at(f, Rational(2));
+  EXPECT_NEAR(hip_line(p0), 0.0, 0.1);
+  // Clockwise 1/8 over the first unit, evenly; back to the room's front over the second.
+  EXPECT_NEAR(hip_line(testing::pose_at(f, Rational(1, 2))), -22.5, 1.0);
+  EXPECT_NEAR(hip_line(p1), -45.0, 1.0);
+  EXPECT_NEAR(hip_line(p2), 0.0, 1.0);
+  // The upper body turns with the hips; the feet apart do not move.
+  EXPECT_NEAR(shoulder_line(p1), -45.0, 1.0);
+  EXPECT_GT(glm::length(at(p0, JointName::left_ankle) - at(p0, JointName::right_ankle)), 0.15);
+  const auto [drift, turn] = expect_feet_fixed(f);
+  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(turn, 1.0);
+  // The centre hip stays over its place (the hips turn about its vertical).
+  const body::Vec3 c = at(p1, JointName::center_hip) - at(p0, JointName::center_hip);
+  EXPECT_LT(std::hypot(c.x, c.y), 1e-3);
+  // The legs take it: each thigh twisted against the pelvis, no limit met.
+  EXPECT_EQ(limits_of(f), 0u);
+  for (const Leg& l : kLegs) {
+    const double t = turned(cross_of(p0, l.thigh), cross_of(p1, l.thigh));
+    EXPECT_GT(t, 10.0) << body::name(l.thigh);
+  }
+  testing::expect_bone_lengths(f);
+}
+
+TEST(HipTwist, ATwistBeyondTheLegsLimitsIsReportedWithTimeAndJoint) {
+  const auto r = testing::run_program(read_text(twist_score("3/8")));
+  const auto& f = r.figures[0];
+  ASSERT_GT(f.poses.size(), 10u);
+  // Reported once, during the sign, by the centre hip, with the limit that binds.
+  std::size_t n = 0;
+  for (const auto& e : f.events) {
+    if (e.event.kind != messages::InstructionEvent::Kind::limit ||
+        e.event.processor != JointName::center_hip)
+      continue;
+    ++n;
+    EXPECT_GT(e.time, Rational(0));
+    EXPECT_LT(e.time, Rational(1));
+    ASSERT_TRUE(e.event.limit.has_value());
+    const auto s = e.event.limit->segment;
+    EXPECT_TRUE(s == SegmentName::left_thigh || s == SegmentName::right_thigh ||
+                s == SegmentName::left_shank || s == SegmentName::right_shank ||
+                s == SegmentName::left_foot || s == SegmentName::right_foot)
+        << body::name(s);
+    EXPECT_GT(e.event.residual, 0.0);
+    EXPECT_NE(e.event.detail.find("twist of the hips"), std::string::npos) << e.event.detail;
+  }
+  EXPECT_EQ(n, 1u);
+  // The hips turn as far as the legs let them, and the feet still do not move.
+  const double end = hip_line(f.poses.back());
+  EXPECT_LT(end, -10.0);
+  EXPECT_GT(end, -3.0 / 8.0 * 360.0 + 1.0);
+  expect_feet_fixed(f);
+  testing::expect_bone_lengths(f);
+}
+
+}  // namespace
+}  // namespace labansim
