@@ -183,6 +183,32 @@ TEST(Rotate, BackwardPastTheShoulderStopIsLimitedAndReported) {
   testing::expect_within_limits(db);
 }
 
+TEST(Rotate, TheRootFromTheCenterOfGravityTurnsTheBodyTreeAndKeepsTheStance) {
+  // §4.2.1 the twist of the hips: the whole tree turns about the vertical through the root.
+  auto db = BodyDataBase::standard();
+  const Vec3 root = db.position(J::center_hip);
+  const Mat3 stance = db.stance();
+  const Vec3 ankle = db.position(J::left_ankle) - root;
+  const auto knee = db.relation_of(db.pose(), S::left_shank);
+  const double a = kPi / 4;
+  const auto r = rotate(db, J::center_hip, Vec3(0, 0, 1), a, J::center_of_gravity);
+  ASSERT_TRUE(r.completed) << r.residual;
+  EXPECT_NEAR(glm::length(db.position(J::center_hip) - root), 0, 1e-12);
+  EXPECT_NEAR(
+      glm::length(db.position(J::left_ankle) - root - rotation_about(Vec3(0, 0, 1), a) * ankle), 0,
+      1e-12);
+  const Mat3 pelvis = db.cross(S::pelvis);
+  EXPECT_NEAR(std::atan2(pelvis[0].y, pelvis[0].x), a, 1e-12);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(glm::length(db.stance()[i] - stance[i]), 0, 1e-15);
+  // Relations below the pelvis are untouched.
+  const auto knee1 = db.relation_of(db.pose(), S::left_shank);
+  EXPECT_NEAR(glm::length(knee1.direction - knee.direction), 0, 1e-12);
+  EXPECT_NEAR(knee1.twist, knee.twist, 1e-12);
+  testing::expect_lengths_kept(db);
+  // Another joint from the centre of gravity is still refused.
+  EXPECT_TRUE(rotate(db, J::left_hip, Vec3(0, 0, 1), a, J::center_of_gravity).refused);
+}
+
 TEST(Twist, OverflowPastTheForearmLimitTwistsTheUpperArm) {
   auto db = BodyDataBase::standard();
   // Pronation of the left forearm: its front (thumb) turns medially, +twist for the left side.

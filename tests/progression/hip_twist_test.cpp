@@ -17,6 +17,7 @@ using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
+using messages::to_double;
 using testing::at;
 
 double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
@@ -56,11 +57,10 @@ struct Leg {
   JointName hip, knee, ankle;
   SegmentName thigh, shank, foot;
 };
-const Leg kLegs[] = {
-    {JointName::left_hip, JointName::left_knee, JointName::left_ankle, SegmentName::left_thigh,
-     SegmentName::left_shank, SegmentName::left_foot},
-    {JointName::right_hip, JointName::right_knee, JointName::right_ankle, SegmentName::right_thigh,
-     SegmentName::right_shank, SegmentName::right_foot}};
+const Leg kLegs[] = {{JointName::left_hip, JointName::left_knee, JointName::left_ankle,
+                      SegmentName::left_thigh, SegmentName::left_shank, SegmentName::left_foot},
+                     {JointName::right_hip, JointName::right_knee, JointName::right_ankle,
+                      SegmentName::right_thigh, SegmentName::right_shank, SegmentName::right_foot}};
 
 // Every frame: both feet where they stood at the start (ankle within 1 mm, frame within 1°),
 // each knee at its thigh's length from the hip and its shank's from the ankle (on the circle
@@ -104,7 +104,7 @@ TEST(HipTwist, AnEighthTurnsTheHipLineBetweenTheFixedFeet) {
   const auto& p2 = testing::pose_at(f, Rational(2));
   EXPECT_NEAR(hip_line(p0), 0.0, 0.1);
   // Clockwise 1/8 over the first unit, evenly; back to the room's front over the second.
-  EXPECT_NEAR(hip_line(testing::pose_at(f, Rational(1, 2))), -22.5, 1.0);
+  EXPECT_NEAR(hip_line(testing::pose_at(f, Rational(2, 5))), -18.0, 1.0);
   EXPECT_NEAR(hip_line(p1), -45.0, 1.0);
   EXPECT_NEAR(hip_line(p2), 0.0, 1.0);
   // The upper body turns with the hips; the feet apart do not move.
@@ -153,6 +153,43 @@ TEST(HipTwist, ATwistBeyondTheLegsLimitsIsReportedWithTimeAndJoint) {
   EXPECT_LT(end, -10.0);
   EXPECT_GT(end, -3.0 / 8.0 * 360.0 + 1.0);
   expect_feet_fixed(f);
+  testing::expect_bone_lengths(f);
+}
+
+TEST(HipTwist, OnOneFootTheBodyTwistsOverTheSupportingFootAndTheFreeLegFollows) {
+  // Two forward steps (the left foot freed at the end, §2.4), then an eighth counterclockwise
+  // twist of the hips on the right foot.
+  const auto r = testing::run_program(
+      read_text("seconds per time unit 1\nconvention cube\nfigure one {\n  progression {\n"
+                "    agent left ankle start 0 {\n"
+                "      direction 1 place middle forward proximal left hip movement\n    }\n"
+                "    agent right ankle start 1 {\n"
+                "      direction 1 place middle forward proximal right hip movement\n    }\n"
+                "    agent center hip start 2 {\n"
+                "      revolution 1 proximal center hip axis place high place counterclockwise 1/8 "
+                "from current rotate\n    }\n  }\n}\n"));
+  const auto& f = r.figures[0];
+  const auto& p2 = testing::pose_at(f, Rational(2));
+  const auto& p3 = testing::pose_at(f, Rational(3));
+  EXPECT_NEAR(hip_line(p2), 0.0, 1.0);
+  EXPECT_NEAR(hip_line(p3), 45.0, 1.0);
+  std::size_t frames = 0;
+  for (const auto& p : f.poses) {
+    if (p.time < Rational(2)) continue;
+    ++frames;
+    ASSERT_EQ(p.supports.size(), 1u);
+    EXPECT_EQ(p.supports[0].rfind("right_ankle:", 0), 0u) << p.supports[0];
+    EXPECT_LT(glm::length(at(p, JointName::right_ankle) - at(p2, JointName::right_ankle)), 1e-3);
+    EXPECT_LT(turned(cross_of(p2, SegmentName::right_foot), cross_of(p, SegmentName::right_foot)),
+              1.0);
+  }
+  EXPECT_GT(frames, 20u);
+  // The free leg turns with the hips: its hip-to-ankle vector turned by the twist.
+  const body::Vec3 v2 = at(p2, JointName::left_ankle) - at(p2, JointName::left_hip);
+  const body::Vec3 v3 = at(p3, JointName::left_ankle) - at(p3, JointName::left_hip);
+  EXPECT_NEAR(std::remainder(yaw_of(v3) - yaw_of(v2), 360.0), 45.0, 1.0);
+  EXPECT_NEAR(v3.z, v2.z, 1e-6);
+  EXPECT_EQ(limits_of(f), 0u);
   testing::expect_bone_lengths(f);
 }
 
