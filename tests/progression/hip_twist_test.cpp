@@ -118,9 +118,14 @@ TEST(HipTwist, AnEighthTurnsTheHipLineBetweenTheFixedFeet) {
   EXPECT_LT(std::hypot(c.x, c.y), 1e-3);
   // The legs take it: each thigh twisted against the pelvis, no limit met.
   EXPECT_EQ(limits_of(f), 0u);
+  // The hips' twist is taken at the hip joints: each thigh turns against the pelvis by most of
+  // the eighth, while in the room it turns little (its knee stays over the toes).
   for (const Leg& l : kLegs) {
-    const double t = turned(cross_of(p0, l.thigh), cross_of(p1, l.thigh));
-    EXPECT_GT(t, 10.0) << body::name(l.thigh);
+    auto relative = [&](const monitor::PoseRecord& p) {
+      return glm::transpose(cross_of(p, SegmentName::pelvis)) * cross_of(p, l.thigh);
+    };
+    EXPECT_GT(turned(relative(p0), relative(p1)), 30.0) << body::name(l.thigh);
+    EXPECT_LT(turned(cross_of(p0, l.thigh), cross_of(p1, l.thigh)), 15.0) << body::name(l.thigh);
   }
   testing::expect_bone_lengths(f);
 }
