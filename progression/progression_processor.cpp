@@ -114,9 +114,11 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
     Rational t = pi.start;
     for (const auto& i : pi.action.substreams.front().instructions) {
       if (const auto* r = std::get_if<messages::RevolutionSign>(&i)) {
-        // A revolution of a lifted foot turns the foot (a leg gesture): passed on to its
-        // processor; only a supporting foot pivots the body (turns.cpp, lifted_at).
-        if (lifted_at(*joint, t)) {
+        if (*joint == JointName::center_hip) {
+          hip_twists_.push_back({r, t});  // §4.2.1 (hip_twist.cpp)
+        } else if (lifted_at(*joint, t)) {
+          // A revolution of a lifted foot turns the foot (a leg gesture): passed on to its
+          // processor; only a supporting foot pivots the body (turns.cpp, lifted_at).
           passed_on_.push_back({pi.agent, i, {*joint, t, i}});
           passed_.push_back(false);
         } else {
@@ -238,6 +240,7 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
   for (const auto& sg : plan_.signs) times.push_back(sg.end);
   for (const auto& [i, t] : whole_body_) times.push_back(t + messages::duration_of(*i));
   for (const auto& pv : pivots_) times.push_back(pv.start + pv.sign->duration);
+  for (const auto& h : hip_twists_) times.push_back(h.start + h.sign->duration);
   for (const auto& c : plan_.contacts) times.push_back(c.at);
   for (const auto& s : plan_.swings) times.push_back(s.swing_end);
   for (const auto& t : times) {
@@ -314,6 +317,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   }
   turn(t, p.interval, port);
   pivot(t, p.interval, port);
+  twist_hips(t, p.interval, port, report.events);
   follow_path(t, t1, port);
   update_levels(t, t1);
   if (flight_ && flight_->lift <= t) {
