@@ -18,41 +18,56 @@ using body::Vec3;
 // reference cross's round trip is ~1e-16 m).
 constexpr double kUnmovedJoint = 1e-12;
 
-/// Elapsed time, the fraction of this cycle and the time at its end.
-struct Cycle {
-  Rational elapsed;
-  Rational end;
-  double fraction;
+/// One step's cycle: the fraction of the instruction's duration it covers, and its times.
+/// The duration remaining after the cycle is computed once, here; the times at the cycle's
+/// start and end (exact sums) only when a step asks for them (a hold asks for neither; they
+/// were most of its step's arithmetic: docs/performance.md "Seventh round").
+class Cycle {
+ public:
+  Cycle(const Rational& duration, const Rational& remaining, const Rational& interval,
+        Easing easing)
+      : duration_(duration), remaining_(remaining), last_(remaining <= interval) {
+    if (!last_) after_ = remaining - interval;
+    // Without easing, step_fraction(elapsed, interval, duration) with its `duration - elapsed`
+    // known: `remaining` (exact).
+    fraction = easing != Easing::identity ? step_fraction(elapsed(), interval, duration, easing)
+               : last_ || duration <= Rational{0}
+                   ? 1.0
+                   : messages::quotient_to_double(interval, remaining);
+  }
+  /// The time from the instruction's start to the cycle's start.
+  Rational elapsed() const { return duration_ - remaining_; }
+  /// The time from the instruction's start to the cycle's end: min(duration, elapsed +
+  /// interval), which is `duration - (remaining - interval)` while more than an interval
+  /// remains (the same exact number).
+  Rational end() const { return last_ ? duration_ : duration_ - after_; }
+  /// The duration remaining after the cycle (none when at most an interval remained).
+  const Rational& after() const { return after_; }
+
+  double fraction = 1.0;
+
+ private:
+  Rational duration_;
+  Rational remaining_;
+  bool last_;
+  Rational after_{0};
 };
-Cycle begin_cycle(const Rational& duration, const Rational& remaining, const Rational& interval,
-                  Easing easing) {
-  const Rational elapsed = duration - remaining;
-  // Without easing, step_fraction(elapsed, interval, duration) with its `duration - elapsed`
-  // known: `remaining` (exact).
-  const double fraction = easing != Easing::identity
-                              ? step_fraction(elapsed, interval, duration, easing)
-                          : remaining <= interval || duration <= Rational{0}
-                              ? 1.0
-                              : messages::quotient_to_double(interval, remaining);
-  return {elapsed, std::min(duration, elapsed + interval), fraction};
-}
-void end_cycle(Rational& remaining, const Rational& interval, StepReport& report) {
-  remaining = remaining > interval ? remaining - interval : Rational{0};
+void end_cycle(Rational& remaining, const Cycle& c, StepReport& report) {
+  remaining = c.after();
   report.finished = remaining == Rational{0};
 }
 
-void refuse_degenerate_cross(Rational& remaining, const Rational& interval, StepReport& report) {
+void refuse_degenerate_cross(Rational& remaining, const Cycle& c, StepReport& report) {
   report.completed = false;
   report.refusals.push_back("the cross of axes is degenerate");
-  end_cycle(remaining, interval, report);
+  end_cycle(remaining, c, report);
 }
 
 /// The instruction's cross of axes now; when it is degenerate the cycle is refused (and ends).
 std::optional<body::Frame> resolve_cross(const body::Reference& cross, BodyPort& port,
-                                         Rational& remaining, const Rational& interval,
-                                         StepReport& report) {
+                                         Rational& remaining, const Cycle& c, StepReport& report) {
   auto frame = port.resolve(cross);
-  if (!frame) refuse_degenerate_cross(remaining, interval, report);
+  if (!frame) refuse_degenerate_cross(remaining, c, report);
   return frame;
 }
 
@@ -70,7 +85,8 @@ double current_bend_fraction(BodyPort& port, body::SegmentName s, const Vec3& to
 void execute_bends(std::vector<Bend>& bends, const Cycle& c, BodyPort& port, StepReport& report) {
   for (auto& b : bends) {
     if (b.role == BendRole::intermediate || !b.achieve) continue;
-    if (b.begin >= c.end || b.begin + b.duration < c.elapsed) continue;
+    const Rational end = c.end();
+    if (b.begin >= end || b.begin + b.duration < c.elapsed()) continue;
     const auto seg = body::segment_between(b.location, b.distal);
     if (!seg) continue;
     const Vec3 toward = b.surface.vector;
@@ -78,7 +94,7 @@ void execute_bends(std::vector<Bend>& bends, const Cycle& c, BodyPort& port, Ste
     if (!b.start_fraction) b.start_fraction = current_bend_fraction(port, *seg, toward);
     const double progress =
         b.duration > Rational{0}
-            ? std::clamp(boost::rational_cast<double>((c.end - b.begin) / b.duration), 0.0, 1.0)
+            ? std::clamp(boost::rational_cast<double>((end - b.begin) / b.duration), 0.0, 1.0)
             : 1.0;
     const double goal = boost::rational_cast<double>(*b.achieve);
     const double f = *b.start_fraction + progress * (goal - *b.start_fraction);
@@ -172,13 +188,13 @@ std::optional<double> twist_toward(const Vec3& area, const Vec3& goal, const Vec
 StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
                 const ExecutionOptions& options) {
   StepReport report;
-  const Cycle c = begin_cycle(r.duration, r.duration_remaining, interval, options.easing);
+  const Cycle c(r.duration, r.duration_remaining, interval, options.easing);
   // Bends first (docs: so that the position is achieved at the end, §4.3), then the move.
   execute_bends(r.modifiers.bends, c, port, report);
   // The cross and the joint's position: one batched exchange.
   const auto [frame, position] = port.resolve_with_position(r.env.cross, r.joint);
   if (!frame) {
-    refuse_degenerate_cross(r.duration_remaining, interval, report);
+    refuse_degenerate_cross(r.duration_remaining, c, report);
     return report;
   }
   // §4.2: "the joint determines its current position with respect to the appropriate reference
@@ -195,7 +211,8 @@ StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
     target = m.hold ? m.from : nvli(base, m.from + m.toward, c.fraction);
   }
   // §4.3: "The deviation function is applied to obtain an absolute displacement which is added".
-  r.applied_deviation = r.modifiers.deviation.at(c.end);
+  r.applied_deviation =
+      r.modifiers.deviation.pieces.empty() ? Vec3(0.0) : r.modifiers.deviation.at(c.end());
   target += r.applied_deviation;
   // A MOVE to where the joint already is (a hold whose reference did not move) would change
   // nothing: it is not sent (docs/execution.md, "Holds"). The instruction's own fixed end: a
@@ -204,15 +221,15 @@ StepReport step(DirectionRegisters& r, const Rational& interval, BodyPort& port,
   if (glm::length(room_target - position) > kUnmovedJoint) {
     report.add(port.move(r.joint, room_target, r.env.fixed_end));
   }
-  end_cycle(r.duration_remaining, interval, report);
+  end_cycle(r.duration_remaining, c, report);
   return report;
 }
 
 StepReport step(RevolutionRegisters& r, const Rational& interval, BodyPort& port,
                 const ExecutionOptions& options) {
   StepReport report;
-  const Cycle c = begin_cycle(r.duration, r.duration_remaining, interval, options.easing);
-  const auto frame = resolve_cross(r.env.cross, port, r.duration_remaining, interval, report);
+  const Cycle c(r.duration, r.duration_remaining, interval, options.easing);
+  const auto frame = resolve_cross(r.env.cross, port, r.duration_remaining, c, report);
   if (!frame) return report;
   // §4.2.1 NPRI: the fraction of the change remaining. §4.1.2: only this instruction's own
   // execution changes "change remaining".
@@ -229,15 +246,15 @@ StepReport step(RevolutionRegisters& r, const Rational& interval, BodyPort& port
     rotate_transmitted(port, r.joint, axis, delta, r.env.fixed_end, report);
     widen_augmented_scope(r.env, report, port);
   }
-  end_cycle(r.duration_remaining, interval, report);
+  end_cycle(r.duration_remaining, c, report);
   return report;
 }
 
 StepReport step(FacingRegisters& r, const Rational& interval, BodyPort& port,
                 const ExecutionOptions& options) {
   StepReport report;
-  const Cycle c = begin_cycle(r.duration, r.duration_remaining, interval, options.easing);
-  const auto frame = resolve_cross(r.env.cross, port, r.duration_remaining, interval, report);
+  const Cycle c(r.duration, r.duration_remaining, interval, options.easing);
+  const auto frame = resolve_cross(r.env.cross, port, r.duration_remaining, c, report);
   if (!frame) return report;
   const body::Mat3 cross = port.cross(r.segment);
   const Vec3 area = cross * r.action.area;
@@ -262,15 +279,15 @@ StepReport step(FacingRegisters& r, const Rational& interval, BodyPort& port,
       widen_augmented_scope(r.env, report, port);
     }
   }
-  end_cycle(r.duration_remaining, interval, report);
+  end_cycle(r.duration_remaining, c, report);
   return report;
 }
 
 StepReport step(ShapeRegisters& r, const Rational& interval, BodyPort& port,
                 const ExecutionOptions& options) {
   StepReport report;
-  const Cycle c = begin_cycle(r.duration, r.duration_remaining, interval, options.easing);
-  const auto frame = resolve_cross(r.env.cross, port, r.duration_remaining, interval, report);
+  const Cycle c(r.duration, r.duration_remaining, interval, options.easing);
+  const auto frame = resolve_cross(r.env.cross, port, r.duration_remaining, c, report);
   if (!frame) return report;
   const Polyline& shape = r.action.configuration;
   if (r.action.kind == messages::DescriptionKind::position) {
@@ -300,12 +317,12 @@ StepReport step(ShapeRegisters& r, const Rational& interval, BodyPort& port,
     }
   } else {
     // §4.2.2: the movement "distributed evenly over the total length of the path".
-    const double s = ease(options.easing, boost::rational_cast<double>(c.end / r.duration));
+    const double s = ease(options.easing, boost::rational_cast<double>(c.end() / r.duration));
     const Vec3 target = body::to_room_point(*frame, shape.at(s * shape.length()));
     report.add(port.move(r.joint, target, r.env.fixed_end));
   }
   r.env.current_position = body::from_room_point(*frame, port.position(r.joint));
-  end_cycle(r.duration_remaining, interval, report);
+  end_cycle(r.duration_remaining, c, report);
   return report;
 }
 

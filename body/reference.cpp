@@ -56,7 +56,9 @@ std::optional<Frame> resolve(const Reference& r, const BodyDataBase& db, std::st
                             [](const AbsoluteVector& a) { return a.vector; },
                             [&](const LocalVector& v) { return db.point_on(v.segment, v.vector); }},
                  r.origin);
-  const auto fw = unit(r.forward, db), lf = unit(r.left, db), up = unit(r.up, db);
+  // `left` only when up and forward do not both give an axis (it would not be read).
+  const auto fw = unit(r.forward, db), up = unit(r.up, db);
+  const auto lf = up && fw ? std::nullopt : unit(r.left, db);
   std::optional<Vec3> x, y, z;
   if (up && fw) {
     z = up;
