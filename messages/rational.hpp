@@ -13,23 +13,27 @@
 namespace labansim::messages::detail {
 
 /// gcd(|a|, |b|) by Stein's binary algorithm (shifts and subtractions; boost's gcd divides, and
-/// a 64-bit division takes tens of cycles): the same number. gcd(0, 0) = 0.
+/// a 64-bit division takes tens of cycles): the same number. gcd(0, 0) = 0. Each step takes the
+/// trailing zeros of the difference v - u (those of |v - u|) while it finds the smaller of the
+/// two, with no branch on which is larger (docs/performance.md "Seventh round").
 constexpr std::int64_t binary_gcd(std::int64_t a, std::int64_t b) {
   std::uint64_t u = a < 0 ? 0 - static_cast<std::uint64_t>(a) : static_cast<std::uint64_t>(a);
   std::uint64_t v = b < 0 ? 0 - static_cast<std::uint64_t>(b) : static_cast<std::uint64_t>(b);
   if (u == 0) return static_cast<std::int64_t>(v);
   if (v == 0) return static_cast<std::int64_t>(u);
-  const int shift = __builtin_ctzll(u | v);
-  u >>= __builtin_ctzll(u);
-  do {
-    v >>= __builtin_ctzll(v);
-    if (u > v) {
-      const std::uint64_t t = u;
-      u = v;
-      v = t;
-    }
-    v -= u;
-  } while (v != 0);
+  const int zu = __builtin_ctzll(u);
+  int zv = __builtin_ctzll(v);
+  const int shift = zu < zv ? zu : zv;
+  u >>= zu;
+  for (;;) {
+    v >>= zv;  // u and v odd
+    const std::uint64_t d = v - u;
+    if (d == 0) break;
+    zv = __builtin_ctzll(d);
+    const std::uint64_t smaller = v < u ? v : u;
+    v = v < u ? u - v : d;
+    u = smaller;
+  }
   return static_cast<std::int64_t>(u << shift);
 }
 

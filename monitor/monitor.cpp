@@ -92,18 +92,20 @@ void Monitor::answer(const NetworkMessage& request, actors::Envelope& reply) {
   r.root = db_.rooting().root();
 }
 
-messages::StepAnswer Monitor::step_answer(const body::Reference& cross, body::JointName joint) {
+void Monitor::step_answer(const body::Reference& cross, body::JointName joint,
+                          messages::StepAnswer& a) {
   // What answer() gives a resolve_with_position query, computed in the same order.
-  messages::StepAnswer a;
   const auto frame = body::resolve(cross, db_);
   a.resolved = frame.has_value();
   if (frame) {
     a.origin = frame->origin;
     a.axes = frame->axes;
+  } else {
+    a.origin = body::Vec3(0.0);
+    a.axes = body::Mat3(1.0);
   }
   a.position = db_.position(joint);
   a.root = db_.rooting().root();
-  return a;
 }
 
 actors::Letter Monitor::serve_until_reply(messages::ActorId from) {
@@ -199,17 +201,37 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
   // Step 4: the pairs in priority order; one conversation (slot) per group.
   db_.begin_step();
   std::uint32_t slot = 0;
+  std::size_t next = 0;  // where the previous group's pair was, plus one: the search starts there
   for (auto& group : order) {
     if (group.empty()) continue;
-    const auto pair =
-        std::find_if(pairs_.begin(), pairs_.end(),
-                     [&](const messages::ActivePair& p) { return p.id == group.front(); });
-    if (pair == pairs_.end()) continue;
+    const auto is_first = [&](const messages::ActivePair& p) { return p.id == group.front(); };
+    // Pair ids are unique: searching from `next` round to it finds the one find_if finds.
+    auto pair =
+        std::find_if(pairs_.begin() + static_cast<std::ptrdiff_t>(next), pairs_.end(), is_first);
+    if (pair == pairs_.end()) {
+      pair = std::find_if(pairs_.begin(), pairs_.begin() + static_cast<std::ptrdiff_t>(next),
+                          is_first);
+      if (pair == pairs_.begin() + static_cast<std::ptrdiff_t>(next)) continue;
+    }
+    next = static_cast<std::size_t>(pair - pairs_.begin()) + 1;
     const auto id = messages::processor_actor(pair->processor);
-    std::optional<messages::StepAnswer> answer;
-    if (pair->query_cross) answer = step_answer(*pair->query_cross, pair->query_joint);
-    // The group is not needed after this: its ids go with the Execute.
-    send(id, 4, slot++, messages::Execute{std::move(group), interval, answer});
+    // The Execute is built in its letter (the answer, some 150 bytes, not copied); the group is
+    // not needed after this: its ids go with the Execute.
+    actors::Letter out = router_.letter();
+    out->from = messages::kMonitor;
+    out->to = id;
+    out->conversation = actors::Conversation{time_, cycle_, 4, slot++};
+    messages::Execute* ex = std::get_if<messages::Execute>(&out->message);
+    if (ex == nullptr) ex = &out->message.emplace<messages::Execute>();
+    ex->ids = std::move(group);
+    ex->interval = interval;
+    if (pair->query_cross) {
+      if (!ex->answer) ex->answer.emplace();
+      step_answer(*pair->query_cross, pair->query_joint, *ex->answer);
+    } else {
+      ex->answer.reset();
+    }
+    router_.post(std::move(out));
     const actors::Letter reply = serve_until_reply(id);
     auto& done = std::get<messages::ExecuteDone>(reply->message);
     note(done.events, time_);

@@ -143,8 +143,9 @@ class Monitor {
   actors::Letter serve_until_reply(messages::ActorId from);
   /// Answers a query or a mutation (`request`) in `reply`'s message.
   void answer(const messages::NetworkMessage& request, actors::Envelope& reply);
-  /// The answer to resolve_with_position(cross, joint) now, sent with an Execute.
-  messages::StepAnswer step_answer(const body::Reference& cross, body::JointName joint);
+  /// The answer to resolve_with_position(cross, joint) now, sent with an Execute: into `a`
+  /// (every field set).
+  void step_answer(const body::Reference& cross, body::JointName joint, messages::StepAnswer& a);
   void note(const std::vector<messages::InstructionEvent>& events, const messages::Rational& time);
 
   std::string figure_;
