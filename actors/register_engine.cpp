@@ -1,5 +1,7 @@
 #include "actors/register_engine.hpp"
 
+#include <algorithm>
+
 namespace labansim::actors {
 namespace {
 
@@ -30,6 +32,8 @@ class RegisterState final : public ExecutionState {
     // one is): one segment more than the facing turns (docs/priorities.md).
     if (augmented_scope_joint_ == processor) augmented_scope_joint_ = scope_floor;
     local_order_ = actors::local_order(registers_.front().registers);
+    delayed_ = std::any_of(registers_.begin(), registers_.end(),
+                           [](const Delayed& d) { return d.delay > messages::Rational(0); });
     std::stable_sort(registers_.begin(), registers_.end(), [](const Delayed& a, const Delayed& b) {
       return actors::local_order(a.registers) < actors::local_order(b.registers);
     });
@@ -46,7 +50,7 @@ class RegisterState final : public ExecutionState {
   // the round trip.
   const body::Reference* step_query(body::JointName& joint) const override {
     for (const Delayed& dl : registers_) {
-      if (elapsed_ < dl.delay) continue;
+      if (delayed_ && elapsed_ < dl.delay) continue;
       const Registers& r = dl.registers;
       const auto remaining = std::visit([](const auto& x) { return x.duration_remaining; }, r);
       if (remaining <= messages::Rational(0)) continue;
@@ -67,14 +71,17 @@ class RegisterState final : public ExecutionState {
       events.push_back({messages::InstructionEvent::Kind::limit, 0, {}, {}, "note: " + n, {}, 0});
     }
     notes_.clear();
-    const messages::Rational end = elapsed_ + interval;
+    // Without a delayed register every register has begun and runs the whole interval: the
+    // time since the start is then read by nothing (it is kept only for delays; its exact sum
+    // was a fifth of a hold's step: docs/performance.md "Seventh round").
+    const messages::Rational end = delayed_ ? elapsed_ + interval : interval;
     for (Delayed& d : registers_) {
-      if (!(d.delay < end)) continue;  // not begun by the end of this cycle
+      if (delayed_ && !(d.delay < end)) continue;  // not begun by the end of this cycle
       Registers& r = d.registers;
       const auto remaining = std::visit([](const auto& x) { return x.duration_remaining; }, r);
       if (remaining <= messages::Rational(0)) continue;  // a generated register already done
       // end - max(elapsed_, delay): the interval itself once the register has begun (exact).
-      const messages::Rational part = elapsed_ < d.delay ? end - d.delay : interval;
+      const messages::Rational part = delayed_ && elapsed_ < d.delay ? end - d.delay : interval;
       const StepReport report = actors::step(r, std::min(part, remaining), port, options_);
       for (const auto& hit : report.limits) {
         events.push_back({messages::InstructionEvent::Kind::limit,
@@ -89,7 +96,7 @@ class RegisterState final : public ExecutionState {
         events.push_back({messages::InstructionEvent::Kind::refused, 0, {}, {}, why, {}, 0});
       }
     }
-    elapsed_ = end;
+    if (delayed_) elapsed_ = end;
   }
 
  private:
@@ -103,6 +110,9 @@ class RegisterState final : public ExecutionState {
   int local_order_ = 0;
   std::vector<std::string> notes_;
   ExecutionOptions options_;
+  /// Some register begins after the instruction (a delay above zero).
+  bool delayed_ = false;
+  /// The time since the instruction began: kept only when `delayed_`.
   messages::Rational elapsed_{0};
 };
 

@@ -48,31 +48,58 @@ constexpr bool rational<std::int64_t>::operator<(const rational<std::int64_t>& r
   return static_cast<__int128>(num) * r.den < static_cast<__int128>(r.num) * den;
 }
 
-/// boost's own sum (Mladenov's algorithm: g = gcd(den, r.den), the numerator's gcd with g),
-/// without the gcds that are 1 or known: either denominator 1, or the same denominator. The
-/// operations that remain are boost's, in its order; the gcds by binary_gcd.
+}  // namespace boost
+
+namespace labansim::messages::detail {
+
+/// boost's sum or difference (Mladenov's algorithm) of n1/d1 and sign * n2/d2 in lowest terms,
+/// into n1/d1: g = gcd(d1, d2), n = n1 (d2 / g) + sign n2 (d1 / g), then n and d by gcd(n, g).
+/// The gcds that are 1 or known are not computed (either denominator 1, or both the same),
+/// and no division by a gcd of 1 is made (a 64-bit division takes tens of cycles; in a
+/// score's cycles the second gcd is almost always 1): the same numbers, boost's operations in
+/// its order otherwise; the gcds by binary_gcd.
+template <int kSign>
+constexpr void add_to(std::int64_t& num, std::int64_t& den, std::int64_t r_num,
+                      std::int64_t r_den) {
+  if (r_den == 1) {
+    num = num + kSign * r_num * den;  // g = 1
+  } else if (den == 1) {
+    num = num * r_den + kSign * r_num;  // g = 1
+    den = r_den;
+  } else if (den == r_den) {
+    num = num + kSign * r_num;  // g = den: den / g = 1, r_den / g = 1
+    const std::int64_t g = binary_gcd(num, r_den);
+    if (g != 1) {
+      num /= g;
+      den = r_den / g;
+    }
+  } else {
+    const std::int64_t g = binary_gcd(den, r_den);
+    std::int64_t r_part = r_den;  // r_den / g
+    if (g != 1) {
+      den = den == g ? 1 : den / g;
+      r_part = r_den / g;
+    }
+    num = num * r_part + kSign * r_num * den;
+    const std::int64_t g2 = g == 1 ? 1 : binary_gcd(num, g);
+    if (g2 != 1) {
+      num /= g2;
+      den *= r_den / g2;
+    } else {
+      den *= r_den;
+    }
+  }
+}
+
+}  // namespace labansim::messages::detail
+
+namespace boost {
+
+/// boost's own sum, with the same numbers (labansim::messages::detail::add_to).
 template <>
 constexpr rational<std::int64_t>& rational<std::int64_t>::operator+=(
     const rational<std::int64_t>& r) {
-  const std::int64_t r_num = r.num, r_den = r.den;
-  if (r_den == 1) {
-    num = num + r_num * den;  // g = 1
-  } else if (den == 1) {
-    num = num * r_den + r_num;  // g = 1
-    den = r_den;
-  } else if (den == r_den) {
-    num = num + r_num;  // g = den: den / g = 1, r_den / g = 1
-    const std::int64_t g = labansim::messages::detail::binary_gcd(num, r_den);
-    num /= g;
-    den = r_den / g;
-  } else {
-    std::int64_t g = labansim::messages::detail::binary_gcd(den, r_den);
-    den /= g;
-    num = num * (r_den / g) + r_num * den;
-    g = labansim::messages::detail::binary_gcd(num, g);
-    num /= g;
-    den *= r_den / g;
-  }
+  labansim::messages::detail::add_to<1>(num, den, r.num, r.den);
   return *this;
 }
 
@@ -80,25 +107,7 @@ constexpr rational<std::int64_t>& rational<std::int64_t>::operator+=(
 template <>
 constexpr rational<std::int64_t>& rational<std::int64_t>::operator-=(
     const rational<std::int64_t>& r) {
-  const std::int64_t r_num = r.num, r_den = r.den;
-  if (r_den == 1) {
-    num = num - r_num * den;
-  } else if (den == 1) {
-    num = num * r_den - r_num;
-    den = r_den;
-  } else if (den == r_den) {
-    num = num - r_num;
-    const std::int64_t g = labansim::messages::detail::binary_gcd(num, r_den);
-    num /= g;
-    den = r_den / g;
-  } else {
-    std::int64_t g = labansim::messages::detail::binary_gcd(den, r_den);
-    den /= g;
-    num = num * (r_den / g) - r_num * den;
-    g = labansim::messages::detail::binary_gcd(num, g);
-    num /= g;
-    den *= r_den / g;
-  }
+  labansim::messages::detail::add_to<-1>(num, den, r.num, r.den);
   return *this;
 }
 
