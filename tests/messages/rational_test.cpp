@@ -81,6 +81,32 @@ TEST(Rational, BinaryGcdIsTheGcd) {
   }
 }
 
+TEST(Rational, SumsOnTheTimeGridAreExact) {
+  // The cycles' sums (detail::add_to skips the divisions by a gcd of 1): every multiple of
+  // 1/250 in [-8, 8], reduced, plus and minus the steps and delays a score uses, against the
+  // exact 128-bit sum reduced by make_rational.
+  const Rational steps[] = {Rational(1, 250), Rational(3, 250), Rational(1, 50), Rational(1, 2),
+                            Rational(7, 5),   Rational(2),      Rational(1, 3),  Rational(5, 12)};
+  int checked = 0;
+  for (int k = -2000; k <= 2000; ++k) {
+    const Rational a(k, 250);
+    for (const Rational& b : steps) {
+      const __int128 n1 = a.numerator(), d1 = a.denominator();
+      const __int128 n2 = b.numerator(), d2 = b.denominator();
+      Rational sum = a, difference = a;
+      sum += b;
+      difference -= b;
+      ASSERT_EQ(sum, *make_rational(n1 * d2 + n2 * d1, d1 * d2)) << k << " + " << b;
+      ASSERT_EQ(difference, *make_rational(n1 * d2 - n2 * d1, d1 * d2)) << k << " - " << b;
+      // Reduced: the parts are the reference's, not only an equal value.
+      ASSERT_EQ(std::gcd(sum.numerator(), sum.denominator()),
+                sum.numerator() == 0 ? sum.denominator() : 1);
+      checked += 2;
+    }
+  }
+  EXPECT_EQ(checked, 4001 * 8 * 2);
+}
+
 TEST(Rational, SpecialisedOperatorsAreTheirDefinitions) {
   std::mt19937_64 rng(7);
   int sums = 0;
