@@ -6,6 +6,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <vector>
+
+#include <unistd.h>
 
 namespace labansim::test {
 
@@ -23,10 +27,23 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// An empty temporary folder named after the test.
+/// The folders fresh_dir made, removed when the test program ends.
+struct MadeFolders {
+  std::vector<std::filesystem::path> folders;
+  ~MadeFolders() {
+    std::error_code ec;
+    for (const auto& f : folders) std::filesystem::remove_all(f, ec);
+  }
+};
+
+/// An empty temporary folder named after the test and this process (two suites run at once,
+/// e.g. from two build folders, must not share one); removed when the test program ends.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto d = std::filesystem::temp_directory_path() / ("labansim_test_" + name);
+  static MadeFolders made;
+  const auto d = std::filesystem::temp_directory_path() /
+                 ("labansim_test_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(d);
+  made.folders.push_back(d);
   return d;
 }
 

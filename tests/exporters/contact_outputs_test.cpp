@@ -15,30 +15,16 @@
 
 #include "body/data_base.hpp"
 #include "monitor/contact_processor.hpp"
+#include "tests/app/cli_support.hpp"
 
 namespace labansim::exporters {
 namespace {
 
 namespace fs = std::filesystem;
 
-int run_labansim(const std::string& args) {
-  const std::string cmd = std::string(LABANSIM_BINARY) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("labansim_test_outputs_" + name);
-  fs::remove_all(d);
-  return d;
-}
+using test::fresh_dir;
+using test::run_labansim;
+using test::slurp;
 
 const std::string kExamples = std::string(LABANSIM_SOURCE_DIR) + "/examples/";
 
