@@ -166,20 +166,25 @@ namespace {
 // ROTATE of center_of_gravity: the whole body (and its stance, the whole_body segment of
 // Figure 3.3) turns rigidly about the room axis through the centre of gravity (§6.1: "a facing
 // sign for the whole body causes a whole body rotation"). Every relation stays as it was.
+// The body tree turned rigidly by the fraction t of `angle` about the room axis `u` through
+// `centre`: every segment's frame and the root's position (what revolve and revolve_tree try).
+Candidate turned_rigidly(const BodyDataBase& db, const Vec3& u, double angle, const Vec3& centre,
+                         double t) {
+  Candidate c(db);
+  const Mat3 q = rotation_about(u, angle * t);
+  for (int i = 0; i < kBodySegmentCount; ++i) {
+    auto& f = c.pose.frames[static_cast<std::size_t>(i)];
+    f = orthonormalized(q * f);
+    c.group[static_cast<std::size_t>(i)] = 1;
+  }
+  c.pose.root_position = centre + q * (c.pose.root_position - centre);
+  return c;
+}
+
 PrimitiveResult revolve(BodyDataBase& db, const Vec3& axis, double angle) {
   const Vec3 centre = db.center_of_gravity();
   const Vec3 u = glm::normalize(axis);
-  auto make = [&](double t) {
-    Candidate c(db);
-    const Mat3 q = rotation_about(u, angle * t);
-    for (int i = 0; i < kBodySegmentCount; ++i) {
-      auto& f = c.pose.frames[static_cast<std::size_t>(i)];
-      f = orthonormalized(q * f);
-      c.group[static_cast<std::size_t>(i)] = 1;
-    }
-    c.pose.root_position = centre + q * (c.pose.root_position - centre);
-    return c;
-  };
+  auto make = [&](double t) { return turned_rigidly(db, u, angle, centre, t); };
   std::vector<LimitHit> hits;
   const double t = detail::admissible_fraction(db, make, hits);
   const Candidate done = make(t);
@@ -196,17 +201,7 @@ PrimitiveResult revolve(BodyDataBase& db, const Vec3& axis, double angle) {
 PrimitiveResult revolve_tree(BodyDataBase& db, const Vec3& axis, double angle) {
   const Vec3 centre = db.position(db.rooting().root());
   const Vec3 u = glm::normalize(axis);
-  auto make = [&](double t) {
-    Candidate c(db);
-    const Mat3 q = rotation_about(u, angle * t);
-    for (int i = 0; i < kBodySegmentCount; ++i) {
-      auto& f = c.pose.frames[static_cast<std::size_t>(i)];
-      f = orthonormalized(q * f);
-      c.group[static_cast<std::size_t>(i)] = 1;
-    }
-    c.pose.root_position = centre + q * (c.pose.root_position - centre);
-    return c;
-  };
+  auto make = [&](double t) { return turned_rigidly(db, u, angle, centre, t); };
   std::vector<LimitHit> hits;
   const double t = detail::admissible_fraction(db, make, hits);
   detail::commit(db, make(t));

@@ -19,14 +19,8 @@ using testing::at;
 
 using testing::pose_at;
 
-bool left_leg(SegmentName s) {
-  return s == SegmentName::left_thigh || s == SegmentName::left_shank ||
-         s == SegmentName::left_foot;
-}
-bool right_leg(SegmentName s) {
-  return s == SegmentName::right_thigh || s == SegmentName::right_shank ||
-         s == SegmentName::right_foot;
-}
+using testing::left_leg;
+using testing::right_leg;
 
 // `strict`: the crossing foot's toe sphere is checked from its landing on (in front: on the floor
 // within 1 mm, within 1 mm of its landing floor point; behind not done: docs/progression.md).

@@ -139,4 +139,14 @@ inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst
   return compared;
 }
 
+/// The segments of each leg below the pelvis (the collision tests' "the legs never meet").
+inline bool left_leg(body::SegmentName s) {
+  return s == body::SegmentName::left_thigh || s == body::SegmentName::left_shank ||
+         s == body::SegmentName::left_foot;
+}
+inline bool right_leg(body::SegmentName s) {
+  return s == body::SegmentName::right_thigh || s == body::SegmentName::right_shank ||
+         s == body::SegmentName::right_foot;
+}
+
 }  // namespace labansim::testing

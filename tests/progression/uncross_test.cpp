@@ -19,14 +19,8 @@ using messages::Rational;
 using testing::at;
 using testing::pose_at;
 
-bool left_leg(SegmentName s) {
-  return s == SegmentName::left_thigh || s == SegmentName::left_shank ||
-         s == SegmentName::left_foot;
-}
-bool right_leg(SegmentName s) {
-  return s == SegmentName::right_thigh || s == SegmentName::right_shank ||
-         s == SegmentName::right_foot;
-}
+using testing::left_leg;
+using testing::right_leg;
 // The left ankle's offset from the right one along the stance's left (+Y) and forward (+X).
 double side(const monitor::PoseRecord& p) {
   return at(p, JointName::left_ankle).y - at(p, JointName::right_ankle).y;
