@@ -19,9 +19,6 @@ using testing::at;
 
 using testing::pose_at;
 
-using testing::left_leg;
-using testing::right_leg;
-
 // `strict`: the crossing foot's toe sphere is checked from its landing on (in front: on the floor
 // within 1 mm, within 1 mm of its landing floor point; behind not done: docs/progression.md).
 void expect_cross(const std::string& score, double sense, bool strict) {
@@ -63,16 +60,7 @@ void expect_cross(const std::string& score, double sense, bool strict) {
     }
   }
   // The legs never meet (the report's collisions).
-  std::size_t leg_collisions = 0;
-  for (const auto& p : f.poses) {
-    for (const auto& c : p.collisions) {
-      if ((left_leg(c.a) && right_leg(c.b)) || (right_leg(c.a) && left_leg(c.b))) {
-        ++leg_collisions;
-        ADD_FAILURE() << "legs collide at " << testing::to_double(p.time) << " depth " << c.depth;
-      }
-    }
-  }
-  EXPECT_EQ(leg_collisions, 0u);
+  testing::expect_legs_never_meet(f);
   // No supporting foot slides (issue #5: not by more than 1 mm) but the crossing foot from its
   // landing on: it lands on the ball of the foot and lowers its heel over its sign about its toe
   // sphere (docs/progression.md, "Cross steps"), checked below by its toe sphere.

@@ -139,14 +139,23 @@ inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst
   return compared;
 }
 
-/// The segments of each leg below the pelvis (the collision tests' "the legs never meet").
-inline bool left_leg(body::SegmentName s) {
-  return s == body::SegmentName::left_thigh || s == body::SegmentName::left_shank ||
-         s == body::SegmentName::left_foot;
-}
-inline bool right_leg(body::SegmentName s) {
-  return s == body::SegmentName::right_thigh || s == body::SegmentName::right_shank ||
-         s == body::SegmentName::right_foot;
+/// The legs never meet: no collision in the report between a left and a right leg segment
+/// (thigh, shank, foot), each one a failure with its time and depth.
+inline void expect_legs_never_meet(const monitor::FigureResult& f) {
+  const auto left = [](body::SegmentName s) {
+    return s == body::SegmentName::left_thigh || s == body::SegmentName::left_shank ||
+           s == body::SegmentName::left_foot;
+  };
+  const auto right = [](body::SegmentName s) {
+    return s == body::SegmentName::right_thigh || s == body::SegmentName::right_shank ||
+           s == body::SegmentName::right_foot;
+  };
+  for (const auto& p : f.poses) {
+    for (const auto& c : p.collisions) {
+      if ((left(c.a) && right(c.b)) || (right(c.a) && left(c.b)))
+        ADD_FAILURE() << "legs collide at " << messages::to_double(p.time) << " depth " << c.depth;
+    }
+  }
 }
 
 }  // namespace labansim::testing

@@ -19,8 +19,6 @@ using messages::Rational;
 using testing::at;
 using testing::pose_at;
 
-using testing::left_leg;
-using testing::right_leg;
 // The left ankle's offset from the right one along the stance's left (+Y) and forward (+X).
 double side(const monitor::PoseRecord& p) {
   return at(p, JointName::left_ankle).y - at(p, JointName::right_ankle).y;
@@ -49,16 +47,7 @@ void expect_uncross(const monitor::FigureResult& f, const Rational& crossed_from
       EXPECT_GT(ahead(p), 0.10) << testing::to_double(p.time);
     }
   }
-  std::size_t leg_collisions = 0;
-  for (const auto& p : f.poses) {
-    for (const auto& c : p.collisions) {
-      if ((left_leg(c.a) && right_leg(c.b)) || (right_leg(c.a) && left_leg(c.b))) {
-        ++leg_collisions;
-        ADD_FAILURE() << "legs collide at " << testing::to_double(p.time) << " depth " << c.depth;
-      }
-    }
-  }
-  EXPECT_EQ(leg_collisions, 0u);
+  testing::expect_legs_never_meet(f);
   // The last sign brings the centre of gravity over the right foot (§2.4).
   const body::Vec3 c = at(f.poses.back(), JointName::center_of_gravity);
   const body::Vec3 over =
