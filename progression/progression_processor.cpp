@@ -243,6 +243,7 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
   for (const auto& h : hip_twists_) times.push_back(h.start + h.sign->duration);
   for (const auto& c : plan_.contacts) times.push_back(c.at);
   for (const auto& s : plan_.swings) times.push_back(s.swing_end);
+  position_times(times);  // §6.1 shapes of the position kind (shape_positions.cpp)
   for (const auto& t : times) {
     if (t > b.time && (!report.shortest_delay || t - b.time < *report.shortest_delay))
       report.shortest_delay = t - b.time;
@@ -334,11 +335,16 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
     const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
     settle(t1, a.c0 + w * (a.c1 - a.c0), feet_[a.joint].leg.hip, a.z_offset * (1 - f), port);
+  } else if (assume_position(t, t1, port, report.events)) {
+    // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
   } else if (!swinging_.empty()) {
     place_feet(t1, port);
   }
   hold_feet(port);
   report.contacts = due_contacts(t);
+  report.contacts.insert(report.contacts.end(), position_contacts_.begin(),
+                         position_contacts_.end());
+  position_contacts_.clear();
   now_ = t1;
   return report;
 }

@@ -1,0 +1,264 @@
+// §6.1 whole-body shapes of the position kind: the relative places of the support joints,
+// assumed by a step of one foot while the other supports (docs/progression.md, "Shapes of the
+// position kind").
+#include "progression/shape_positions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "progression/progression_processor.hpp"
+
+namespace labansim::progression {
+
+using body::JointName;
+using messages::to_double;
+
+namespace {
+
+Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+
+// Chosen: places farther apart than this (metres) are not read (nothing two feet could stand on).
+constexpr double kMaxSeparation = 1e4;
+// Chosen: the feet's weights are taken as equal (the right foot moves) when the centre of gravity
+// is within this of the same distance from both contact centres (metres).
+constexpr double kEvenWeight = 0.01;
+// A landing farther than this from its place is reported (metres).
+constexpr double kLandingTolerance = 1e-3;
+
+std::string duration_text(const Rational& d) {
+  return d.denominator() == 1
+             ? std::to_string(d.numerator())
+             : std::to_string(d.numerator()) + "/" + std::to_string(d.denominator());
+}
+
+// Where the centre of gravity stands over a foot (chosen): the point of the line from its
+// ankle's floor point to its contact centre (the mean of its spheres' floor points) nearest to
+// `c`, within that segment: the back half of the foot, where a standing figure's weight is.
+Vec3 standing_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& ankle,
+                    const Vec3& c) {
+  const Vec3 a = flat(ankle), b = flat(contact_centre(port, foot));
+  const Vec3 ab = b - a;
+  const double l2 = glm::dot(ab, ab);
+  const double u = l2 > 1e-12 ? std::clamp(glm::dot(flat(c) - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return a + u * ab;
+}
+
+}  // namespace
+
+std::optional<Vec3> right_from_left(const messages::ShapeDescription& shape) {
+  if (shape.path.size() != 2) return std::nullopt;
+  const auto& l = shape.path[0];
+  const auto& r = shape.path[1];
+  const Vec3 d(r.x - l.x, r.y - l.y, 0.0);
+  // On the floor: equal z (this also refuses what is not finite).
+  if (!(std::abs(r.z - l.z) <= 1e-9) || !(glm::length(d) <= kMaxSeparation)) return std::nullopt;
+  return d;
+}
+
+PositionPhases phases_of(const Rational& start, const Rational& duration) {
+  return {start, start + duration / Rational(4), start + duration * Rational(3, 4),
+          start + duration};
+}
+
+double phase_weight(const Rational& from, const Rational& to, const Rational& t) {
+  if (!(from < to)) return 1.0;
+  const double u = std::clamp(to_double((t - from) / (to - from)), 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+
+void ProgressionProcessor::position_times(std::vector<Rational>& times) const {
+  for (const auto& [i, t] : whole_body_) {
+    const auto* shape = std::get_if<messages::ShapeDescription>(i);
+    if (!shape || shape->kind != messages::DescriptionKind::position) continue;
+    const PositionPhases p = phases_of(t, shape->duration);
+    times.push_back(p.lift);
+    times.push_back(p.land);
+  }
+}
+
+void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& port) {
+  Foot& left = feet_.at(JointName::left_ankle);
+  Foot& right = feet_.at(JointName::right_ankle);
+  // Chosen: the foot that moves is a lifted one (§2.4's freed foot); with both on the floor,
+  // the one that bears less weight (farther from the centre of gravity); evenly, the right one.
+  if (!left.planted && right.planted) {
+    ps.moving = JointName::left_ankle;
+  } else if (left.planted && !right.planted) {
+    ps.moving = JointName::right_ankle;
+  } else {
+    const Vec3 c = flat(port.position(JointName::center_of_gravity));
+    const double dl = glm::length(flat(contact_centre(port, left.leg.foot)) - c);
+    const double dr = glm::length(flat(contact_centre(port, right.leg.foot)) - c);
+    ps.moving = dl > dr + kEvenWeight ? JointName::left_ankle : JointName::right_ankle;
+  }
+  ps.staying = ps.moving == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
+  const Foot& moving = feet_.at(ps.moving);
+  const Foot& staying = feet_.at(ps.staying);
+  // The places are read in the whole body's cross of axes when the shape begins (the stance:
+  // X forward, Y left), in metres, from the staying ankle's spot.
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  const Vec3 rel = flat(stance * *ps.relative);
+  ps.target = staying.spot + (ps.moving == JointName::right_ankle ? rel : -rel);
+  ps.target.z = moving.spot.z;  // its own flat ankle height
+  ps.frame = stance * moving.flat_local;
+  using Action = messages::GeneratedContact::Action;
+  if (moving.planted)
+    position_contacts_.push_back(
+        {Action::release, ps.moving, messages::SupportPart::toe, ps.times.lift});
+  position_contacts_.push_back(
+      {Action::make, ps.moving, messages::SupportPart::sole, ps.times.land});
+  ps.begun = true;
+}
+
+bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1,
+                                           actors::BodyPort& port,
+                                           std::vector<messages::InstructionEvent>& events) {
+  if (flight_ || active_ || feet_.size() != 2) return false;
+  std::optional<std::size_t> index;
+  for (std::size_t i = 0; i < whole_body_.size(); ++i) {
+    const auto* shape = std::get_if<messages::ShapeDescription>(whole_body_[i].first);
+    const Rational start = whole_body_[i].second;
+    if (shape && shape->kind == messages::DescriptionKind::position && start <= t &&
+        t < start + shape->duration)
+      index = i;
+  }
+  if (!index) return false;
+  const auto& shape = std::get<messages::ShapeDescription>(*whole_body_[*index].first);
+  auto [it, fresh] = positions_.try_emplace(*index);
+  PositionShape& ps = it->second;
+  if (fresh) {
+    ps.times = phases_of(whole_body_[*index].second, shape.duration);
+    ps.relative = right_from_left(shape);
+    // Not assumed (reported once): places the validator refuses, or a plan that lifts a foot
+    // during the shape (a step or jump planned between support signs around it).
+    std::string why;
+    if (!ps.relative) why = "its path is not two places on the floor";
+    for (const auto& s : plan_.swings) {
+      const Rational until = s.land ? *s.land : s.swing_end;
+      if (s.lift < ps.times.end && until > ps.times.start)
+        why = "the plan lifts a foot during it (support signs around it)";
+    }
+    if (!why.empty()) {
+      ps.refused = true;
+      events.push_back({messages::InstructionEvent::Kind::limit, next_id_++,
+                        JointName::center_of_gravity, "shape " + duration_text(shape.duration),
+                        "the position of the supports is not assumed: " + why, std::nullopt, 0});
+    }
+  }
+  if (ps.refused) return false;
+  if (!ps.begun) begin_position(ps, port);
+  Foot& moving = feet_.at(ps.moving);
+  const Foot& staying = feet_.at(ps.staying);
+  const int phase = t < ps.times.lift ? 0 : t < ps.times.land ? 1 : 2;
+  if (phase != ps.phase) {
+    ps.phase = phase;
+    ps.c_from = flat(port.position(JointName::center_of_gravity));
+    ps.z_from = port.position(JointName::center_hip).z;
+    // Over the staying foot while the other is lifted; between the feet at the end.
+    // Over the staying ankle while the other foot is lifted (the leg upright over its foot, as
+    // far from the ankle's dorsiflexion limit as it stands); between the feet at the end.
+    const Vec3 over = phase == 2 ? standing_point(port, staying.leg.foot, staying.spot, ps.c_from)
+                                 : flat(staying.spot);
+    ps.c_to = phase == 2
+                  ? 0.5 * (over + standing_point(port, moving.leg.foot, moving.spot, ps.c_from))
+                  : over;
+    if (phase == 1) ps.c_to = ps.c_from;
+    // The centre hip's height at the phase's end: as high as every leg then reaches its ankle
+    // at the support level's reach (the legs' distances are greatest at the phase's ends); the
+    // moving foot's place counts from the start, so that the hip is low enough for the landing.
+    const Vec3 d = ps.c_to - ps.c_from;
+    const double r = support_radius();
+    double dz = 1e300;
+    auto reach = [&](const Foot& f, const Vec3& ankle) {
+      const Vec3 h = flat(port.position(f.leg.hip) + d - ankle);
+      const double up = std::sqrt(std::max(0.0, r * r - glm::dot(h, h)));
+      dz = std::min(dz, ankle.z + up - port.position(f.leg.hip).z);
+    };
+    reach(staying, staying.rise > 0 ? raised_ankle(staying, staying.rise) : staying.spot);
+    if (moving.planted && phase == 2) reach(moving, moving.spot);
+    if (phase == 0) {
+      if (moving.planted) reach(moving, moving.spot);
+      reach(moving, ps.target);
+    }
+    if (phase == 1) reach(moving, ps.target);
+    // While the foot is in the air the hip does not rise (chosen); it sinks no lower than the
+    // staying leg's low-level bend (options_.low_reach, the ankle's dorsiflexion: a place beyond
+    // the moving leg's reach from there is not reached, the foot lands short and it is reported).
+    ps.z_to = ps.z_from + (dz < 1e299 ? (phase == 1 ? std::min(0.0, dz) : dz) : 0.0);
+    if (phase != 2) {
+      const Vec3 ankle = staying.rise > 0 ? raised_ankle(staying, staying.rise) : staying.spot;
+      const Vec3 h = flat(port.position(staying.leg.hip) + d - ankle);
+      const double low = options_.low_reach * reach_;
+      const double floor = ankle.z + std::sqrt(std::max(0.0, low * low - glm::dot(h, h))) +
+                           (ps.z_from - port.position(staying.leg.hip).z);
+      ps.z_floor = std::min(floor, ps.z_from);
+      ps.z_to = std::max(ps.z_to, ps.z_floor);
+    }
+    if (phase == 1 && moving.planted) {
+      // The lift-off: the foot is moved by this processor from its pose to its place, with the
+      // swings' clearance (support_movements.cpp, place_feet).
+      moving.planted = false;
+      moving.crossed = false;
+      moving.rise = 0;
+      SwingState sw;
+      sw.lift = ps.times.lift;
+      sw.end = ps.times.land;
+      sw.p0 = port.position(ps.moving);
+      sw.p1 = ps.target;
+      sw.f0 = port.cross(moving.leg.foot);
+      sw.f1 = ps.frame;
+      sw.dispatched = false;
+      sw.forward = flat(port.cross(body::SegmentName::whole_body)[0]);
+      swinging_[ps.moving] = sw;
+    } else if (phase == 1 && !swinging_.count(ps.moving)) {
+      SwingState sw;  // a freed foot, lifted already: from where it is
+      sw.lift = ps.times.lift;
+      sw.end = ps.times.land;
+      sw.p0 = port.position(ps.moving);
+      sw.p1 = ps.target;
+      sw.f0 = port.cross(moving.leg.foot);
+      sw.f1 = ps.frame;
+      sw.dispatched = false;
+      swinging_[ps.moving] = sw;
+    }
+    if (phase == 2 && !ps.reported && moving.planted &&
+        glm::length(moving.spot - ps.target) > kLandingTolerance) {
+      // The place was out of the leg's reach: it landed short (place_feet's clamp).
+      ps.reported = true;
+      events.push_back({messages::InstructionEvent::Kind::limit, next_id_++, ps.moving,
+                        "shape " + duration_text(shape.duration),
+                        "the position of the supports: the foot landed short of its place",
+                        std::nullopt, glm::length(moving.spot - ps.target)});
+    }
+  }
+  if (phase == 1) {
+    // While the foot swings, the centre of gravity is held over the staying ankle, so the
+    // pelvis goes back as the leg goes forward (measured: 1 mm short at the landing of a 0.25 m
+    // fourth position without this): the hip sinks further as its leg needs to reach the place.
+    const Vec3 hip = port.position(moving.leg.hip);
+    const Vec3 h = flat(hip - ps.target);
+    const double r = support_radius();
+    const double need = ps.target.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) -
+                        (hip.z - port.position(JointName::center_hip).z);
+    if (need < ps.z_to) ps.z_to = std::max(need, ps.z_floor);
+  }
+  const Rational from = phase == 0 ? ps.times.start : phase == 1 ? ps.times.lift : ps.times.land;
+  const Rational to = phase == 0 ? ps.times.lift : phase == 1 ? ps.times.land : ps.times.end;
+  const double w = phase_weight(from, to, t1);
+  const Vec3 c = ps.c_from + w * (ps.c_to - ps.c_from);
+  const double z = ps.z_from + w * (ps.z_to - ps.z_from);
+  // As settle does (support_movements.cpp): the body translated, the planted legs re-placed, a
+  // few rounds (the legs shift the centre of gravity).
+  for (int round = 0; round < 5; ++round) {
+    const Vec3 cog = port.position(JointName::center_of_gravity);
+    const Vec3 delta = flat(c - cog) + Vec3(0, 0, z - port.position(JointName::center_hip).z);
+    if (glm::length(delta) > 1e-10)
+      port.move(JointName::center_of_gravity, cog + delta, JointName::center_of_gravity);
+    place_feet(t1, port);
+    if (glm::length(delta) < 1e-8) break;
+  }
+  return true;
+}
+
+}  // namespace labansim::progression

@@ -1,0 +1,57 @@
+#pragma once
+// §6.1 "A shape description of the position kind must describe the relative positions of support
+// joints. This position is assumed by a process similar to that presented in Section 4.2.1": a
+// whole-body shape of the position kind in the progression stream names the places of the left
+// and the right ankle (its first and second point) in the whole body's cross of axes, in metres
+// (X forward, Y left; both on the floor). Only their difference is read: one foot moves, the
+// other stays (docs/progression.md, "Shapes of the position kind"). Plain data and free
+// functions; the processor's side is in shape_positions.cpp.
+#include <optional>
+
+#include "body/geometry.hpp"
+#include "body/skeleton.hpp"
+#include "messages/instructions.hpp"
+
+namespace labansim::progression {
+
+using body::Mat3;
+using body::Vec3;
+using messages::Rational;
+
+/// The right ankle's place from the left ankle's, in the whole body's cross (x forward, y left,
+/// z = 0). None unless the path has exactly two points with equal z (the validator's rule).
+std::optional<Vec3> right_from_left(const messages::ShapeDescription& shape);
+
+/// The times of the three phases of assuming a position over [start, start + duration)
+/// (chosen): the weight goes over the foot that stays (the first quarter), the other foot is
+/// lifted, carried and set down (the middle half), the centre of gravity goes to the middle of
+/// the feet (the last quarter). Exact rationals.
+struct PositionPhases {
+  Rational start{0};  ///< the shape begins: the weight starts to go over the staying foot
+  Rational lift{0};   ///< the moving foot leaves the floor (start + duration / 4)
+  Rational land{0};   ///< it lands on its place (start + 3 duration / 4)
+  Rational end{0};    ///< the centre of gravity is between the feet (start + duration)
+};
+PositionPhases phases_of(const Rational& start, const Rational& duration);
+
+/// The progression processor's state for one whole-body shape of the position kind.
+struct PositionShape {
+  PositionPhases times;
+  std::optional<Vec3> relative;  ///< right_from_left of the shape
+  bool refused = false;          ///< not assumed (reported once: shape_positions.cpp)
+  bool begun = false;
+  body::JointName moving = body::JointName::right_ankle;  ///< the foot that is put in its place
+  body::JointName staying = body::JointName::left_ankle;  ///< the foot that keeps its spot
+  Vec3 target{0.0};             ///< where the moving ankle is to stand (room)
+  Mat3 frame{1.0};              ///< the moving foot's frame there (flat, its frame in the stance)
+  int phase = -1;               ///< the phase begun last (0 shift, 1 step, 2 centre)
+  Vec3 c_from{0.0}, c_to{0.0};  ///< the centre of gravity's floor point over the phase
+  double z_from = 0, z_to = 0;  ///< the centre hip's height over the phase
+  double z_floor = 0;           ///< the lowest it may sink while the foot is lifted
+  bool reported = false;        ///< a landing short of the place reported
+};
+
+/// Where the centre of gravity is along a phase: a smoothstep of the phase's elapsed fraction.
+double phase_weight(const Rational& from, const Rational& to, const Rational& t);
+
+}  // namespace labansim::progression
