@@ -237,4 +237,62 @@ void Validator::placement(const m::PlacementModifier& p, const std::string& path
   }
 }
 
+void Validator::progression_shapes(const m::ProgressionStream& p, const std::string& path) {
+  struct Timed {
+    std::size_t k, n, i;
+    m::Rational start, end;
+  };
+  std::vector<Timed> positions, supports;  // whole-body position shapes; the ankles' signs
+  for (std::size_t k = 0; k < p.instructions.size(); ++k) {
+    const auto& pi = p.instructions[k];
+    const auto* joint = std::get_if<body::JointName>(&pi.agent);
+    const bool ankle =
+        joint && (*joint == body::JointName::left_ankle || *joint == body::JointName::right_ankle);
+    for (std::size_t n = 0; n < pi.action.substreams.size(); ++n) {
+      std::optional<m::Rational> t = pi.start;
+      const auto& sub = pi.action.substreams[n];
+      for (std::size_t i = 0; i < sub.instructions.size() && t; ++i) {
+        const auto& in = sub.instructions[i];
+        const auto end = m::checked_add(*t, m::duration_of(in));
+        const std::string ip =
+            path_index(path_index(path_index(path, "progression", k), "sub", n), "i", i);
+        const auto* shape = std::get_if<m::ShapeDescription>(&in);
+        // Chosen (§6.1 is silent on it): a support joint's place is given by the whole body's
+        // shape of the position kind; a shape of an ankle in the progression stream is refused.
+        if (shape && ankle) {
+          report(ip, "a support joint has no shape description in the progression stream",
+                 "a direction, revolution or facing sign, or a shape of 'whole body' "
+                 "(docs/progression.md, \"Shapes of the position kind\")",
+                 quoted_joint(*joint));
+        }
+        if (shape && !joint && shape->kind == m::DescriptionKind::position) {
+          // The left ankle's place, then the right ankle's, both on the floor.
+          if (shape->path.size() != 2) {
+            report(ip + "/path", "a whole-body shape of the position kind names two places",
+                   "the left ankle's place, then the right ankle's",
+                   std::to_string(shape->path.size()) + " points");
+          } else if (!(std::abs(shape->path[0].z - shape->path[1].z) <= 1e-9)) {
+            report(ip + "/path", "the two places of a position shape are on the floor",
+                   "equal z for the left and the right ankle");
+          }
+          if (end) positions.push_back({k, n, i, *t, *end});
+        }
+        if (ankle && end && std::holds_alternative<m::DirectionSign>(in))
+          supports.push_back({k, n, i, *t, *end});
+        t = end;
+      }
+    }
+  }
+  for (const auto& s : positions) {
+    for (const auto& d : supports) {
+      if (m::compare(d.start, s.end) >= 0 || m::compare(s.start, d.end) >= 0) continue;
+      report(path_index(path_index(path_index(path, "progression", s.k), "sub", s.n), "i", s.i),
+             "a whole-body shape of the position kind overlaps a support sign",
+             "no direction sign of an ankle from " + print(s.start) + " to " + print(s.end),
+             "one from " + print(d.start) + " to " + print(d.end));
+      break;
+    }
+  }
+}
+
 }  // namespace labansim::notation::detail

@@ -31,6 +31,9 @@ class Validator {
   void proximal(body::JointName proximal, const std::string& path,
                 std::optional<body::JointName> distal, const body::Rooting* rooting);
   void fraction(const m::Rational& r, const std::string& path, std::string_view message);
+  /// §6.1 shapes in the progression stream: a whole-body shape of the position kind names two
+  /// places on the floor and no support sign overlaps it; a support joint has no shape.
+  void progression_shapes(const m::ProgressionStream& p, const std::string& path);
 
   void report(const std::string& path, std::string message, std::string expected = {},
               std::string found = {});
