@@ -147,8 +147,8 @@ void ProgressionProcessor::lay_shapes(const Rational& t, actors::BodyPort& port)
     if (laid_[i] || !shape || start > t) continue;
     laid_[i] = true;
     // §6.1: "A shape description of the position kind must describe the relative positions of
-    // support joints" (not done here); "when the shape description is a movement, it defines
-    // the (approximate) path of the center of gravity".
+    // support joints" (shape_positions.cpp); "when the shape description is a movement, it
+    // defines the (approximate) path of the center of gravity".
     if (shape->kind != messages::DescriptionKind::movement) continue;
     const Mat3 stance = port.cross(body::SegmentName::whole_body);
     LaidPath path = lay_path(*shape, start, port.position(JointName::center_of_gravity), stance);
