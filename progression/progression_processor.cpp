@@ -71,8 +71,9 @@ messages::ProgressionStream without_lifted_turns(const messages::ProgressionStre
 ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
                                            ProgressionOptions options)
     : stream_(stream), options_(options) {
+  // The plan starts when the feet stop standing by the position shapes (shape_positions.cpp).
   plan_ = plan_progression(without_lifted_turns(stream_, options_.preparation),
-                           {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
+                           {kAnkles[0], kAnkles[1]}, standing_until(stream_), options_.preparation);
   passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
   // §6.1 "introduce revolution signs to the support joints": not for a turn that a step takes
   // (turns.cpp): the processor pivots the supporting foot and turns the landing itself.

@@ -67,6 +67,30 @@ double phase_weight(const Rational& from, const Rational& to, const Rational& t)
   return u * u * (3 - 2 * u);
 }
 
+Rational standing_until(const messages::ProgressionStream& stream) {
+  std::optional<Rational> first;  // the first direction sign of an ankle
+  for (const auto& sg : sign_intervals(stream)) {
+    if (sg.joint != JointName::left_ankle && sg.joint != JointName::right_ankle) continue;
+    if (!first || sg.start < *first) first = sg.start;
+  }
+  Rational until(0);
+  for (const auto& pi : stream.instructions) {
+    if (!std::holds_alternative<messages::WholeBody>(pi.agent) || pi.action.substreams.empty())
+      continue;
+    std::optional<Rational> t = pi.start;
+    for (const auto& i : pi.action.substreams.front().instructions) {
+      const auto end = messages::checked_add(*t, messages::duration_of(i));
+      if (!end) break;
+      const auto* shape = std::get_if<messages::ShapeDescription>(&i);
+      if (shape && shape->kind == messages::DescriptionKind::position &&
+          (!first || *end <= *first) && until < *end)
+        until = *end;
+      t = end;
+    }
+  }
+  return until;
+}
+
 void ProgressionProcessor::position_times(std::vector<Rational>& times) const {
   for (const auto& [i, t] : whole_body_) {
     const auto* shape = std::get_if<messages::ShapeDescription>(i);
@@ -114,7 +138,7 @@ void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& p
 bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1,
                                            actors::BodyPort& port,
                                            std::vector<messages::InstructionEvent>& events) {
-  if (flight_ || active_ || feet_.size() != 2) return false;
+  if (feet_.size() != 2) return false;
   std::optional<std::size_t> index;
   for (std::size_t i = 0; i < whole_body_.size(); ++i) {
     const auto* shape = std::get_if<messages::ShapeDescription>(whole_body_[i].first);
@@ -146,7 +170,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
                         "the position of the supports is not assumed: " + why, std::nullopt, 0});
     }
   }
-  if (ps.refused) return false;
+  if (ps.refused || flight_ || active_) return false;
   if (!ps.begun) begin_position(ps, port);
   Foot& moving = feet_.at(ps.moving);
   const Foot& staying = feet_.at(ps.staying);

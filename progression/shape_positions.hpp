@@ -11,6 +11,7 @@
 #include "body/geometry.hpp"
 #include "body/skeleton.hpp"
 #include "messages/instructions.hpp"
+#include "messages/stream.hpp"
 
 namespace labansim::progression {
 
@@ -50,6 +51,12 @@ struct PositionShape {
   double z_floor = 0;           ///< the lowest it may sink while the foot is lifted
   bool reported = false;        ///< a landing short of the place reported
 };
+
+/// The time until which the feet stand by the whole body's position shapes: the latest end of
+/// those that end by the first direction sign of an ankle (0 when none). The plan of steps
+/// starts there (chosen): the time before a joint's first sign is otherwise a gap, a step or a
+/// jump from the start (registers.hpp), which would lift a foot during the shapes.
+Rational standing_until(const messages::ProgressionStream& stream);
 
 /// Where the centre of gravity is along a phase: a smoothstep of the phase's elapsed fraction.
 double phase_weight(const Rational& from, const Rational& to, const Rational& t);

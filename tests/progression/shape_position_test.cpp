@@ -178,5 +178,73 @@ TEST(ShapePosition, APlaceOutOfReachIsReportedAndTheFootLandsShort) {
   testing::expect_bone_lengths(f);
 }
 
+std::string steps_after(const std::string& shape_start, const std::string& before) {
+  return "seconds per time unit 1\nfigure d {\n  progression {\n" + before +
+         "    agent whole body start " + shape_start +
+         " {\n"
+         "      shape 2 proximal center hip path ((0, 0.13, 0), (0, -0.13, 0)) position\n"
+         "    }\n"
+         "    agent left ankle start 4 {\n"
+         "      direction 1 place middle forward proximal left hip movement\n    }\n"
+         "    agent right ankle start 5 {\n"
+         "      direction 1 place middle forward proximal right hip movement\n    }\n"
+         "  }\n}\n";
+}
+
+int refusals(const monitor::FigureResult& f) {
+  int n = 0;
+  for (const auto& e : f.events) {
+    if (e.event.kind == messages::InstructionEvent::Kind::limit &&
+        e.event.detail.find("is not assumed") != std::string::npos)
+      ++n;
+  }
+  return n;
+}
+
+TEST(ShapePosition, StepsAfterAPositionStartFromIt) {
+  // The plan of steps starts at the shape's end: before it both feet stand (no jump from 0).
+  auto program = notation::read_score(steps_after("2", ""), "inline.score");
+  ASSERT_TRUE(program);
+  const auto r = testing::run_program(program.value());
+  const auto& f = r.figures[0];
+  EXPECT_EQ(refusals(f), 0);
+  // Both feet on the floor until the shape's swing; the shape's place reached at 4.
+  for (const auto& p : f.poses) {
+    if (p.time <= Rational(5, 2)) {
+      EXPECT_TRUE(supports(p, "left_ankle") && supports(p, "right_ankle"))
+          << "at " << to_double(p.time);
+    }
+  }
+  const body::Vec3 d = right_from_left(testing::pose_at(f, Rational(4)));
+  EXPECT_NEAR(d.x, 0, 0.01);
+  EXPECT_NEAR(d.y, -0.26, 0.01);
+  // Then the steps: the right foot lands ahead of the left at 5.
+  const auto& p5 = testing::pose_at(f, Rational(5));
+  EXPECT_GT(at(p5, JointName::right_ankle).x - at(p5, JointName::left_ankle).x, 0.2);
+  testing::expect_bone_lengths(f);
+}
+
+TEST(ShapePosition, APositionBetweenStepsIsReportedNotAssumed) {
+  // Steps before and after: the plan lifts the left foot from 7/2 to land at 4, during the
+  // shape: it is reported once at its start, and the feet stay as the steps put them.
+  const std::string before =
+      "    agent left ankle start 0 {\n"
+      "      direction 1 place middle forward proximal left hip movement\n    }\n"
+      "    agent right ankle start 1 {\n"
+      "      direction 1 place middle forward proximal right hip movement\n    }\n";
+  auto program = notation::read_score(steps_after("2", before), "inline.score");
+  ASSERT_TRUE(program);
+  const auto r = testing::run_program(program.value());
+  const auto& f = r.figures[0];
+  EXPECT_EQ(refusals(f), 1);
+  for (const auto& e : f.events) {
+    if (e.event.detail.find("is not assumed") != std::string::npos) {
+      EXPECT_EQ(e.time, Rational(2));
+    }
+  }
+  const body::Vec3 d = right_from_left(testing::pose_at(f, Rational(4)));
+  EXPECT_GT(std::abs(d.y + 0.26), 0.05);  // not in second position
+}
+
 }  // namespace
 }  // namespace labansim
