@@ -262,15 +262,7 @@ class ProgressionProcessor {
   std::vector<LaidPath> paths_;
   std::vector<std::optional<PathStep>> path_steps_;  // parallel to plan_.signs
   std::vector<bool> laid_;                           // parallel to whole_body_
-  double path_rise_ = 0;  // the centre of gravity's rise by the path's z (held after it)
-  // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).
-  // Each cycle inside one: true when it moved the body (then nothing else does).
-  bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,
-                       std::vector<messages::InstructionEvent>& events);
-  void begin_position(PositionShape& ps, actors::BodyPort& port);
-  void position_times(std::vector<Rational>& times) const;     // its phases fall on cycles
-  std::map<std::size_t, PositionShape> positions_;             // by index into whole_body_
-  std::vector<messages::GeneratedContact> position_contacts_;  // due to the monitor
+  double path_rise_ = 0;     // the centre of gravity's rise by the path's z (held after it)
   double high_lift() const;  // how far the ankles rise at high level (support_levels.cpp)
   // The level of a support sign: low bends the legs, high lifts the heels (support_levels.cpp).
   void update_levels(const Rational& t, const Rational& t1);
@@ -287,6 +279,14 @@ class ProgressionProcessor {
   bool lands_from_jump(std::size_t sign) const;
   void plan_landing(actors::BodyPort& port);
   void fly_feet(double done, actors::BodyPort& port);
+  // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).
+  // Each cycle inside one: true when it moved the body (then nothing else does).
+  bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,
+                       std::vector<messages::InstructionEvent>& events);
+  void begin_position(PositionShape& ps, actors::BodyPort& port);
+  void position_times(std::vector<Rational>& times) const;     // its phases fall on cycles
+  std::map<std::size_t, PositionShape> positions_;             // by index into whole_body_
+  std::vector<messages::GeneratedContact> position_contacts_;  // due to the monitor
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 
