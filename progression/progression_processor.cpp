@@ -272,6 +272,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   const Rational t1 = p.time + p.interval;
   free_feet(port);
   lay_shapes(t, port);
+  check_positions(t, report.events);  // §6.1 position shapes (shape_positions.cpp)
   adopt_turns(t, port);
   // Landings and lift-offs due now.
   for (auto it = swinging_.begin(); it != swinging_.end();) {

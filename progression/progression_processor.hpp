@@ -284,6 +284,8 @@ class ProgressionProcessor {
   bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,
                        std::vector<messages::InstructionEvent>& events);
   void begin_position(PositionShape& ps, actors::BodyPort& port);
+  // Each position shape begun by t: what cannot be assumed is reported (once, at its start).
+  void check_positions(const Rational& t, std::vector<messages::InstructionEvent>& events);
   void position_times(std::vector<Rational>& times) const;     // its phases fall on cycles
   std::map<std::size_t, PositionShape> positions_;             // by index into whole_body_
   std::vector<messages::GeneratedContact> position_contacts_;  // due to the monitor

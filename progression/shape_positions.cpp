@@ -135,27 +135,18 @@ void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& p
   ps.begun = true;
 }
 
-bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1,
-                                           actors::BodyPort& port,
+void ProgressionProcessor::check_positions(const Rational& t,
                                            std::vector<messages::InstructionEvent>& events) {
-  if (feet_.size() != 2) return false;
-  std::optional<std::size_t> index;
   for (std::size_t i = 0; i < whole_body_.size(); ++i) {
     const auto* shape = std::get_if<messages::ShapeDescription>(whole_body_[i].first);
-    const Rational start = whole_body_[i].second;
-    if (shape && shape->kind == messages::DescriptionKind::position && start <= t &&
-        t < start + shape->duration)
-      index = i;
-  }
-  if (!index) return false;
-  const auto& shape = std::get<messages::ShapeDescription>(*whole_body_[*index].first);
-  auto [it, fresh] = positions_.try_emplace(*index);
-  PositionShape& ps = it->second;
-  if (fresh) {
-    ps.times = phases_of(whole_body_[*index].second, shape.duration);
-    ps.relative = right_from_left(shape);
-    // Not assumed (reported once): places the validator refuses, or a plan that lifts a foot
-    // during the shape (a step or jump planned between support signs around it).
+    if (!shape || shape->kind != messages::DescriptionKind::position || whole_body_[i].second > t ||
+        positions_.count(i))
+      continue;
+    PositionShape& ps = positions_[i];
+    ps.times = phases_of(whole_body_[i].second, shape->duration);
+    ps.relative = right_from_left(*shape);
+    // Not assumed (reported once, when it begins): places the validator refuses, or a plan
+    // that lifts a foot during the shape (a step or jump planned between support signs).
     std::string why;
     if (!ps.relative) why = "its path is not two places on the floor";
     for (const auto& s : plan_.swings) {
@@ -163,13 +154,26 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
       if (s.lift < ps.times.end && until > ps.times.start)
         why = "the plan lifts a foot during it (support signs around it)";
     }
+    if (feet_.size() != 2) why = "the support joints are not the two ankles";
     if (!why.empty()) {
       ps.refused = true;
       events.push_back({messages::InstructionEvent::Kind::limit, next_id_++,
-                        JointName::center_of_gravity, "shape " + duration_text(shape.duration),
+                        JointName::center_of_gravity, "shape " + duration_text(shape->duration),
                         "the position of the supports is not assumed: " + why, std::nullopt, 0});
     }
   }
+}
+
+bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1,
+                                           actors::BodyPort& port,
+                                           std::vector<messages::InstructionEvent>& events) {
+  std::optional<std::size_t> index;
+  for (const auto& [i, p] : positions_) {
+    if (p.times.start <= t && t < p.times.end) index = i;
+  }
+  if (!index) return false;
+  const auto& shape = std::get<messages::ShapeDescription>(*whole_body_[*index].first);
+  PositionShape& ps = positions_.at(*index);
   if (ps.refused || flight_ || active_) return false;
   if (!ps.begun) begin_position(ps, port);
   Foot& moving = feet_.at(ps.moving);

@@ -244,6 +244,18 @@ TEST(ShapePosition, APositionBetweenStepsIsReportedNotAssumed) {
   }
   const body::Vec3 d = right_from_left(testing::pose_at(f, Rational(4)));
   EXPECT_GT(std::abs(d.y + 0.26), 0.05);  // not in second position
+  // A jump planned over the shape (the left foot's gap with no other sign in it): reported too.
+  const std::string jump =
+      "seconds per time unit 1\nfigure d {\n  progression {\n"
+      "    agent left ankle start 0 {\n"
+      "      direction 1 place middle forward proximal left hip movement\n    }\n"
+      "    agent whole body start 1 {\n"
+      "      shape 2 proximal center hip path ((0, 0.13, 0), (0, -0.13, 0)) position\n    }\n"
+      "    agent left ankle start 3 {\n"
+      "      direction 1 place middle forward proximal left hip movement\n    }\n  }\n}\n";
+  auto jumping = notation::read_score(jump, "inline.score");
+  ASSERT_TRUE(jumping);
+  EXPECT_EQ(refusals(testing::run_program(jumping.value()).figures[0]), 1);
 }
 
 }  // namespace
