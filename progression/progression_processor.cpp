@@ -71,8 +71,9 @@ messages::ProgressionStream without_lifted_turns(const messages::ProgressionStre
 ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
                                            ProgressionOptions options)
     : stream_(stream), options_(options) {
+  // The plan starts when the feet stop standing by the position shapes (shape_positions.cpp).
   plan_ = plan_progression(without_lifted_turns(stream_, options_.preparation),
-                           {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
+                           {kAnkles[0], kAnkles[1]}, standing_until(stream_), options_.preparation);
   passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
   // §6.1 "introduce revolution signs to the support joints": not for a turn that a step takes
   // (turns.cpp): the processor pivots the supporting foot and turns the landing itself.
@@ -243,6 +244,7 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
   for (const auto& h : hip_twists_) times.push_back(h.start + h.sign->duration);
   for (const auto& c : plan_.contacts) times.push_back(c.at);
   for (const auto& s : plan_.swings) times.push_back(s.swing_end);
+  position_times(times);  // §6.1 shapes of the position kind (shape_positions.cpp)
   for (const auto& t : times) {
     if (t > b.time && (!report.shortest_delay || t - b.time < *report.shortest_delay))
       report.shortest_delay = t - b.time;
@@ -270,6 +272,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   const Rational t1 = p.time + p.interval;
   free_feet(port);
   lay_shapes(t, port);
+  check_positions(t, report.events);  // §6.1 position shapes (shape_positions.cpp)
   adopt_turns(t, port);
   // Landings and lift-offs due now.
   for (auto it = swinging_.begin(); it != swinging_.end();) {
@@ -334,11 +337,16 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
     const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
     settle(t1, a.c0 + w * (a.c1 - a.c0), feet_[a.joint].leg.hip, a.z_offset * (1 - f), port);
+  } else if (assume_position(t, t1, port, report.events)) {
+    // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
   } else if (!swinging_.empty()) {
     place_feet(t1, port);
   }
   hold_feet(port);
   report.contacts = due_contacts(t);
+  report.contacts.insert(report.contacts.end(), position_contacts_.begin(),
+                         position_contacts_.end());
+  position_contacts_.clear();
   now_ = t1;
   return report;
 }

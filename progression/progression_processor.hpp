@@ -26,6 +26,7 @@
 #include "progression/dispatch.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
+#include "progression/shape_positions.hpp"
 #include "progression/support_geometry.hpp"
 
 namespace labansim::progression {
@@ -278,6 +279,16 @@ class ProgressionProcessor {
   bool lands_from_jump(std::size_t sign) const;
   void plan_landing(actors::BodyPort& port);
   void fly_feet(double done, actors::BodyPort& port);
+  // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).
+  // Each cycle inside one: true when it moved the body (then nothing else does).
+  bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,
+                       std::vector<messages::InstructionEvent>& events);
+  void begin_position(PositionShape& ps, actors::BodyPort& port);
+  // Each position shape begun by t: what cannot be assumed is reported (once, at its start).
+  void check_positions(const Rational& t, std::vector<messages::InstructionEvent>& events);
+  void position_times(std::vector<Rational>& times) const;     // its phases fall on cycles
+  std::map<std::size_t, PositionShape> positions_;             // by index into whole_body_
+  std::vector<messages::GeneratedContact> position_contacts_;  // due to the monitor
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 
