@@ -10,6 +10,7 @@ add_library(labansim_notation
   source_map.cpp
   validator.cpp
   validate_instructions.cpp
+  validate_kneel.cpp
   score.cpp
   words.cpp
 )

@@ -248,6 +248,7 @@ void Validator::progression(const m::ProgressionStream& p, const std::string& pa
     }
     done.push_back({pi.agent, pi.start, *end});
   }
+  kneels(p, path);
 }
 
 void Validator::contacts(const m::ContactProgram& c, const std::string& path) {

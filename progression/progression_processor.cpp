@@ -71,7 +71,10 @@ messages::ProgressionStream without_lifted_turns(const messages::ProgressionStre
 ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
                                            ProgressionOptions options)
     : stream_(stream), options_(options) {
-  plan_ = plan_progression(without_lifted_turns(stream_, options_.preparation),
+  const std::vector<KneelSign> kneels = kneel_signs(stream_);  // kneel.cpp
+  kneels_.resize(kneels.size());
+  for (std::size_t i = 0; i < kneels.size(); ++i) kneels_[i].sign = kneels[i];
+  plan_ = plan_progression(without_kneels(without_lifted_turns(stream_, options_.preparation), kneels),
                            {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
   passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
   // §6.1 "introduce revolution signs to the support joints": not for a turn that a step takes
@@ -320,7 +323,10 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   twist_hips(t, p.interval, port, report.events);
   follow_path(t, t1, port);
   update_levels(t, t1);
-  if (flight_ && flight_->lift <= t) {
+  std::vector<messages::GeneratedContact> kneel_contacts;
+  if (kneel(t, t1, port, kneel_contacts)) {
+    // A kneel (kneel.cpp) moves the body this cycle.
+  } else if (flight_ && flight_->lift <= t) {
     const double tau = std::max(0.0, seconds(t1 - flight_->lift));
     const double flight = seconds(flight_->land - flight_->lift);
     const double done = flight > 0 ? std::min(tau, flight) / flight : 1.0;
@@ -339,6 +345,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   }
   hold_feet(port);
   report.contacts = due_contacts(t);
+  report.contacts.insert(report.contacts.end(), kneel_contacts.begin(), kneel_contacts.end());
   now_ = t1;
   return report;
 }

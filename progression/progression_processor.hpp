@@ -24,6 +24,7 @@
 #include "actors/router.hpp"
 #include "messages/program.hpp"
 #include "progression/dispatch.hpp"
+#include "progression/kneel.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
 #include "progression/support_geometry.hpp"
@@ -278,6 +279,22 @@ class ProgressionProcessor {
   bool lands_from_jump(std::size_t sign) const;
   void plan_landing(actors::BodyPort& port);
   void fly_feet(double done, actors::BodyPort& port);
+  // Kneeling: a knee's sign brings it to the floor, its ankle's next sign rises (kneel.cpp).
+  struct KneelState {
+    KneelSign sign;
+    bool begun = false, rising = false, done = false;
+    std::optional<body::JointName> other;  // the other ankle while its foot supports
+    Vec3 fwd{1, 0, 0}, centre0{0.0}, a0{0.0}, a1{0.0}, hip_rest{0.0}, centre_from_other{0.0};
+    Mat3 f0{1.0}, f1{1.0};
+    double psi = 0, thigh = 0, shank = 0, lambda0 = 0, lambda1 = 0, beta0 = 0, beta1 = 0;
+  };
+  std::vector<KneelState> kneels_;
+  bool kneel(const Rational& t, const Rational& t1, actors::BodyPort& port,
+             std::vector<messages::GeneratedContact>& contacts);
+  bool kneel_governs(const Rational& t) const;
+  void begin_kneel(KneelState& k, actors::BodyPort& port);
+  Vec3 kneel_hip(const KneelState& k, double s) const;
+  void kneel_pose(const KneelState& k, double s, actors::BodyPort& port);
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 

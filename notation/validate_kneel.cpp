@@ -1,0 +1,98 @@
+// The validator, kneeling (docs/language.md, rule on knee agents; docs/progression.md,
+// "Kneeling"): a knee as an agent of the progression block is a kneel on that knee. Accepted is
+// exactly what the progression processor does: direction signs `place low place` of kind
+// movement without modifiers, one substream, no overlap with any ankle's instruction or with the
+// other knee's.
+#include "notation/printer.hpp"
+#include "notation/validator_impl.hpp"
+
+namespace labansim::notation::detail {
+
+namespace {
+
+bool is_knee(body::JointName j) {
+  return j == body::JointName::left_knee || j == body::JointName::right_knee;
+}
+bool is_ankle(body::JointName j) {
+  return j == body::JointName::left_ankle || j == body::JointName::right_ankle;
+}
+bool in_place_low(const m::DirectionDescription& d) {
+  const auto* t = std::get_if<m::CoordinateTriple>(&d);
+  return t && t->horizontal == m::Horizontal::place && t->level == m::Level::low &&
+         t->sagittal == m::Sagittal::place;
+}
+
+}  // namespace
+
+void Validator::kneels(const m::ProgressionStream& p, const std::string& path) {
+  struct Interval {
+    body::JointName joint;
+    m::Rational start, end;
+    std::size_t k;
+  };
+  std::vector<Interval> knees, ankles;
+  for (std::size_t k = 0; k < p.instructions.size(); ++k) {
+    const auto& pi = p.instructions[k];
+    const auto* j = std::get_if<body::JointName>(&pi.agent);
+    if (!j || (!is_knee(*j) && !is_ankle(*j))) continue;
+    const std::string pp = path_index(path, "progression", k);
+    m::Rational length{0};
+    bool sums = true;
+    for (std::size_t n = 0; n < pi.action.substreams.size(); ++n) {
+      const auto total = m::total_duration(pi.action.substreams[n]);
+      if (!total) sums = false;
+      if (n == 0 && total) length = *total;
+    }
+    const auto end = sums ? m::checked_add(pi.start, length) : std::nullopt;
+    if (!end) continue;  // reported by progression()
+    (is_knee(*j) ? knees : ankles).push_back({*j, pi.start, *end, k});
+    if (!is_knee(*j)) continue;
+    if (pi.action.substreams.size() != 1) {
+      report(pp, "a kneel has one substream", "the knee's direction signs one after the other",
+             std::to_string(pi.action.substreams.size()) + " substreams");
+      continue;
+    }
+    const auto& sub = pi.action.substreams.front();
+    for (std::size_t i = 0; i < sub.instructions.size(); ++i) {
+      const std::string ip = path_index(path_index(pp, "sub", 0), "i", i);
+      const auto* ds = std::get_if<m::DirectionSign>(&sub.instructions[i]);
+      if (!ds) {
+        report(ip, "a knee in the progression block kneels: only direction signs",
+               "direction <duration> place low place proximal <hip> movement");
+        continue;
+      }
+      if (!in_place_low(ds->direction)) {
+        report(ip + "/direction", "a kneel is written 'place low place'",
+               "the direction 'place low place' (kneeling in place)");
+      }
+      if (ds->kind != m::DescriptionKind::movement) {
+        report(ip, "a kneel is a direction sign of kind movement", "'movement'", "'position'");
+      }
+      if (!(ds->modifiers == m::DirectionModifiers{})) {
+        report(ip, "a kneel takes no modifiers", "no placement, deviation or inclusion");
+      }
+    }
+  }
+  // Kneels are done one knee at a time, with both feet (or the other knee) still.
+  for (const auto& a : knees) {
+    const std::string pp = path_index(path, "progression", a.k);
+    for (const auto& b : knees) {
+      if (b.k >= a.k || b.joint == a.joint) continue;
+      if (m::compare(a.start, b.end) < 0 && m::compare(b.start, a.end) < 0) {
+        report(pp + "/start", "the two knees kneel at once",
+               "a start at or after " + print(b.end) + ", when the other knee's kneel ends",
+               print(a.start));
+      }
+    }
+    for (const auto& b : ankles) {
+      if (m::compare(a.start, b.end) < 0 && m::compare(b.start, a.end) < 0) {
+        report(pp + "/start", "a kneel overlaps an instruction of an ankle",
+               "a kneel while both feet (or the other knee) stay: a start at or after " +
+                   print(b.end) + " or an end at or before " + print(b.start),
+               print(a.start));
+      }
+    }
+  }
+}
+
+}  // namespace labansim::notation::detail

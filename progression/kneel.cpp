@@ -1,0 +1,254 @@
+// Kneeling (§6.2 "unless a new supporting joint is indicated: for example, falling from feet
+// onto hands"; §6.1 assumes the ankles are the support joints "to simplify the discussion"):
+// a direction sign `place low place` of a knee in the progression stream (Labanotation: a knee
+// sign in the support column, low level) brings the knee to the floor as a new support; the
+// next instruction of that leg's ankle rises back onto the foot (docs/progression.md,
+// "Kneeling").
+#include "progression/kneel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "progression/progression_processor.hpp"
+
+namespace labansim::progression {
+
+using body::JointName;
+using messages::to_double;
+
+namespace {
+
+// Chosen: the supporting leg's shank leans this far forward when the other knee is down
+// (within the ankle's 20° dorsiflexion, the foot flat).
+constexpr double kShankLean = 10.0 * body::kPi / 180.0;
+// Chosen: the kneeling foot's path rises this many leg lengths at its middle.
+constexpr double kKneelClearance = 0.12;
+
+Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+double smoothstep(double u) { return u * u * (3 - 2 * u); }
+Rational first_length(const messages::ProgressionInstruction& pi) {
+  Rational d(0);
+  if (pi.action.substreams.empty()) return d;
+  for (const auto& i : pi.action.substreams.front().instructions) d += messages::duration_of(i);
+  return d;
+}
+
+}  // namespace
+
+bool is_knee(JointName j) { return j == JointName::left_knee || j == JointName::right_knee; }
+
+JointName ankle_of_knee(JointName knee) {
+  return knee == JointName::right_knee ? JointName::right_ankle : JointName::left_ankle;
+}
+
+std::vector<KneelSign> kneel_signs(const messages::ProgressionStream& stream) {
+  std::vector<KneelSign> out;
+  for (const auto& pi : stream.instructions) {
+    const auto* j = std::get_if<JointName>(&pi.agent);
+    if (!j || !is_knee(*j) || pi.action.substreams.empty()) continue;
+    Rational t = pi.start;
+    for (const auto& i : pi.action.substreams.front().instructions) {
+      const Rational d = messages::duration_of(i);
+      if (std::holds_alternative<messages::DirectionSign>(i))
+        out.push_back({*j, ankle_of_knee(*j), t, t + d, std::nullopt, std::nullopt});
+      t += d;
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const KneelSign& a, const KneelSign& b) { return a.start < b.start; });
+  // The rise: the first instruction of the leg's ankle at or after the kneel's end, before the
+  // same knee kneels again.
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    std::optional<Rational> limit;
+    for (std::size_t n = k + 1; n < out.size(); ++n) {
+      if (out[n].knee == out[k].knee) {
+        limit = out[n].start;
+        break;
+      }
+    }
+    for (const auto& pi : stream.instructions) {
+      const auto* j = std::get_if<JointName>(&pi.agent);
+      if (!j || *j != out[k].ankle || pi.start < out[k].end) continue;
+      if (limit && pi.start >= *limit) continue;
+      if (!out[k].rise_start || pi.start < *out[k].rise_start) {
+        out[k].rise_start = pi.start;
+        out[k].rise_end = pi.start + first_length(pi);
+      }
+    }
+  }
+  return out;
+}
+
+messages::ProgressionStream without_kneels(const messages::ProgressionStream& stream,
+                                           const std::vector<KneelSign>& kneels) {
+  messages::ProgressionStream out = stream;
+  std::erase_if(out.instructions, [&](const messages::ProgressionInstruction& pi) {
+    const auto* j = std::get_if<JointName>(&pi.agent);
+    if (!j) return false;
+    if (is_knee(*j)) return true;
+    return std::any_of(kneels.begin(), kneels.end(), [&](const KneelSign& k) {
+      return k.ankle == *j && k.rise_start && *k.rise_start == pi.start;
+    });
+  });
+  return out;
+}
+
+bool ProgressionProcessor::kneel_governs(const Rational& t) const {
+  for (const auto& k : kneels_) {
+    if (k.sign.start <= t && (!k.sign.rise_end || t <= *k.sign.rise_end)) return true;
+  }
+  return false;
+}
+
+Vec3 ProgressionProcessor::kneel_hip(const KneelState& k, double s) const {
+  if (!k.other) return k.centre0;
+  const double lambda = k.lambda0 + (k.lambda1 - k.lambda0) * s;
+  const double beta = k.beta0 + (k.beta1 - k.beta0) * s;
+  const Vec3 up(0, 0, 1);
+  const Vec3 hip = feet_.at(*k.other).spot +
+                   k.shank * (std::sin(lambda) * k.fwd + std::cos(lambda) * up) +
+                   k.thigh * (-std::sin(beta) * k.fwd + std::cos(beta) * up) + k.hip_rest;
+  return hip + k.centre_from_other;
+}
+
+void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
+  k.begun = true;
+  const Leg leg = leg_of(k.sign.ankle);
+  const Vec3 up(0, 0, 1);
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  k.fwd = flat(stance[0]);
+  k.fwd = glm::length(k.fwd) > 1e-12 ? glm::normalize(k.fwd) : Vec3(1, 0, 0);
+  const Vec3 left = glm::cross(up, k.fwd);
+  k.a0 = port.position(leg.ankle);
+  k.f0 = port.cross(leg.foot);
+  k.centre0 = port.position(JointName::center_hip);
+  const Vec3 knee0 = port.position(leg.knee);
+  // The lower leg (shank and foot as they are) turned about the knee's lateral axis by psi:
+  // its lowest knee-sphere point and its lowest foot point meet the floor together.
+  struct Ball {
+    Vec3 rel;
+    double r;
+  };
+  std::vector<Ball> knee_ball, foot_balls;
+  {
+    const auto& shank = port.segment(leg.shank).surface;
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < shank.size(); ++i) {
+      if (shank[i].origin.z < shank[nearest].origin.z) nearest = i;
+    }
+    if (!shank.empty())
+      knee_ball.push_back(
+          {port.point_on(leg.shank, shank[nearest].origin) - knee0, shank[nearest].radius});
+    for (const auto& sp : port.segment(leg.foot).surface)
+      foot_balls.push_back({port.point_on(leg.foot, sp.origin) - knee0, sp.radius});
+  }
+  auto lowest = [&](const std::vector<Ball>& balls, double psi) {
+    const Mat3 r = body::rotation_about(left, psi);
+    double low = 1e300;
+    for (const auto& b : balls) low = std::min(low, (r * b.rel).z - b.r);
+    return low;
+  };
+  auto gap = [&](double psi) { return lowest(knee_ball, psi) - lowest(foot_balls, psi); };
+  double psi = body::kPi / 2;
+  for (double lo = 0; lo < 3.0 && !knee_ball.empty() && !foot_balls.empty(); lo += 0.01) {
+    if (gap(lo) > 0 && gap(lo + 0.01) <= 0) {
+      double a = lo, b = lo + 0.01;
+      for (int n = 0; n < 50; ++n) ((gap((a + b) / 2) > 0) ? a : b) = (a + b) / 2;
+      psi = (a + b) / 2;
+      break;
+    }
+  }
+  k.psi = psi;
+  const Mat3 turn = body::rotation_about(left, psi);
+  const double knee_z = knee_ball.empty() ? 0.0 : -lowest(knee_ball, psi);
+  const double thigh = port.segment(leg.thigh).distance;
+  const Vec3 hip_now = port.position(leg.hip);
+  const Vec3 hip_from_centre = hip_now - k.centre0;
+  // The other leg: standing on its foot (the hips go down and back along its leg), or kneeling
+  // (the hips stay).
+  const JointName other_ankle =
+      k.sign.ankle == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
+  k.other.reset();
+  if (const auto f = feet_.find(other_ankle); f != feet_.end() && f->second.planted) {
+    const Leg ol = leg_of(other_ankle);
+    k.other = other_ankle;
+    k.thigh = port.segment(ol.thigh).distance;
+    k.shank = port.segment(ol.shank).distance;
+    const Vec3 a = f->second.spot;
+    const Vec3 kn = port.position(ol.knee);
+    const Vec3 hp = port.position(ol.hip);
+    const Vec3 v = kn - a, w = hp - kn;
+    k.lambda0 = std::atan2(glm::dot(v, k.fwd), v.z);
+    k.beta0 = std::atan2(-glm::dot(w, k.fwd), w.z);
+    k.lambda1 = kShankLean;
+    k.hip_rest = hp - (a + k.shank * (std::sin(k.lambda0) * k.fwd + std::cos(k.lambda0) * up) +
+                       k.thigh * (-std::sin(k.beta0) * k.fwd + std::cos(k.beta0) * up));
+    k.centre_from_other = k.centre0 - hp;
+    const double hip_z = knee_z + thigh + (hp.z - hip_now.z);
+    const Vec3 knee1 = a + k.shank * (std::sin(k.lambda1) * k.fwd + std::cos(k.lambda1) * up);
+    k.beta1 = std::acos(std::clamp((hip_z - knee1.z - k.hip_rest.z) / k.thigh, -1.0, 1.0));
+  }
+  const Vec3 hip1 = kneel_hip(k, 1.0) + hip_from_centre;
+  const Vec3 knee1 = hip1 - thigh * up;
+  k.a1 = knee1 + turn * (k.a0 - knee0);
+  k.f1 = turn * k.f0;
+  feet_[k.sign.ankle].planted = false;
+}
+
+void ProgressionProcessor::kneel_pose(const KneelState& k, double s, actors::BodyPort& port) {
+  const Vec3 up(0, 0, 1);
+  const Vec3 d = kneel_hip(k, s) - port.position(JointName::center_hip);
+  if (glm::length(d) > 1e-12) {
+    const Vec3 cog = port.position(JointName::center_of_gravity);
+    port.move(JointName::center_of_gravity, cog + d, JointName::center_of_gravity);
+  }
+  if (k.other) {
+    const Foot& o = feet_.at(*k.other);
+    place_leg(port, o.leg, o.spot, o.frame);
+  }
+  const Vec3 p = k.a0 + s * (k.a1 - k.a0) +
+                 up * (kKneelClearance * leg_length_ * std::sin(body::kPi * s));
+  const Mat3 frame = body::partial_rotation(k.f1 * glm::transpose(k.f0), s) * k.f0;
+  place_leg(port, leg_of(k.sign.ankle), p, frame);
+}
+
+bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::BodyPort& port,
+                                 std::vector<messages::GeneratedContact>& contacts) {
+  using Action = messages::GeneratedContact::Action;
+  bool governs = false;
+  for (auto& k : kneels_) {
+    if (k.done || k.sign.start > t) continue;
+    if (!k.begun) {
+      begin_kneel(k, port);
+      // The foot leaves the floor as the sign begins; the knee is a support from its end.
+      contacts.push_back({Action::release, k.sign.ankle, messages::SupportPart::sole, k.sign.start});
+      contacts.push_back({Action::make, k.sign.knee, messages::SupportPart::sole, k.sign.end});
+    }
+    governs = true;
+    if (t < k.sign.end) {
+      const double u = std::clamp(to_double((t1 - k.sign.start) / (k.sign.end - k.sign.start)),
+                                  0.0, 1.0);
+      kneel_pose(k, smoothstep(u), port);
+    } else if (k.sign.rise_start && *k.sign.rise_start <= t) {
+      const Rational rs = *k.sign.rise_start, re = *k.sign.rise_end;
+      if (!k.rising) {
+        k.rising = true;
+        contacts.push_back({Action::release, k.sign.knee, messages::SupportPart::sole, rs});
+        contacts.push_back({Action::make, k.sign.ankle, messages::SupportPart::sole, re});
+      }
+      const double u = re > rs ? std::clamp(to_double((t1 - rs) / (re - rs)), 0.0, 1.0) : 1.0;
+      kneel_pose(k, smoothstep(1 - u), port);
+      if (u >= 1) {
+        k.done = true;
+        Foot& f = feet_[k.sign.ankle];
+        f.planted = true;
+        f.spot = k.a0;
+        f.frame = k.f0;
+        f.rise = 0;
+      }
+    }
+  }
+  return governs;
+}
+
+}  // namespace labansim::progression

@@ -1,0 +1,228 @@
+// Kneeling (§6.2 "a new supporting joint"; docs/progression.md, "Kneeling"): examples/kneel.score
+// (the left knee down over [0, 2], kneeling until 3, the left foot's sign rising over [3, 5]) and
+// examples/kneel_both.score (left knee [0, 2], right knee [2, 4], right foot back [5, 7], left
+// foot up [7, 9]), run through the whole network; and the validator's rule for knee agents.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "notation/score.hpp"
+#include "progression/support_geometry.hpp"
+#include "score_run.hpp"
+
+namespace labansim {
+namespace {
+
+using body::JointName;
+using body::SegmentName;
+using messages::Rational;
+using testing::at;
+using testing::pose_at;
+using testing::PoseGeometry;
+
+const SegmentName kLeg[] = {SegmentName::left_thigh,  SegmentName::left_shank,
+                            SegmentName::left_foot,   SegmentName::right_thigh,
+                            SegmentName::right_shank, SegmentName::right_foot};
+
+// The lowest point of a segment's spheres in a pose.
+double lowest(const PoseGeometry& g, SegmentName s) {
+  double low = 1e300;
+  for (std::size_t k = 0; k < g.spheres(s); ++k)
+    low = std::min(low, g.sphere(s, k).z - g.radius(s, k));
+  return low;
+}
+
+bool supports_with(const monitor::PoseRecord& p, const std::string& prefix) {
+  for (const auto& s : p.supports) {
+    if (s.rfind(prefix, 0) == 0) return true;
+  }
+  return false;
+}
+
+// Nothing below the floor by more than 1 mm, in any frame; the lowest point seen.
+double expect_above_floor(const monitor::FigureResult& f) {
+  double worst = 1e300;
+  for (const auto& p : f.poses) {
+    const PoseGeometry g{f.standard, p};
+    for (int i = 0; i < body::kBodySegmentCount; ++i) {
+      const auto s = body::segment_at(i);
+      if (g.spheres(s) == 0) continue;
+      const double low = lowest(g, s);
+      worst = std::min(worst, low);
+      EXPECT_GT(low, -1e-3) << body::name(s) << " at " << messages::to_double(p.time);
+    }
+  }
+  return worst;
+}
+
+// While a knee supports (its name in the frame's supports), every sphere of its shank and foot
+// that touches the floor in two successive frames keeps its floor point within 1 mm.
+std::size_t expect_knee_no_slide(const monitor::FigureResult& f, const std::string& name,
+                                 SegmentName shank, SegmentName foot, double& worst) {
+  std::size_t compared = 0;
+  for (std::size_t k = 1; k < f.poses.size(); ++k) {
+    if (!supports_with(f.poses[k], name) || !supports_with(f.poses[k - 1], name)) continue;
+    const PoseGeometry g0{f.standard, f.poses[k - 1]}, g1{f.standard, f.poses[k]};
+    for (SegmentName s : {shank, foot}) {
+      for (std::size_t i = 0; i < g1.spheres(s); ++i) {
+        const body::Vec3 a = g0.sphere(s, i), b = g1.sphere(s, i);
+        const double r = g1.radius(s, i);
+        if (a.z - r > 1e-3 || b.z - r > 1e-3) continue;
+        ++compared;
+        const double slide = glm::length(body::Vec3(b.x - a.x, b.y - a.y, 0.0));
+        worst = std::max(worst, slide);
+        EXPECT_LT(slide, 1e-3) << body::name(s) << " " << i << " at "
+                               << messages::to_double(f.poses[k].time);
+      }
+    }
+  }
+  return compared;
+}
+
+// The centre of gravity over the polygon of the frame's support points (§6.2).
+bool balanced(const monitor::PoseRecord& p) {
+  std::vector<body::Vec3> points;
+  for (const auto& s : p.support_points) points.push_back(s.point);
+  const auto hull = progression::convex_hull(points);
+  return hull.size() >= 3 && progression::inside(hull, at(p, JointName::center_of_gravity));
+}
+
+bool has_contact(const monitor::FigureResult& f, messages::GeneratedContact::Action action,
+                 JointName j, const Rational& t) {
+  for (const auto& c : f.contact_notes) {
+    if (c.action == action && c.joint == j && c.at == t) return true;
+  }
+  return false;
+}
+
+TEST(Kneel, OneKneeDownAndBackUp) {
+  const auto r = testing::run_program(testing::read_example("kneel.score"));
+  const auto& f = r.figures.front();
+  using A = messages::GeneratedContact::Action;
+  // The contacts: the left foot leaves at 0, the knee supports from 2 to 3, the foot from 5.
+  EXPECT_TRUE(has_contact(f, A::release, JointName::left_ankle, Rational(0)));
+  EXPECT_TRUE(has_contact(f, A::make, JointName::left_knee, Rational(2)));
+  EXPECT_TRUE(has_contact(f, A::release, JointName::left_knee, Rational(3)));
+  EXPECT_TRUE(has_contact(f, A::make, JointName::left_ankle, Rational(5)));
+  // From the sign's end until the rise: the knee's lowest sphere point on the floor (1 mm), the
+  // knee and the right foot the supports, the left foot's toes on the floor.
+  double knee_worst = 0;
+  for (const auto& p : f.poses) {
+    if (p.time < Rational(2) || p.time > Rational(3)) continue;
+    const PoseGeometry g{f.standard, p};
+    const double knee = lowest(g, SegmentName::left_shank);
+    knee_worst = std::max(knee_worst, std::abs(knee));
+    EXPECT_NEAR(knee, 0.0, 1e-3) << messages::to_double(p.time);
+    EXPECT_NEAR(lowest(g, SegmentName::left_foot), 0.0, 1e-3) << messages::to_double(p.time);
+    EXPECT_TRUE(supports_with(p, "left_knee:")) << messages::to_double(p.time);
+    EXPECT_TRUE(supports_with(p, "right_ankle:")) << messages::to_double(p.time);
+    EXPECT_FALSE(supports_with(p, "left_ankle:")) << messages::to_double(p.time);
+    EXPECT_TRUE(balanced(p)) << messages::to_double(p.time);
+  }
+  RecordProperty("knee_worst_mm", std::to_string(knee_worst * 1e3));
+  // Kneeling: the hips down near a thigh's length above the floor, the right foot where it was.
+  const auto& p0 = pose_at(f, Rational(0));
+  const auto& p2 = pose_at(f, Rational(2));
+  const auto& p5 = f.poses.back();
+  EXPECT_LT(at(p2, JointName::center_hip).z, 0.6 * at(p0, JointName::center_hip).z);
+  EXPECT_LT(glm::length(at(p2, JointName::right_ankle) - at(p0, JointName::right_ankle)), 1e-3);
+  // Standing again: the hips within 1 cm of the start's height, the left foot on its spot,
+  // both feet supporting, the centre of gravity over them.
+  EXPECT_EQ(p5.time, Rational(5));
+  EXPECT_NEAR(at(p5, JointName::center_hip).z, at(p0, JointName::center_hip).z, 1e-2);
+  EXPECT_LT(glm::length(at(p5, JointName::left_ankle) - at(p0, JointName::left_ankle)), 1e-2);
+  EXPECT_TRUE(supports_with(p5, "left_ankle:"));
+  EXPECT_TRUE(supports_with(p5, "right_ankle:"));
+  EXPECT_FALSE(supports_with(p5, "left_knee:"));
+  EXPECT_TRUE(balanced(p5));
+  double worst = 0;
+  EXPECT_GT(testing::expect_no_slide(f, &worst), 100u);
+  EXPECT_GT(expect_knee_no_slide(f, "left_knee:", SegmentName::left_shank, SegmentName::left_foot,
+                                 worst),
+            10u);
+  expect_above_floor(f);
+  testing::expect_bone_lengths(f);
+}
+
+TEST(Kneel, BothKneesDownAndBackUp) {
+  const auto r = testing::run_program(testing::read_example("kneel_both.score"));
+  const auto& f = r.figures.front();
+  using A = messages::GeneratedContact::Action;
+  EXPECT_TRUE(has_contact(f, A::make, JointName::left_knee, Rational(2)));
+  EXPECT_TRUE(has_contact(f, A::release, JointName::right_ankle, Rational(2)));
+  EXPECT_TRUE(has_contact(f, A::make, JointName::right_knee, Rational(4)));
+  EXPECT_TRUE(has_contact(f, A::release, JointName::right_knee, Rational(5)));
+  EXPECT_TRUE(has_contact(f, A::make, JointName::right_ankle, Rational(7)));
+  EXPECT_TRUE(has_contact(f, A::release, JointName::left_knee, Rational(7)));
+  EXPECT_TRUE(has_contact(f, A::make, JointName::left_ankle, Rational(9)));
+  for (const auto& p : f.poses) {
+    const PoseGeometry g{f.standard, p};
+    if (p.time >= Rational(2) && p.time <= Rational(7)) {
+      EXPECT_NEAR(lowest(g, SegmentName::left_shank), 0.0, 1e-3) << messages::to_double(p.time);
+      EXPECT_TRUE(supports_with(p, "left_knee:")) << messages::to_double(p.time);
+    }
+    if (p.time >= Rational(4) && p.time <= Rational(5)) {
+      EXPECT_NEAR(lowest(g, SegmentName::right_shank), 0.0, 1e-3) << messages::to_double(p.time);
+      EXPECT_TRUE(supports_with(p, "right_knee:")) << messages::to_double(p.time);
+      EXPECT_FALSE(supports_with(p, "right_ankle:")) << messages::to_double(p.time);
+      EXPECT_TRUE(balanced(p)) << messages::to_double(p.time);
+    }
+  }
+  const auto& p0 = pose_at(f, Rational(0));
+  const auto& p9 = f.poses.back();
+  EXPECT_EQ(p9.time, Rational(9));
+  EXPECT_NEAR(at(p9, JointName::center_hip).z, at(p0, JointName::center_hip).z, 1e-2);
+  EXPECT_LT(glm::length(at(p9, JointName::left_ankle) - at(p0, JointName::left_ankle)), 1e-2);
+  EXPECT_LT(glm::length(at(p9, JointName::right_ankle) - at(p0, JointName::right_ankle)), 1e-2);
+  EXPECT_TRUE(balanced(p9));
+  double worst = 0;
+  testing::expect_no_slide(f, &worst);
+  EXPECT_GT(expect_knee_no_slide(f, "left_knee:", SegmentName::left_shank, SegmentName::left_foot,
+                                 worst),
+            50u);
+  EXPECT_GT(expect_knee_no_slide(f, "right_knee:", SegmentName::right_shank,
+                                 SegmentName::right_foot, worst),
+            10u);
+  expect_above_floor(f);
+  testing::expect_bone_lengths(f);
+}
+
+// The validator accepts exactly the kneel the processor does; the rest is a located error.
+std::string first_error(const std::string& progression) {
+  const std::string text = "figure k {\n  progression {\n" + progression + "  }\n}\n";
+  auto r = notation::read_score(text, "k.score");
+  if (r) return "accepted";
+  const auto& d = r.error().front();
+  return std::to_string(d.position.line) + ":" + std::to_string(d.position.column) + ": " +
+         d.message;
+}
+
+TEST(Kneel, ValidatorRule) {
+  EXPECT_EQ(first_error("    agent left knee start 0 {\n"
+                        "      direction 2 place low place proximal left hip movement\n    }\n"),
+            "accepted");
+  EXPECT_EQ(first_error("    agent left knee start 0 {\n"
+                        "      direction 2 place low forward proximal left hip movement\n    }\n"),
+            "4:19: a kneel is written 'place low place'");
+  EXPECT_EQ(first_error("    agent right knee start 0 {\n"
+                        "      direction 2 place low place proximal right hip position\n    }\n"),
+            "4:7: a kneel is a direction sign of kind movement");
+  EXPECT_EQ(first_error("    agent left knee start 0 {\n"
+                        "      null 2\n    }\n"),
+            "4:7: a knee in the progression block kneels: only direction signs");
+  EXPECT_EQ(first_error("    agent left knee start 0 {\n"
+                        "      direction 2 place low place proximal left hip movement\n    }\n"
+                        "    agent right knee start 1 {\n"
+                        "      direction 2 place low place proximal right hip movement\n    }\n"),
+            "6:24: the two knees kneel at once");
+  EXPECT_EQ(first_error("    agent right ankle start 0 {\n"
+                        "      direction 1 forward middle place proximal right hip movement\n"
+                        "    }\n"
+                        "    agent left knee start 0 {\n"
+                        "      direction 2 place low place proximal left hip movement\n    }\n"),
+            "6:21: a kneel overlaps an instruction of an ankle");
+}
+
+}  // namespace
+}  // namespace labansim
