@@ -93,6 +93,8 @@ std::vector<std::string> SupportLedger::names(const body::BodyDataBase& db) cons
     });
     if (!any) continue;
     const char* where = rear && front ? "sole" : rear ? "heel" : front ? "toe" : "sole";
+    if (joint == body::JointName::left_knee || joint == body::JointName::right_knee)
+      where = "knee";  // a kneel (progression/kneel.cpp): the knee sphere on the floor
     out.push_back(std::string(body::name(joint)) + ":" + where);
   }
   return out;

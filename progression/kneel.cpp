@@ -206,7 +206,10 @@ void ProgressionProcessor::kneel_pose(const KneelState& k, double s, actors::Bod
     const Foot& o = feet_.at(*k.other);
     place_leg(port, o.leg, o.spot, o.frame);
   }
-  const Vec3 p = k.a0 + s * (k.a1 - k.a0) +
+  // The foot's horizontal travel ends before its descent (chosen: by 4/5 of the way), so that
+  // it comes down onto the floor, and off it, without sliding.
+  const double h = smoothstep(std::clamp(s / 0.8, 0.0, 1.0));
+  const Vec3 p = k.a0 + h * flat(k.a1 - k.a0) + up * (s * (k.a1.z - k.a0.z)) +
                  up * (kKneelClearance * leg_length_ * std::sin(body::kPi * s));
   const Mat3 frame = body::partial_rotation(k.f1 * glm::transpose(k.f0), s) * k.f0;
   place_leg(port, leg_of(k.sign.ankle), p, frame);
@@ -220,9 +223,12 @@ bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::
     if (k.done || k.sign.start > t) continue;
     if (!k.begun) {
       begin_kneel(k, port);
-      // The foot leaves the floor as the sign begins; the knee is a support from its end.
+      // The foot leaves the floor as the sign begins; from its end the knee is a support, and
+      // the foot again on its toes (the ledger's support points are a joint's distal segment's:
+      // the knee's shank, the ankle's foot).
       contacts.push_back({Action::release, k.sign.ankle, messages::SupportPart::sole, k.sign.start});
       contacts.push_back({Action::make, k.sign.knee, messages::SupportPart::sole, k.sign.end});
+      contacts.push_back({Action::make, k.sign.ankle, messages::SupportPart::toe, k.sign.end});
     }
     governs = true;
     if (t < k.sign.end) {
@@ -234,6 +240,7 @@ bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::
       if (!k.rising) {
         k.rising = true;
         contacts.push_back({Action::release, k.sign.knee, messages::SupportPart::sole, rs});
+        contacts.push_back({Action::release, k.sign.ankle, messages::SupportPart::toe, rs});
         contacts.push_back({Action::make, k.sign.ankle, messages::SupportPart::sole, re});
       }
       const double u = re > rs ? std::clamp(to_double((t1 - rs) / (re - rs)), 0.0, 1.0) : 1.0;

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 
 #include "notation/score.hpp"
@@ -85,6 +87,12 @@ bool balanced(const monitor::PoseRecord& p) {
   std::vector<body::Vec3> points;
   for (const auto& s : p.support_points) points.push_back(s.point);
   const auto hull = progression::convex_hull(points);
+  if (std::getenv("KNEEL_DEBUG")) {
+    for (const auto& q : p.support_points)
+      std::printf("sp %s %.4f %.4f\n", body::name(q.joint).data(), q.point.x, q.point.y);
+    const auto c = at(p, JointName::center_of_gravity);
+    std::printf("cog %.4f %.4f hull %zu\n", c.x, c.y, hull.size());
+  }
   return hull.size() >= 3 && progression::inside(hull, at(p, JointName::center_of_gravity));
 }
 
@@ -105,8 +113,10 @@ TEST(Kneel, OneKneeDownAndBackUp) {
   EXPECT_TRUE(has_contact(f, A::make, JointName::left_knee, Rational(2)));
   EXPECT_TRUE(has_contact(f, A::release, JointName::left_knee, Rational(3)));
   EXPECT_TRUE(has_contact(f, A::make, JointName::left_ankle, Rational(5)));
+  EXPECT_TRUE(has_contact(f, A::make, JointName::left_ankle, Rational(2)));
+  EXPECT_TRUE(has_contact(f, A::release, JointName::left_ankle, Rational(3)));
   // From the sign's end until the rise: the knee's lowest sphere point on the floor (1 mm), the
-  // knee and the right foot the supports, the left foot's toes on the floor.
+  // knee, the left foot's toes and the right foot the supports.
   double knee_worst = 0;
   for (const auto& p : f.poses) {
     if (p.time < Rational(2) || p.time > Rational(3)) continue;
@@ -115,9 +125,9 @@ TEST(Kneel, OneKneeDownAndBackUp) {
     knee_worst = std::max(knee_worst, std::abs(knee));
     EXPECT_NEAR(knee, 0.0, 1e-3) << messages::to_double(p.time);
     EXPECT_NEAR(lowest(g, SegmentName::left_foot), 0.0, 1e-3) << messages::to_double(p.time);
-    EXPECT_TRUE(supports_with(p, "left_knee:")) << messages::to_double(p.time);
+    EXPECT_TRUE(supports_with(p, "left_knee:knee")) << messages::to_double(p.time);
     EXPECT_TRUE(supports_with(p, "right_ankle:")) << messages::to_double(p.time);
-    EXPECT_FALSE(supports_with(p, "left_ankle:")) << messages::to_double(p.time);
+    EXPECT_TRUE(supports_with(p, "left_ankle:")) << messages::to_double(p.time);
     EXPECT_TRUE(balanced(p)) << messages::to_double(p.time);
   }
   RecordProperty("knee_worst_mm", std::to_string(knee_worst * 1e3));
