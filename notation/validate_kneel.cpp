@@ -6,6 +6,8 @@
 #include "notation/printer.hpp"
 #include "notation/validator_impl.hpp"
 
+#include <optional>
+
 namespace labansim::notation::detail {
 
 namespace {
@@ -73,23 +75,73 @@ void Validator::kneels(const m::ProgressionStream& p, const std::string& path) {
       }
     }
   }
-  // Kneels are done one knee at a time, with both feet (or the other knee) still.
+  // A knee is down from its kneel's start until the end of its ankle's first instruction at or
+  // after the kneel's end (the rise), or for good.
+  struct Down {
+    std::optional<m::Rational> rise_start, rise_end;
+  };
+  std::vector<Down> downs;
   for (const auto& a : knees) {
+    Down d;
+    const body::JointName ankle = a.joint == body::JointName::left_knee
+                                      ? body::JointName::left_ankle
+                                      : body::JointName::right_ankle;
+    for (const auto& b : ankles) {
+      if (b.joint != ankle || m::compare(b.start, a.end) < 0) continue;
+      if (!d.rise_start || m::compare(b.start, *d.rise_start) < 0) {
+        d.rise_start = b.start;
+        d.rise_end = b.end;
+      }
+    }
+    downs.push_back(d);
+  }
+  // Kneels are done on one knee while the other foot stands, or on both knees at once (same
+  // start and duration, rising on both feet at once).
+  for (std::size_t x = 0; x < knees.size(); ++x) {
+    const auto& a = knees[x];
     const std::string pp = path_index(path, "progression", a.k);
-    for (const auto& b : knees) {
-      if (b.k >= a.k || b.joint == a.joint) continue;
-      if (m::compare(a.start, b.end) < 0 && m::compare(b.start, a.end) < 0) {
-        report(pp + "/start", "the two knees kneel at once",
-               "a start at or after " + print(b.end) + ", when the other knee's kneel ends",
+    for (std::size_t y = 0; y < knees.size(); ++y) {
+      const auto& b = knees[y];
+      if (b.joint == a.joint || b.k >= a.k) continue;
+      if (a.start == b.start && a.end == b.end) {
+        if (downs[x].rise_start != downs[y].rise_start || downs[x].rise_end != downs[y].rise_end)
+          report(pp, "a kneel on both knees rises on both feet at once",
+                 "the two ankles' instructions after it with the same start and duration");
+        continue;
+      }
+      const bool a_in_b = m::compare(b.start, a.start) <= 0 &&
+                          (!downs[y].rise_end || m::compare(a.start, *downs[y].rise_end) < 0);
+      const bool b_in_a = m::compare(a.start, b.start) <= 0 &&
+                          (!downs[x].rise_end || m::compare(b.start, *downs[x].rise_end) < 0);
+      if (a_in_b || b_in_a) {
+        report(pp + "/start", "a kneel while the other knee is down is not done",
+               "both knees at once (the same start and duration), or one knee after the other "
+               "has risen",
                print(a.start));
       }
     }
     for (const auto& b : ankles) {
       if (m::compare(a.start, b.end) < 0 && m::compare(b.start, a.end) < 0) {
         report(pp + "/start", "a kneel overlaps an instruction of an ankle",
-               "a kneel while both feet (or the other knee) stay: a start at or after " +
-                   print(b.end) + " or an end at or before " + print(b.start),
+               "a kneel while both feet stay: a start at or after " + print(b.end) +
+                   " or an end at or before " + print(b.start),
                print(a.start));
+        continue;
+      }
+      bool rise = false;
+      for (std::size_t z = 0; z < knees.size(); ++z) {
+        const body::JointName ankle = knees[z].joint == body::JointName::left_knee
+                                          ? body::JointName::left_ankle
+                                          : body::JointName::right_ankle;
+        rise = rise || (ankle == b.joint && downs[z].rise_start == b.start);
+      }
+      if (!rise && m::compare(a.start, b.start) <= 0 &&
+          (!downs[x].rise_end || m::compare(b.start, *downs[x].rise_end) < 0)) {
+        report(path_index(path, "progression", b.k) + "/start",
+               "an ankle's instruction while a knee is down is not done",
+               "the kneeling leg's rise first: a start at or after " +
+                   (downs[x].rise_end ? print(*downs[x].rise_end) : std::string("its rise")),
+               print(b.start));
       }
     }
   }

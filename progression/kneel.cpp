@@ -23,6 +23,9 @@ namespace {
 constexpr double kShankLean = 10.0 * body::kPi / 180.0;
 // Chosen: the kneeling foot's path rises this many leg lengths at its middle.
 constexpr double kKneelClearance = 0.12;
+// Chosen: kneeling on both knees, the hips this far behind the knees (metres per metre of
+// thigh), so that the centre of gravity is over the knees' and toes' polygon.
+constexpr double kSitBack = 0.25;
 
 Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 double smoothstep(double u) { return u * u * (3 - 2 * u); }
@@ -101,6 +104,11 @@ bool ProgressionProcessor::kneel_governs(const Rational& t) const {
 }
 
 Vec3 ProgressionProcessor::kneel_hip(const KneelState& k, double s) const {
+  if (k.both) {
+    const Vec3 knee = k.toe + body::rotation_about(k.left, k.psi * s) * (k.knee0 - k.toe);
+    const Mat3 bend = body::partial_rotation(k.thigh_turn, s);
+    return knee + bend * k.thigh_dir0 * k.thigh - k.hip_from_centre;
+  }
   if (!k.other) return k.centre0;
   const double lambda = k.lambda0 + (k.lambda1 - k.lambda0) * s;
   const double beta = k.beta0 + (k.beta1 - k.beta0) * s;
@@ -169,6 +177,30 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
   const JointName other_ankle =
       k.sign.ankle == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
   k.other.reset();
+  k.left = left;
+  k.knee0 = knee0;
+  k.hip_from_centre = hip_from_centre;
+  k.both = std::any_of(kneels_.begin(), kneels_.end(), [&](const KneelState& o) {
+    return o.sign.knee != k.sign.knee && o.sign.start == k.sign.start && o.sign.end == k.sign.end;
+  });
+  if (k.both) {
+    // The lower leg turns about the toe sphere's centre by psi; the thigh ends leaning back
+    // from the knee so that the hips are kSitBack of its length behind it.
+    k.toe = toe_pivot(port, leg.foot);
+    k.thigh = thigh;
+    k.thigh_dir0 = glm::normalize(hip_now - knee0);
+    const double back = std::asin(kSitBack);
+    const Vec3 dir1 = std::cos(back) * up - std::sin(back) * k.fwd;
+    const Vec3 axis = glm::cross(k.thigh_dir0, dir1);
+    const double angle = std::atan2(glm::length(axis), glm::dot(k.thigh_dir0, dir1));
+    k.thigh_turn = glm::length(axis) > 1e-12 ? body::rotation_about(glm::normalize(axis), angle)
+                                             : Mat3(1.0);
+    const Mat3 turn1 = body::rotation_about(left, psi);
+    k.a1 = k.toe + turn1 * (k.a0 - k.toe);
+    k.f1 = turn1 * k.f0;
+    feet_[k.sign.ankle].planted = false;
+    return;
+  }
   if (const auto f = feet_.find(other_ankle); f != feet_.end() && f->second.planted) {
     const Leg ol = leg_of(other_ankle);
     k.other = other_ankle;
@@ -209,27 +241,42 @@ void ProgressionProcessor::kneel_pose(const KneelState& k, double s, actors::Bod
   // The foot's horizontal travel ends before its descent (chosen: by 4/5 of the way), so that
   // it comes down onto the floor, and off it, without sliding.
   const double h = smoothstep(std::clamp(s / 0.8, 0.0, 1.0));
-  const Vec3 p = k.a0 + h * flat(k.a1 - k.a0) + up * (s * (k.a1.z - k.a0.z)) +
-                 up * (kKneelClearance * leg_length_ * std::sin(body::kPi * s));
-  const Mat3 frame = body::partial_rotation(k.f1 * glm::transpose(k.f0), s) * k.f0;
-  place_leg(port, leg_of(k.sign.ankle), p, frame);
+  const Leg leg = leg_of(k.sign.ankle);
+  if (!k.both) {
+    const Vec3 p = k.a0 + h * flat(k.a1 - k.a0) + up * (s * (k.a1.z - k.a0.z)) +
+                   up * (kKneelClearance * leg_length_ * std::sin(body::kPi * s));
+    place_leg(port, leg, p, body::partial_rotation(k.f1 * glm::transpose(k.f0), s) * k.f0);
+    return;
+  }
+  // Both knees at once: the lower leg turns forward about its toe sphere's centre (the toes stay
+  // on the floor), the thigh from its standing direction to its kneeling one.
+  const Mat3 turn = body::rotation_about(k.left, k.psi * s);
+  place_leg(port, leg, k.toe + turn * (k.a0 - k.toe), turn * k.f0);
 }
 
 bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::BodyPort& port,
                                  std::vector<messages::GeneratedContact>& contacts) {
   using Action = messages::GeneratedContact::Action;
   bool governs = false;
+  // Every kneel due begins before any moves the body (both knees at once).
   for (auto& k : kneels_) {
-    if (k.done || k.sign.start > t) continue;
-    if (!k.begun) {
+    if (k.begun || k.sign.start > t) continue;
+    {
       begin_kneel(k, port);
       // The foot leaves the floor as the sign begins; from its end the knee is a support, and
       // the foot again on its toes (the ledger's support points are a joint's distal segment's:
       // the knee's shank, the ankle's foot).
-      contacts.push_back({Action::release, k.sign.ankle, messages::SupportPart::sole, k.sign.start});
+      // Kneeling on both knees the toes never leave the floor.
+      if (!k.both)
+        contacts.push_back(
+            {Action::release, k.sign.ankle, messages::SupportPart::sole, k.sign.start});
       contacts.push_back({Action::make, k.sign.knee, messages::SupportPart::sole, k.sign.end});
-      contacts.push_back({Action::make, k.sign.ankle, messages::SupportPart::toe, k.sign.end});
+      if (!k.both)
+        contacts.push_back({Action::make, k.sign.ankle, messages::SupportPart::toe, k.sign.end});
     }
+  }
+  for (auto& k : kneels_) {
+    if (k.done || !k.begun) continue;
     governs = true;
     if (t < k.sign.end) {
       const double u = std::clamp(to_double((t1 - k.sign.start) / (k.sign.end - k.sign.start)),
@@ -240,8 +287,10 @@ bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::
       if (!k.rising) {
         k.rising = true;
         contacts.push_back({Action::release, k.sign.knee, messages::SupportPart::sole, rs});
-        contacts.push_back({Action::release, k.sign.ankle, messages::SupportPart::toe, rs});
-        contacts.push_back({Action::make, k.sign.ankle, messages::SupportPart::sole, re});
+        if (!k.both) {
+          contacts.push_back({Action::release, k.sign.ankle, messages::SupportPart::toe, rs});
+          contacts.push_back({Action::make, k.sign.ankle, messages::SupportPart::sole, re});
+        }
       }
       const double u = re > rs ? std::clamp(to_double((t1 - rs) / (re - rs)), 0.0, 1.0) : 1.0;
       kneel_pose(k, smoothstep(1 - u), port);

@@ -286,6 +286,9 @@ class ProgressionProcessor {
     std::optional<body::JointName> other;  // the other ankle while its foot supports
     Vec3 fwd{1, 0, 0}, centre0{0.0}, a0{0.0}, a1{0.0}, hip_rest{0.0}, centre_from_other{0.0};
     Mat3 f0{1.0}, f1{1.0};
+    bool both = false;  // with the other knee at once: pivoting on the toes
+    Vec3 left{0, 1, 0}, knee0{0.0}, toe{0.0}, thigh_dir0{0, 0, 1}, hip_from_centre{0.0};
+    Mat3 thigh_turn{1.0};
     double psi = 0, thigh = 0, shank = 0, lambda0 = 0, lambda1 = 0, beta0 = 0, beta1 = 0;
   };
   std::vector<KneelState> kneels_;

@@ -160,37 +160,38 @@ TEST(Kneel, BothKneesDownAndBackUp) {
   const auto& f = r.figures.front();
   using A = messages::GeneratedContact::Action;
   EXPECT_TRUE(has_contact(f, A::make, JointName::left_knee, Rational(2)));
-  EXPECT_TRUE(has_contact(f, A::release, JointName::right_ankle, Rational(2)));
-  EXPECT_TRUE(has_contact(f, A::make, JointName::right_knee, Rational(4)));
-  EXPECT_TRUE(has_contact(f, A::release, JointName::right_knee, Rational(5)));
-  EXPECT_TRUE(has_contact(f, A::make, JointName::right_ankle, Rational(7)));
-  EXPECT_TRUE(has_contact(f, A::release, JointName::left_knee, Rational(7)));
-  EXPECT_TRUE(has_contact(f, A::make, JointName::left_ankle, Rational(9)));
+  EXPECT_TRUE(has_contact(f, A::make, JointName::right_knee, Rational(2)));
+  EXPECT_TRUE(has_contact(f, A::release, JointName::left_knee, Rational(3)));
+  EXPECT_TRUE(has_contact(f, A::release, JointName::right_knee, Rational(3)));
   for (const auto& p : f.poses) {
     const PoseGeometry g{f.standard, p};
-    if (p.time >= Rational(2) && p.time <= Rational(7)) {
+    // The toes stay on the floor throughout (the feet support on them).
+    EXPECT_NEAR(lowest(g, SegmentName::left_foot), 0.0, 1e-3) << messages::to_double(p.time);
+    EXPECT_NEAR(lowest(g, SegmentName::right_foot), 0.0, 1e-3) << messages::to_double(p.time);
+    EXPECT_TRUE(supports_with(p, "left_ankle:")) << messages::to_double(p.time);
+    EXPECT_TRUE(supports_with(p, "right_ankle:")) << messages::to_double(p.time);
+    if (p.time >= Rational(2) && p.time <= Rational(3)) {
       EXPECT_NEAR(lowest(g, SegmentName::left_shank), 0.0, 1e-3) << messages::to_double(p.time);
-      EXPECT_TRUE(supports_with(p, "left_knee:")) << messages::to_double(p.time);
-    }
-    if (p.time >= Rational(4) && p.time <= Rational(5)) {
       EXPECT_NEAR(lowest(g, SegmentName::right_shank), 0.0, 1e-3) << messages::to_double(p.time);
-      EXPECT_TRUE(supports_with(p, "right_knee:")) << messages::to_double(p.time);
-      EXPECT_FALSE(supports_with(p, "right_ankle:")) << messages::to_double(p.time);
+      EXPECT_TRUE(supports_with(p, "left_knee:knee")) << messages::to_double(p.time);
+      EXPECT_TRUE(supports_with(p, "right_knee:knee")) << messages::to_double(p.time);
       EXPECT_TRUE(balanced(p)) << messages::to_double(p.time);
     }
   }
   const auto& p0 = pose_at(f, Rational(0));
-  const auto& p9 = f.poses.back();
-  EXPECT_EQ(p9.time, Rational(9));
-  EXPECT_NEAR(at(p9, JointName::center_hip).z, at(p0, JointName::center_hip).z, 1e-2);
-  EXPECT_LT(glm::length(at(p9, JointName::left_ankle) - at(p0, JointName::left_ankle)), 1e-2);
-  EXPECT_LT(glm::length(at(p9, JointName::right_ankle) - at(p0, JointName::right_ankle)), 1e-2);
-  EXPECT_TRUE(balanced(p9));
+  const auto& p2 = pose_at(f, Rational(2));
+  const auto& p5 = f.poses.back();
+  EXPECT_LT(at(p2, JointName::center_hip).z, 0.6 * at(p0, JointName::center_hip).z);
+  EXPECT_EQ(p5.time, Rational(5));
+  EXPECT_NEAR(at(p5, JointName::center_hip).z, at(p0, JointName::center_hip).z, 1e-2);
+  EXPECT_LT(glm::length(at(p5, JointName::left_ankle) - at(p0, JointName::left_ankle)), 1e-2);
+  EXPECT_LT(glm::length(at(p5, JointName::right_ankle) - at(p0, JointName::right_ankle)), 1e-2);
+  EXPECT_TRUE(balanced(p5));
   double worst = 0;
-  testing::expect_no_slide(f, &worst);
+  EXPECT_GT(testing::expect_no_slide(f, &worst), 100u);
   EXPECT_GT(expect_knee_no_slide(f, "left_knee:", SegmentName::left_shank, SegmentName::left_foot,
                                  worst),
-            50u);
+            10u);
   EXPECT_GT(expect_knee_no_slide(f, "right_knee:", SegmentName::right_shank,
                                  SegmentName::right_foot, worst),
             10u);
@@ -225,7 +226,7 @@ TEST(Kneel, ValidatorRule) {
                         "      direction 2 place low place proximal left hip movement\n    }\n"
                         "    agent right knee start 1 {\n"
                         "      direction 2 place low place proximal right hip movement\n    }\n"),
-            "6:24: the two knees kneel at once");
+            "6:24: a kneel while the other knee is down is not done");
   EXPECT_EQ(first_error("    agent right ankle start 0 {\n"
                         "      direction 1 forward middle place proximal right hip movement\n"
                         "    }\n"
