@@ -193,8 +193,8 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
     const Vec3 dir1 = std::cos(back) * up - std::sin(back) * k.fwd;
     const Vec3 axis = glm::cross(k.thigh_dir0, dir1);
     const double angle = std::atan2(glm::length(axis), glm::dot(k.thigh_dir0, dir1));
-    k.thigh_turn = glm::length(axis) > 1e-12 ? body::rotation_about(glm::normalize(axis), angle)
-                                             : Mat3(1.0);
+    k.thigh_turn =
+        glm::length(axis) > 1e-12 ? body::rotation_about(glm::normalize(axis), angle) : Mat3(1.0);
     const Mat3 turn1 = body::rotation_about(left, psi);
     k.a1 = k.toe + turn1 * (k.a0 - k.toe);
     k.f1 = turn1 * k.f0;
@@ -279,8 +279,8 @@ bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::
     if (k.done || !k.begun) continue;
     governs = true;
     if (t < k.sign.end) {
-      const double u = std::clamp(to_double((t1 - k.sign.start) / (k.sign.end - k.sign.start)),
-                                  0.0, 1.0);
+      const double u =
+          std::clamp(to_double((t1 - k.sign.start) / (k.sign.end - k.sign.start)), 0.0, 1.0);
       kneel_pose(k, smoothstep(u), port);
     } else if (k.sign.rise_start && *k.sign.rise_start <= t) {
       const Rational rs = *k.sign.rise_start, re = *k.sign.rise_end;

@@ -74,8 +74,9 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
   const std::vector<KneelSign> kneels = kneel_signs(stream_);  // kneel.cpp
   kneels_.resize(kneels.size());
   for (std::size_t i = 0; i < kneels.size(); ++i) kneels_[i].sign = kneels[i];
-  plan_ = plan_progression(without_kneels(without_lifted_turns(stream_, options_.preparation), kneels),
-                           {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
+  plan_ =
+      plan_progression(without_kneels(without_lifted_turns(stream_, options_.preparation), kneels),
+                       {kAnkles[0], kAnkles[1]}, kZero, options_.preparation);
   passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
   // §6.1 "introduce revolution signs to the support joints": not for a turn that a step takes
   // (turns.cpp): the processor pivots the supporting foot and turns the landing itself.

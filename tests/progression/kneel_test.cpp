@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <set>
 
 #include "notation/score.hpp"
@@ -87,12 +85,6 @@ bool balanced(const monitor::PoseRecord& p) {
   std::vector<body::Vec3> points;
   for (const auto& s : p.support_points) points.push_back(s.point);
   const auto hull = progression::convex_hull(points);
-  if (std::getenv("KNEEL_DEBUG")) {
-    for (const auto& q : p.support_points)
-      std::printf("sp %s %.4f %.4f\n", body::name(q.joint).data(), q.point.x, q.point.y);
-    const auto c = at(p, JointName::center_of_gravity);
-    std::printf("cog %.4f %.4f hull %zu\n", c.x, c.y, hull.size());
-  }
   return hull.size() >= 3 && progression::inside(hull, at(p, JointName::center_of_gravity));
 }
 
@@ -130,7 +122,6 @@ TEST(Kneel, OneKneeDownAndBackUp) {
     EXPECT_TRUE(supports_with(p, "left_ankle:")) << messages::to_double(p.time);
     EXPECT_TRUE(balanced(p)) << messages::to_double(p.time);
   }
-  RecordProperty("knee_worst_mm", std::to_string(knee_worst * 1e3));
   // Kneeling: the hips down near a thigh's length above the floor, the right foot where it was.
   const auto& p0 = pose_at(f, Rational(0));
   const auto& p2 = pose_at(f, Rational(2));
@@ -148,9 +139,9 @@ TEST(Kneel, OneKneeDownAndBackUp) {
   EXPECT_TRUE(balanced(p5));
   double worst = 0;
   EXPECT_GT(testing::expect_no_slide(f, &worst), 100u);
-  EXPECT_GT(expect_knee_no_slide(f, "left_knee:", SegmentName::left_shank, SegmentName::left_foot,
-                                 worst),
-            10u);
+  EXPECT_GT(
+      expect_knee_no_slide(f, "left_knee:", SegmentName::left_shank, SegmentName::left_foot, worst),
+      10u);
   expect_above_floor(f);
   testing::expect_bone_lengths(f);
 }
@@ -189,9 +180,9 @@ TEST(Kneel, BothKneesDownAndBackUp) {
   EXPECT_TRUE(balanced(p5));
   double worst = 0;
   EXPECT_GT(testing::expect_no_slide(f, &worst), 100u);
-  EXPECT_GT(expect_knee_no_slide(f, "left_knee:", SegmentName::left_shank, SegmentName::left_foot,
-                                 worst),
-            10u);
+  EXPECT_GT(
+      expect_knee_no_slide(f, "left_knee:", SegmentName::left_shank, SegmentName::left_foot, worst),
+      10u);
   EXPECT_GT(expect_knee_no_slide(f, "right_knee:", SegmentName::right_shank,
                                  SegmentName::right_foot, worst),
             10u);
@@ -226,13 +217,21 @@ TEST(Kneel, ValidatorRule) {
                         "      direction 2 place low place proximal left hip movement\n    }\n"
                         "    agent right knee start 1 {\n"
                         "      direction 2 place low place proximal right hip movement\n    }\n"),
-            "6:24: a kneel while the other knee is down is not done");
+            "6:28: a kneel while the other knee is down is not done");
   EXPECT_EQ(first_error("    agent right ankle start 0 {\n"
-                        "      direction 1 forward middle place proximal right hip movement\n"
+                        "      direction 1 place middle forward proximal right hip movement\n"
                         "    }\n"
                         "    agent left knee start 0 {\n"
                         "      direction 2 place low place proximal left hip movement\n    }\n"),
-            "6:21: a kneel overlaps an instruction of an ankle");
+            "6:27: a kneel overlaps an instruction of an ankle");
+  // Both knees at once and rising on both feet at once is accepted (kneel_both.score); a step of
+  // the other foot while a knee is down is not.
+  EXPECT_EQ(first_error("    agent left knee start 0 {\n"
+                        "      direction 2 place low place proximal left hip movement\n    }\n"
+                        "    agent right ankle start 2 {\n"
+                        "      direction 1 place middle forward proximal right hip movement\n"
+                        "    }\n"),
+            "6:29: an ankle's instruction while a knee is down is not done");
 }
 
 }  // namespace
