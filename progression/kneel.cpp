@@ -172,8 +172,8 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
   const double thigh = port.segment(leg.thigh).distance;
   const Vec3 hip_now = port.position(leg.hip);
   const Vec3 hip_from_centre = hip_now - k.centre0;
-  // The other leg: standing on its foot (the hips go down and back along its leg), or kneeling
-  // (the hips stay).
+  // The other leg standing on its foot: the hips go down and back along it (a kneel while the
+  // other knee is down is rejected by the validator; without a standing foot the hips stay).
   const JointName other_ankle =
       k.sign.ankle == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
   k.other.reset();
