@@ -71,9 +71,13 @@ messages::ProgressionStream without_lifted_turns(const messages::ProgressionStre
 ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
                                            ProgressionOptions options)
     : stream_(stream), options_(options) {
+  const std::vector<KneelSign> kneels = kneel_signs(stream_);  // kneel.cpp
+  kneels_.resize(kneels.size());
+  for (std::size_t i = 0; i < kneels.size(); ++i) kneels_[i].sign = kneels[i];
   // The plan starts when the feet stop standing by the position shapes (shape_positions.cpp).
-  plan_ = plan_progression(without_lifted_turns(stream_, options_.preparation),
-                           {kAnkles[0], kAnkles[1]}, standing_until(stream_), options_.preparation);
+  plan_ =
+      plan_progression(without_kneels(without_lifted_turns(stream_, options_.preparation), kneels),
+                       {kAnkles[0], kAnkles[1]}, standing_until(stream_), options_.preparation);
   passed_on_ = passed_on(stream_, {kAnkles[0], kAnkles[1]});
   // §6.1 "introduce revolution signs to the support joints": not for a turn that a step takes
   // (turns.cpp): the processor pivots the supporting foot and turns the landing itself.
@@ -323,7 +327,10 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   twist_hips(t, p.interval, port, report.events);
   follow_path(t, t1, port);
   update_levels(t, t1);
-  if (flight_ && flight_->lift <= t) {
+  std::vector<messages::GeneratedContact> kneel_contacts;
+  if (kneel(t, t1, port, kneel_contacts)) {
+    // A kneel (kneel.cpp) moves the body this cycle.
+  } else if (flight_ && flight_->lift <= t) {
     const double tau = std::max(0.0, seconds(t1 - flight_->lift));
     const double flight = seconds(flight_->land - flight_->lift);
     const double done = flight > 0 ? std::min(tau, flight) / flight : 1.0;
@@ -347,6 +354,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   report.contacts.insert(report.contacts.end(), position_contacts_.begin(),
                          position_contacts_.end());
   position_contacts_.clear();
+  report.contacts.insert(report.contacts.end(), kneel_contacts.begin(), kneel_contacts.end());
   now_ = t1;
   return report;
 }

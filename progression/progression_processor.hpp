@@ -24,6 +24,7 @@
 #include "actors/router.hpp"
 #include "messages/program.hpp"
 #include "progression/dispatch.hpp"
+#include "progression/kneel.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
 #include "progression/shape_positions.hpp"
@@ -289,6 +290,25 @@ class ProgressionProcessor {
   void position_times(std::vector<Rational>& times) const;     // its phases fall on cycles
   std::map<std::size_t, PositionShape> positions_;             // by index into whole_body_
   std::vector<messages::GeneratedContact> position_contacts_;  // due to the monitor
+  // Kneeling: a knee's sign brings it to the floor, its ankle's next sign rises (kneel.cpp).
+  struct KneelState {
+    KneelSign sign;
+    bool begun = false, rising = false, done = false;
+    std::optional<body::JointName> other;  // the other ankle while its foot supports
+    Vec3 fwd{1, 0, 0}, centre0{0.0}, a0{0.0}, a1{0.0}, hip_rest{0.0}, centre_from_other{0.0};
+    Mat3 f0{1.0}, f1{1.0};
+    bool both = false;  // with the other knee at once: pivoting on the toes
+    Vec3 left{0, 1, 0}, knee0{0.0}, toe{0.0}, thigh_dir0{0, 0, 1}, hip_from_centre{0.0};
+    Mat3 thigh_turn{1.0};
+    double psi = 0, thigh = 0, shank = 0, lambda0 = 0, lambda1 = 0, beta0 = 0, beta1 = 0;
+  };
+  std::vector<KneelState> kneels_;
+  bool kneel(const Rational& t, const Rational& t1, actors::BodyPort& port,
+             std::vector<messages::GeneratedContact>& contacts);
+  bool kneel_governs(const Rational& t) const;
+  void begin_kneel(KneelState& k, actors::BodyPort& port);
+  Vec3 kneel_hip(const KneelState& k, double s) const;
+  void kneel_pose(const KneelState& k, double s, actors::BodyPort& port);
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 
