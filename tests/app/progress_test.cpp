@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/progress_bar.hpp"
+#include "tests/app/cli_support.hpp"
 
 namespace {
 
@@ -29,7 +30,6 @@ std::string stderr_of(const std::string& args, const fs::path& out) {
 }
 
 const std::string kWalk = std::string(LABANSIM_SOURCE_DIR) + "/examples/walk.score";
-const fs::path kTmp = fs::temp_directory_path();
 
 TEST(ProgressBar, RendersTheFractionAndTheExactTime) {
   EXPECT_EQ(ProgressBar::render(0.5, Rational(1), Rational(2)),
@@ -62,16 +62,19 @@ TEST(ProgressBar, AlwaysEndsAtOneHundredPercent) {
 }
 
 TEST(RunProgress, OnStderrOnlyWhenAskedAndTheOutputsAreUnchanged) {
-  const std::string always = stderr_of("run " + kWalk + " --progress always", kTmp / "lp_always");
+  // Per process (fresh_dir): two suites running at once must not share the folders.
+  const fs::path always_dir = labansim::test::fresh_dir("lp_always");
+  const fs::path auto_dir = labansim::test::fresh_dir("lp_auto");
+  const std::string always = stderr_of("run " + kWalk + " --progress always", always_dir);
   EXPECT_NE(always.find("100%  t = 2 of 2"), std::string::npos) << always;
   // stderr is a file here, so `auto` draws nothing.
-  const std::string automatic = stderr_of("run " + kWalk, kTmp / "lp_auto");
+  const std::string automatic = stderr_of("run " + kWalk, auto_dir);
   EXPECT_EQ(automatic.find('['), std::string::npos) << automatic;
-  const std::string never = stderr_of("run " + kWalk + " --progress never", kTmp / "lp_never");
+  const std::string never =
+      stderr_of("run " + kWalk + " --progress never", labansim::test::fresh_dir("lp_never"));
   EXPECT_EQ(never.find('['), std::string::npos) << never;
   for (const char* f : {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json"}) {
-    std::ifstream a(kTmp / "lp_always" / f, std::ios::binary),
-        b(kTmp / "lp_auto" / f, std::ios::binary);
+    std::ifstream a(always_dir / f, std::ios::binary), b(auto_dir / f, std::ios::binary);
     std::stringstream sa, sb;
     sa << a.rdbuf();
     sb << b.rdbuf();

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "test_files.hpp"
+#include "tests/app/cli_support.hpp"
 
 namespace labansim::notation {
 namespace {
@@ -20,10 +21,14 @@ struct Run {
 };
 
 Run run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path();
-  const std::string stem = "labansim_cmd_" +
-                           std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                           std::to_string(std::rand());
+  // Per process and call: two suites running at once must not share the files.
+  static int calls = 0;
+  static const fs::path dir = [] {
+    const fs::path d = labansim::test::fresh_dir("cmd");
+    fs::create_directories(d);
+    return d;
+  }();
+  const std::string stem = "run_" + std::to_string(++calls);
   const fs::path out = dir / (stem + ".out");
   const fs::path err = dir / (stem + ".err");
   const std::string cmd =
@@ -80,7 +85,7 @@ TEST(Commands, FmtWritesNothingForInvalidScores) {
 }
 
 TEST(Commands, FmtInPlaceRewritesAtomically) {
-  const fs::path dir = fs::temp_directory_path() / "labansim_fmt_test";
+  const fs::path dir = labansim::test::fresh_dir("fmt");
   fs::create_directories(dir);
   const fs::path file = dir / "loose.score";
   { std::ofstream(file) << "figure a{stream left wrist{null 0.5 null 1/2}}"; }

@@ -19,6 +19,7 @@
 #include "body/body_file.hpp"
 #include "body/data_base.hpp"
 #include "notation/score.hpp"
+#include "tests/app/cli_support.hpp"
 #include "tests/robustness/robustness_support.hpp"
 
 namespace labansim {
@@ -144,7 +145,7 @@ TEST(OddBodies, DamagedBodyFilesReadWithDiagnosticsOrRead) {
 TEST(OddBodies, EveryBodyThatReadsWalksAndClapsSoundly) {
   // 10 bodies in the suite; LABANSIM_ODD_BODIES=N for a longer search by hand.
   const int n = count("LABANSIM_ODD_BODIES", 10);
-  const fs::path dir = fs::temp_directory_path() / ("labansim-odd-bodies-" + std::to_string(n));
+  const fs::path dir = labansim::test::fresh_dir("odd_bodies_" + std::to_string(n));
   fs::create_directories(dir);
   std::vector<messages::Program> scores;
   for (const char* name : {"walk.score", "hand_clap.score"}) {
