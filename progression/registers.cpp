@@ -88,7 +88,9 @@ Between classify(const SupportJoint& j, const std::vector<SignInterval>& signs) 
   for (const auto& s : signs) {
     if (s.joint != j.joint && s.start < j.onset && s.end > end) return Between::step;
   }
-  return Between::jump;
+  // Chosen (§6 speaks of gaps "between direction signs"): before a joint's first sign nothing
+  // has ended, so an uncovered wait there is standing, not a jump from the floor.
+  return j.present.empty() ? Between::ground : Between::jump;
 }
 
 std::vector<SupportJoint> register_sequence(const messages::ProgressionStream& stream,

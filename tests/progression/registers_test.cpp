@@ -63,6 +63,22 @@ TEST(Registers, AGapCoveredByAnotherJointIsAStepAndAnUncoveredGapAJump) {
   EXPECT_EQ(between_after(partly, JointName::left_ankle, 1), Between::step);
 }
 
+TEST(Registers, WaitingForTheFirstSignIsStandingNotAJump) {
+  // The walk one unit late: nothing supports in [0, 1), but nothing ended before it either.
+  messages::ProgressionStream late{{sign(JointName::left_ankle, Rational(1), Rational(1)),
+                                    sign(JointName::right_ankle, Rational(2), Rational(1))}};
+  EXPECT_EQ(between_after(late, JointName::left_ankle, 0), Between::ground);
+  EXPECT_EQ(between_after(late, JointName::right_ankle, 0), Between::step);
+  const Plan plan = plan_progression(late, {JointName::left_ankle, JointName::right_ankle},
+                                     Rational(0), Rational(1, 2));
+  using A = messages::GeneratedContact::Action;
+  // The walk's contacts, one unit later: no release before the first sign's half.
+  ASSERT_FALSE(plan.contacts.empty());
+  EXPECT_EQ(plan.contacts.front(),
+            (messages::GeneratedContact{A::release, JointName::right_ankle,
+                                        messages::SupportPart::toe, Rational(3, 2)}));
+}
+
 TEST(Registers, TheWalksGeneratedContactsAreThePapers) {
   const auto program = testing::read_example("walk.score");
   const Plan plan = plan_progression(program.figures.at(0).progression,

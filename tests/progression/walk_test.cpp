@@ -161,6 +161,47 @@ TEST(Walk, TheArmsEndAsFigure211Says) {
   EXPECT_LT(rw.z, -0.1);
 }
 
+TEST(Walk, OneUnitLateItStandsUntilItsFirstSignAndThenWalksTheSame) {
+  // Two steps of the walk's legs, from 0 and from 1: before its first sign the body stands
+  // (docs/progression.md "Registers"), then it does what the early one did, one unit later.
+  const auto steps = [](int from) {
+    const std::string s0 = std::to_string(from), s1 = std::to_string(from + 1);
+    return "seconds per time unit 1\nconvention cube\nfigure w { progression {\n"
+           "agent left ankle start " +
+           s0 +
+           " { direction 1 place middle forward proximal left hip movement }\n"
+           "agent right ankle start " +
+           s1 + " { direction 1 place middle forward proximal right hip movement } } }\n";
+  };
+  const auto early = notation::read_score(steps(0), "early.score");
+  const auto late = notation::read_score(steps(1), "late.score");
+  ASSERT_TRUE(early && late);
+  const auto e = testing::run_program(early.value()).figures[0];
+  const auto l = testing::run_program(late.value()).figures[0];
+  const auto& first = testing::pose_at(l, Rational(0));
+  for (const auto& p : l.poses) {
+    if (p.time > Rational(1)) break;
+    for (std::size_t j = 0; j < p.joints.size(); ++j)
+      EXPECT_LT(glm::length(p.joints[j] - first.joints[j]), 1e-6) << messages::to_double(p.time);
+    EXPECT_EQ(p.supports.size(), first.supports.size()) << messages::to_double(p.time);
+  }
+  // Then it walks from its standing stance (not the §2.4 stance "in the midst of the walk" that
+  // a sign at 0 gets): the walk's contact times one unit later, the centre of gravity forward
+  // monotonically to about where the early one ends, no support sliding, bones constant.
+  EXPECT_TRUE(lists(testing::pose_at(l, Rational(37, 25)), "right_ankle"));
+  EXPECT_FALSE(lists(testing::pose_at(l, Rational(38, 25)), "right_ankle"));
+  EXPECT_TRUE(lists(testing::pose_at(l, Rational(2)), "right_ankle"));
+  double x = -1;
+  for (const auto& p : l.poses) {
+    const double cx = at(p, JointName::center_of_gravity).x;
+    EXPECT_GE(cx, x - 1e-9) << messages::to_double(p.time);
+    x = cx;
+  }
+  EXPECT_NEAR(x, at(e.poses.back(), JointName::center_of_gravity).x, 0.03);
+  testing::expect_no_slide(l);
+  testing::expect_bone_lengths(l);
+}
+
 TEST(Walk, TheSameForOneTwoAndFourThreads) {
   const auto program = testing::read_example("walk.score");
   const auto one = testing::run_program(program, 1);
