@@ -160,6 +160,13 @@ class ProgressionProcessor {
               actors::BodyPort& port);
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
   void place_feet(const Rational& t, actors::BodyPort& port);
+  // Places one planted leg on its foot (rolling a rear foot onto its toes when it must); false
+  // when it could not be placed (support_movements.cpp).
+  bool place_planted_foot(actors::BodyPort& port, const Foot& f);
+  // A foot crossed behind pivots on its ball when its leg cannot reach it (support_movements).
+  void pivot_on_ball(actors::BodyPort& port, Foot& f);
+  // Whether `spot` is behind every other planted foot along `forward` (a cross behind).
+  bool behind_the_others(body::JointName ankle, const Vec3& spot, const Vec3& forward) const;
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
   double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
   void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);

@@ -80,7 +80,10 @@ Vec3 ProgressionProcessor::swing_path(const SwingState& sw, const Vec3& p1, doub
   // Uncrossing (from the other foot's side back to its own), the reverse: across first, so
   // that the foot passes behind (in front of) the crossed one, which stands ahead (behind).
   if (sw.uncross) return sw.p0 + smooth(u / 0.6) * across + smooth((u - 0.4) / 0.6) * along;
-  return sw.p0 + smooth(u / 0.6) * along + smooth((u - 0.4) / 0.6) * across;
+  // Behind, the foot comes down on its ball near the floor: across by 90% of the swing, so that
+  // in the last frames it comes down rather than brushing the floor sideways (chosen).
+  const double end = glm::dot(d, sw.forward) < 0 ? 0.5 : 0.6;
+  return sw.p0 + smooth(u / 0.6) * along + smooth((u - 0.4) / end) * across;
 }
 
 Vec3 ProgressionProcessor::path_landing(const PathStep& ps, const Vec3& offset) const {

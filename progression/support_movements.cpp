@@ -67,62 +67,105 @@ bool place_planted(actors::BodyPort& port, const Leg& leg, const Vec3& spot, con
 
 }  // namespace
 
+bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot& f) {
+  // A support at high level stands on the balls of the feet (support_levels.cpp).
+  Vec3 spot = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
+  Mat3 frame = f.rise > 0 ? raised_frame(f, f.rise) : f.frame;
+  // A rear foot rolls onto its toes when the hip draws away or the ankle cannot bend far
+  // enough (§2.4 toe-off): the heel lifts about the toe sphere's centre, so that its floor
+  // point does not move. The least lift that the leg can take is found by bisection.
+  const Vec3 hip = port.position(f.leg.hip);
+  const double limit = options_.rear_reach * reach_;
+  const bool crossed = f.crossed;  // landed from a cross step (side_steps.cpp)
+  if (glm::length(hip - spot) <= limit && place_planted(port, f.leg, spot, frame, crossed))
+    return true;
+  const Vec3 pivot = f.spot + f.frame * f.toe;
+  const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
+  auto lifted = [&](double phi, Vec3& p, Mat3& fr) {
+    const Mat3 r = body::rotation_about(axis, phi);
+    p = pivot + r * (f.spot - pivot);
+    fr = r * f.frame;
+  };
+  // The least lift that works: scanned upward, then refined (the admissible lifts are a
+  // window: too much lift meets the plantar flexion limit).
+  auto residual = [&](double phi) {
+    Vec3 p;
+    Mat3 fr;
+    lifted(phi, p, fr);
+    if (glm::length(hip - p) > limit) return 1e9;
+    const double r = leg_residual(port, f.leg, p, fr);
+    if (r < 1e-6 || !crossed) return r;
+    return place_planted(port, f.leg, p, fr, true) ? 0.0 : r;
+  };
+  double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
+  for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
+    const double r = residual(phi);
+    if (r < best) {
+      best = r;
+      best_phi = phi;
+    }
+    if (r < 1e-6) {
+      hi = phi;
+      break;
+    }
+    lo = phi;
+  }
+  const bool found = hi >= 0;
+  if (!found) {
+    hi = best_phi;  // nothing admissible: the lift that leaves the least undone
+  } else {
+    for (int k = 0; k < 10; ++k) {
+      const double mid = (lo + hi) / 2;
+      (residual(mid) < 1e-6 ? hi : lo) = mid;
+    }
+  }
+  lifted(hi, spot, frame);
+  return place_planted(port, f.leg, spot, frame, crossed) || found;
+}
+
+bool ProgressionProcessor::behind_the_others(JointName ankle, const Vec3& spot,
+                                             const Vec3& forward) const {
+  bool behind = false;
+  for (const auto& [a, g] : feet_) {
+    if (a == ankle || !g.planted) continue;
+    if (glm::dot(spot - g.spot, forward) >= 0) return false;
+    behind = true;
+  }
+  return behind;
+}
+
+void ProgressionProcessor::pivot_on_ball(actors::BodyPort& port, Foot& f) {
+  // A foot crossed behind, on its ball, that its leg cannot reach at its frame (the leg leans
+  // across the foot onto its twist limit) pivots on the ball of the foot: it turns the least
+  // about the vertical through its toe sphere's centre that lets the leg be placed, in steps of
+  // 0.05 rad up to 0.8, and keeps that turn (chosen: the foot turns out behind, as a dancer's;
+  // the toe sphere, the only one on the floor, stays; docs/progression.md, "Cross steps").
+  if (place_planted_foot(port, f)) return;
+  const Foot kept = f;
+  const Vec3 pivot = f.spot + f.frame * f.toe;
+  for (int k = 1; k <= 16; ++k) {
+    for (const double sense : {1.0, -1.0}) {
+      const Mat3 q = body::rotation_about(Vec3(0, 0, 1), sense * 0.05 * k);
+      f.spot = pivot + q * (kept.spot - pivot);
+      f.frame = body::orthonormalized(q * kept.frame);
+      if (place_planted_foot(port, f)) {
+        return;
+      }
+    }
+  }
+  f = kept;
+  place_planted_foot(port, f);
+}
+
 void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port) {
   if (flight_ && flight_->lift <= t && t < flight_->land) return;  // in the air
-  for (auto& entry : feet_) {
-    Foot& f = entry.second;  // not a binding: the lambdas below capture it (clang 14)
+  const Vec3 forward = horizontal_unit(port.cross(body::SegmentName::whole_body)[0], Vec3(1, 0, 0));
+  for (auto& [ankle, f] : feet_) {
     if (!f.planted) continue;
-    // A support at high level stands on the balls of the feet (support_levels.cpp).
-    Vec3 spot = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
-    Mat3 frame = f.rise > 0 ? raised_frame(f, f.rise) : f.frame;
-    // A rear foot rolls onto its toes when the hip draws away or the ankle cannot bend far
-    // enough (§2.4 toe-off): the heel lifts about the toe sphere's centre, so that its floor
-    // point does not move. The least lift that the leg can take is found by bisection.
-    const Vec3 hip = port.position(f.leg.hip);
-    const double limit = options_.rear_reach * reach_;
-    const bool crossed = f.crossed;  // landed from a cross step (side_steps.cpp)
-    if (glm::length(hip - spot) > limit || !place_planted(port, f.leg, spot, frame, crossed)) {
-      const Vec3 pivot = f.spot + f.frame * f.toe;
-      const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
-      auto lifted = [&](double phi, Vec3& p, Mat3& fr) {
-        const Mat3 r = body::rotation_about(axis, phi);
-        p = pivot + r * (f.spot - pivot);
-        fr = r * f.frame;
-      };
-      // The least lift that works: scanned upward, then refined (the admissible lifts are a
-      // window: too much lift meets the plantar flexion limit).
-      auto residual = [&](double phi) {
-        Vec3 p;
-        Mat3 fr;
-        lifted(phi, p, fr);
-        if (glm::length(hip - p) > limit) return 1e9;
-        const double r = leg_residual(port, f.leg, p, fr);
-        if (r < 1e-6 || !crossed) return r;
-        return place_planted(port, f.leg, p, fr, true) ? 0.0 : r;
-      };
-      double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
-      for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
-        const double r = residual(phi);
-        if (r < best) {
-          best = r;
-          best_phi = phi;
-        }
-        if (r < 1e-6) {
-          hi = phi;
-          break;
-        }
-        lo = phi;
-      }
-      if (hi < 0) {
-        hi = best_phi;  // nothing admissible: the lift that leaves the least undone
-      } else {
-        for (int k = 0; k < 10; ++k) {
-          const double mid = (lo + hi) / 2;
-          (residual(mid) < 1e-6 ? hi : lo) = mid;
-        }
-      }
-      lifted(hi, spot, frame);
-      place_planted(port, f.leg, spot, frame, crossed);
+    if (f.crossed && f.rise > 0 && behind_the_others(ankle, f.spot, forward)) {
+      pivot_on_ball(port, f);
+    } else {
+      place_planted_foot(port, f);
     }
   }
   // A dispatched swing is the ankle and end-of-foot processors' (swing_dispatch.cpp): nothing
@@ -163,8 +206,28 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     }
     if (u >= 1 && in_front) {
       place_planted(port, f.leg, p, frame, true, true);
-    } else {
-      place_leg(port, f.leg, p, frame);
+    } else if (u >= 1 && sw.cross && sw.rise > 0 && behind_the_others(ankle, sw.p1, sw.forward)) {
+      // Crossing behind, the foot lands as it will stand: pivoting on the ball of the foot
+      // (pivot_on_ball); the turn it takes is its landing's.
+      Foot landing = f;
+      landing.spot = sw.p1;
+      landing.frame = sw.f1;
+      landing.rise = sw.rise;
+      landing.crossed = true;
+      pivot_on_ball(port, landing);
+      sw.p1 = landing.spot;
+      sw.f1 = landing.frame;
+    } else if (!place_leg(port, f.leg, p, frame) && sw.cross && u > 0.8 &&
+               behind_the_others(ankle, sw.p1, sw.forward)) {
+      // Crossing behind, the leg reaching across may hold the foot at its twist limit short
+      // of its frame, toes down into the floor: in the air the foot turns the least about the
+      // vertical that lets it be placed (as it will pivot on its ball: pivot_on_ball; chosen).
+      for (int k = 1; k <= 4; ++k) {
+        const double a = 0.05 * k;
+        if (place_leg(port, f.leg, p, body::rotation_about(Vec3(0, 0, 1), a) * frame) ||
+            place_leg(port, f.leg, p, body::rotation_about(Vec3(0, 0, 1), -a) * frame))
+          break;
+      }
     }
   }
 }

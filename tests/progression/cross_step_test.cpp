@@ -19,9 +19,9 @@ using testing::at;
 
 using testing::pose_at;
 
-// `strict`: the crossing foot's toe sphere is checked from its landing on (in front: on the floor
-// within 1 mm, within 1 mm of its landing floor point; behind not done: docs/progression.md).
-void expect_cross(const std::string& score, double sense, bool strict) {
+// The crossing foot's toe sphere is checked every frame from its landing on: on the floor within
+// 1 mm and within 1 mm of its landing floor point (issue #5's rule; docs/progression.md).
+void expect_cross(const std::string& score, double sense) {
   SCOPED_TRACE(score);
   const auto r = testing::run_program(testing::read_example(score));
   const auto& f = r.figures[0];
@@ -69,6 +69,10 @@ void expect_cross(const std::string& score, double sense, bool strict) {
   };
   double worst = 0;
   EXPECT_GT(testing::expect_no_slide(f, &worst, {}, crossing), 100u);
+  // The crossing foot too, with every touching sphere (on its ball only the toe sphere, which it
+  // rolls and pivots about; flat again at the end).
+  double worst_all = 0;
+  EXPECT_GT(testing::expect_no_slide(f, &worst_all), 100u);
   const testing::PoseGeometry land{f.standard, pose_at(f, Rational(2))};
   std::size_t toe = 0;
   for (std::size_t i = 0; i < land.spheres(SegmentName::left_foot); ++i) {
@@ -86,26 +90,24 @@ void expect_cross(const std::string& score, double sense, bool strict) {
     toe_drift = std::max(toe_drift, glm::length(body::Vec3(c.x - toe0.x, c.y - toe0.y, 0.0)));
     toe_lift = std::max(toe_lift, std::abs(c.z - land.radius(SegmentName::left_foot, toe)));
   }
-  if (strict) {
-    EXPECT_LT(toe_drift, 1e-3);  // issue #5's rule (1.29 mm before the landing's foot turn)
-    EXPECT_LT(toe_lift, 1e-3);
-  }
+  // Issue #5's rule (in front 1.29 mm before the landing's foot turn; behind 19.0 mm before
+  // the pivot on the ball of the foot).
+  EXPECT_LT(toe_drift, 1e-3);
+  EXPECT_LT(toe_lift, 1e-3);
   testing::expect_bone_lengths(f);
   const auto& end = f.poses.back();
   std::printf(
       "%s: at 2 the left ankle %.4f m right of the right one, at the end %.4f, %.4f m "
-      "%s; worst slide %.6f m, the crossing toe sphere moved %.6f m, off the floor %.6f m\n",
+      "%s; worst slide %.6f m (%.6f m with the crossing foot), the crossing toe sphere moved %.6f "
+      "m, "
+      "off the floor %.6f m\n",
       score.c_str(), -side(pose_at(f, Rational(2))), -side(end), ahead(end),
-      sense > 0 ? "ahead" : "behind", worst, toe_drift, toe_lift);
+      sense > 0 ? "ahead" : "behind", worst, worst_all, toe_drift, toe_lift);
 }
 
-TEST(CrossStep, TheLeftFootCrossesInFrontOfTheRight) {
-  expect_cross("cross_front.score", 1.0, true);
-}
+TEST(CrossStep, TheLeftFootCrossesInFrontOfTheRight) { expect_cross("cross_front.score", 1.0); }
 
-TEST(CrossStep, TheLeftFootCrossesBehindTheRight) {
-  expect_cross("cross_behind.score", -1.0, false);
-}
+TEST(CrossStep, TheLeftFootCrossesBehindTheRight) { expect_cross("cross_behind.score", -1.0); }
 
 }  // namespace
 }  // namespace labansim
