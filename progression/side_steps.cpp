@@ -79,7 +79,10 @@ Vec3 ProgressionProcessor::swing_path(const SwingState& sw, const Vec3& p1, doub
   const Vec3 across = d - along;
   // Uncrossing (from the other foot's side back to its own), the reverse: across first, so
   // that the foot passes behind (in front of) the crossed one, which stands ahead (behind).
-  if (sw.uncross) return sw.p0 + smooth(u / 0.6) * across + smooth((u - 0.4) / 0.6) * along;
+  // Back from behind, the foot ends its way backward by 90% of the swing, so that it comes down
+  // rather than dragging its toes backward over the floor in the last frames (chosen).
+  const double back = glm::dot(d, sw.forward) < 0 ? 0.5 : 0.6;
+  if (sw.uncross) return sw.p0 + smooth(u / 0.6) * across + smooth((u - 0.4) / back) * along;
   // Behind, the foot comes down on its ball near the floor: across by 90% of the swing, so that
   // in the last frames it comes down rather than brushing the floor sideways (chosen).
   const double end = glm::dot(d, sw.forward) < 0 ? 0.5 : 0.6;

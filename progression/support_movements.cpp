@@ -217,11 +217,13 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
       pivot_on_ball(port, landing);
       sw.p1 = landing.spot;
       sw.f1 = landing.frame;
-    } else if (!place_leg(port, f.leg, p, frame) && sw.cross && u > 0.8 &&
-               behind_the_others(ankle, sw.p1, sw.forward)) {
-      // Crossing behind, the leg reaching across may hold the foot at its twist limit short
-      // of its frame, toes down into the floor: in the air the foot turns the least about the
-      // vertical that lets it be placed (as it will pivot on its ball: pivot_on_ball; chosen).
+    } else if (!place_leg(port, f.leg, p, frame) && u > 0.8 &&
+               ((sw.cross && behind_the_others(ankle, sw.p1, sw.forward)) ||
+                (sw.uncross && glm::dot(sw.p1 - sw.p0, sw.forward) < 0))) {
+      // Crossing behind (or back from behind), the leg reaching across may hold the foot at its
+      // twist limit short of its frame, toes down into the floor: near the landing the foot turns
+      // the least about the vertical that lets it be placed (as it will pivot on its ball:
+      // pivot_on_ball; chosen).
       for (int k = 1; k <= 4; ++k) {
         const double a = 0.05 * k;
         if (place_leg(port, f.leg, p, body::rotation_about(Vec3(0, 0, 1), a) * frame) ||
