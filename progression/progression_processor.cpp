@@ -66,6 +66,16 @@ messages::ProgressionStream without_lifted_turns(const messages::ProgressionStre
   return out;
 }
 
+// The landing time of the step's swing (not a jump's, not a freed foot's) of `joint` in the
+// air at t, if any.
+std::optional<Rational> step_swing_at(const Plan& plan, JointName joint, const Rational& t) {
+  for (const auto& s : plan.swings) {
+    if (s.joint == joint && s.kind != Between::jump && s.land && s.lift <= t && t < s.swing_end)
+      return s.swing_end;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
@@ -116,6 +126,15 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
       if (const auto* r = std::get_if<messages::RevolutionSign>(&i)) {
         if (*joint == JointName::center_hip) {
           hip_twists_.push_back({r, t});  // §4.2.1 (hip_twist.cpp)
+        } else if (const auto sw = step_swing_at(plan_, *joint, t)) {
+          // A revolution of a foot in a step's swing turns the foot as it swings to its
+          // planned landing (swing_dispatch.cpp; chosen: about the vertical through the ankle,
+          // `current`, `stance` and `absolute` all read as current; what is left of it at the
+          // landing is not done).
+          const double sense = r->amount.sign == messages::RevolutionSense::clockwise ? -1 : 1;
+          swing_turns_.push_back({*joint, t, std::min(t + r->duration, *sw),
+                                  sense * to_double(r->amount.magnitude) * 2 * body::kPi *
+                                      to_double(std::min(Rational(1), (*sw - t) / r->duration))});
         } else if (lifted_at(*joint, t)) {
           // A revolution of a lifted foot turns the foot (a leg gesture): passed on to its
           // processor; only a supporting foot pivots the body (turns.cpp, lifted_at).
@@ -281,7 +300,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     if (it->second.lands) {
       f.planted = true;
       f.spot = it->second.p1;
-      f.frame = it->second.f1;
+      f.frame = body::rotation_about(Vec3(0, 0, 1), it->second.yaw) * it->second.f1;
       f.rise = it->second.rise;
       f.crossed = it->second.cross;
       steer_.reset();

@@ -110,7 +110,18 @@ class ProgressionProcessor {
     bool cross = false;      // a cross step: forward (backward) first, across later
     bool uncross = false;    // from the other foot's side back to its own: across first
     Vec3 forward{1, 0, 0};   // the stance's forward when it was planned (horizontal)
+    double yaw = 0;          // the turn a revolution of the swinging foot has given it so far
   };
+  // A revolution of a foot during its step's swing (swing_dispatch.cpp): the foot turns about
+  // the vertical through its ankle by `amount` (radians, counterclockwise) over [start, end).
+  struct SwingTurn {
+    body::JointName joint = body::JointName::left_ankle;
+    Rational start{0}, end{0};
+    double amount = 0;
+  };
+  std::vector<SwingTurn> swing_turns_;
+  // The turn the revolutions of `joint`'s foot during a swing have reached at t.
+  double swing_turn_at(body::JointName joint, const Rational& t) const;
   struct Flight {
     Rational lift{0}, land{0};
     Vec3 c{0.0};

@@ -197,7 +197,11 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
       sw.p1 = sw.rise > 0 ? sw.p1 + flat(p - p1) : p;
       f.rise = sw.rise;
     }
-    const Mat3 frame = body::partial_rotation(f1 * glm::transpose(sw.f0), s) * sw.f0;
+    // A revolution of the swinging foot turns it about the vertical through its ankle
+    // (swing_turn_at); it lands so turned.
+    sw.yaw = swing_turn_at(ankle, t);
+    const Mat3 frame = body::rotation_about(Vec3(0, 0, 1), sw.yaw) *
+                       body::partial_rotation(f1 * glm::transpose(sw.f0), s) * sw.f0;
     // A foot crossing in front lands as it will stand (place_planted: on the ball of the foot;
     // behind, the turn about its long axis left the later placements worse: docs).
     bool in_front = sw.cross && sw.rise > 0;

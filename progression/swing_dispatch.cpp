@@ -51,6 +51,16 @@ messages::DirectionSign reaching(const Vec3& to, JointName proximal, JointName j
 
 }  // namespace
 
+double ProgressionProcessor::swing_turn_at(JointName joint, const Rational& t) const {
+  double yaw = 0;
+  for (const auto& st : swing_turns_) {
+    if (st.joint != joint || st.end <= st.start || t <= st.start) continue;
+    yaw += st.amount *
+           messages::to_double(std::min(Rational(1), (t - st.start) / (st.end - st.start)));
+  }
+  return yaw;
+}
+
 void ProgressionProcessor::keep_clear(JointName joint, const Vec3& delta, SwingState& sw) const {
   // A cross step's foot passes the supporting one in front (behind): chosen, it lands at least
   // a foot's length (ankle to toe sphere, plus that sphere's diameter) ahead of (behind) the
@@ -225,6 +235,11 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     // A swing during a whole-body turn that the step takes (turns.cpp): its landing turns with
     // the body while it is in the air, which a dispatched instruction cannot follow.
     if (turn_taken_by_step(s.lift, s.swing_end)) sw.dispatched = false;
+    // So is a swing in which a revolution turns the foot (swing_turn_at): the ankle processor
+    // would turn the leg about the hip and miss the landing.
+    for (const auto& st : swing_turns_) {
+      if (st.joint == s.joint && st.start < s.swing_end && s.lift < st.end) sw.dispatched = false;
+    }
     if (!sw.dispatched) {
       planned_[i] = sw;
       return;
