@@ -120,31 +120,34 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
   }
   for (const auto& pi : stream_.instructions) {
     const auto* joint = std::get_if<JointName>(&pi.agent);
-    if (!joint || pi.action.substreams.empty()) continue;
-    Rational t = pi.start;
-    for (const auto& i : pi.action.substreams.front().instructions) {
-      if (const auto* r = std::get_if<messages::RevolutionSign>(&i)) {
-        if (*joint == JointName::center_hip) {
-          hip_twists_.push_back({r, t});  // §4.2.1 (hip_twist.cpp)
-        } else if (const auto sw = step_swing_at(plan_, *joint, t)) {
-          // A revolution of a foot in a step's swing turns the foot as it swings to its
-          // planned landing (swing_dispatch.cpp; chosen: about the vertical through the ankle,
-          // `current`, `stance` and `absolute` all read as current; what is left of it at the
-          // landing is not done).
-          const double sense = r->amount.sign == messages::RevolutionSense::clockwise ? -1 : 1;
-          swing_turns_.push_back({*joint, t, std::min(t + r->duration, *sw),
-                                  sense * to_double(r->amount.magnitude) * 2 * body::kPi *
-                                      to_double(std::min(Rational(1), (*sw - t) / r->duration))});
-        } else if (lifted_at(*joint, t)) {
-          // A revolution of a lifted foot turns the foot (a leg gesture): passed on to its
-          // processor; only a supporting foot pivots the body (turns.cpp, lifted_at).
-          passed_on_.push_back({pi.agent, i, {*joint, t, i}});
-          passed_.push_back(false);
-        } else {
-          pivots_.push_back({r, t, *joint});
+    if (!joint) continue;
+    // Every substream: a revolution beside the support sign (a concurrency) pivots too.
+    for (const auto& sub : pi.action.substreams) {
+      Rational t = pi.start;
+      for (const auto& i : sub.instructions) {
+        if (const auto* r = std::get_if<messages::RevolutionSign>(&i)) {
+          if (*joint == JointName::center_hip) {
+            hip_twists_.push_back({r, t});  // §4.2.1 (hip_twist.cpp)
+          } else if (const auto sw = step_swing_at(plan_, *joint, t)) {
+            // A revolution of a foot in a step's swing turns the foot as it swings to its
+            // planned landing (swing_dispatch.cpp; chosen: about the vertical through the ankle,
+            // `current`, `stance` and `absolute` all read as current; what is left of it at the
+            // landing is not done).
+            const double sense = r->amount.sign == messages::RevolutionSense::clockwise ? -1 : 1;
+            swing_turns_.push_back({*joint, t, std::min(t + r->duration, *sw),
+                                    sense * to_double(r->amount.magnitude) * 2 * body::kPi *
+                                        to_double(std::min(Rational(1), (*sw - t) / r->duration))});
+          } else if (lifted_at(*joint, t)) {
+            // A revolution of a lifted foot turns the foot (a leg gesture): passed on to its
+            // processor; only a supporting foot pivots the body (turns.cpp, lifted_at).
+            passed_on_.push_back({pi.agent, i, {*joint, t, i}});
+            passed_.push_back(false);
+          } else {
+            pivots_.push_back({r, t, *joint});
+          }
         }
+        t += messages::duration_of(i);
       }
-      t += messages::duration_of(i);
     }
   }
   for (const auto& pi : stream_.instructions) {

@@ -240,6 +240,11 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     for (const auto& st : swing_turns_) {
       if (st.joint == s.joint && st.start < s.swing_end && s.lift < st.end) sw.dispatched = false;
     }
+    // And one during a pivot of the supporting foot (turns.cpp): its landing turns with the body.
+    for (const auto& pv : pivots_) {
+      if (pv.joint != s.joint && pv.start < s.swing_end && s.lift < pv.start + pv.sign->duration)
+        sw.dispatched = false;
+    }
     if (!sw.dispatched) {
       planned_[i] = sw;
       return;

@@ -277,6 +277,13 @@ void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
     // of gravity, then the MOVE that puts the pivot back); another foot on the floor is carried
     // round with it, sliding (chosen).
     const double delta = turn_angle_ * to_double(interval / d);
+    // While the other foot is in a step's swing, the pivot is the step's: the body turns about
+    // the supporting foot as a turn the step takes does, the path and the landing turning with
+    // it (turn_on_support; chosen).
+    if (!swinging_.empty()) {
+      turn_on_support(t, delta, port);
+      return;
+    }
     const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
     const Vec3 cog = port.position(JointName::center_of_gravity);
     port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
