@@ -112,7 +112,18 @@ class ProgressionProcessor {
     bool cross = false;      // a cross step: forward (backward) first, across later
     bool uncross = false;    // from the other foot's side back to its own: across first
     Vec3 forward{1, 0, 0};   // the stance's forward when it was planned (horizontal)
+    double yaw = 0;          // the turn a revolution of the swinging foot has given it so far
   };
+  // A revolution of a foot during its step's swing (swing_dispatch.cpp): the foot turns about
+  // the vertical through its ankle by `amount` (radians, counterclockwise) over [start, end).
+  struct SwingTurn {
+    body::JointName joint = body::JointName::left_ankle;
+    Rational start{0}, end{0};
+    double amount = 0;
+  };
+  std::vector<SwingTurn> swing_turns_;
+  // The turn the revolutions of `joint`'s foot during a swing have reached at t.
+  double swing_turn_at(body::JointName joint, const Rational& t) const;
   struct Flight {
     Rational lift{0}, land{0};
     Vec3 c{0.0};
@@ -162,6 +173,13 @@ class ProgressionProcessor {
               actors::BodyPort& port);
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
   void place_feet(const Rational& t, actors::BodyPort& port);
+  // Places one planted leg on its foot (rolling a rear foot onto its toes when it must); false
+  // when it could not be placed (support_movements.cpp).
+  bool place_planted_foot(actors::BodyPort& port, const Foot& f);
+  // A foot crossed behind pivots on its ball when its leg cannot reach it (support_movements).
+  void pivot_on_ball(actors::BodyPort& port, Foot& f);
+  // Whether `spot` is behind every other planted foot along `forward` (a cross behind).
+  bool behind_the_others(body::JointName ankle, const Vec3& spot, const Vec3& forward) const;
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
   double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
   void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
