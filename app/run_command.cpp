@@ -126,7 +126,11 @@ std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r
     for (const auto& c : fig.contact_notes) {
       static constexpr const char* kParts[] = {"heel", "sole", "toe"};
       exporters::ContactEvent ce;
-      ce.point = std::string(body::name(c.joint)) + ":" + kParts[static_cast<int>(c.part)];
+      // A kneel's knee (progression/kneel.cpp) is named as the frames' supports name it.
+      const bool knee =
+          c.joint == body::JointName::left_knee || c.joint == body::JointName::right_knee;
+      ce.point = std::string(body::name(c.joint)) + ":" +
+                 (knee ? "knee" : kParts[static_cast<int>(c.part)]);
       ce.with = "floor";
       ce.made = c.action == messages::GeneratedContact::Action::make;
       out.push_back({c.at, fig.name, ce});

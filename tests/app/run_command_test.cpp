@@ -23,6 +23,22 @@ fs::path fresh_dir(const std::string& name) { return labansim::test::fresh_dir("
 
 const std::string kWalk = std::string(LABANSIM_SOURCE_DIR) + "/examples/walk.score";
 
+TEST(RunCommand, AKneelsKneeIsNamedAsAKneeInTheReport) {
+  // progression/kneel.cpp: the knee's floor contact, made at the kneel's end (2) and broken
+  // when the rise begins (3), is the knee's, as the frames' supports name it.
+  const fs::path out = fresh_dir("kneel");
+  ASSERT_EQ(run("run " + std::string(LABANSIM_SOURCE_DIR) + "/examples/kneel.score --out " +
+                out.string()),
+            0);
+  const std::string report = slurp(out / "kneel.report.txt");
+  EXPECT_NE(report.find("2           kneeler  contact    left_knee:knee touches floor"),
+            std::string::npos);
+  EXPECT_NE(report.find("3           kneeler  contact    left_knee:knee leaves floor"),
+            std::string::npos);
+  EXPECT_EQ(report.find("knee:sole"), std::string::npos);
+  EXPECT_NE(slurp(out / "kneel.frames.jsonl").find("\"left_knee:knee\""), std::string::npos);
+}
+
 TEST(RunCommand, TheWalkWritesEveryOutput) {
   const fs::path out = fresh_dir("walk");
   ASSERT_EQ(run("run " + kWalk + " --out " + out.string()), 0);
