@@ -150,10 +150,15 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
   const double facing = c.turn ? 1.0 : facing_fraction(c.end, c.interval, a.at);
   // With the whole facing due: what it leaves and the last limit its primitives meet, for the
   // monitor's report (§5.2.1: a facing the limits cut short is said; docs/contacts.md).
+  // A relate block's facing looks for the orientation the limits admit nearest its goal when a
+  // limit stops it (nothing moves the point after it); the other kinds' facing alternates with
+  // the MOVEs of the point, and passes on what the limits leave (docs/contacts.md, "Facing
+  // beyond the limits").
+  const bool search = a.addressing;
   auto face = [&](double fraction, bool transmit) {
     const std::size_t before = report.limits.size();
     const double left = face_contact(port, slide ? facing_place : own, fixed_end, *goal, fraction,
-                                     transmit, report);
+                                     transmit, search, report);
     if (fraction < 1.0) return left;
     out.facing_left = left;
     if (report.limits.size() > before) out.facing_limit = report.limits.back();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "actors/contact_facing_search.hpp"
 #include "actors/interpret.hpp"
 
 namespace labansim::actors {
@@ -32,7 +33,8 @@ double facing_fraction(const Rational& cycle_end, const Rational& interval, cons
 }
 
 double face_contact(BodyPort& port, const messages::VirtualContact& contact, JointName fixed_end,
-                    const Vec3& goal, double fraction, bool transmit, StepReport& report) {
+                    const Vec3& goal, double fraction, bool transmit, bool search,
+                    StepReport& report) {
   const auto* b = std::get_if<messages::VirtualContact::BodySource>(&contact.source);
   const auto area = contact_direction(port, contact);
   if (b == nullptr || !area) return 0.0;
@@ -42,6 +44,7 @@ double face_contact(BodyPort& port, const messages::VirtualContact& contact, Joi
   const Vec3 along = port.position(moved) - port.position(pivot);
   if (glm::length(along) < 1e-9) return body::angle_between(*area, goal);
   const Vec3 z = glm::normalize(along);
+  const std::size_t limits_before = report.limits.size();
   // §4.1.3 facing as a twist: the part of the turn about the segment's own axis.
   const Vec3 ap = *area - glm::dot(*area, z) * z;
   const Vec3 gp = goal - glm::dot(goal, z) * z;
@@ -63,10 +66,11 @@ double face_contact(BodyPort& port, const messages::VirtualContact& contact, Joi
   if (const auto axis = facing_axis(a2, goal, z, x)) {
     const double angle = body::angle_between(a2, goal);
     // First from the segment's own joint (not swinging the joint the direction placed); what
-    // its limits leave is passed on through the hinges above (§4.2.1 universal joints).
+    // its limits leave is passed on through the hinges above (§4.2.1 universal joints), or,
+    // with `search`, found within the chain below.
     if (angle > 1e-9) {
       const body::PrimitiveResult r = port.rotate(moved, *axis, fraction * angle, pivot);
-      if (transmit && !r.completed && !r.refused && r.residual > 1e-6) {
+      if (transmit && !search && !r.completed && !r.refused && r.residual > 1e-6) {
         const double sign = fraction * angle < 0 ? -1.0 : 1.0;
         rotate_transmitted(port, moved, *axis, sign * r.residual, pivot, report);
       } else {
@@ -74,6 +78,14 @@ double face_contact(BodyPort& port, const messages::VirtualContact& contact, Joi
       }
     }
   }
+  const double left = body::angle_between(*contact_direction(port, contact), goal);
+  // A limit met on the way (the twist's or the rotation's): the turn that the limits admit
+  // nearest the goal instead, from here (docs/contacts.md, "Facing beyond the limits"); a
+  // facing no limit stops is the twist and the rotation alone.
+  if (!search || report.limits.size() == limits_before || left < 1e-9) return left;
+  const auto turn = nearest_admissible_facing(port, b->which, *contact.direction, twist_from, goal);
+  if (!turn || !(turn->left < left - 1e-9)) return left;
+  apply_facing_turn(port, b->which, *turn, fraction, report);
   return body::angle_between(*contact_direction(port, contact), goal);
 }
 

@@ -35,10 +35,14 @@ double facing_fraction(const messages::Rational& cycle_end, const messages::Rati
 /// the direction instruction's fixed end, so that what the segment's twist limit does not admit
 /// twists the segments above it: the forearm's pronation for a palm), then a ROTATE of the
 /// distal joint about the §4.1.3 axis from the segment's proximal joint (the processor's joint
-/// for a wrist delegate, §4.1.3 "the joint processor itself is used"), passed on through the
-/// hinges. Returns the angle (radians) left between the direction and `goal`.
+/// for a wrist delegate, §4.1.3 "the joint processor itself is used"). With `search`, when a
+/// limit stops either, `fraction` of the turn to the orientation the chain's limits admit
+/// nearest `goal` follows (nearest_admissible_facing); without it, with `transmit`, what the
+/// segment's limits leave of the ROTATE is passed on through the hinges above
+/// (rotate_transmitted). Returns the angle (radians) left between the direction
+/// and `goal`.
 double face_contact(BodyPort& port, const messages::VirtualContact& contact,
                     body::JointName fixed_end, const body::Vec3& goal, double fraction,
-                    bool transmit, StepReport& report);
+                    bool transmit, bool search, StepReport& report);
 
 }  // namespace labansim::actors
