@@ -27,7 +27,7 @@ inline constexpr int kLongChainMoves = 24;
 
 /// The rounds in which a sliding active place, once moved, finds its nearest point again and
 /// moves it onto the other place (docs/contacts.md, "Sliding active places").
-inline constexpr int kSlideMoves = 4;
+inline constexpr int kSlideMoves = 8;
 
 /// §5.2.2 step 1: the difference vector (from my point to the other) and its length.
 struct Difference {

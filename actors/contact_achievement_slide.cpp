@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "actors/execution.hpp"
 
@@ -61,23 +62,69 @@ std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Spher
   const Vec3 out = p - best_centre;
   if (glm::length(out) < 1e-12) return std::nullopt;
   const Vec3 n = glm::normalize(out);
-  return SurfaceHit{best_centre + best_radius * n, n};
+  return SurfaceHit{best_centre + best_radius * n, n, best_radius};
 }
+
+namespace {
+
+// The alternating rounds from `start`: the surface point they end on and the gap of its
+// sphere to the other place (the distance from the sphere's centre to the other place's
+// point nearest it, less the radius: negative when the sphere dips into the other).
+struct SlideEnd {
+  Vec3 point{0.0};
+  double gap = std::numeric_limits<double>::infinity();
+};
+
+SlideEnd alternate(const std::vector<body::Sphere>& spheres, const Vec3& origin,
+                   const body::Mat3& cross, const Vec3& start,
+                   const std::function<Vec3(const Vec3&)>& other) {
+  SlideEnd end{start};
+  std::optional<SurfaceHit> last;
+  for (int k = 0; k < kSlideRounds; ++k) {
+    const auto hit = closest_point_on_spheres(spheres, origin, cross, other(end.point));
+    if (!hit) break;
+    const double moved = glm::length(hit->point - end.point);
+    end.point = hit->point;
+    last = hit;
+    if (moved < 1e-9) break;
+  }
+  if (last) {
+    const Vec3 centre = last->point - last->radius * last->normal;
+    end.gap = glm::length(other(centre) - centre) - last->radius;
+  }
+  return end;
+}
+
+}  // namespace
 
 Vec3 slide_on_spheres(const std::vector<body::Sphere>& spheres, const Vec3& origin,
                       const body::Mat3& cross, const Vec3& start,
                       const std::function<Vec3(const Vec3&)>& other) {
   // §5.2 "a sliding location will allow a contact to occur anywhere": alternating nearest
   // points (our choice: the paper says nothing of how the sliding point is found).
-  Vec3 p = start;
-  for (int k = 0; k < kSlideRounds; ++k) {
-    const auto hit = closest_point_on_spheres(spheres, origin, cross, other(p));
-    if (!hit) break;
-    const double moved = glm::length(hit->point - p);
-    p = hit->point;
-    if (moved < 1e-9) break;
+  const SlideEnd local = alternate(spheres, origin, cross, start, other);
+  // The joined surface sampled: the sphere whose centre lies nearest the other place, less
+  // its radius (docs/contacts.md, "Sliding active places").
+  double best_gap = std::numeric_limits<double>::infinity();
+  Vec3 best_point(0.0);
+  for (std::size_t a = 0; a < spheres.size(); ++a) {
+    for (int i = 0; i < kSlideSamples && (i == 0 || a + 1 < spheres.size()); ++i) {
+      const double t = static_cast<double>(i) / kSlideSamples;
+      const Vec3 c =
+          origin + cross * (i == 0 ? spheres[a].origin
+                                   : glm::mix(spheres[a].origin, spheres[a + 1].origin, t));
+      const double r =
+          i == 0 ? spheres[a].radius : glm::mix(spheres[a].radius, spheres[a + 1].radius, t);
+      const Vec3 q = other(c);
+      const double d = glm::length(q - c);
+      if (d < 1e-12 || !(d - r < best_gap)) continue;
+      best_gap = d - r;
+      best_point = c + (q - c) * (r / d);
+    }
   }
-  return p;
+  if (!(best_gap < local.gap - 1e-5)) return local.point;
+  const SlideEnd sampled = alternate(spheres, origin, cross, best_point, other);
+  return sampled.gap < local.gap ? sampled.point : local.point;
 }
 
 }  // namespace labansim::actors

@@ -36,6 +36,8 @@ ContactChain contact_chain(const body::Rooting& rooting, const ExecutionState& p
 struct SurfaceHit {
   body::Vec3 point{0.0};
   body::Vec3 normal{0, 0, 1};
+  /// The radius of the (joined) sphere the point lies on: its centre is point - radius normal.
+  double radius = 0;
 };
 
 /// §5.2 a sliding body place: the point of a segment's surface nearest `p`, and the outward
@@ -52,11 +54,18 @@ std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Spher
 /// Rounds of nearest points between a sliding active body place and its object.
 inline constexpr int kSlideRounds = 8;
 
+/// The points between two consecutive spheres at which slide_on_spheres samples the joined
+/// surface for the part of it nearest the other place (and each sphere itself).
+inline constexpr int kSlideSamples = 8;
+
 /// §5.2 a sliding *active* body place after the contact time (docs/contacts.md, "Sliding
 /// active places"): from the sign's point `start`, alternately the other place's point nearest
 /// the body point (`other`) and the segment's surface point nearest that, until the body point
-/// moves less than 1e-9 m or kSlideRounds rounds. The delegate and the monitor run the same
-/// rounds, so they see the same point.
+/// moves less than 1e-9 m or kSlideRounds rounds. Those rounds find a local pair: the joined
+/// surface is also sampled (each sphere, and kSlideSamples - 1 spheres between consecutive
+/// ones), and when a sample lies nearer the other place (deeper in it) by more than 0.01 mm
+/// the rounds start again from it; the nearer (deeper) of the two ends is the point. The
+/// delegate and the monitor run the same rounds, so they see the same point.
 body::Vec3 slide_on_spheres(const std::vector<body::Sphere>& spheres, const body::Vec3& origin,
                             const body::Mat3& cross, const body::Vec3& start,
                             const std::function<body::Vec3(const body::Vec3&)>& other);

@@ -110,10 +110,12 @@ TEST(ContactSlideActive, APalmSlidesAlongTheRailKeepingContactWhileItsPointMoves
   print("fixed (for comparison)", measure(run(fixed_score)));
   EXPECT_EQ(m.frames, 34);
   EXPECT_LT(m.worst, 1e-3);
-  // Measured: 2.1 mm and 31.8 deg, the hand's twist limit stopping its facing as the arm swings
-  // out (reported as "facing short"; docs/contacts.md, "Sliding active places").
-  EXPECT_LT(m.inside, 3e-3);
-  EXPECT_LT(m.facing, 35.0);
+  // No part of the hand more than 0.5 mm inside the rail in any frame (measured 0.12 mm; 2.1 mm
+  // when the slid point was the local pair of nearest points alone), and the sign's normal
+  // within 10 deg of facing the rail (measured 8.5 deg; 31.8 deg before, the hand's twist limit
+  // stopping its facing; docs/contacts.md, "Sliding active places").
+  EXPECT_LT(m.inside, 0.5e-3);
+  EXPECT_LT(m.facing, 10.0);
   EXPECT_GT(m.over, 0.003);   // the point slides over the hand
   EXPECT_LT(m.along, -0.15);  // and along the rail, toward the right
   for (const auto& c : f.contacts) {
