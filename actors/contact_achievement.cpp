@@ -208,10 +208,13 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
     move_contact_point(port, joint, chain, own, target, report);
   // Moving the point turns the segment with the arm: with the whole facing due, face and move
   // again until both hold (at most kFacingRounds times; docs/contacts.md).
+  // A relate block within its limits has no displacement: its point is not held (relate keeps
+  // its distance), so the facing alone turns the segment (moving the point back turned it away).
+  const bool hold = !(search && glm::length(out.displacement) == 0.0);
   for (int k = 0; goal && facing >= 1.0 && k < kFacingRounds; ++k) {
     const double left = face(1.0, true);
-    move_contact_point(port, joint, chain, own, target, report);
-    const double off = glm::length(contact_point(port, own) - target);
+    if (hold) move_contact_point(port, joint, chain, own, target, report);
+    const double off = hold ? glm::length(contact_point(port, own) - target) : 0.0;
     if (left < kFacingTolerance * 0.1 && off < 1e-5) break;
   }
   // A sliding point moved with the whole influence: the segment's surface nearest the other

@@ -183,22 +183,22 @@ std::optional<FacingTurn> nearest_admissible_facing(BodyPort& port, SegmentName 
   Trial best = evaluate(c, std::vector<double>(n, 0.0), phi_now, f_now);
   // The turn that does nothing: the angle as it stands, no motion.
   const double stay = body::angle_between(c.area_frame * c.local, c.goal);
-  // The grid: each twist at 5 points of its range and 0; the direction at 24 azimuths and 4
+  // The grid: each twist at 9 points of its range and 0; the direction at 36 azimuths and 6
   // swings (the rest once).
   std::vector<std::vector<double>> values(n);
   for (std::size_t i = 0; i < n; ++i) {
     values[i].push_back(0.0);
-    for (int k = 0; k <= 4; ++k)
-      values[i].push_back(c.links[i].lo + (c.links[i].hi - c.links[i].lo) * k / 4.0);
+    for (int k = 0; k <= 8; ++k)
+      values[i].push_back(c.links[i].lo + (c.links[i].hi - c.links[i].lo) * k / 8.0);
   }
   std::vector<std::size_t> idx(n, 0);
   std::vector<double> delta(n, 0.0);
   for (bool more = true; more;) {
     for (std::size_t i = 0; i < n; ++i) delta[i] = values[i][idx[i]];
-    for (int a = 0; a < 24; ++a) {
-      for (int s = 0; s <= 4; ++s) {
+    for (int a = 0; a < 36; ++a) {
+      for (int s = 0; s <= 6; ++s) {
         if (s == 0 && a > 0) continue;
-        const double phi = 2 * body::kPi * a / 24.0, f = s / 4.0;
+        const double phi = 2 * body::kPi * a / 36.0, f = s / 6.0;
         const Trial t = evaluate(c, delta, phi, f);
         if (t.cost < best.cost) {
           best = t;

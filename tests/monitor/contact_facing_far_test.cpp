@@ -30,9 +30,10 @@ using contact_test::run;
 
 double degrees(double radians) { return radians / body::kDegree; }
 
-Vec3 nearest_on_box(const Vec3& p) {
-  const Vec3 lo(0.5, -1.1, 0.0), hi(0.9, -0.7, 0.5);
-  return glm::clamp(p, lo, hi);
+// The box of a score: centre `c`, size (0.4, 0.4, 0.5); its point nearest `p`.
+Vec3 nearest_on_box(const Vec3& p, const Vec3& c = Vec3(0.7, -0.9, 0.25)) {
+  const Vec3 half(0.2, 0.2, 0.25);
+  return glm::clamp(p, c - half, c + half);
 }
 
 bool within(const body::Segment& s, const Mat3& reference, const Mat3& frame) {
@@ -89,8 +90,9 @@ double best_admitted(const body::BodyDataBase& standard, const PoseRecord& p, co
   return best;
 }
 
-TEST(ContactFacingFar, APalmBeyondItsLimitsEndsNearestTheLineTheLimitsAdmit) {
-  const std::string text = read(LABANSIM_SOURCE_DIR "/examples/contact_facing_far.score");
+// The palm relating to the box centred at `centre`: its angle from the line to the box at 1,
+// without the sign, and the best the limits admit (sampled); the checks every placement shares.
+void check_facing(const std::string& text, const Vec3& centre, double* angle, double* best_out) {
   const Outcome r = run(text);
   const Outcome free = run(text.substr(0, text.find("  contacts {")) + "}\n");
   ASSERT_EQ(r.blocks.size(), 1u);
@@ -100,13 +102,14 @@ TEST(ContactFacingFar, APalmBeyondItsLimitsEndsNearestTheLineTheLimitsAdmit) {
   const PoseRecord& p = pose_at(f, Rational(1));
   const PoseRecord& q = pose_at(free.result.figures.front(), Rational(1));
   const Vec3 point = place_point(p, b.place_1);
-  const Vec3 toward = glm::normalize(nearest_on_box(point) - point);
+  const Vec3 toward = glm::normalize(nearest_on_box(point, centre) - point);
   const double off = degrees(body::angle_between(place_direction(p, b.place_1), toward));
   const Vec3 point_q = place_point(q, b.place_1);
-  const double unfaced = degrees(
-      body::angle_between(place_direction(q, b.place_1), nearest_on_box(point_q) - point_q));
+  const double unfaced = degrees(body::angle_between(place_direction(q, b.place_1),
+                                                     nearest_on_box(point_q, centre) - point_q));
   const double best = degrees(best_admitted(f.standard, p, *b.place_1.direction, toward));
-  std::cout << "palm off the line to the box: " << off << " deg (without the relate " << unfaced
+  std::cout << "box at " << centre.x << ", " << centre.y
+            << ": palm off the line to the box: " << off << " deg (without the relate " << unfaced
             << " deg; the best the limits admit, sampled: " << best << " deg)\n";
   EXPECT_LE(off, unfaced);
   EXPECT_LE(off, best + 1.0);
@@ -132,6 +135,23 @@ TEST(ContactFacingFar, APalmBeyondItsLimitsEndsNearestTheLineTheLimitsAdmit) {
     EXPECT_NEAR(degrees(c.angle), off, 0.01);
   }
   EXPECT_EQ(said, off > 2.0);
+  *angle = off, *best_out = best;
+}
+
+TEST(ContactFacingFar, APalmBeyondItsLimitsEndsNearestTheLineTheLimitsAdmit) {
+  double off = 0, best = 0;
+  check_facing(read(LABANSIM_SOURCE_DIR "/examples/contact_facing_far.score"),
+               Vec3(0.7, -0.9, 0.25), &off, &best);
+}
+
+TEST(ContactFacingFar, APalmTurnedFurtherRoundEndsNearTheBestTheLimitsAdmit) {
+  // The box behind the figure at its right: the palm turns much further (58 deg without the
+  // sign) than for the box at the right front.
+  std::string text = read(LABANSIM_SOURCE_DIR "/examples/contact_facing_far.score");
+  const std::string at = "centre (0.7, -0.9, 0.25)";
+  text.replace(text.find(at), at.size(), "centre (-0.9, -0.9, 0.25)");
+  double off = 0, best = 0;
+  check_facing(text, Vec3(-0.9, -0.9, 0.25), &off, &best);
 }
 
 }  // namespace
