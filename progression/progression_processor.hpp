@@ -92,7 +92,8 @@ class ProgressionProcessor {
     double rise = 0;       // the heel's lift by the level of its support sign (radians)
     double rise_from = 0;  // that lift when its latest support sign began
     std::optional<std::size_t> level_sign;  // its latest support sign begun (plan index)
-    bool crossed = false;  // planted by a cross step, across the other foot (side_steps.cpp)
+    bool crossed = false;       // planted by a cross step, across the other foot (side_steps.cpp)
+    bool pivot_failed = false;  // pivot_on_ball found no turn: not searched again until it lifts
   };
   struct Active {  // the interpretation of the active support sign
     std::size_t sign = 0;

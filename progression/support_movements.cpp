@@ -140,7 +140,7 @@ void ProgressionProcessor::pivot_on_ball(actors::BodyPort& port, Foot& f) {
   // about the vertical through its toe sphere's centre that lets the leg be placed, in steps of
   // 0.05 rad up to 0.8, and keeps that turn (chosen: the foot turns out behind, as a dancer's;
   // the toe sphere, the only one on the floor, stays; docs/progression.md, "Cross steps").
-  if (place_planted_foot(port, f)) return;
+  if (place_planted_foot(port, f) || f.pivot_failed) return;
   const Foot kept = f;
   const Vec3 pivot = f.spot + f.frame * f.toe;
   for (int k = 1; k <= 16; ++k) {
@@ -153,7 +153,10 @@ void ProgressionProcessor::pivot_on_ball(actors::BodyPort& port, Foot& f) {
       }
     }
   }
+  // None works: the foot stays as it was, and later cycles do not search again while it stands
+  // (chosen: a search that failed, 33 leg placements, every cycle made odd scores crawl).
   f = kept;
+  f.pivot_failed = true;
   place_planted_foot(port, f);
 }
 
@@ -161,7 +164,10 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
   if (flight_ && flight_->lift <= t && t < flight_->land) return;  // in the air
   const Vec3 forward = horizontal_unit(port.cross(body::SegmentName::whole_body)[0], Vec3(1, 0, 0));
   for (auto& [ankle, f] : feet_) {
-    if (!f.planted) continue;
+    if (!f.planted) {
+      f.pivot_failed = false;
+      continue;
+    }
     if (f.crossed && f.rise > 0 && behind_the_others(ankle, f.spot, forward)) {
       pivot_on_ball(port, f);
     } else {
