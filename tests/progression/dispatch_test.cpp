@@ -14,6 +14,8 @@
 namespace labansim {
 namespace {
 
+using testing::foot_yaw;
+
 using body::JointName;
 using body::SegmentName;
 using messages::Rational;
@@ -21,11 +23,6 @@ using messages::Rational;
 using testing::at;
 
 // The yaw of a foot (degrees): the direction from its ankle to its end, on the floor.
-double foot_yaw(const monitor::PoseRecord& p, JointName ankle, JointName end) {
-  const body::Vec3 v = at(p, end) - at(p, ankle);
-  return std::atan2(v.y, v.x) / body::kDegree;
-}
-
 using testing::pose_at;
 
 std::vector<actors::RecordEntry> dispatches_to(const monitor::FigureResult& f, JointName j) {

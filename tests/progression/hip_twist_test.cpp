@@ -13,14 +13,14 @@
 namespace labansim {
 namespace {
 
+using testing::yaw_of;
+
 using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
 using messages::to_double;
 using testing::at;
-
-double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
 
 // The hip line's yaw: the direction from the right hip to the left hip, turned to the front.
 double hip_line(const monitor::PoseRecord& p) {

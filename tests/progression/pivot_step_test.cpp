@@ -11,20 +11,16 @@
 namespace labansim {
 namespace {
 
+using testing::foot_yaw;
+using testing::pelvis_yaw;
+using testing::yaw_of;
+
 using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
 using testing::at;
 using testing::pose_at;
-
-double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
-double pelvis_yaw(const monitor::PoseRecord& p) {
-  return yaw_of(p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))][0]);
-}
-double foot_yaw(const monitor::PoseRecord& p, JointName ankle, JointName end) {
-  return yaw_of(at(p, end) - at(p, ankle));
-}
 
 TEST(PivotStep, TheSupportingFootPivotsAnEighthWhileTheOtherSwingsAndLandsTurned) {
   const auto r = testing::run_program(testing::read_example("pivot_step.score"));

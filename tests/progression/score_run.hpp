@@ -3,6 +3,7 @@
 // RegisterEngine, progression processor), as `labansim run` does, and reads geometry off the
 // recorded poses.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -45,6 +46,19 @@ using messages::to_double;
 /// A joint's room position in a recorded pose.
 inline body::Vec3 at(const monitor::PoseRecord& p, body::JointName j) {
   return p.joints[static_cast<std::size_t>(body::index(j))];
+}
+
+/// The heading of a direction in the floor's plane, in degrees counterclockwise from the room's X.
+inline double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
+
+/// The pelvis's facing (its forward axis's heading), in degrees.
+inline double pelvis_yaw(const monitor::PoseRecord& p) {
+  return yaw_of(p.crosses[static_cast<std::size_t>(body::index(body::SegmentName::pelvis))][0]);
+}
+
+/// A foot's heading from its ankle to its end, in degrees.
+inline double foot_yaw(const monitor::PoseRecord& p, body::JointName ankle, body::JointName end) {
+  return yaw_of(at(p, end) - at(p, ankle));
 }
 
 /// The recorded pose at exactly time `t`.

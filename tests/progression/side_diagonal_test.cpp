@@ -11,6 +11,8 @@
 namespace labansim {
 namespace {
 
+using testing::pelvis_yaw;
+
 using body::JointName;
 using body::SegmentName;
 using messages::Rational;
@@ -18,11 +20,6 @@ using messages::Rational;
 using testing::at;
 
 using testing::pose_at;
-
-double pelvis_yaw(const monitor::PoseRecord& p) {
-  const body::Mat3& pelvis = p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))];
-  return std::atan2(pelvis[0].y, pelvis[0].x) / body::kDegree;
-}
 
 // The standard body's measures the processor reads (docs/progression.md): leg length (hip joint
 // height), the step length 0.45 of it, the side step's 0.15 of it, and each ankle's lateral

@@ -11,6 +11,9 @@
 namespace labansim {
 namespace {
 
+using testing::pelvis_yaw;
+using testing::yaw_of;
+
 using body::JointName;
 using body::SegmentName;
 using messages::Rational;
@@ -18,10 +21,6 @@ using messages::Rational;
 using testing::at;
 using testing::pose_at;
 
-double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
-double pelvis_yaw(const monitor::PoseRecord& p) {
-  return yaw_of(p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))][0]);
-}
 double right_foot_yaw(const monitor::PoseRecord& p) {
   return yaw_of(at(p, JointName::right_end_of_foot) - at(p, JointName::right_ankle));
 }

@@ -12,18 +12,15 @@
 namespace labansim {
 namespace {
 
+using testing::pelvis_yaw;
+using testing::yaw_of;
+
 using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
 using testing::at;
 using testing::pose_at;
-
-double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
-
-double pelvis_yaw(const monitor::PoseRecord& p) {
-  return yaw_of(p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))][0]);
-}
 
 TEST(TurnInTravel, AQuarterTurnInTheAirOfATravellingJumpLandsFacingRightOneStepAhead) {
   const auto r = testing::run_program(testing::read_example("jump_turn_travel.score"));

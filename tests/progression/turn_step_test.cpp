@@ -10,22 +10,15 @@
 namespace labansim {
 namespace {
 
+using testing::foot_yaw;
+using testing::pelvis_yaw;
+using testing::yaw_of;
+
 using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
 using testing::at;
-
-double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
-
-double pelvis_yaw(const monitor::PoseRecord& p) {
-  const body::Mat3& pelvis = p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))];
-  return yaw_of(pelvis[0]);
-}
-
-double foot_yaw(const monitor::PoseRecord& p, JointName ankle, JointName end) {
-  return yaw_of(at(p, end) - at(p, ankle));
-}
 
 using testing::pose_at;
 

@@ -10,16 +10,13 @@
 namespace labansim {
 namespace {
 
+using testing::pelvis_yaw;
+
 using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
 using testing::at;
-
-double pelvis_yaw(const monitor::PoseRecord& p) {
-  const body::Mat3& pelvis = p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))];
-  return std::atan2(pelvis[0].y, pelvis[0].x) / body::kDegree;
-}
 
 // The centre of a foot's contact area as the processor reads it: the mean of the floor points
 // below its spheres.
