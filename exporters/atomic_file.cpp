@@ -10,6 +10,8 @@
 #include <system_error>
 #include <utility>
 
+#include "exporters/temporaries.hpp"
+
 namespace labansim::exporters {
 namespace {
 
@@ -39,6 +41,7 @@ AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)
     }
     ::close(fd);
     temporary_ = std::move(candidate);
+    slot_ = register_temporary(temporary_);
     out_.open(temporary_, std::ios::binary | std::ios::trunc);
     if (!out_) open_error_ = "cannot open its temporary file " + temporary_.string();
     return;
@@ -51,12 +54,15 @@ AtomicFile::~AtomicFile() {
   out_.close();
   std::error_code ec;
   std::filesystem::remove(temporary_, ec);  // nothing to report from a destructor
+  forget_temporary(slot_);
 }
 
 Result<void> AtomicFile::fail(const std::string& what) {
   out_.close();
   std::error_code ec;
   if (!temporary_.empty()) std::filesystem::remove(temporary_, ec);
+  forget_temporary(slot_);
+  slot_ = -1;
   temporary_.clear();
   Diagnostics d;
   d.add(output_error(target_, what));
@@ -74,6 +80,8 @@ Result<void> AtomicFile::commit() {
   std::filesystem::rename(temporary_, target_, ec);
   if (ec) return fail("cannot rename " + temporary_.string() + " to it: " + ec.message());
   committed_ = true;
+  forget_temporary(slot_);
+  slot_ = -1;
   return boost::outcome_v2::success();
 }
 

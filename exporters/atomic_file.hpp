@@ -3,7 +3,8 @@
 // temporary file beside the target, `<name>.tmp-<pid>-<n>`, and the temporary is renamed over
 // the target only on commit. rename(2) within one directory is atomic, so a reader sees the
 // old file or the whole new one. A file not committed (an error, an exception, an early
-// return) is removed by the destructor.
+// return) is removed by the destructor, and on SIGINT, SIGTERM or SIGHUP by a handler
+// (temporaries.hpp).
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -42,6 +43,7 @@ class AtomicFile {
   std::ofstream out_;
   std::string open_error_;
   bool committed_ = false;
+  int slot_ = -1;  // its place among the temporaries a fatal signal removes
 };
 
 /// Writes a whole file through an AtomicFile: `write` fills the stream, then the file is
