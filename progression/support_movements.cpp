@@ -67,6 +67,8 @@ bool place_planted(actors::BodyPort& port, const Leg& leg, const Vec3& spot, con
 
 }  // namespace
 
+constexpr double kMendable = 0.3;
+
 bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot& f) {
   // A support at high level stands on the balls of the feet (support_levels.cpp).
   Vec3 spot = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
@@ -94,7 +96,9 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
     lifted(phi, p, fr);
     if (glm::length(hip - p) > limit) return 1e9;
     const double r = leg_residual(port, f.leg, p, fr);
-    if (r < 1e-6 || !crossed) return r;
+    // A turned knee or foot mends a small miss only (chosen: beyond 0.3, a metre and a radian
+    // summed, the search of place_planted is not tried; a failing one cost 49 placements).
+    if (r < 1e-6 || !crossed || r > kMendable) return r;
     return place_planted(port, f.leg, p, fr, true) ? 0.0 : r;
   };
   double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
