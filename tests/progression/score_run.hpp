@@ -61,6 +61,15 @@ inline double foot_yaw(const monitor::PoseRecord& p, body::JointName ankle, body
   return yaw_of(at(p, end) - at(p, ankle));
 }
 
+/// The left ankle's offset from the right one along the room's Y (the stance's left at the start).
+inline double side(const monitor::PoseRecord& p) {
+  return at(p, body::JointName::left_ankle).y - at(p, body::JointName::right_ankle).y;
+}
+/// The left ankle's offset from the right one along the room's X (forward at the start).
+inline double ahead(const monitor::PoseRecord& p) {
+  return at(p, body::JointName::left_ankle).x - at(p, body::JointName::right_ankle).x;
+}
+
 /// The recorded pose at exactly time `t`.
 inline const monitor::PoseRecord& pose_at(const monitor::FigureResult& f,
                                           const messages::Rational& t) {

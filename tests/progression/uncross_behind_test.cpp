@@ -17,13 +17,9 @@ using messages::Rational;
 using testing::at;
 using testing::pose_at;
 
-// The left ankle's offset from the right one along the stance's left (+Y) and forward (+X).
-double side(const monitor::PoseRecord& p) {
-  return at(p, JointName::left_ankle).y - at(p, JointName::right_ankle).y;
-}
-double ahead(const monitor::PoseRecord& p) {
-  return at(p, JointName::left_ankle).x - at(p, JointName::right_ankle).x;
-}
+// The left ankle's offset from the right one (score_run.hpp).
+using testing::ahead;
+using testing::side;
 
 TEST(UncrossBehind, AfterACrossBehindTheRightFootGoesRoundInFrontToItsOwnSide) {
   const auto r = testing::run_program(testing::read_example("uncross_behind.score"));

@@ -19,13 +19,9 @@ using messages::Rational;
 using testing::at;
 using testing::pose_at;
 
-// The left ankle's offset from the right one along the stance's left (+Y) and forward (+X).
-double side(const monitor::PoseRecord& p) {
-  return at(p, JointName::left_ankle).y - at(p, JointName::right_ankle).y;
-}
-double ahead(const monitor::PoseRecord& p) {
-  return at(p, JointName::left_ankle).x - at(p, JointName::right_ankle).x;
-}
+// The left ankle's offset from the right one (score_run.hpp).
+using testing::ahead;
+using testing::side;
 
 // `crossed_from`..`uncross_land`: the left foot stands across (right of the right foot); the
 // right foot lifts at `lift` and lands at `uncross_land` at its own side.
