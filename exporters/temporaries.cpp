@@ -27,8 +27,7 @@ extern "C" void remove_temporaries(int sig) {
   for (auto& s : slots) {
     if (s.used.load(std::memory_order_acquire)) ::unlink(s.path.data());
   }
-  // Die of the signal as if it had not been caught (the exit status says which).
-  std::signal(sig, SIG_DFL);
+  // Die of the signal as if it had not been caught (SA_RESETHAND restored the default).
   std::raise(sig);
 }
 
