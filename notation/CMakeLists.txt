@@ -11,6 +11,7 @@ add_library(labansim_notation
   validator.cpp
   validate_instructions.cpp
   validate_kneel.cpp
+  validate_progression_agents.cpp
   score.cpp
   words.cpp
 )

@@ -250,6 +250,7 @@ void Validator::progression(const m::ProgressionStream& p, const std::string& pa
   }
   progression_shapes(p, path);  // validate_instructions.cpp
   kneels(p, path);
+  progression_agents(p, path);  // validate_progression_agents.cpp
 }
 
 void Validator::contacts(const m::ContactProgram& c, const std::string& path) {

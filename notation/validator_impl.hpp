@@ -48,6 +48,8 @@ class Validator {
                    const body::Rooting* rooting);
   // validate_kneel.cpp: a knee as a progression agent (a kneel).
   void kneels(const m::ProgressionStream& p, const std::string& path);
+  // validate_progression_agents.cpp: which agents and instructions the progression block takes.
+  void progression_agents(const m::ProgressionStream& p, const std::string& path);
   void contacts(const m::ContactProgram& c, const std::string& path);
   void objects(const std::vector<m::ObjectDeclaration>& objects);
   void text_field(std::string_view s, const std::string& path, std::string_view what);

@@ -116,19 +116,26 @@ void ProgressionProcessor::twist_hips(const Rational& t, const Rational& interva
                                       std::vector<messages::InstructionEvent>& events) {
   for (std::size_t i = 0; i < hip_twists_.size(); ++i) {
     const HipTwist& h = hip_twists_[i];
-    const Rational d = h.sign->duration;
+    const Rational d = messages::duration_of(*h.sign);
     if (t < h.start || t >= h.start + d || d <= kZero) continue;
     if (twisting_ != i) {
       twisting_ = i;
       twist_done_ = 0;
       twist_reported_ = false;
-      // Chosen: about the vertical whatever the sign's axis (the hips turn over the feet);
-      // `stance` is read as `current`, `absolute` from the room's front (the pelvis's yaw).
-      const auto& q = h.sign->amount;
-      const double sense = q.sign == messages::RevolutionSense::clockwise ? -1 : 1;
-      twist_amount_ = sense * to_double(q.magnitude) * 2 * body::kPi;
-      if (q.origin == messages::RevolutionOrigin::absolute)
-        twist_amount_ = std::remainder(twist_amount_ - pelvis_yaw(port), 2 * body::kPi);
+      if (const auto* rev = std::get_if<messages::RevolutionSign>(h.sign)) {
+        // Chosen: about the vertical whatever the sign's axis (the hips turn over the feet);
+        // `stance` is read as `current`, `absolute` from the room's front (the pelvis's yaw).
+        const auto& q = rev->amount;
+        const double sense = q.sign == messages::RevolutionSense::clockwise ? -1 : 1;
+        twist_amount_ = sense * to_double(q.magnitude) * 2 * body::kPi;
+        if (q.origin == messages::RevolutionOrigin::absolute)
+          twist_amount_ = std::remainder(twist_amount_ - pelvis_yaw(port), 2 * body::kPi);
+      } else {
+        // A facing sign of the center hip (chosen, as the whole body's facing sign is read,
+        // turns.cpp): the twist about the vertical that brings the area's outward direction
+        // over the sign's direction, read in the stance, fixed when the sign begins.
+        twist_amount_ = turn_angle_of(*h.sign, port);
+      }
     }
     // §4.2.1 the revolution's path: the twist evenly over the sign (NPRI, chosen); what a limit
     // left undone is tried again at the next cycle.
@@ -159,10 +166,12 @@ void ProgressionProcessor::twist_hips(const Rational& t, const Rational& interva
       twist_reported_ = true;
       const std::optional<body::LimitHit>& hit = failed->second;
       const std::string what = hit ? actors::describe(*hit) : "the legs' reach";
-      events.push_back({messages::InstructionEvent::Kind::limit, next_id_++, JointName::center_hip,
-                        "revolution " + to_string(d),
-                        "the twist of the hips between the supports: " + what, hit,
-                        std::abs(twist_amount_ - twist_done_)});
+      events.push_back(
+          {messages::InstructionEvent::Kind::limit, next_id_++, JointName::center_hip,
+           (std::holds_alternative<messages::FacingSign>(*h.sign) ? "facing " : "revolution ") +
+               to_string(d),
+           "the twist of the hips between the supports: " + what, hit,
+           std::abs(twist_amount_ - twist_done_)});
     }
     return;
   }

@@ -130,9 +130,11 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
     for (const auto& sub : pi.action.substreams) {
       Rational t = pi.start;
       for (const auto& i : sub.instructions) {
+        if (*joint == JointName::center_hip && std::holds_alternative<messages::FacingSign>(i))
+          hip_twists_.push_back({&i, t});  // the twist that faces the hips (hip_twist.cpp)
         if (const auto* r = std::get_if<messages::RevolutionSign>(&i)) {
           if (*joint == JointName::center_hip) {
-            hip_twists_.push_back({r, t});  // §4.2.1 (hip_twist.cpp)
+            hip_twists_.push_back({&i, t});  // §4.2.1 (hip_twist.cpp)
           } else if (const auto sw = step_swing_at(plan_, *joint, t)) {
             // A revolution of a foot in a step's swing turns the foot as it swings to its
             // planned landing (swing_dispatch.cpp; chosen: about the vertical through the ankle,
@@ -267,7 +269,7 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
   for (const auto& sg : plan_.signs) times.push_back(sg.end);
   for (const auto& [i, t] : whole_body_) times.push_back(t + messages::duration_of(*i));
   for (const auto& pv : pivots_) times.push_back(pv.start + pv.sign->duration);
-  for (const auto& h : hip_twists_) times.push_back(h.start + h.sign->duration);
+  for (const auto& h : hip_twists_) times.push_back(h.start + messages::duration_of(*h.sign));
   for (const auto& c : plan_.contacts) times.push_back(c.at);
   for (const auto& s : plan_.swings) times.push_back(s.swing_end);
   position_times(times);  // §6.1 shapes of the position kind (shape_positions.cpp)

@@ -236,10 +236,10 @@ class ProgressionProcessor {
     body::JointName joint = body::JointName::right_ankle;
   };
   std::vector<Pivot> pivots_;
-  // §4.2.1 the twist of the hips between the supports: a revolution of the agent center hip
-  // (progression/hip_twist.cpp).
+  // §4.2.1 the twist of the hips between the supports: a revolution or a facing sign of the
+  // agent center hip (progression/hip_twist.cpp).
   struct HipTwist {
-    const messages::RevolutionSign* sign = nullptr;
+    const messages::Instruction* sign = nullptr;  // a RevolutionSign or a FacingSign
     Rational start{0};
   };
   std::vector<HipTwist> hip_twists_;

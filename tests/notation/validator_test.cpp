@@ -104,7 +104,9 @@ TEST(Validator, WholeBodyAgentSkipsTheProximalCheck) {
   f.name = "a";
   m::DirectionSign d;
   d.proximal_joint = JointName::left_hip;
-  f.progression.instructions.push_back({m::WholeBody{}, 0, m::Concurrency{{m::Substream{{d}}}}});
+  m::RevolutionSign r;  // the whole body turns (it has no direction sign: rule 15)
+  r.proximal_joint = JointName::left_hip;
+  f.progression.instructions.push_back({m::WholeBody{}, 0, m::Concurrency{{m::Substream{{r}}}}});
   f.progression.instructions.push_back(
       {JointName::left_ankle, 0, m::Concurrency{{m::Substream{{d}}}}});
   p.figures.push_back(f);

@@ -198,5 +198,47 @@ TEST(HipTwist, OnOneFootTheBodyTwistsOverTheSupportingFootAndTheFreeLegFollows) 
   testing::expect_bone_lengths(f);
 }
 
+TEST(HipTwist, AFacingSignOfTheCenterHipTwistsTheHipsToFaceItsDirection) {
+  // examples/hip_facing.score: the torso's front to the right-forward diagonal over [0, 1],
+  // then to the front over [1, 2], both feet standing.
+  const auto r = testing::run_program(testing::read_example("hip_facing.score"));
+  const auto& f = r.figures[0];
+  ASSERT_GT(f.poses.size(), 40u);
+  // Evenly over each sign: a fifth of the eighth at 1/5, the whole at 1, back at 2.
+  EXPECT_NEAR(hip_line(testing::pose_at(f, Rational(1, 5))), -9.0, 1.0);
+  EXPECT_NEAR(hip_line(testing::pose_at(f, Rational(1))), -45.0, 1.0);
+  EXPECT_NEAR(shoulder_line(testing::pose_at(f, Rational(1))), -45.0, 1.0);
+  EXPECT_NEAR(hip_line(testing::pose_at(f, Rational(8, 5))), -18.0, 1.0);
+  EXPECT_NEAR(hip_line(f.poses.back()), 0.0, 1.0);
+  const auto [drift, turn] = expect_feet_fixed(f);
+  EXPECT_LT(drift, 1e-3);
+  EXPECT_LT(turn, 1.0);
+  EXPECT_EQ(limits_of(f), 0u);
+  testing::expect_bone_lengths(f);
+}
+
+TEST(HipTwist, AFacingSignBeyondTheLegsLimitsIsReportedAsAFacing) {
+  // The torso's front to face backward: a half turn of the hips over standing feet.
+  const auto r = testing::run_program(
+      read_text("seconds per time unit 1\nconvention cube\nfigure twister {\n  progression {\n"
+                "    agent center hip start 0 {\n      facing 1 surface from center hip to neck "
+                "displacement 1/2 point 0 toward right middle backward\n    }\n  }\n}\n"));
+  const auto& f = r.figures[0];
+  std::size_t n = 0;
+  for (const auto& e : f.events) {
+    if (e.event.kind != messages::InstructionEvent::Kind::limit ||
+        e.event.processor != JointName::center_hip)
+      continue;
+    ++n;
+    EXPECT_EQ(e.event.instruction, "facing 1");
+    EXPECT_GT(e.event.residual, 0.0);
+  }
+  EXPECT_EQ(n, 1u);
+  // Turned clockwise (the diagonal behind on the right is nearer that way) as far as it goes.
+  EXPECT_LT(hip_line(f.poses.back()), -10.0);
+  expect_feet_fixed(f);
+  testing::expect_bone_lengths(f);
+}
+
 }  // namespace
 }  // namespace labansim
