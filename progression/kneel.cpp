@@ -116,7 +116,7 @@ Vec3 ProgressionProcessor::kneel_hip(const KneelState& k, double s) const {
   const Vec3 hip = feet_.at(*k.other).spot +
                    k.shank * (std::sin(lambda) * k.fwd + std::cos(lambda) * up) +
                    k.thigh * (-std::sin(beta) * k.fwd + std::cos(beta) * up) + k.hip_rest;
-  return hip + k.centre_from_other;
+  return hip + k.centre_from_other + s * k.shift;
 }
 
 void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
@@ -130,7 +130,31 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
   k.a0 = port.position(leg.ankle);
   k.f0 = port.cross(leg.foot);
   k.centre0 = port.position(JointName::center_hip);
-  const Vec3 knee0 = port.position(leg.knee);
+  // After a step the leg that did not take the weight is free, lifted beside the other.
+  // Chosen: the kneel starts from there; its geometry (and where the rise sets the foot down)
+  // is that of the leg standing straight below its hip, the foot flat beside the other foot
+  // (as far forward, at its height, parallel to the stance as it was planted).
+  k.lifted = false;
+  k.a_end = k.a0;
+  k.f_end = k.f0;
+  Vec3 knee0 = port.position(leg.knee);
+  {
+    const auto f = feet_.find(k.sign.ankle);
+    const JointName other =
+        k.sign.ankle == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
+    const auto o = feet_.find(other);
+    if (f != feet_.end() && !f->second.planted && o != feet_.end() && o->second.planted) {
+      k.lifted = true;
+      const Vec3 hip = port.position(leg.hip);
+      const Vec3 ahead = o->second.spot - port.position(o->second.leg.hip);
+      k.a_end = Vec3(hip.x, hip.y, o->second.spot.z) + k.fwd * glm::dot(flat(ahead), k.fwd);
+      k.f_end = stance * f->second.flat_local;
+      place_leg(port, leg, k.a_end, k.f_end);
+      knee0 = port.position(leg.knee);
+      std::swap(k.a0, k.a_end);
+      std::swap(k.f0, k.f_end);
+    }
+  }
   // The lower leg (shank and foot as they are) turned about the knee's lateral axis by psi:
   // its lowest knee-sphere point and its lowest foot point meet the floor together.
   struct Ball {
@@ -216,6 +240,12 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
     k.hip_rest = hp - (a + k.shank * (std::sin(k.lambda0) * k.fwd + std::cos(k.lambda0) * up) +
                        k.thigh * (-std::sin(k.beta0) * k.fwd + std::cos(k.beta0) * up));
     k.centre_from_other = k.centre0 - hp;
+    // Chosen: the hips shift sideways as they go down so that the centre hip ends midway
+    // between the standing foot and the knee (which lands under its hip): none when the hips
+    // start midway between the feet, as standing; after a step (the weight over the standing
+    // foot) the knee lands a hip's width from that foot.
+    const double across = glm::dot(a + hip_now - 2.0 * k.centre0, left);
+    k.shift = across * left;
     const double hip_z = knee_z + thigh + (hp.z - hip_now.z);
     const Vec3 knee1 = a + k.shank * (std::sin(k.lambda1) * k.fwd + std::cos(k.lambda1) * up);
     k.beta1 = std::acos(std::clamp((hip_z - knee1.z - k.hip_rest.z) / k.thigh, -1.0, 1.0));
@@ -225,9 +255,15 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
   k.a1 = knee1 + turn * (k.a0 - knee0);
   k.f1 = turn * k.f0;
   feet_[k.sign.ankle].planted = false;
+  if (k.lifted) {  // the descent starts from the lifted foot
+    std::swap(k.a0, k.a_end);
+    std::swap(k.f0, k.f_end);
+    place_leg(port, leg, k.a0, k.f0);
+  }
 }
 
-void ProgressionProcessor::kneel_pose(const KneelState& k, double s, actors::BodyPort& port) {
+void ProgressionProcessor::kneel_pose(const KneelState& k, double s, bool rising,
+                                      actors::BodyPort& port) {
   const Vec3 up(0, 0, 1);
   const Vec3 d = kneel_hip(k, s) - port.position(JointName::center_hip);
   if (glm::length(d) > 1e-12) {
@@ -243,9 +279,13 @@ void ProgressionProcessor::kneel_pose(const KneelState& k, double s, actors::Bod
   const double h = smoothstep(std::clamp(s / 0.8, 0.0, 1.0));
   const Leg leg = leg_of(k.sign.ankle);
   if (!k.both) {
-    const Vec3 p = k.a0 + h * flat(k.a1 - k.a0) + up * (s * (k.a1.z - k.a0.z)) +
+    // Going down from where the foot was; rising to where it is set down (the same unless it
+    // was lifted).
+    const Vec3& a0 = rising ? k.a_end : k.a0;
+    const Mat3& f0 = rising ? k.f_end : k.f0;
+    const Vec3 p = a0 + h * flat(k.a1 - a0) + up * (s * (k.a1.z - a0.z)) +
                    up * (kKneelClearance * leg_length_ * std::sin(body::kPi * s));
-    place_leg(port, leg, p, body::partial_rotation(k.f1 * glm::transpose(k.f0), s) * k.f0);
+    place_leg(port, leg, p, body::partial_rotation(k.f1 * glm::transpose(f0), s) * f0);
     return;
   }
   // Both knees at once: the lower leg turns forward about its toe sphere's centre (the toes stay
@@ -267,7 +307,7 @@ bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::
       // the foot again on its toes (the ledger's support points are a joint's distal segment's:
       // the knee's shank, the ankle's foot).
       // Kneeling on both knees the toes never leave the floor.
-      if (!k.both)
+      if (!k.both && !k.lifted)
         contacts.push_back(
             {Action::release, k.sign.ankle, messages::SupportPart::sole, k.sign.start});
       contacts.push_back({Action::make, k.sign.knee, messages::SupportPart::sole, k.sign.end});
@@ -281,7 +321,7 @@ bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::
     if (t < k.sign.end) {
       const double u =
           std::clamp(to_double((t1 - k.sign.start) / (k.sign.end - k.sign.start)), 0.0, 1.0);
-      kneel_pose(k, smoothstep(u), port);
+      kneel_pose(k, smoothstep(u), false, port);
     } else if (k.sign.rise_start && *k.sign.rise_start <= t) {
       const Rational rs = *k.sign.rise_start, re = *k.sign.rise_end;
       if (!k.rising) {
@@ -293,13 +333,13 @@ bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::
         }
       }
       const double u = re > rs ? std::clamp(to_double((t1 - rs) / (re - rs)), 0.0, 1.0) : 1.0;
-      kneel_pose(k, smoothstep(1 - u), port);
+      kneel_pose(k, smoothstep(1 - u), true, port);
       if (u >= 1) {
         k.done = true;
         Foot& f = feet_[k.sign.ankle];
         f.planted = true;
-        f.spot = k.a0;
-        f.frame = k.f0;
+        f.spot = k.a_end;
+        f.frame = k.f_end;
         f.rise = 0;
       }
     }

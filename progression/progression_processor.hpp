@@ -319,6 +319,11 @@ class ProgressionProcessor {
     bool both = false;  // with the other knee at once: pivoting on the toes
     Vec3 left{0, 1, 0}, knee0{0.0}, toe{0.0}, thigh_dir0{0, 0, 1}, hip_from_centre{0.0};
     Mat3 thigh_turn{1.0};
+    // Where the rise sets the foot down: its spot, or below it, flat, when it was lifted.
+    bool lifted = false;
+    Vec3 a_end{0.0};
+    Mat3 f_end{1.0};
+    Vec3 shift{0.0};  // the hips' sideways shift at the bottom (one knee)
     double psi = 0, thigh = 0, shank = 0, lambda0 = 0, lambda1 = 0, beta0 = 0, beta1 = 0;
   };
   std::vector<KneelState> kneels_;
@@ -327,7 +332,7 @@ class ProgressionProcessor {
   bool kneel_governs(const Rational& t) const;
   void begin_kneel(KneelState& k, actors::BodyPort& port);
   Vec3 kneel_hip(const KneelState& k, double s) const;
-  void kneel_pose(const KneelState& k, double s, actors::BodyPort& port);
+  void kneel_pose(const KneelState& k, double s, bool rising, actors::BodyPort& port);
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 

@@ -7,9 +7,8 @@
 #include <cmath>
 #include <set>
 
+#include "kneel_checks.hpp"
 #include "notation/score.hpp"
-#include "progression/support_geometry.hpp"
-#include "score_run.hpp"
 
 namespace labansim {
 namespace {
@@ -18,83 +17,14 @@ using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 using testing::at;
+using testing::balanced;
+using testing::expect_above_floor;
+using testing::expect_knee_no_slide;
+using testing::has_contact;
+using testing::lowest;
 using testing::pose_at;
 using testing::PoseGeometry;
-
-const SegmentName kLeg[] = {SegmentName::left_thigh,  SegmentName::left_shank,
-                            SegmentName::left_foot,   SegmentName::right_thigh,
-                            SegmentName::right_shank, SegmentName::right_foot};
-
-// The lowest point of a segment's spheres in a pose.
-double lowest(const PoseGeometry& g, SegmentName s) {
-  double low = 1e300;
-  for (std::size_t k = 0; k < g.spheres(s); ++k)
-    low = std::min(low, g.sphere(s, k).z - g.radius(s, k));
-  return low;
-}
-
-bool supports_with(const monitor::PoseRecord& p, const std::string& prefix) {
-  for (const auto& s : p.supports) {
-    if (s.rfind(prefix, 0) == 0) return true;
-  }
-  return false;
-}
-
-// Nothing below the floor by more than 1 mm, in any frame; the lowest point seen.
-double expect_above_floor(const monitor::FigureResult& f) {
-  double worst = 1e300;
-  for (const auto& p : f.poses) {
-    const PoseGeometry g{f.standard, p};
-    for (int i = 0; i < body::kBodySegmentCount; ++i) {
-      const auto s = body::segment_at(i);
-      if (g.spheres(s) == 0) continue;
-      const double low = lowest(g, s);
-      worst = std::min(worst, low);
-      EXPECT_GT(low, -1e-3) << body::name(s) << " at " << messages::to_double(p.time);
-    }
-  }
-  return worst;
-}
-
-// While a knee supports (its name in the frame's supports), every sphere of its shank and foot
-// that touches the floor in two successive frames keeps its floor point within 1 mm.
-std::size_t expect_knee_no_slide(const monitor::FigureResult& f, const std::string& name,
-                                 SegmentName shank, SegmentName foot, double& worst) {
-  std::size_t compared = 0;
-  for (std::size_t k = 1; k < f.poses.size(); ++k) {
-    if (!supports_with(f.poses[k], name) || !supports_with(f.poses[k - 1], name)) continue;
-    const PoseGeometry g0{f.standard, f.poses[k - 1]}, g1{f.standard, f.poses[k]};
-    for (SegmentName s : {shank, foot}) {
-      for (std::size_t i = 0; i < g1.spheres(s); ++i) {
-        const body::Vec3 a = g0.sphere(s, i), b = g1.sphere(s, i);
-        const double r = g1.radius(s, i);
-        if (a.z - r > 1e-3 || b.z - r > 1e-3) continue;
-        ++compared;
-        const double slide = glm::length(body::Vec3(b.x - a.x, b.y - a.y, 0.0));
-        worst = std::max(worst, slide);
-        EXPECT_LT(slide, 1e-3) << body::name(s) << " " << i << " at "
-                               << messages::to_double(f.poses[k].time);
-      }
-    }
-  }
-  return compared;
-}
-
-// The centre of gravity over the polygon of the frame's support points (§6.2).
-bool balanced(const monitor::PoseRecord& p) {
-  std::vector<body::Vec3> points;
-  for (const auto& s : p.support_points) points.push_back(s.point);
-  const auto hull = progression::convex_hull(points);
-  return hull.size() >= 3 && progression::inside(hull, at(p, JointName::center_of_gravity));
-}
-
-bool has_contact(const monitor::FigureResult& f, messages::GeneratedContact::Action action,
-                 JointName j, const Rational& t) {
-  for (const auto& c : f.contact_notes) {
-    if (c.action == action && c.joint == j && c.at == t) return true;
-  }
-  return false;
-}
+using testing::supports_with;
 
 TEST(Kneel, OneKneeDownAndBackUp) {
   const auto r = testing::run_program(testing::read_example("kneel.score"));
