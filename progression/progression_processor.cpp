@@ -158,10 +158,13 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
   for (const auto& pi : stream_.instructions) {
     if (!std::holds_alternative<messages::WholeBody>(pi.agent) || pi.action.substreams.empty())
       continue;
-    Rational t = pi.start;
-    for (const auto& i : pi.action.substreams.front().instructions) {
-      whole_body_.push_back({&i, t});
-      t += messages::duration_of(i);
+    // Every substream: a turn beside a shape path is written as a second one (turns.cpp).
+    for (const auto& sub : pi.action.substreams) {
+      Rational t = pi.start;
+      for (const auto& i : sub.instructions) {
+        whole_body_.push_back({&i, t});
+        t += messages::duration_of(i);
+      }
     }
   }
 }

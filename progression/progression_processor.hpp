@@ -162,6 +162,8 @@ class ProgressionProcessor {
   // Whether a foot stands at the other foot's side (after a cross step: side_steps.cpp).
   bool on_other_side(body::JointName joint, const Mat3& stance) const;
   void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
+  // The least heel lift (radians) that lets a leg whose hip is at `hip` reach the foot `f`.
+  double reaching_rise(const Foot& f, const Vec3& hip) const;
   double toe_radius_ = 0;  // the toe sphere's radius (measure())
   // The lowest of the heights the hip of `hip_joint` may have, moved by `d`, for each leg to
   // reach its foot across (while stepping to the side; side_steps.cpp).
@@ -198,6 +200,8 @@ class ProgressionProcessor {
   // Whether the foot of `ankle` is in the air at t by the plan (a swing lifted and not landed).
   bool lifted_at(body::JointName ankle, const Rational& t) const;
   void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
+  // A turn taken by a step under a shape path: added to the path's facing (turns.cpp).
+  void turn_on_path(double delta, actors::BodyPort& port);
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);
   // §6 dispatching to the joint processors (progression/swing_dispatch.cpp).
@@ -282,7 +286,10 @@ class ProgressionProcessor {
   std::vector<LaidPath> paths_;
   std::vector<std::optional<PathStep>> path_steps_;  // parallel to plan_.signs
   std::vector<bool> laid_;                           // parallel to whole_body_
-  double path_rise_ = 0;     // the centre of gravity's rise by the path's z (held after it)
+  double path_rise_ = 0;  // the centre of gravity's rise by the path's z (held after it)
+  double path_turn_ = 0;  // the turns taken by steps under a path, added to its facing
+  // That rise at `w` of the step `ps` (0 at its start, 1 at its end), within the legs' reach.
+  double path_rise_at(const PathStep& ps, double w) const;
   double high_lift() const;  // how far the ankles rise at high level (support_levels.cpp)
   // The level of a support sign: low bends the legs, high lifts the heels (support_levels.cpp).
   void update_levels(const Rational& t, const Rational& t1);

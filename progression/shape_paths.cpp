@@ -208,6 +208,14 @@ void ProgressionProcessor::lay_shapes(const Rational& t, actors::BodyPort& port)
   }
 }
 
+double ProgressionProcessor::path_rise_at(const PathStep& ps, double w) const {
+  // The centre of gravity at `w` of its step (0 at c0, 1 at c1): its station along the path is
+  // from half a step before the midpoint to half a step after.
+  const double station = ps.mid_arc + (w - 0.5) * glm::length(ps.c1 - ps.c0);
+  return std::clamp(paths_.at(ps.path).height(station),
+                    -(options_.support_reach - options_.low_reach) * reach_, high_lift());
+}
+
 const PathStep* ProgressionProcessor::path_step(std::size_t sign) const {
   return sign < path_steps_.size() && path_steps_[sign] ? &*path_steps_[sign] : nullptr;
 }
@@ -236,10 +244,9 @@ void ProgressionProcessor::follow_path(const Rational& t, const Rational& t1,
   if (active_ && &plan_.signs[active_->sign] == sg && std::abs(active_->s1 - active_->s0) > 1e-12)
     w = (std::sin(active_->theta0 + (active_->theta1 - active_->theta0) * f) - active_->s0) /
         (active_->s1 - active_->s0);
-  const double station = ps->mid_arc + (w - 0.5) * glm::length(ps->c1 - ps->c0);
-  path_rise_ = std::clamp(paths_.at(ps->path).height(station),
-                          -(options_.support_reach - options_.low_reach) * reach_, high_lift());
-  const double target = ps->yaw_begin + (ps->yaw_end - ps->yaw_begin) * f;
+  path_rise_ = path_rise_at(*ps, w);
+  // A turn taken by a step under the path adds to its facing (turns.cpp, turn_on_path).
+  const double target = ps->yaw_begin + (ps->yaw_end - ps->yaw_begin) * f + path_turn_;
   const double now = yaw_of(flat(port.cross(body::SegmentName::whole_body)[0]));
   const double delta = std::remainder(target - now, 2 * body::kPi);
   if (std::abs(delta) > 1e-12)

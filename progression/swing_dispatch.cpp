@@ -61,6 +61,23 @@ double ProgressionProcessor::swing_turn_at(JointName joint, const Rational& t) c
   return yaw;
 }
 
+double ProgressionProcessor::reaching_rise(const Foot& f, const Vec3& hip) const {
+  // The least lift of the heel about the toe sphere (raised_ankle) that brings the ankle within
+  // the leg's reach of `hip` (a little inside it: the hip's place is predicted), by bisection;
+  // none when it is within reach flat; at most kMostRise (chosen, as a rear foot's toe-off).
+  constexpr double kMostRise = 1.0;
+  const double limit = (options_.rear_reach - 1e-3) * reach_;
+  auto reaches = [&](double phi) { return glm::length(raised_ankle(f, phi) - hip) <= limit; };
+  if (reaches(0.0)) return 0.0;
+  if (!reaches(kMostRise)) return kMostRise;
+  double lo = 0, hi = kMostRise;
+  for (int k = 0; k < 30; ++k) {
+    const double mid = (lo + hi) / 2;
+    (reaches(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
 void ProgressionProcessor::keep_clear(JointName joint, const Vec3& delta, SwingState& sw) const {
   // A cross step's foot passes the supporting one in front (behind): chosen, it lands at least
   // a foot's length (ankle to toe sphere, plus that sphere's diameter) ahead of (behind) the
@@ -158,7 +175,10 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
                              ? raised_ankle(feet_.at(active_->joint), options_.high_rise)
                              : active_->pivot;
       const Vec3 h = end - Vec3(pivot.x, pivot.y, end.z);
-      end.z = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + path_rise_;
+      // Under a shape path, the path's height where the centre of gravity ends the step.
+      const PathStep* under = path_step(active_->sign);
+      end.z = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) +
+              (under ? path_rise_at(*under, 1.0) : path_rise_);
       exact = true;
     }
     shift = end - support;
@@ -198,14 +218,23 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       // (side_steps.cpp). The stance turns during such a swing, which the dispatched
       // instruction (computed in the stance of now) cannot foresee: the progression processor
       // moves this swing itself.
-      const Mat3 q =
-          body::rotation_about(Vec3(0, 0, 1), ps->yaw - std::atan2(stance[0].y, stance[0].x));
+      const Mat3 q = body::rotation_about(
+          Vec3(0, 0, 1), ps->yaw + path_turn_ - std::atan2(stance[0].y, stance[0].x));
       const Vec3 offset = flat(port.position(JointName::center_hip)) - cog;
       sw.p1 = path_landing(*ps, q * (offset + landing_offset(f, delta, stance) - 0.5 * delta));
       sw.f1 = q * sw.f1;
       sw.dispatched = false;
     }
     sw.p1.z = f.spot.z;
+    // Under a risen path a landing that the leg cannot reach flat from where the hip will be
+    // comes down where the step length says, on the ball of the foot (chosen, as a landing at
+    // high level: docs/progression.md, "Paths that rise"); it lowers its heel over its sign.
+    if (ps && !sw.cross) {
+      Foot landing = f;
+      landing.spot = sw.p1;
+      landing.frame = sw.f1;
+      sw.rise = std::max(sw.rise, reaching_rise(landing, hip_end));
+    }
     // A side step is moved here too: the hips sink for the legs to reach across (side_steps.cpp),
     // which the dispatched instruction, computed for the hip's height without, cannot foresee.
     sw.side = steps_aside(delta, stance);

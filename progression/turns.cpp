@@ -83,7 +83,15 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     const Rational stepping = stepping_during(start, start + d, start, start + d);
     if (stepping > kZero) {
       const Rational now = stepping_during(t, t + interval, start, start + d);
-      if (now > kZero) turn_on_support(t, turn_angle_ * to_double(now / stepping), port);
+      if (now > kZero) {
+        const double part = turn_angle_ * to_double(now / stepping);
+        // Under a shape path the turn adds to the path's facing (turn_on_path; chosen).
+        if (active_ && path_step(active_->sign)) {
+          turn_on_path(part, port);
+        } else {
+          turn_on_support(t, part, port);
+        }
+      }
       return;
     }
     const double delta = turn_angle_ * to_double(interval / d);
@@ -248,6 +256,36 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
     a.along = q * a.along;
   }
   place_feet(t, port);
+}
+
+void ProgressionProcessor::turn_on_path(double delta, actors::BodyPort& port) {
+  // Chosen (the paper is silent; docs/progression.md, "Turns during a step"): a turn taken by a
+  // step under a shape path adds to the path's facing. The centre of gravity keeps to the path
+  // (the steps' c0 and c1 stay); follow_path turns the body to the path's facing plus the turns
+  // so taken (path_turn_); the supporting foot pivots on its contact centre, and the landings of
+  // the swings the processor moves turn about the centre of gravity's place at their landing.
+  Foot* support = nullptr;
+  for (auto& [a, f] : feet_) {
+    if (f.planted && !swinging_.count(a)) support = &f;
+  }
+  if (!support || !active_) return;
+  path_turn_ += delta;
+  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
+  const Vec3 cc = flat(contact_centre(port, support->leg.foot));
+  auto round = [&](const Vec3& v, const Vec3& c) { return c + q * (v - c); };
+  support->spot = round(support->spot, cc);
+  support->frame = body::orthonormalized(q * support->frame);
+  active_->pivot = round(active_->pivot, cc);
+  const Vec3 c = flat(active_->c1);
+  for (auto& [a, sw] : swinging_) {
+    sw.p1 = round(sw.p1, c);
+    sw.f1 = body::orthonormalized(q * sw.f1);
+  }
+  for (auto& [i, sw] : planned_) {
+    if (i < swing_begun_.size() && swing_begun_[i]) continue;
+    sw.p1 = round(sw.p1, c);
+    sw.f1 = body::orthonormalized(q * sw.f1);
+  }
 }
 
 void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,

@@ -47,6 +47,37 @@ progression::LaidPath laid(const std::string& score) {
   throw std::runtime_error("no shape path");
 }
 
+// The floor point of a foot's toe sphere (the sphere farthest along the foot): a foot landing on
+// its ball keeps it where the flat foot would have it (support_levels.cpp, raised_ankle).
+body::Vec3 toe_point(const monitor::FigureResult& f, const monitor::PoseRecord& p,
+                     body::SegmentName foot) {
+  const testing::PoseGeometry g{f.standard, p};
+  const auto& surface = f.standard.segment(foot).surface;
+  std::size_t toe = 0;
+  for (std::size_t k = 1; k < surface.size(); ++k) {
+    if (surface[k].origin.z > surface[toe].origin.z) toe = k;
+  }
+  const body::Vec3 c = g.sphere(foot, toe);
+  return {c.x, c.y, 0.0};
+}
+
+// The largest distance between where each landing foot's toe sphere stands at its landing in
+// `score` and in the same score with the path on the floor (the landings at 1, 2, ..., 5).
+double worst_landing(const std::string& score) {
+  const auto hilly = testing::run_program(scaled(score, 1)),
+             level = testing::run_program(scaled(score, 0));
+  double worst = 0;
+  for (int k = 1; k <= 5; ++k) {
+    const auto foot = k % 2 == 1 ? body::SegmentName::right_foot : body::SegmentName::left_foot;
+    const double d = glm::length(
+        toe_point(hilly.figures[0], testing::pose_at(hilly.figures[0], Rational(k)), foot) -
+        toe_point(level.figures[0], testing::pose_at(level.figures[0], Rational(k)), foot));
+    EXPECT_LT(d, 1e-2) << score << " landing at " << k;
+    worst = std::max(worst, d);
+  }
+  return worst;
+}
+
 struct HeightRun {
   double worst = 0;           // the pelvis's largest difference from the path's height
   double extreme = 0;         // the pelvis's largest change from the level walk (signed)
@@ -120,14 +151,22 @@ TEST(PathHeight, TheCentreOfGravitySinksAndRisesWithThePath) {
       r.worst, r.extreme, r.cog_extreme);
 }
 
+TEST(PathHeight, TheFeetLandWhereTheLevelWalksDo) {
+  // Each landing's toe sphere within 1 cm of the level walk's, on a rising and a sinking path.
+  const double rise = worst_landing("rise_walk.score"), dip = worst_landing("dip_walk.score");
+  std::printf(
+      "path height: landings' toe spheres within %.4f m (rise), %.4f m (dip) of the level\n", rise,
+      dip);
+}
+
 TEST(PathHeight, TheHipsRiseWithARisingPath) {
   // examples/rise_walk.score: the same path upside down (up 4 cm, within the high level's 8.2 cm
   // rise): the pelvis rises by the path's height where the centre of gravity is along it, the
-  // supporting heels lifting where the legs cannot reach the floor flat from there.
-  // Not done: from the second step on the pelvis lags the rise by up to 2.45 cm (measured;
-  // docs/progression.md, "Not done"): tested within 3 cm.
+  // supporting heels lifting where the legs cannot reach the floor flat from there; a landing
+  // foot that cannot reach the floor flat from the raised hip lands on its ball where the step
+  // length says (chosen; docs/progression.md, "Paths that rise"): tested within 1 cm.
   const HeightRun r = run_heights("rise_walk.score");
-  for (std::size_t k = 0; k < r.error.size(); ++k) EXPECT_LT(std::abs(r.error[k]), 3e-2) << k;
+  for (std::size_t k = 0; k < r.error.size(); ++k) EXPECT_LT(std::abs(r.error[k]), 1e-2) << k;
   EXPECT_GT(r.extreme, 0.035);
   EXPECT_GT(r.cog_extreme, 0.03);
   std::printf(
