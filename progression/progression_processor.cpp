@@ -369,6 +369,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
     const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
     settle(t1, a.c0 + w * (a.c1 - a.c0), feet_[a.joint].leg.hip, a.z_offset * (1 - f), port);
+    pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
   } else if (assume_position(t, t1, port, report.events)) {
     // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
   } else if (!swinging_.empty()) {

@@ -201,7 +201,10 @@ class ProgressionProcessor {
   bool lifted_at(body::JointName ankle, const Rational& t) const;
   void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
   // A turn taken by a step under a shape path: added to the path's facing (turns.cpp).
-  void turn_on_path(double delta, actors::BodyPort& port);
+  void turn_on_path(double delta);
+  // Its supporting foot's pivot, once the body has moved this cycle (turns.cpp).
+  void pivot_under_path(const Rational& t, actors::BodyPort& port);
+  double path_pivot_ = 0;  // the part of that turn the supporting foot has still to pivot
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);
   // §6 dispatching to the joint processors (progression/swing_dispatch.cpp).

@@ -87,7 +87,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
         const double part = turn_angle_ * to_double(now / stepping);
         // Under a shape path the turn adds to the path's facing (turn_on_path; chosen).
         if (active_ && path_step(active_->sign)) {
-          turn_on_path(part, port);
+          turn_on_path(part);
         } else {
           turn_on_support(t, part, port);
         }
@@ -258,34 +258,66 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
   place_feet(t, port);
 }
 
-void ProgressionProcessor::turn_on_path(double delta, actors::BodyPort& port) {
+void ProgressionProcessor::turn_on_path(double delta) {
   // Chosen (the paper is silent; docs/progression.md, "Turns during a step"): a turn taken by a
   // step under a shape path adds to the path's facing. The centre of gravity keeps to the path
   // (the steps' c0 and c1 stay); follow_path turns the body to the path's facing plus the turns
-  // so taken (path_turn_); the supporting foot pivots on its contact centre, and the landings of
-  // the swings the processor moves turn about the centre of gravity's place at their landing.
-  Foot* support = nullptr;
-  for (auto& [a, f] : feet_) {
-    if (f.planted && !swinging_.count(a)) support = &f;
-  }
-  if (!support || !active_) return;
+  // so taken (path_turn_); the supporting foot pivots once the body has moved (pivot_under_path),
+  // and the landings of the swings the processor moves turn about the centre of gravity's place
+  // at their landing.
+  if (!active_) return;
   path_turn_ += delta;
+  path_pivot_ += delta;
   const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-  const Vec3 cc = flat(contact_centre(port, support->leg.foot));
-  auto round = [&](const Vec3& v, const Vec3& c) { return c + q * (v - c); };
-  support->spot = round(support->spot, cc);
-  support->frame = body::orthonormalized(q * support->frame);
-  active_->pivot = round(active_->pivot, cc);
   const Vec3 c = flat(active_->c1);
+  auto round = [&](const Vec3& v) { return c + q * (v - c); };
   for (auto& [a, sw] : swinging_) {
-    sw.p1 = round(sw.p1, c);
+    sw.p1 = round(sw.p1);
     sw.f1 = body::orthonormalized(q * sw.f1);
   }
   for (auto& [i, sw] : planned_) {
     if (i < swing_begun_.size() && swing_begun_[i]) continue;
-    sw.p1 = round(sw.p1, c);
+    sw.p1 = round(sw.p1);
     sw.f1 = body::orthonormalized(q * sw.f1);
   }
+}
+
+void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort& port) {
+  // The supporting foot turns by the cycle's part of the turn about the vertical through the
+  // centre of its spheres on the floor as it stands once the body has moved this cycle (the
+  // sole's centre when flat, the ball when a rear foot has rolled onto its toes: chosen, so that
+  // its contact turns on the spot), and its leg is placed again.
+  if (path_pivot_ == 0) return;
+  const double delta = path_pivot_;
+  path_pivot_ = 0;
+  Foot* support = nullptr;
+  for (auto& [a, f] : feet_) {
+    if (f.planted && !swinging_.count(a)) support = &f;
+  }
+  if (!support) return;
+  const auto& surface = port.segment(support->leg.foot).surface;
+  double lowest = 1e300;
+  std::vector<std::pair<Vec3, double>> bottoms;
+  for (const auto& sp : surface) {
+    const Vec3 c = port.point_on(support->leg.foot, sp.origin);
+    bottoms.push_back({flat(c), c.z - sp.radius});
+    lowest = std::min(lowest, c.z - sp.radius);
+  }
+  Vec3 cc(0.0);
+  int n = 0;
+  for (const auto& [c, z] : bottoms) {
+    if (z - lowest > 1e-3) continue;
+    cc += c;
+    ++n;
+  }
+  if (n == 0) return;
+  cc /= static_cast<double>(n);
+  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
+  auto round = [&](const Vec3& v) { return cc + q * (v - cc); };
+  support->spot = round(support->spot);
+  support->frame = body::orthonormalized(q * support->frame);
+  if (active_) active_->pivot = round(active_->pivot);
+  place_feet(t, port);
 }
 
 void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,

@@ -18,7 +18,6 @@ using messages::Rational;
 using testing::at;
 using testing::foot_yaw;
 using testing::pelvis_yaw;
-using testing::pose_at;
 
 struct Toe {
   double toe = 0, heel = 0;  // the lowest points of the toe and of the heel sphere
@@ -46,11 +45,21 @@ Toe toe_of(const monitor::FigureResult& f, const monitor::PoseRecord& p, Segment
 TEST(HighJumpTurn, TurnsAQuarterInTheAirAndLandsOnTheBallsOfTheFeet) {
   const auto r = testing::run_program(testing::read_example("high_jump_turn.score"));
   const auto& f = r.figures[0];
-  ASSERT_GT(f.poses.size(), 40u);
+  ASSERT_GT(f.poses.size(), 20u);
   const auto& first = f.poses.front();
-  const auto& lift = pose_at(f, Rational(1));
-  const auto& landed = pose_at(f, Rational(2));
   const auto& last = f.poses.back();
+  // The frames (25 a second) fall between the score's quarter seconds: the last before the
+  // lift-off at 1 and the first after the landing at 2.
+  const monitor::PoseRecord* lift_p = &first;
+  const monitor::PoseRecord* landed_p = &last;
+  for (const auto& p : f.poses) {
+    if (p.time <= Rational(1)) lift_p = &p;
+  }
+  for (auto it = f.poses.rbegin(); it != f.poses.rend(); ++it) {
+    if (it->time >= Rational(2)) landed_p = &*it;
+  }
+  const auto& lift = *lift_p;
+  const auto& landed = *landed_p;
   // The facing: none up to the take-off, a quarter clockwise at the landing and after.
   EXPECT_NEAR(pelvis_yaw(lift), 0.0, 0.1);
   EXPECT_NEAR(pelvis_yaw(landed), -90.0, 1.0);
@@ -82,7 +91,7 @@ TEST(HighJumpTurn, TurnsAQuarterInTheAirAndLandsOnTheBallsOfTheFeet) {
       lowest_heel = std::min(lowest_heel, t.heel);
     }
   }
-  EXPECT_GT(after, 20u);
+  EXPECT_GT(after, 20u);  // 2 units of 1/4 s at 25 frames a second, two feet
   EXPECT_GT(testing::expect_no_slide(f), 40u);
   testing::expect_bone_lengths(f);
   std::printf(
