@@ -229,7 +229,8 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     // Under a risen path a landing that the leg cannot reach flat from where the hip will be
     // comes down where the step length says, on the ball of the foot (chosen, as a landing at
     // high level: docs/progression.md, "Paths that rise"); it lowers its heel over its sign.
-    if (ps && !sw.cross) {
+    // Not a side step: for those the hips sink so that the legs reach across (side_steps.cpp).
+    if (ps && !sw.cross && !steps_aside(delta, stance)) {
       Foot landing = f;
       landing.spot = sw.p1;
       landing.frame = sw.f1;
