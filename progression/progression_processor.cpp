@@ -160,10 +160,13 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
   for (const auto& pi : stream_.instructions) {
     if (!std::holds_alternative<messages::WholeBody>(pi.agent) || pi.action.substreams.empty())
       continue;
-    Rational t = pi.start;
-    for (const auto& i : pi.action.substreams.front().instructions) {
-      whole_body_.push_back({&i, t});
-      t += messages::duration_of(i);
+    // Every substream: a turn beside a shape path is written as a second one (turns.cpp).
+    for (const auto& sub : pi.action.substreams) {
+      Rational t = pi.start;
+      for (const auto& i : sub.instructions) {
+        whole_body_.push_back({&i, t});
+        t += messages::duration_of(i);
+      }
     }
   }
 }
@@ -368,6 +371,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
     const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
     settle(t1, a.c0 + w * (a.c1 - a.c0), feet_[a.joint].leg.hip, a.z_offset * (1 - f), port);
+    pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
   } else if (assume_position(t, t1, port, report.events)) {
     // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
   } else if (!swinging_.empty()) {
