@@ -270,6 +270,13 @@ class ProgressionProcessor {
   std::optional<Steer> steer_;
   std::optional<std::size_t> pivoting_;  // index into pivots_
   Vec3 pivot_centre_{0.0};
+  // The heel lift (radians about the toe sphere) that a crossed foot's placement took in the
+  // cycle `cycle` and in the one before: the next lift continues from it (support_movements.cpp).
+  struct HeelLift {
+    Rational cycle{-1}, before_cycle{-1};
+    double now = -1, before = -1;
+  };
+  std::map<body::JointName, HeelLift> heel_lifts_;
   Rational now_{0};
   bool measured_ = false;
   double step_length_ = 0;

@@ -68,6 +68,10 @@ bool place_planted(actors::BodyPort& port, const Leg& leg, const Vec3& spot, con
 }  // namespace
 
 constexpr double kMendable = 0.3;
+// A crossed foot's heel lowers by at most this much a second from the lift it took in the cycle
+// before (chosen: 1.25 rad/s, 0.05 rad a 0.04 s frame, about 1.2 cm at the heel; its admissible
+// lifts are windows that alternated between frames: docs/progression.md, "Cross steps").
+constexpr double kLowering = 1.25;
 
 bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot& f) {
   // A support at high level stands on the balls of the feet (support_levels.cpp).
@@ -79,8 +83,28 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
   const Vec3 hip = port.position(f.leg.hip);
   const double limit = options_.rear_reach * reach_;
   const bool crossed = f.crossed;  // landed from a cross step (side_steps.cpp)
-  if (glm::length(hip - spot) <= limit && place_planted(port, f.leg, spot, frame, crossed))
+  // A crossed foot continues from its last lift: the least lift that works no lower than the
+  // last cycle's less kLowering (its heel lowers smoothly rather than jumping between windows).
+  double floor_lift = -1e300;
+  HeelLift* memory = nullptr;
+  if (crossed) {
+    memory = &heel_lifts_[f.leg.ankle];
+    if (memory->cycle != now_) {
+      memory->before = memory->now;
+      memory->before_cycle = memory->cycle;
+      memory->cycle = now_;
+    }
+    if (memory->before >= 0)
+      floor_lift = memory->before - kLowering * seconds(now_ - memory->before_cycle);
+  }
+  auto took = [&](double phi) {
+    if (memory != nullptr) memory->now = phi;
+  };
+  if (floor_lift <= f.rise && glm::length(hip - spot) <= limit &&
+      place_planted(port, f.leg, spot, frame, crossed)) {
+    took(f.rise);
     return true;
+  }
   const Vec3 pivot = f.spot + f.frame * f.toe;
   const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
   auto lifted = [&](double phi, Vec3& p, Mat3& fr) {
@@ -103,6 +127,10 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
   };
   double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
   for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
+    if (phi < floor_lift) {  // below the continuation's floor: not taken
+      lo = phi;
+      continue;
+    }
     const double r = residual(phi);
     if (r < best) {
       best = r;
@@ -118,12 +146,14 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
   if (!found) {
     hi = best_phi;  // nothing admissible: the lift that leaves the least undone
   } else {
+    lo = std::max(lo, std::min(floor_lift, hi));
     for (int k = 0; k < 10; ++k) {
       const double mid = (lo + hi) / 2;
       (residual(mid) < 1e-6 ? hi : lo) = mid;
     }
   }
   lifted(hi, spot, frame);
+  took(hi);
   return place_planted(port, f.leg, spot, frame, crossed) || found;
 }
 
@@ -170,6 +200,7 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
   for (auto& [ankle, f] : feet_) {
     if (!f.planted) {
       f.pivot_failed = false;
+      heel_lifts_.erase(ankle);
       continue;
     }
     if (f.crossed && f.rise > 0 && behind_the_others(ankle, f.spot, forward)) {
