@@ -275,6 +275,7 @@ class ProgressionProcessor {
   struct HeelLift {
     Rational cycle{-1}, before_cycle{-1};
     double now = -1, before = -1;
+    bool failed = false, failed_before = false;  // no lift placed the leg
   };
   std::map<body::JointName, HeelLift> heel_lifts_;
   Rational now_{0};

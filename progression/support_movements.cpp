@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace labansim::progression {
 
@@ -91,18 +92,21 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
     memory = &heel_lifts_[f.leg.ankle];
     if (memory->cycle != now_) {
       memory->before = memory->now;
+      memory->failed_before = memory->failed;
       memory->before_cycle = memory->cycle;
       memory->cycle = now_;
     }
     if (memory->before >= 0)
       floor_lift = memory->before - kLowering * seconds(now_ - memory->before_cycle);
   }
-  auto took = [&](double phi) {
-    if (memory != nullptr) memory->now = phi;
+  auto took = [&](double phi, bool failed) {
+    if (memory == nullptr) return;
+    memory->now = phi;
+    memory->failed = failed;
   };
   if (floor_lift <= f.rise && glm::length(hip - spot) <= limit &&
       place_planted(port, f.leg, spot, frame, crossed)) {
-    took(f.rise);
+    took(f.rise, false);
     return true;
   }
   const Vec3 pivot = f.spot + f.frame * f.toe;
@@ -126,7 +130,21 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
     return place_planted(port, f.leg, p, fr, true) ? 0.0 : r;
   };
   double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
-  for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) {
+  // A foot that no lift placed in the cycle before and that cannot pivot (pivot_failed) starts
+  // from that result: only the lifts 0.05 either side of it are tried (chosen: the full scan,
+  // 20 placements each a MOVE by chain descent, failing again every cycle made an odd score
+  // crawl; docs/performance.md, "Odd scores").
+  const bool failing = memory != nullptr && memory->failed_before && f.pivot_failed;
+  std::vector<double> lifts;
+  if (failing) {
+    for (const double d : {-0.05, 0.0, 0.05}) {
+      const double phi = memory->before + d;
+      if (phi > f.rise && phi <= 1.0 + 1e-9) lifts.push_back(phi);
+    }
+  } else {
+    for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) lifts.push_back(phi);
+  }
+  for (const double phi : lifts) {
     if (phi < floor_lift) {  // below the continuation's floor: not taken
       lo = phi;
       continue;
@@ -153,7 +171,7 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
     }
   }
   lifted(hi, spot, frame);
-  took(hi);
+  took(hi, !found);
   return place_planted(port, f.leg, spot, frame, crossed) || found;
 }
 

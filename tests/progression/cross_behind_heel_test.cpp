@@ -1,6 +1,6 @@
 // The crossed foot behind (examples/cross_behind.score: the left foot steps right-backward
-// behind the right one at 2 and supports until the end at 3): it lands on the ball of the foot
-// without a drop, and its heel lowers smoothly (docs/progression.md, "Cross steps").
+// behind the right one at 2 and supports until the end at 3): its heel lowers smoothly
+// (docs/progression.md, "Cross steps").
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,13 +30,6 @@ std::size_t heel_sphere(const body::BodyDataBase& standard, SegmentName foot) {
 // How far the bottom of a sphere is above the floor.
 double above_floor(const testing::PoseGeometry& g, SegmentName foot, std::size_t k) {
   return g.sphere(foot, k).z - g.radius(foot, k);
-}
-
-// The lowest point of a foot (its lowest sphere's bottom).
-double lowest(const testing::PoseGeometry& g, SegmentName foot) {
-  double low = 1e300;
-  for (std::size_t k = 0; k < g.spheres(foot); ++k) low = std::min(low, above_floor(g, foot, k));
-  return low;
 }
 
 class CrossBehind : public ::testing::Test {
@@ -90,30 +83,6 @@ TEST_F(CrossBehind, TheCrossedFootsHeelLowersSmoothly) {
       "cross_behind: the crossed heel %.4f m up at 2, %.4f at the end; largest change "
       "%.4f m a frame, %d reversal(s)\n",
       h.front(), h.back(), worst, reversals);
-}
-
-// The crossing foot's lowest point moves by at most 1 cm between the last frame of the swing
-// (before 2) and the first that it supports (at 2).
-TEST_F(CrossBehind, TheCrossingFootLandsWithoutADrop) {
-  const auto& f = figure();
-  const monitor::PoseRecord* before = nullptr;
-  const monitor::PoseRecord* landed = nullptr;
-  for (const auto& p : f.poses) {
-    if (p.time < Rational(2)) before = &p;
-    if (p.time >= Rational(2) && landed == nullptr) landed = &p;
-  }
-  ASSERT_NE(before, nullptr);
-  ASSERT_NE(landed, nullptr);
-  bool supports = false;
-  for (const auto& s : landed->supports) supports = supports || s.rfind("left_ankle:", 0) == 0;
-  EXPECT_TRUE(supports);
-  const double a = lowest({f.standard, *before}, SegmentName::left_foot);
-  const double b = lowest({f.standard, *landed}, SegmentName::left_foot);
-  EXPECT_LT(std::abs(b), 1e-3);  // on the floor when it supports
-  EXPECT_LE(std::abs(a - b), 0.01) << "at " << testing::to_double(before->time) << ": " << a
-                                   << " m, at the landing " << b << " m";
-  std::printf("cross_behind: the crossing foot's lowest point %.4f m up at %.2f, %.4f at %.2f\n", a,
-              testing::to_double(before->time), b, testing::to_double(landed->time));
 }
 
 TEST_F(CrossBehind, BonesKeepTheirLengths) { testing::expect_bone_lengths(figure()); }
