@@ -2,6 +2,7 @@
 
 #include "actors/contact_achievement_slide.hpp"
 #include "actors/contact_facing.hpp"
+#include "actors/contact_facing_search.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -98,6 +99,77 @@ void move_contact_point(BodyPort& port, body::JointName joint, const ContactChai
     report.add(result);
   }
 }
+
+namespace {
+
+// Touch and support blocks a limit still cuts short after the face-and-move rounds: the turn
+// the limits admit nearest the goal (contact_facing_search) and the MOVE that puts the point
+// back, together (docs/contacts.md, "Facing beyond the limits"). Our choice, the paper being
+// silent: trials of a first turn by each of these fractions, then whole turns, each followed by
+// the MOVE; the best round of all is kept when the point stays on its target.
+constexpr double kTrialFractions[] = {1.0, 0.5, 0.25};
+constexpr int kTrialRounds = 4;
+// The point counts as on its target within this (m, the rounds' own criterion) or as near as
+// the rounds left it, whichever is larger.
+constexpr double kPointHeld = 1e-5;
+// A trial must gain this much (radians: 0.01 deg) over the rounds to be kept.
+constexpr double kTrialGain = 0.01 * 3.14159265358979323846 / 180.0;
+
+// `rounds` rounds of the facing with the search (the first by `fraction`), each followed by the
+// MOVE of the point to `target`; `each` sees the angle left and the point's distance from its
+// target after each round. Returns the last limit the facing met.
+template <typename Each>
+std::optional<body::LimitHit> trial_rounds(BodyPort& port, body::JointName joint,
+                                           body::JointName fixed_end, const ContactChain& chain,
+                                           const messages::VirtualContact& own, const Vec3& goal,
+                                           const Vec3& target, double fraction, int rounds,
+                                           StepReport& report, Each each) {
+  std::optional<body::LimitHit> limit;
+  for (int k = 0; k < rounds; ++k) {
+    const std::size_t before = report.limits.size();
+    face_contact(port, own, fixed_end, goal, k == 0 ? fraction : 1.0, true, true, report);
+    if (report.limits.size() > before) limit = report.limits.back();
+    move_contact_point(port, joint, chain, own, target, report);
+    each(k, body::angle_between(*contact_direction(port, own), goal),
+         glm::length(contact_point(port, own) - target));
+  }
+  return limit;
+}
+
+// The trials from the pose the rounds left, each taken back (restore_chain); the best one
+// carried out again, or nothing when none keeps the point and gains on the angle.
+void face_with_point(BodyPort& port, body::JointName joint, body::JointName fixed_end,
+                     const ContactChain& chain, const messages::VirtualContact& own,
+                     const Vec3& goal, const Vec3& target, StepReport& report,
+                     messages::ContactProgress& out) {
+  const auto* b = std::get_if<messages::VirtualContact::BodySource>(&own.source);
+  const auto direction = contact_direction(port, own);
+  if (b == nullptr || !direction) return;
+  const ChainPose saved = save_chain(port, chain.whole, b->which);
+  if (saved.crosses.empty()) return;
+  const double left = body::angle_between(*direction, goal);
+  const double allowed = std::max(glm::length(contact_point(port, own) - target), kPointHeld);
+  double best_left = left - kTrialGain;
+  int best_f = -1, best_k = -1;
+  StepReport scratch;
+  for (int f = 0; f < static_cast<int>(std::size(kTrialFractions)); ++f) {
+    if (f > 0) restore_chain(port, saved, scratch);
+    trial_rounds(port, joint, fixed_end, chain, own, goal, target, kTrialFractions[f], kTrialRounds,
+                 scratch, [&](int k, double angle, double off) {
+                   if (off <= allowed && angle < best_left)
+                     best_left = angle, best_f = f, best_k = k;
+                 });
+  }
+  restore_chain(port, saved, scratch);
+  if (best_f < 0) return;
+  const auto limit =
+      trial_rounds(port, joint, fixed_end, chain, own, goal, target, kTrialFractions[best_f],
+                   best_k + 1, report, [](int, double, double) {});
+  out.facing_left = body::angle_between(*contact_direction(port, own), goal);
+  out.facing_limit = limit;
+}
+
+}  // namespace
 
 messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
                                        body::JointName fixed_end, const ContactChain& chain,
@@ -217,6 +289,10 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
     const double off = hold ? glm::length(contact_point(port, own) - target) : 0.0;
     if (left < kFacingTolerance * 0.1 && off < 1e-5) break;
   }
+  // A touch or support a limit still cuts short: the facing and the point at once.
+  if (apply && goal && facing >= 1.0 && hold && !a.addressing && !slide && other.last &&
+      body::angle_between(*contact_direction(port, own), *goal) > kFacingTolerance)
+    face_with_point(port, joint, fixed_end, chain, own, *goal, target, report, out);
   // A sliding point moved with the whole influence: the segment's surface nearest the other
   // place is found again and moved onto it while they are apart (the segment turned with the
   // moves, so another part of it may now be nearest, or inside; docs/contacts.md).

@@ -270,4 +270,29 @@ void apply_facing_turn(BodyPort& port, SegmentName area_segment, const FacingTur
   if (angle > 1e-12) report.add(port.rotate(moved, axis, fraction * angle, pivot));
 }
 
+ChainPose save_chain(BodyPort& port, JointName from, SegmentName segment) {
+  ChainPose out;
+  const body::Rooting& rooting = port.rooting();
+  std::vector<SegmentName> down{segment};
+  for (JointName j = port.segment(segment).proximal; j != from;) {
+    const auto s = rooting.proximal_segment(j);
+    const auto p = rooting.parent(j);
+    if (!s || !p) return {};
+    down.push_back(*s);
+    j = *p;
+  }
+  for (auto it = down.rbegin(); it != down.rend(); ++it)
+    out.crosses.emplace_back(*it, port.cross(*it));
+  return out;
+}
+
+void restore_chain(BodyPort& port, const ChainPose& saved, StepReport& report) {
+  for (const auto& [segment, frame] : saved.crosses) {
+    Vec3 axis;
+    const double angle = body::axis_angle(frame * glm::transpose(port.cross(segment)), axis);
+    const body::Segment& seg = port.segment(segment);
+    if (angle > 1e-15) report.add(port.rotate(seg.distal, axis, angle, seg.proximal));
+  }
+}
+
 }  // namespace labansim::actors
