@@ -1,6 +1,7 @@
 // §5.2 what the contacts leave in the outputs of `labansim run`, read back as a user reads them:
 // the weight register of support contacts in the frames (examples/contact_weights.score), and a
-// facing the limits cut short in the report (examples/contact_facing_limit.score).
+// facing the limits cut short in the report (examples/contact_barre.score: anna's palm on the
+// barre, which her hand's twist limit leaves short).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -133,11 +134,10 @@ TEST(ContactOutputs, TheWalksFeetBearTheBodysWeight) {
 
 TEST(ContactOutputs, TheReportSaysWhenAFacingIsCutShort) {
   const fs::path out = fresh_dir("facing");
-  ASSERT_EQ(run_labansim("run " + kExamples + "contact_facing_limit.score --out " + out.string()),
-            0);
-  const std::string report = slurp(out / "contact_facing_limit.report.txt");
+  ASSERT_EQ(run_labansim("run " + kExamples + "contact_barre.score --out " + out.string()), 0);
+  const std::string report = slurp(out / "contact_barre.report.txt");
   const std::string head =
-      "1           dancer  contact    facing short: dancer right_hand with rail, ";
+      "1           anna  contact    facing short: anna right_hand with the barre, ";
   const auto at = report.find(head);
   ASSERT_NE(at, std::string::npos)
       << report.substr(report.size() > 2000 ? report.size() - 2000 : 0);

@@ -170,10 +170,16 @@ TEST(ContactFacing, SlidingPalmFollowsTheRailAndAFixedOneStaysPut) {
 
 // §5.2.3 a facing cut short during a maintenance: the palm made on the rail at 1 (faced within
 // tolerance), held on its spot to the end of the score (3) while the arm is told to swing out
-// to the right: the hand's twist limit leaves the palm turned from the rail's normal before 3,
-// and the report says so at the first cycle cut short, once, with the angle the pose shows.
+// to the right side (right middle place; right middle forward the facing and the MOVE found
+// together now follow within the tolerance): the hand's twist limit leaves the palm turned
+// from the rail's normal before 3, and the report says so at the first cycle cut short, once,
+// with the angle the pose shows.
 TEST(ContactFacingShort, AFacingCutShortDuringMaintenanceIsReported) {
-  const Outcome r = run(rail_score("maintain", true));
+  std::string text = rail_score("maintain", true);
+  const std::string swing = "direction 2 right middle forward";
+  ASSERT_NE(text.find(swing), std::string::npos);
+  text.replace(text.find(swing), swing.size(), "direction 2 right middle place");
+  const Outcome r = run(text);
   ASSERT_EQ(r.blocks.size(), 1u);
   const auto& f = r.result.figures.front();
   const auto& place = r.blocks[0].block.place_1;

@@ -140,7 +140,9 @@ TEST(ContactFacingTouch, APalmOnALowRailEndsNearTheBestTheLimitsAdmitWithItsPoin
     EXPECT_NE(c.status, Status::failed) << c.time;
     if (c.status == Status::made && c.time == Rational(1)) made = true;
     // Short of facing: said at 1 with the angle the pose shows.
-    if (c.status == Status::facing_short) EXPECT_NEAR(degrees(c.angle), off, 0.01);
+    if (c.status == Status::facing_short) {
+      EXPECT_NEAR(degrees(c.angle), off, 0.01);
+    }
   }
   EXPECT_TRUE(made);
   const auto& hand = f.standard.segment(SegmentName::right_hand);

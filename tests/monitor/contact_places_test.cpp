@@ -146,9 +146,11 @@ TEST(ContactPlaces, APalmSlidesAlongTheOtherForearmAndAFixedOneStaysOnItsSpot) {
   }
 }
 
-// A rail too low and near for the palm to face it: the hand's limits leave the palm turned
-// away from the rail's normal at the contact time, and the monitor reports it (time, angle,
-// limit) rather than dropping it.
+// A rail too high above the shoulder for the palm to face it (x = 0.25 m, z = 1.8 m; the low
+// rail of examples/contact_facing_limit.score the facing and the MOVE found together now face
+// within the tolerance, tests ContactFacingTouch): the hand's limits leave the palm turned away
+// from the rail's normal at the contact time, and the monitor reports it (time, angle, limit)
+// rather than dropping it.
 std::string low_rail(double x, double z) {
   return "object \"rail\" bar from (" + std::to_string(x) + ", -1.2, " + std::to_string(z) +
          ") to (" + std::to_string(x) + ", 1.2, " + std::to_string(z) + R"() radius 0.02
@@ -167,7 +169,7 @@ figure dancer {
 }
 
 TEST(ContactFacingShort, AFacingTheLimitsCutShortIsReported) {
-  const Outcome low = run(low_rail(0.35, 1.0));
+  const Outcome low = run(low_rail(0.25, 1.8));
   ASSERT_EQ(low.blocks.size(), 1u);
   const auto& f = low.result.figures.front();
   const ContactRecord* facing = nullptr;
@@ -181,7 +183,7 @@ TEST(ContactFacingShort, AFacingTheLimitsCutShortIsReported) {
     if (q.time == Rational(1)) p = &q;
   ASSERT_NE(p, nullptr);
   const Vec3 palm = place_point(*p, low.blocks[0].block.place_1);
-  const Vec3 normal = glm::normalize(Vec3(palm.x - 0.35, 0.0, palm.z - 1.0));
+  const Vec3 normal = glm::normalize(Vec3(palm.x - 0.25, 0.0, palm.z - 1.8));
   const double shown =
       body::angle_between(place_direction(*p, low.blocks[0].block.place_1), -normal);
   ASSERT_TRUE(facing->limit);
