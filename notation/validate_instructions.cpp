@@ -267,13 +267,28 @@ void Validator::progression_shapes(const m::ProgressionStream& p, const std::str
         }
         if (shape && !joint && shape->kind == m::DescriptionKind::position) {
           // The left ankle's place, then the right ankle's, both on the floor.
-          if (shape->path.size() != 2) {
+          // Then, optionally, the left and the right foot's directions (turn-out; chosen).
+          if (shape->path.size() != 2 && shape->path.size() != 4) {
             report(ip + "/path", "a whole-body shape of the position kind names two places",
-                   "the left ankle's place, then the right ankle's",
+                   "the left ankle's place, then the right ankle's (then, for turned feet, the "
+                   "left and the right foot's directions)",
                    std::to_string(shape->path.size()) + " points");
           } else if (!(std::abs(shape->path[0].z - shape->path[1].z) <= 1e-9)) {
             report(ip + "/path", "the two places of a position shape are on the floor",
                    "equal z for the left and the right ankle");
+          }
+          for (std::size_t d = 2; d < shape->path.size() && shape->path.size() == 4; ++d) {
+            const auto& v = shape->path[d];
+            const double turn = std::atan2(v.y, v.x);
+            if (!(std::abs(v.z) <= 1e-9) || !(std::hypot(v.x, v.y) > 1e-9) ||
+                !(std::abs(turn) <= std::acos(0.0) + 1e-12)) {
+              report(ip + "/path",
+                     "a foot's direction in a position shape is horizontal, at most 90 degrees "
+                     "from forward",
+                     "z = 0 and x >= 0 (not zero: turned at most 90 degrees from forward)",
+                     d == 2 ? "the left foot's direction" : "the right foot's direction");
+              break;
+            }
           }
           if (end) positions.push_back({k, n, i, *t, *end});
         }

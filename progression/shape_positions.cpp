@@ -23,6 +23,9 @@ constexpr double kMaxSeparation = 1e4;
 // Chosen: the feet's weights are taken as equal (the right foot moves) when the centre of gravity
 // is within this of the same distance from both contact centres (metres).
 constexpr double kEvenWeight = 0.01;
+// Chosen: two feet's footprints are to stay at least this apart (metres): they may stand close
+// but not touch (the collision records would count a touch).
+constexpr double kFootGap = 1e-3;
 // A landing farther than this from its place is reported (metres).
 constexpr double kLandingTolerance = 1e-3;
 
@@ -44,16 +47,81 @@ Vec3 standing_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& 
   return a + u * ab;
 }
 
+std::string millimetres(double metres) {
+  const long tenths = std::lround(metres * 1e4);
+  return (tenths < 0 ? "-" : "") + std::to_string(std::labs(tenths) / 10) + "." +
+         std::to_string(std::labs(tenths) % 10) + " mm";
+}
+
+double heading(const Mat3& frame, const Vec3& toe) {
+  const Vec3 d = frame * toe;
+  return std::atan2(d.y, d.x);
+}
+
+// An angle wrapped into (−π, π].
+double wrapped(double a) {
+  while (a > body::kPi) a -= 2 * body::kPi;
+  while (a <= -body::kPi) a += 2 * body::kPi;
+  return a;
+}
+
+// The floor point of a foot's heel sphere (the one farthest back along the foot, from the ankle
+// toward the toe sphere) standing with its ankle at `spot` and its frame `frame`.
+Vec3 heel_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& toe, const Vec3& spot,
+                const Mat3& frame) {
+  Vec3 best = spot;
+  double back = 1e300;
+  for (const auto& sp : port.segment(foot).surface) {
+    if (glm::dot(sp.origin, toe) < back) {
+      back = glm::dot(sp.origin, toe);
+      best = spot + frame * sp.origin;
+    }
+  }
+  return flat(best);
+}
+
+// The least gap between two feet's footprints (chosen: each sphere of a foot as the disc of its
+// radius about its floor point), standing at the given spots and frames (metres; negative: they
+// overlap). A sphere's distance in space is never less than its floor points', so feet whose
+// footprints are apart do not collide.
+double footprint_gap(actors::BodyPort& port, body::SegmentName a, const Vec3& spot_a,
+                     const Mat3& frame_a, body::SegmentName b, const Vec3& spot_b,
+                     const Mat3& frame_b) {
+  double gap = 1e300;
+  for (const auto& sa : port.segment(a).surface) {
+    for (const auto& sb : port.segment(b).surface) {
+      const Vec3 pa = flat(spot_a + frame_a * sa.origin), pb = flat(spot_b + frame_b * sb.origin);
+      gap = std::min(gap, glm::length(pa - pb) - sa.radius - sb.radius);
+    }
+  }
+  return gap;
+}
+
 }  // namespace
 
 std::optional<Vec3> right_from_left(const messages::ShapeDescription& shape) {
-  if (shape.path.size() != 2) return std::nullopt;
+  if (shape.path.size() != 2 && shape.path.size() != 4) return std::nullopt;
   const auto& l = shape.path[0];
   const auto& r = shape.path[1];
   const Vec3 d(r.x - l.x, r.y - l.y, 0.0);
   // On the floor: equal z (this also refuses what is not finite).
   if (!(std::abs(r.z - l.z) <= 1e-9) || !(glm::length(d) <= kMaxSeparation)) return std::nullopt;
   return d;
+}
+
+std::optional<FootTurns> foot_turns(const messages::ShapeDescription& shape) {
+  if (shape.path.size() == 2) return FootTurns{};  // parallel
+  if (shape.path.size() != 4) return std::nullopt;
+  double turn[2] = {0, 0};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& d = shape.path[2 + k];
+    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !(std::abs(d.z) <= 1e-9) ||
+        !(std::hypot(d.x, d.y) > 1e-9))
+      return std::nullopt;
+    turn[k] = std::atan2(d.y, d.x);
+    if (!(std::abs(turn[k]) <= kMaxFootTurn + 1e-12)) return std::nullopt;
+  }
+  return FootTurns{turn[0], turn[1]};
 }
 
 PositionPhases phases_of(const Rational& start, const Rational& duration) {
@@ -102,6 +170,7 @@ void ProgressionProcessor::position_times(std::vector<Rational>& times) const {
 }
 
 void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& port) {
+  const auto& shape = std::get<messages::ShapeDescription>(*whole_body_[ps.index].first);
   Foot& left = feet_.at(JointName::left_ankle);
   Foot& right = feet_.at(JointName::right_ankle);
   // Chosen: the foot that moves is a lifted one (§2.4's freed foot); with both on the floor,
@@ -119,20 +188,47 @@ void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& p
   ps.staying = ps.moving == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
   const Foot& moving = feet_.at(ps.moving);
   const Foot& staying = feet_.at(ps.staying);
+  ps.begun = true;
   // The places are read in the whole body's cross of axes when the shape begins (the stance:
-  // X forward, Y left), in metres, from the staying ankle's spot.
+  // X forward, Y left), in metres, from the staying ankle's spot after its pivot.
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  const FootTurns turns = foot_turns(shape).value_or(FootTurns{});
+  const auto turned = [&](const Foot& f, JointName a) {
+    const double turn = a == JointName::left_ankle ? turns.left : turns.right;
+    return body::rotation_about(Vec3(0, 0, 1), turn) * stance * f.flat_local;
+  };
+  // The staying foot turns to its direction by pivoting on its heel (chosen: the heel sphere's
+  // floor point stays, the toes swivel, as a dancer turns the feet out in first position).
+  ps.stay_spot = staying.spot;
+  ps.stay_frame = staying.frame;
+  const Mat3 stay_final = turned(staying, ps.staying);
+  ps.stay_turn = wrapped(heading(stay_final, staying.toe) - heading(staying.frame, staying.toe));
+  ps.heel = heel_point(port, staying.leg.foot, staying.toe, staying.spot, staying.frame);
+  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), ps.stay_turn);
+  ps.stay_end = ps.heel + q * (staying.spot - ps.heel);
+  ps.stay_end.z = staying.spot.z;
   const Vec3 rel = flat(stance * *ps.relative);
-  ps.target = staying.spot + (ps.moving == JointName::right_ankle ? rel : -rel);
+  ps.target = ps.stay_end + (ps.moving == JointName::right_ankle ? rel : -rel);
   ps.target.z = moving.spot.z;  // its own flat ankle height
-  ps.frame = stance * moving.flat_local;
+  ps.frame = turned(moving, ps.moving);
+  if (std::abs(ps.stay_turn) > 1e-9 && staying.rise > 0) {
+    ps.refusal = "the staying foot stands on its ball and cannot pivot on its heel";
+    return;
+  }
+  // The feet's places checked against each other: footprints that overlap are refused.
+  const double gap = footprint_gap(port, staying.leg.foot, ps.stay_end, q * staying.frame,
+                                   moving.leg.foot, ps.target, ps.frame);
+  if (gap < kFootGap) {
+    ps.refusal = "the feet would collide at their places (their footprints " + millimetres(gap) +
+                 " apart, at least " + millimetres(kFootGap) + " needed)";
+    return;
+  }
   using Action = messages::GeneratedContact::Action;
   if (moving.planted)
     position_contacts_.push_back(
         {Action::release, ps.moving, messages::SupportPart::toe, ps.times.lift});
   position_contacts_.push_back(
       {Action::make, ps.moving, messages::SupportPart::sole, ps.times.land});
-  ps.begun = true;
 }
 
 void ProgressionProcessor::check_positions(const Rational& t,
@@ -143,16 +239,31 @@ void ProgressionProcessor::check_positions(const Rational& t,
         positions_.count(i))
       continue;
     PositionShape& ps = positions_[i];
+    ps.index = i;
     ps.times = phases_of(whole_body_[i].second, shape->duration);
     ps.relative = right_from_left(*shape);
     // Not assumed (reported once, when it begins): places the validator refuses, or a plan
     // that lifts a foot during the shape (a step or jump planned between support signs).
     std::string why;
-    if (!ps.relative) why = "its path is not two places on the floor";
+    if (!ps.relative || !foot_turns(*shape))
+      why = "its path is not two places on the floor (and two horizontal directions)";
     for (const auto& s : plan_.swings) {
       const Rational until = s.land ? *s.land : s.swing_end;
       if (s.lift < ps.times.end && until > ps.times.start)
         why = "the plan lifts a foot during it (support signs around it)";
+    }
+    // Chosen: the places are read in the stance when the shape begins; a whole-body turn or a
+    // shape path at the same time would turn or carry that stance under the feet.
+    for (std::size_t j = 0; j < whole_body_.size(); ++j) {
+      const auto& [other, from] = whole_body_[j];
+      const Rational until = from + messages::duration_of(*other);
+      if (j == i || !(from < ps.times.end && ps.times.start < until)) continue;
+      const auto* path = std::get_if<messages::ShapeDescription>(other);
+      if (std::holds_alternative<messages::RevolutionSign>(*other) ||
+          std::holds_alternative<messages::FacingSign>(*other))
+        why = "a whole-body turn overlaps it (turn before or after the position)";
+      if (path && path->kind == messages::DescriptionKind::movement)
+        why = "a shape path overlaps it (travel before or after the position)";
     }
     if (feet_.size() != 2) why = "the support joints are not the two ankles";
     if (!why.empty()) {
@@ -175,9 +286,19 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
   const auto& shape = std::get<messages::ShapeDescription>(*whole_body_[*index].first);
   PositionShape& ps = positions_.at(*index);
   if (ps.refused || flight_ || active_) return false;
-  if (!ps.begun) begin_position(ps, port);
+  if (!ps.begun) {
+    begin_position(ps, port);
+    if (!ps.refusal.empty()) {
+      ps.refused = true;
+      events.push_back({messages::InstructionEvent::Kind::limit, next_id_++,
+                        JointName::center_of_gravity, "shape " + duration_text(shape.duration),
+                        "the position of the supports is not assumed: " + ps.refusal, std::nullopt,
+                        0});
+      return false;
+    }
+  }
   Foot& moving = feet_.at(ps.moving);
-  const Foot& staying = feet_.at(ps.staying);
+  Foot& staying = feet_.at(ps.staying);
   const int phase = t < ps.times.lift ? 0 : t < ps.times.land ? 1 : 2;
   if (phase != ps.phase) {
     ps.phase = phase;
@@ -187,7 +308,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
     // Over the staying ankle while the other foot is lifted (the leg upright over its foot, as
     // far from the ankle's dorsiflexion limit as it stands); between the feet at the end.
     const Vec3 over = phase == 2 ? standing_point(port, staying.leg.foot, staying.spot, ps.c_from)
-                                 : flat(staying.spot);
+                                 : flat(ps.stay_end);
     ps.c_to = phase == 2
                   ? 0.5 * (over + standing_point(port, moving.leg.foot, moving.spot, ps.c_from))
                   : over;
@@ -203,7 +324,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
       const double up = std::sqrt(std::max(0.0, r * r - glm::dot(h, h)));
       dz = std::min(dz, ankle.z + up - port.position(f.leg.hip).z);
     };
-    reach(staying, staying.rise > 0 ? raised_ankle(staying, staying.rise) : staying.spot);
+    reach(staying, staying.rise > 0 ? raised_ankle(staying, staying.rise) : ps.stay_end);
     if (moving.planted && phase == 2) reach(moving, moving.spot);
     if (phase == 0) {
       if (moving.planted) reach(moving, moving.spot);
@@ -215,7 +336,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
     // the moving leg's reach from there is not reached, the foot lands short and it is reported).
     ps.z_to = ps.z_from + (dz < 1e299 ? (phase == 1 ? std::min(0.0, dz) : dz) : 0.0);
     if (phase != 2) {
-      const Vec3 ankle = staying.rise > 0 ? raised_ankle(staying, staying.rise) : staying.spot;
+      const Vec3 ankle = staying.rise > 0 ? raised_ankle(staying, staying.rise) : ps.stay_end;
       const Vec3 h = flat(port.position(staying.leg.hip) + d - ankle);
       const double low = options_.low_reach * reach_;
       const double floor = ankle.z + std::sqrt(std::max(0.0, low * low - glm::dot(h, h))) +
@@ -274,6 +395,13 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
   const Rational from = phase == 0 ? ps.times.start : phase == 1 ? ps.times.lift : ps.times.land;
   const Rational to = phase == 0 ? ps.times.lift : phase == 1 ? ps.times.land : ps.times.end;
   const double w = phase_weight(from, to, t1);
+  if (phase == 0 && std::abs(ps.stay_turn) > 1e-12) {
+    // The staying foot pivots on its heel to its direction as the weight comes over it.
+    const Mat3 q = body::rotation_about(Vec3(0, 0, 1), w * ps.stay_turn);
+    staying.spot = ps.heel + q * (ps.stay_spot - ps.heel);
+    staying.spot.z = ps.stay_spot.z;
+    staying.frame = body::orthonormalized(q * ps.stay_frame);
+  }
   const Vec3 c = ps.c_from + w * (ps.c_to - ps.c_from);
   const double z = ps.z_from + w * (ps.z_to - ps.z_from);
   // As settle does (support_movements.cpp): the body translated, the planted legs re-placed, a

@@ -7,6 +7,7 @@
 // other stays (docs/progression.md, "Shapes of the position kind"). Plain data and free
 // functions; the processor's side is in shape_positions.cpp.
 #include <optional>
+#include <string>
 
 #include "body/geometry.hpp"
 #include "body/skeleton.hpp"
@@ -20,8 +21,22 @@ using body::Vec3;
 using messages::Rational;
 
 /// The right ankle's place from the left ankle's, in the whole body's cross (x forward, y left,
-/// z = 0). None unless the path has exactly two points with equal z (the validator's rule).
+/// z = 0). None unless the path has two or four points, the first two with equal z (the
+/// validator's rule).
 std::optional<Vec3> right_from_left(const messages::ShapeDescription& shape);
+
+/// Each foot's turn from parallel (radians, counterclockwise seen from above: left, right), read
+/// from the path's third and fourth points, the left and the right foot's directions in the
+/// whole body's cross (chosen: a turned-out first position is ((0, 0.07, 0), (0, -0.07, 0),
+/// (1, 1, 0), (1, -1, 0))). A two-point path keeps the feet parallel: (0, 0). None unless the
+/// directions are horizontal (z = 0) and not zero, each turn within kMaxFootTurn.
+struct FootTurns {
+  double left = 0, right = 0;
+};
+std::optional<FootTurns> foot_turns(const messages::ShapeDescription& shape);
+/// Chosen: a foot turns from parallel by at most this (radians; Hutchinson's turn-out is 45°
+/// a foot at most in practice, a dancer's full turn-out 90°).
+constexpr double kMaxFootTurn = 1.5707963267948966;
 
 /// The times of the three phases of assuming a position over [start, start + duration)
 /// (chosen): the weight goes over the foot that stays (the first quarter), the other foot is
@@ -38,18 +53,25 @@ PositionPhases phases_of(const Rational& start, const Rational& duration);
 /// The progression processor's state for one whole-body shape of the position kind.
 struct PositionShape {
   PositionPhases times;
+  std::size_t index = 0;         ///< its place in the processor's whole-body instructions
   std::optional<Vec3> relative;  ///< right_from_left of the shape
   bool refused = false;          ///< not assumed (reported once: shape_positions.cpp)
   bool begun = false;
   body::JointName moving = body::JointName::right_ankle;  ///< the foot that is put in its place
   body::JointName staying = body::JointName::left_ankle;  ///< the foot that keeps its spot
   Vec3 target{0.0};             ///< where the moving ankle is to stand (room)
-  Mat3 frame{1.0};              ///< the moving foot's frame there (flat, its frame in the stance)
+  Mat3 frame{1.0};              ///< the moving foot's frame there (flat, turned as the shape says)
+  Vec3 heel{0.0};               ///< the staying foot's heel floor point: it pivots about it
+  double stay_turn = 0;         ///< the staying foot's turn about the heel (radians, over phase 0)
+  Vec3 stay_spot{0.0};          ///< the staying ankle's spot when the shape begins
+  Mat3 stay_frame{1.0};         ///< the staying foot's frame when the shape begins
+  Vec3 stay_end{0.0};           ///< the staying ankle's spot after its pivot
   int phase = -1;               ///< the phase begun last (0 shift, 1 step, 2 centre)
   Vec3 c_from{0.0}, c_to{0.0};  ///< the centre of gravity's floor point over the phase
   double z_from = 0, z_to = 0;  ///< the centre hip's height over the phase
   double z_floor = 0;           ///< the lowest it may sink while the foot is lifted
   bool reported = false;        ///< a landing short of the place reported
+  std::string refusal;          ///< why it is not assumed, found when it begins (reported once)
 };
 
 /// The time until which the feet stand by the whole body's position shapes: the latest end of

@@ -1,0 +1,132 @@
+// §6.1 whole-body shapes of the position kind in context (progression/shape_positions.cpp):
+// after a whole-body turn, after a shape path with steps, after a twist of the hips, and
+// refused with the reason when a whole-body turn overlaps it. In numbers: the ankles' places
+// and the feet's yaw in the stance when the shape begins, the supports, the bones' lengths.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "notation/score.hpp"
+#include "tests/progression/score_run.hpp"
+
+namespace labansim {
+namespace {
+
+using body::JointName;
+using messages::Rational;
+using testing::at;
+
+body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
+
+double wrapped(double degrees) {
+  while (degrees > 180) degrees -= 360;
+  while (degrees <= -180) degrees += 360;
+  return degrees;
+}
+
+monitor::FigureResult run_text(const std::string& blocks) {
+  const std::string text =
+      "seconds per time unit 1\nfigure d {\n  progression {\n" + blocks + "  }\n}\n";
+  auto program = notation::read_score(text, "inline.score");
+  EXPECT_TRUE(program) << (program ? "" : program.error().front().message);
+  return testing::run_program(program.value()).figures[0];
+}
+
+const std::string kFirst =
+    "      shape 2 proximal center hip path ((0, 0.06, 0), (0, -0.06, 0), (1, 1, 0), (1, -1, 0)) "
+    "position\n";
+
+bool supports(const monitor::PoseRecord& p, const std::string& ankle) {
+  for (const auto& s : p.supports)
+    if (s.rfind(ankle + ":", 0) == 0) return true;
+  return false;
+}
+
+std::string refusals(const monitor::FigureResult& f) {
+  std::string why;
+  for (const auto& e : f.events) {
+    if (e.event.kind == messages::InstructionEvent::Kind::limit &&
+        e.event.detail.find("is not assumed") != std::string::npos)
+      why += e.event.detail + "\n";
+  }
+  return why;
+}
+
+// The turned-out first position reached at `end`, read in the stance whose forward heading is
+// `facing` degrees: the right ankle 0.12 m to the right of the left within 1 mm, the feet
+// turned out 45 degrees within 1 degree, both on the floor.
+void expect_first_position(const monitor::FigureResult& f, const Rational& end, double facing) {
+  const auto& p = testing::pose_at(f, end);
+  const double a = facing * body::kDegree;
+  const body::Vec3 fwd(std::cos(a), std::sin(a), 0), left(-std::sin(a), std::cos(a), 0);
+  const body::Vec3 d = flat(at(p, JointName::right_ankle) - at(p, JointName::left_ankle));
+  EXPECT_NEAR(glm::dot(d, fwd), 0, 1e-3);
+  EXPECT_NEAR(glm::dot(d, left), -0.12, 1e-3);
+  const double ly = testing::foot_yaw(p, JointName::left_ankle, JointName::left_end_of_foot);
+  const double ry = testing::foot_yaw(p, JointName::right_ankle, JointName::right_end_of_foot);
+  EXPECT_NEAR(wrapped(ly - facing - 45), 0, 1);
+  EXPECT_NEAR(wrapped(ry - facing + 45), 0, 1);
+  EXPECT_TRUE(supports(p, "left_ankle") && supports(p, "right_ankle"));
+  EXPECT_EQ(refusals(f), "");
+  testing::expect_bone_lengths(f);
+  testing::expect_legs_never_meet(f);
+}
+
+TEST(ShapePositionContext, AfterAWholeBodyTurn) {
+  // A quarter turn clockwise on the spot over [0, 2), then the position over [2, 4): read in
+  // the stance after the turn (facing the room's -Y).
+  const auto f = run_text(
+      "    agent whole body start 0 {\n"
+      "      revolution 2 proximal center hip axis place high place clockwise 1/4 from current "
+      "rotate\n" +
+      kFirst + "    }\n");
+  EXPECT_NEAR(testing::pelvis_yaw(testing::pose_at(f, Rational(2))), -90, 1);
+  expect_first_position(f, Rational(4), testing::pelvis_yaw(testing::pose_at(f, Rational(2))));
+}
+
+TEST(ShapePositionContext, AfterAShapePath) {
+  // Two steps under a straight shape path of the centre of gravity over [0, 2), then the
+  // position over [2, 4): the walk's freed foot is the one that moves.
+  const auto f = run_text(
+      "    agent whole body start 0 {\n"
+      "      shape 2 proximal center hip path ((0, 0, 0), (0.3, 0, 0), (0.6, 0, 0)) movement\n" +
+      kFirst +
+      "    }\n"
+      "    agent left ankle start 0 {\n"
+      "      direction 1 place middle forward proximal left hip movement\n    }\n"
+      "    agent right ankle start 1 {\n"
+      "      direction 1 place middle forward proximal right hip movement\n    }\n");
+  EXPECT_GT(at(testing::pose_at(f, Rational(2)), JointName::center_of_gravity).x, 0.3);
+  expect_first_position(f, Rational(4), testing::pelvis_yaw(testing::pose_at(f, Rational(2))));
+}
+
+TEST(ShapePositionContext, AfterATwistOfTheHips) {
+  // The hips twist 1/8 clockwise over [0, 1) and stay so; the position over [1, 3) is read in
+  // the whole body's cross then.
+  const auto f = run_text(
+      "    agent center hip start 0 {\n"
+      "      revolution 1 proximal center hip axis place high place clockwise 1/8 from current "
+      "rotate\n    }\n"
+      "    agent whole body start 1 {\n" +
+      kFirst + "    }\n");
+  const auto& p1 = testing::pose_at(f, Rational(1));
+  EXPECT_NEAR(testing::pelvis_yaw(p1), -45, 1);
+  expect_first_position(f, Rational(3), testing::pelvis_yaw(p1));
+}
+
+TEST(ShapePositionContext, DuringAWholeBodyTurnItIsRefusedWithTheReason) {
+  const auto f = run_text(
+      "    agent whole body start 0 {\n"
+      "      revolution 2 proximal center hip axis place high place clockwise 1/4 from current "
+      "rotate\n    }\n"
+      "    agent whole body start 1 {\n" +
+      kFirst + "    }\n");
+  EXPECT_NE(refusals(f).find("a whole-body turn overlaps it"), std::string::npos) << refusals(f);
+  // The turn itself goes on.
+  EXPECT_NEAR(testing::pelvis_yaw(testing::pose_at(f, Rational(2))), -90, 1);
+  testing::expect_bone_lengths(f);
+}
+
+}  // namespace
+}  // namespace labansim
