@@ -8,6 +8,7 @@
 #include <string>
 
 #include "progression/progression_processor.hpp"
+#include "progression/support_geometry.hpp"
 
 namespace labansim::progression {
 
@@ -26,6 +27,9 @@ constexpr double kEvenWeight = 0.01;
 // Chosen: two feet's footprints are to stay at least this apart (metres): they may stand close
 // but not touch (the collision records would count a touch).
 constexpr double kFootGap = 1e-3;
+// Chosen: the hip's rise that keeps the staying foot flat, in steps (metres, count).
+constexpr double kHipStep = 0.002;
+constexpr int kHipSteps = 40;
 // A landing farther than this from its place is reported (metres).
 constexpr double kLandingTolerance = 1e-3;
 
@@ -403,16 +407,36 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
     staying.frame = body::orthonormalized(q * ps.stay_frame);
   }
   const Vec3 c = ps.c_from + w * (ps.c_to - ps.c_from);
-  const double z = ps.z_from + w * (ps.z_to - ps.z_from);
+  double z = std::max(ps.z_from + w * (ps.z_to - ps.z_from), ps.z_flat);
   // As settle does (support_movements.cpp): the body translated, the planted legs re-placed, a
   // few rounds (the legs shift the centre of gravity).
-  for (int round = 0; round < 5; ++round) {
-    const Vec3 cog = port.position(JointName::center_of_gravity);
-    const Vec3 delta = flat(c - cog) + Vec3(0, 0, z - port.position(JointName::center_hip).z);
-    if (glm::length(delta) > 1e-10)
-      port.move(JointName::center_of_gravity, cog + delta, JointName::center_of_gravity);
-    place_feet(t1, port);
-    if (glm::length(delta) < 1e-8) break;
+  const auto settle_at = [&](double height) {
+    for (int round = 0; round < 5; ++round) {
+      const Vec3 cog = port.position(JointName::center_of_gravity);
+      const Vec3 delta =
+          flat(c - cog) + Vec3(0, 0, height - port.position(JointName::center_hip).z);
+      if (glm::length(delta) > 1e-10)
+        port.move(JointName::center_of_gravity, cog + delta, JointName::center_of_gravity);
+      place_feet(t1, port);
+      if (glm::length(delta) < 1e-8) break;
+    }
+  };
+  settle_at(z);
+  // Chosen: the staying foot stands flat. A turned foot meets its ankle's dorsiflexion limit
+  // sooner as the hip sinks (measured: a 45° turned-out left foot lifted its heel at 2.84 in
+  // examples/turned_out_positions.score and balance then moved the body 0.15 m onto its toe
+  // sphere), so the hip rises in steps of 2 mm until it does, up to 8 cm, and sinks no lower
+  // for the rest of the shape (a place then out of reach lands short and is reported).
+  const auto flat_foot = [&] {
+    const Vec3 hip = port.position(staying.leg.hip);
+    return staying.rise > 0 ||
+           (glm::length(hip - staying.spot) <= options_.rear_reach * reach_ &&
+            leg_residual(port, staying.leg, staying.spot, staying.frame) < 1e-6);
+  };
+  for (int k = 0; k < kHipSteps && !flat_foot(); ++k) {
+    z += kHipStep;
+    ps.z_flat = z;
+    settle_at(z);
   }
   return true;
 }

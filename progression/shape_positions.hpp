@@ -70,6 +70,7 @@ struct PositionShape {
   Vec3 c_from{0.0}, c_to{0.0};  ///< the centre of gravity's floor point over the phase
   double z_from = 0, z_to = 0;  ///< the centre hip's height over the phase
   double z_floor = 0;           ///< the lowest it may sink while the foot is lifted
+  double z_flat = -1e300;       ///< the lowest it may sink with the staying foot flat (found)
   bool reported = false;        ///< a landing short of the place reported
   std::string refusal;          ///< why it is not assumed, found when it begins (reported once)
 };
