@@ -256,18 +256,12 @@ void ProgressionProcessor::check_positions(const Rational& t,
       if (s.lift < ps.times.end && until > ps.times.start)
         why = "the plan lifts a foot during it (support signs around it)";
     }
-    // Chosen: the places are read in the stance when the shape begins; a whole-body turn or a
-    // shape path at the same time would turn or carry that stance under the feet.
-    for (std::size_t j = 0; j < whole_body_.size(); ++j) {
-      const auto& [other, from] = whole_body_[j];
-      const Rational until = from + messages::duration_of(*other);
-      if (j == i || !(from < ps.times.end && ps.times.start < until)) continue;
-      const auto* path = std::get_if<messages::ShapeDescription>(other);
-      if (std::holds_alternative<messages::RevolutionSign>(*other) ||
-          std::holds_alternative<messages::FacingSign>(*other))
-        why = "a whole-body turn overlaps it (turn before or after the position)";
-      if (path && path->kind == messages::DescriptionKind::movement)
-        why = "a shape path overlaps it (travel before or after the position)";
+    // Chosen: a twist of the hips before or during the shape turns the whole body's cross off
+    // the feet, in which the places would be read (measured by hand: the feet landed 4 to 7 cm
+    // off their places, the left foot 5 degrees short of its turn).
+    for (const auto& h : hip_twists_) {
+      if (h.start < ps.times.end)
+        why = "a twist of the hips before it (the places are read in the whole body's cross)";
     }
     if (feet_.size() != 2) why = "the support joints are not the two ankles";
     if (!why.empty()) {
@@ -426,17 +420,26 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
   // sooner as the hip sinks (measured: a 45° turned-out left foot lifted its heel at 2.84 in
   // examples/turned_out_positions.score and balance then moved the body 0.15 m onto its toe
   // sphere), so the hip rises in steps of 2 mm until it does, up to 8 cm, and sinks no lower
-  // for the rest of the shape (a place then out of reach lands short and is reported).
+  // for the rest of the shape (a place then out of reach lands short and is reported); when no
+  // rise makes it flat the hip stays where it was.
   const auto flat_foot = [&] {
     const Vec3 hip = port.position(staying.leg.hip);
     return staying.rise > 0 ||
            (glm::length(hip - staying.spot) <= options_.rear_reach * reach_ &&
             leg_residual(port, staying.leg, staying.spot, staying.frame) < 1e-6);
   };
-  for (int k = 0; k < kHipSteps && !flat_foot(); ++k) {
-    z += kHipStep;
-    ps.z_flat = z;
-    settle_at(z);
+  if (!flat_foot()) {
+    double raised = z;
+    for (int k = 0; k < kHipSteps; ++k) {
+      raised += kHipStep;
+      settle_at(raised);
+      if (flat_foot()) break;
+    }
+    if (flat_foot()) {
+      ps.z_flat = raised;
+    } else {
+      settle_at(z);  // no rise helps: as it was
+    }
   }
   return true;
 }
