@@ -256,6 +256,15 @@ void ProgressionProcessor::check_positions(const Rational& t,
       if (s.lift < ps.times.end && until > ps.times.start)
         why = "the plan lifts a foot during it (support signs around it)";
     }
+    // Chosen: a crossed place (fifth position: the right ankle's place on or across the left
+    // ankle's line, along the stance's left) is refused: the moving foot's swing is a straight
+    // path past the other foot (measured: a fifth from turned-out first, the right ankle's
+    // place (0.19, 0.06) m from the left, met the left heel 9.1 mm deep at 68/25 and landed
+    // short), and the way around it is not searched.
+    if (ps.relative && !(ps.relative->y < 0))
+      why =
+          "its places are crossed (the right ankle's place on or left of the left ankle's); "
+          "the swing around the other foot is not searched";
     // Chosen: a twist of the hips before or during the shape turns the whole body's cross off
     // the feet, in which the places would be read (measured by hand: the feet landed 4 to 7 cm
     // off their places, the left foot 5 degrees short of its turn).

@@ -183,5 +183,19 @@ TEST(ShapePositionTurnOut, PlacesWhoseFeetWouldCollideAreRefusedWithTheReason) {
   EXPECT_EQ(refusal(run_text("((0, 0.06, 0), (0, -0.06, 0), (1, 1, 0), (1, -1, 0))")), "");
 }
 
+TEST(ShapePositionTurnOut, CrossedPlacesAreRefusedWithTheReason) {
+  // A fifth position (the right heel before the left toes, the right ankle's place 6 cm left
+  // of the left ankle's): refused at its start; the feet stay in the stance.
+  const auto f = run_text("((0, 0, 0), (0.19, 0.06, 0), (1, 1, 0), (1, -1, 0))");
+  const std::string why = refusal(f);
+  EXPECT_NE(why.find("not assumed: its places are crossed"), std::string::npos) << why;
+  const auto& p = testing::pose_at(f, Rational(2));
+  EXPECT_NEAR(testing::side(p), 0.167, 0.005);
+  EXPECT_TRUE(supports(p, "left_ankle") && supports(p, "right_ankle"));
+  testing::expect_legs_never_meet(f);
+  // One foot straight ahead of the other (in line) is refused too.
+  EXPECT_NE(refusal(run_text("((0, 0, 0), (0.3, 0, 0))")).find("crossed"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace labansim
