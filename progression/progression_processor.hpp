@@ -202,6 +202,8 @@ class ProgressionProcessor {
   void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
   // A turn taken by a step under a shape path: added to the path's facing (turns.cpp).
   void turn_on_path(double delta);
+  // Turns the landings of the swings the processor moves by q about the vertical through centre.
+  void turn_landings(const Vec3& centre, const Mat3& q);
   // Its supporting foot's pivot, once the body has moved this cycle (turns.cpp).
   void pivot_under_path(const Rational& t, actors::BodyPort& port);
   double path_pivot_ = 0;  // the part of that turn the supporting foot has still to pivot

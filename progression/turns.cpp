@@ -239,6 +239,20 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
   auto round = [&](const Vec3& v) { return cc + q * (v - cc); };
   support->spot = round(support->spot);
   support->frame = body::orthonormalized(q * support->frame);
+  turn_landings(cc, q);
+  if (active_) {
+    Active& a = *active_;
+    a.c0 = flat(round(a.c0));
+    a.c1 = flat(round(a.c1));
+    a.pivot = round(a.pivot);
+    a.along = q * a.along;
+  }
+  place_feet(t, port);
+}
+
+void ProgressionProcessor::turn_landings(const Vec3& centre, const Mat3& q) {
+  // The landings of the swings the processor moves (begun, and planned not yet begun).
+  auto round = [&](const Vec3& v) { return centre + q * (v - centre); };
   for (auto& [a, sw] : swinging_) {
     sw.p1 = round(sw.p1);
     sw.f1 = body::orthonormalized(q * sw.f1);
@@ -248,14 +262,6 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
     sw.p1 = round(sw.p1);
     sw.f1 = body::orthonormalized(q * sw.f1);
   }
-  if (active_) {
-    Active& a = *active_;
-    a.c0 = flat(round(a.c0));
-    a.c1 = flat(round(a.c1));
-    a.pivot = round(a.pivot);
-    a.along = q * a.along;
-  }
-  place_feet(t, port);
 }
 
 void ProgressionProcessor::turn_on_path(double delta) {
@@ -269,17 +275,7 @@ void ProgressionProcessor::turn_on_path(double delta) {
   path_turn_ += delta;
   path_pivot_ += delta;
   const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-  const Vec3 c = flat(active_->c1);
-  auto round = [&](const Vec3& v) { return c + q * (v - c); };
-  for (auto& [a, sw] : swinging_) {
-    sw.p1 = round(sw.p1);
-    sw.f1 = body::orthonormalized(q * sw.f1);
-  }
-  for (auto& [i, sw] : planned_) {
-    if (i < swing_begun_.size() && swing_begun_[i]) continue;
-    sw.p1 = round(sw.p1);
-    sw.f1 = body::orthonormalized(q * sw.f1);
-  }
+  turn_landings(flat(active_->c1), q);
 }
 
 void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort& port) {
