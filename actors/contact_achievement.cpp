@@ -290,9 +290,11 @@ messages::ContactProgress contact_step(BodyPort& port, body::JointName joint,
     if (left < kFacingTolerance * 0.1 && off < 1e-5) break;
   }
   // A touch or support a limit still cuts short: the facing and the point at once (not for a
-  // place that slides after the contact: its point is found on the surface again each cycle).
+  // place that slides after the contact, this one or the other: its point is found on the
+  // surface again each cycle).
   if (apply && goal && facing >= 1.0 && hold && !a.addressing && !slides_on_segment(a.contact) &&
-      other.last && body::angle_between(*contact_direction(port, own), *goal) > kFacingTolerance)
+      !a.other_slides && other.last &&
+      body::angle_between(*contact_direction(port, own), *goal) > kFacingTolerance)
     face_with_point(port, joint, fixed_end, chain, own, *goal, target, report, out);
   // A sliding point moved with the whole influence: the segment's surface nearest the other
   // place is found again and moved onto it while they are apart (the segment turned with the

@@ -159,6 +159,10 @@ struct AttachContact {
   /// Achieved after every figure's step 4 (AchieveContacts): the other contact is on another
   /// figure, or both are moved by this figure (moved at once from the same state, §5.2.2).
   bool other_figure = false;
+  /// The other place slides after the contact (the block's `slide`): its point is found on its
+  /// segment again each cycle (docs/contacts.md, "Touch and support: the facing and the point
+  /// together").
+  bool other_slides = false;
   bool operator==(const AttachContact&) const = default;
 };
 /// Processor -> monitor: reply to AttachContact: the pair modified (for a

@@ -151,6 +151,8 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   a.lower_limit = b.lower_limit;
   a.upper_limit = b.upper_limit;
   a.addressing = b.kind == messages::BlockKind::relate;
+  a.other_slides =
+      (place == 1 ? b.place_2 : b.place_1).location == VirtualContact::Location::sliding;
   const auto other = place == 1 ? s.c.figure_2 : s.c.figure_1;
   a.other_figure = (other && *other != figure_) || simultaneous(s);
   const auto& rooting = m.data_base().rooting();
