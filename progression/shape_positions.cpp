@@ -19,8 +19,6 @@ namespace {
 
 Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 
-// Chosen: places farther apart than this (metres) are not read (nothing two feet could stand on).
-constexpr double kMaxSeparation = 1e4;
 // Chosen: the feet's weights are taken as equal (the right foot moves) when the centre of gravity
 // is within this of the same distance from both contact centres (metres).
 constexpr double kEvenWeight = 0.01;
@@ -102,66 +100,6 @@ double footprint_gap(actors::BodyPort& port, body::SegmentName a, const Vec3& sp
 }
 
 }  // namespace
-
-std::optional<Vec3> right_from_left(const messages::ShapeDescription& shape) {
-  if (shape.path.size() != 2 && shape.path.size() != 4) return std::nullopt;
-  const auto& l = shape.path[0];
-  const auto& r = shape.path[1];
-  const Vec3 d(r.x - l.x, r.y - l.y, 0.0);
-  // On the floor: equal z (this also refuses what is not finite).
-  if (!(std::abs(r.z - l.z) <= 1e-9) || !(glm::length(d) <= kMaxSeparation)) return std::nullopt;
-  return d;
-}
-
-std::optional<FootTurns> foot_turns(const messages::ShapeDescription& shape) {
-  if (shape.path.size() == 2) return FootTurns{};  // parallel
-  if (shape.path.size() != 4) return std::nullopt;
-  double turn[2] = {0, 0};
-  for (std::size_t k = 0; k < 2; ++k) {
-    const auto& d = shape.path[2 + k];
-    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !(std::abs(d.z) <= 1e-9) ||
-        !(std::hypot(d.x, d.y) > 1e-9))
-      return std::nullopt;
-    turn[k] = std::atan2(d.y, d.x);
-    if (!(std::abs(turn[k]) <= kMaxFootTurn + 1e-12)) return std::nullopt;
-  }
-  return FootTurns{turn[0], turn[1]};
-}
-
-PositionPhases phases_of(const Rational& start, const Rational& duration) {
-  return {start, start + duration / Rational(4), start + duration * Rational(3, 4),
-          start + duration};
-}
-
-double phase_weight(const Rational& from, const Rational& to, const Rational& t) {
-  if (!(from < to)) return 1.0;
-  const double u = std::clamp(to_double((t - from) / (to - from)), 0.0, 1.0);
-  return u * u * (3 - 2 * u);
-}
-
-Rational standing_until(const messages::ProgressionStream& stream) {
-  std::optional<Rational> first;  // the first direction sign of an ankle
-  for (const auto& sg : sign_intervals(stream)) {
-    if (sg.joint != JointName::left_ankle && sg.joint != JointName::right_ankle) continue;
-    if (!first || sg.start < *first) first = sg.start;
-  }
-  Rational until(0);
-  for (const auto& pi : stream.instructions) {
-    if (!std::holds_alternative<messages::WholeBody>(pi.agent) || pi.action.substreams.empty())
-      continue;
-    std::optional<Rational> t = pi.start;
-    for (const auto& i : pi.action.substreams.front().instructions) {
-      const auto end = messages::checked_add(*t, messages::duration_of(i));
-      if (!end) break;
-      const auto* shape = std::get_if<messages::ShapeDescription>(&i);
-      if (shape && shape->kind == messages::DescriptionKind::position &&
-          (!first || *end <= *first) && until < *end)
-        until = *end;
-      t = end;
-    }
-  }
-  return until;
-}
 
 void ProgressionProcessor::position_times(std::vector<Rational>& times) const {
   for (const auto& [i, t] : whole_body_) {
