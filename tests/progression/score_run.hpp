@@ -70,6 +70,21 @@ inline double ahead(const monitor::PoseRecord& p) {
   return at(p, body::JointName::left_ankle).x - at(p, body::JointName::right_ankle).x;
 }
 
+/// Whether the frame lists a support of `joint` (its report name, e.g. "left_ankle").
+inline bool supports(const monitor::PoseRecord& p, const std::string& joint) {
+  for (const auto& s : p.supports) {
+    if (s.rfind(joint + ":", 0) == 0) return true;
+  }
+  return false;
+}
+
+/// An angle in degrees wrapped into (-180, 180].
+inline double wrapped(double degrees) {
+  while (degrees > 180) degrees -= 360;
+  while (degrees <= -180) degrees += 360;
+  return degrees;
+}
+
 /// The recorded pose at exactly time `t`.
 inline const monitor::PoseRecord& pose_at(const monitor::FigureResult& f,
                                           const messages::Rational& t) {

@@ -16,14 +16,10 @@ namespace {
 using body::JointName;
 using messages::Rational;
 using testing::at;
+using testing::supports;
+using testing::wrapped;
 
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
-
-double wrapped(double degrees) {
-  while (degrees > 180) degrees -= 360;
-  while (degrees <= -180) degrees += 360;
-  return degrees;
-}
 
 monitor::FigureResult run_text(const std::string& blocks) {
   const std::string text =
@@ -36,12 +32,6 @@ monitor::FigureResult run_text(const std::string& blocks) {
 const std::string kFirst =
     "      shape 2 proximal center hip path ((0, 0.06, 0), (0, -0.06, 0), (1, 1, 0), (1, -1, 0)) "
     "position\n";
-
-bool supports(const monitor::PoseRecord& p, const std::string& ankle) {
-  for (const auto& s : p.supports)
-    if (s.rfind(ankle + ":", 0) == 0) return true;
-  return false;
-}
 
 std::string refusals(const monitor::FigureResult& f) {
   std::string why;

@@ -20,6 +20,7 @@ using body::SegmentName;
 using messages::Rational;
 using messages::to_double;
 using testing::at;
+using testing::supports;
 
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
@@ -39,12 +40,6 @@ body::Vec3 right_from_left(const monitor::PoseRecord& p) {
   const body::Vec3 left(-fwd.y, fwd.x, 0);
   const body::Vec3 d = flat(at(p, JointName::right_ankle) - at(p, JointName::left_ankle));
   return {glm::dot(d, fwd), glm::dot(d, left), 0};
-}
-
-bool supports(const monitor::PoseRecord& p, const std::string& ankle) {
-  for (const auto& s : p.supports)
-    if (s.rfind(ankle + ":", 0) == 0) return true;
-  return false;
 }
 
 TEST(ShapePosition, TheAnklesReachEachPositionsPlaces) {

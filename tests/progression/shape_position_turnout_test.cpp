@@ -20,24 +20,14 @@ using body::SegmentName;
 using messages::Rational;
 using messages::to_double;
 using testing::at;
+using testing::supports;
+using testing::wrapped;
 
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
 const monitor::FigureResult& dancer() {
   static const auto r = testing::run_program(testing::read_example("turned_out_positions.score"));
   return r.figures[0];
-}
-
-bool supports(const monitor::PoseRecord& p, const std::string& ankle) {
-  for (const auto& s : p.supports)
-    if (s.rfind(ankle + ":", 0) == 0) return true;
-  return false;
-}
-
-double wrapped(double degrees) {
-  while (degrees > 180) degrees -= 360;
-  while (degrees <= -180) degrees += 360;
-  return degrees;
 }
 
 // A foot's yaw from the whole body's forward at the start (the room's X: the figure does not

@@ -18,13 +18,6 @@ const monitor::SimulationResult& walk() {
 
 using testing::at;
 
-bool lists(const monitor::PoseRecord& p, const std::string& joint) {
-  for (const auto& s : p.supports) {
-    if (s.rfind(joint + ":", 0) == 0) return true;
-  }
-  return false;
-}
-
 const monitor::PoseRecord& pose_at(const Rational& t) {
   for (const auto& p : walk().figures[0].poses) {
     if (p.time == t) return p;
@@ -35,17 +28,17 @@ const monitor::PoseRecord& pose_at(const Rational& t) {
 TEST(Walk, TheRightFootBreaksContactAtHalfAndItsHeelStrikesAtOne) {
   // Frames come every 1/25, the simulation interval here.
   // 1/2 is a cycle boundary between the frames 12/25 and 13/25.
-  EXPECT_TRUE(lists(pose_at(Rational(12, 25)), "right_ankle"));
-  EXPECT_FALSE(lists(pose_at(Rational(13, 25)), "right_ankle"));
-  EXPECT_FALSE(lists(pose_at(Rational(24, 25)), "right_ankle"));
-  EXPECT_TRUE(lists(pose_at(Rational(1)), "right_ankle"));
+  EXPECT_TRUE(testing::supports(pose_at(Rational(12, 25)), "right_ankle"));
+  EXPECT_FALSE(testing::supports(pose_at(Rational(13, 25)), "right_ankle"));
+  EXPECT_FALSE(testing::supports(pose_at(Rational(24, 25)), "right_ankle"));
+  EXPECT_TRUE(testing::supports(pose_at(Rational(1)), "right_ankle"));
   // The left foot supports throughout its sign and is freed at 3/2.
   for (const auto& p : walk().figures[0].poses) {
     if (p.time <= Rational(1)) {
-      EXPECT_TRUE(lists(p, "left_ankle")) << testing::to_double(p.time);
+      EXPECT_TRUE(testing::supports(p, "left_ankle")) << testing::to_double(p.time);
     }
     if (p.time > Rational(3, 2)) {
-      EXPECT_FALSE(lists(p, "left_ankle"));
+      EXPECT_FALSE(testing::supports(p, "left_ankle"));
     }
   }
 }
@@ -188,9 +181,9 @@ TEST(Walk, OneUnitLateItStandsUntilItsFirstSignAndThenWalksTheSame) {
   // Then it walks from its standing stance (not the §2.4 stance "in the midst of the walk" that
   // a sign at 0 gets): the walk's contact times one unit later, the centre of gravity forward
   // monotonically to about where the early one ends, no support sliding, bones constant.
-  EXPECT_TRUE(lists(testing::pose_at(l, Rational(37, 25)), "right_ankle"));
-  EXPECT_FALSE(lists(testing::pose_at(l, Rational(38, 25)), "right_ankle"));
-  EXPECT_TRUE(lists(testing::pose_at(l, Rational(2)), "right_ankle"));
+  EXPECT_TRUE(testing::supports(testing::pose_at(l, Rational(37, 25)), "right_ankle"));
+  EXPECT_FALSE(testing::supports(testing::pose_at(l, Rational(38, 25)), "right_ankle"));
+  EXPECT_TRUE(testing::supports(testing::pose_at(l, Rational(2)), "right_ankle"));
   double x = -1;
   for (const auto& p : l.poses) {
     const double cx = at(p, JointName::center_of_gravity).x;
