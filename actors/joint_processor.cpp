@@ -15,12 +15,6 @@ const messages::Rational kZero(0);
 
 namespace {
 
-std::string rational_text(const messages::Rational& r) {
-  return r.denominator() == 1
-             ? std::to_string(r.numerator())
-             : std::to_string(r.numerator()) + "/" + std::to_string(r.denominator());
-}
-
 }  // namespace
 
 std::string kind_of(const messages::Instruction& i) {
@@ -34,7 +28,7 @@ std::string kind_of(const messages::Instruction& i) {
 }
 
 std::string describe(const messages::Instruction& i) {
-  return kind_of(i) + " " + rational_text(messages::duration_of(i));
+  return kind_of(i) + " " + messages::to_string(messages::duration_of(i));
 }
 
 namespace {
@@ -56,7 +50,7 @@ class GeneratedContactState final : public ExecutionState {
 
 std::string describe_active(const messages::Instruction* i, const messages::Rational& d) {
   return i != nullptr ? describe(*i)
-                      : "direction " + rational_text(d) + " (generated for a contact)";
+                      : "direction " + messages::to_string(d) + " (generated for a contact)";
 }
 
 }  // namespace
@@ -330,7 +324,7 @@ void JointProcessor::run(Router& router) {
     }
     in->to = in->from;
     in->from = id();
-    router.post(std::move(in));
+    router.send(std::move(in));
   }
 }
 

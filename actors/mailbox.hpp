@@ -21,13 +21,40 @@
 
 namespace labansim::actors {
 
+/// §2.3: the step of a simulation cycle a conversation belongs to, and the moments before the
+/// first cycle and after the last; the first part of the record's order key after the cycle.
+/// Step 6 (the pose for the graphic processor) sends no message.
+enum class CycleStep : std::uint8_t {
+  start = 0,        // before the first frame: the progression processor's stance (§2.4)
+  contacts = 1,     // step 1: the contact processing's conversations (§5.2)
+  interrogate = 2,  // step 2: every live processor fetches, interprets, reports its pairs
+  progression = 3,  // step 3: the progression processor's support movements (§6)
+  execute = 4,      // step 4: the pairs in priority order, then the contacts between figures
+  balance = 5,      // step 5: balance (§6.2)
+  stop = 6,         // after the last cycle: Stop to every processor
+};
+
+/// The slots of a step's conversations (the second part of the order key, actors/router.hpp).
+namespace slots {
+/// The progression processor's own conversation in the start and in steps 3 and 5; a Stop.
+inline constexpr std::uint32_t kFirst = 0;
+/// The dispatches the progression processor's reply carries, passed on in the same step, one
+/// slot each from here (§6).
+inline constexpr std::uint32_t kFirstDispatch = 1;
+/// Step 1's conversations of the contact processing with delegates, one slot each from here.
+inline constexpr std::uint32_t kFirstContact = 1000;
+/// Step 4's conversations of the contact processing after the pairs, one slot each from here.
+inline constexpr std::uint32_t kFirstAfterExecute = 2000;
+}  // namespace slots
+
 /// The conversation a message belongs to (its key without the position).
 struct Conversation {
   messages::Rational time{0};
   std::uint64_t cycle = 0;
-  /// §2.3 step of the cycle (1..6) the message belongs to.
-  std::uint8_t phase = 0;
-  /// The conversation slot (actors/router.hpp).
+  /// The step of the cycle the message belongs to.
+  CycleStep step = CycleStep::start;
+  /// The conversation slot: in step 2 the processor's actor id, in step 4 the priority
+  /// group's rank, elsewhere the `slots` above.
   std::uint32_t slot = 0;
 };
 

@@ -31,7 +31,7 @@ Router::Router(std::size_t actors, bool record, bool concurrent)
     mailboxes_.push_back(std::make_unique<Mailbox>(concurrent, actors));
 }
 
-void Router::post(Letter&& l) {
+void Router::send(Letter&& l) {
   if (!concurrent_ && !record_) {  // one thread, no record: count, rank, deliver
     ++count_;
     l->position = next_position(l->conversation);
@@ -62,20 +62,9 @@ Letter Router::take(messages::ActorId self, std::optional<messages::ActorId> fro
   const std::uint64_t order = ++taken_[self];
   if (record_) {
     const Conversation& c = l->conversation;
-    record_data_.received_.push_back(
-        Record::Received{c.cycle, c.phase, c.slot, l->position, order});
+    record_data_.received_.push_back(Record::Received{c.cycle, c.step, c.slot, l->position, order});
   }
   return l;
-}
-
-void Router::receive(messages::ActorId self, Envelope& into,
-                     std::optional<messages::ActorId> from) {
-  Letter l = take(self, from);
-  into.from = l->from;
-  into.to = l->to;
-  into.conversation = l->conversation;
-  into.position = l->position;
-  into.message = std::move(l->message);
 }
 
 Record Router::take_record() {
@@ -84,12 +73,12 @@ Record Router::take_record() {
 }
 
 std::vector<RecordEntry> Record::entries() const {
-  using Key = std::tuple<std::uint64_t, std::uint8_t, std::uint32_t, std::uint32_t>;
+  using Key = std::tuple<std::uint64_t, CycleStep, std::uint32_t, std::uint32_t>;
   std::vector<std::size_t> order(sent_.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   const auto key = [&](std::size_t i) {
     const Sent& s = sent_[i];
-    return Key{s.conversation.cycle, s.conversation.phase, s.conversation.slot, s.position};
+    return Key{s.conversation.cycle, s.conversation.step, s.conversation.slot, s.position};
   };
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
@@ -97,7 +86,7 @@ std::vector<RecordEntry> Record::entries() const {
   receipts.reserve(received_.size());
   for (std::size_t i = 0; i < received_.size(); ++i) {
     const Received& r = received_[i];
-    receipts.emplace_back(Key{r.cycle, r.phase, r.slot, r.position}, r.order);
+    receipts.emplace_back(Key{r.cycle, r.step, r.slot, r.position}, r.order);
   }
   std::sort(receipts.begin(), receipts.end());
   std::vector<RecordEntry> out;
@@ -110,7 +99,7 @@ std::vector<RecordEntry> Record::entries() const {
     r.sequence = ++sequence;
     r.time = s.conversation.time;
     r.cycle = s.conversation.cycle;
-    r.phase = s.conversation.phase;
+    r.step = s.conversation.step;
     r.slot = s.conversation.slot;
     r.position = s.position;
     r.from = s.from;

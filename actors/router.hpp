@@ -1,12 +1,13 @@
 #pragma once
-// The one routing point of the network (issue #4): every message between actors passes
-// `Router::send`, which records it (sequence, simulation time, sender, receiver, type,
-// payload) and delivers it to the receiver's mailbox; the receiver takes it with
-// `Router::receive`, which records the receipt. The record is made deterministic by its key,
-// not by arrival order: (cycle, phase, slot, position within the slot's conversation, send
-// before receipt). A slot is one conversation of the monitor with one processor (step 2: one
-// slot per processor; step 4: one slot per priority group, in execution order); within a slot
-// messages alternate strictly, so their order is fixed whatever the threads do.
+// The one routing point of the network (§2.1: "all information exchanged among processors is
+// transferred through a common monitor"): every message between actors passes `Router::send`,
+// which records it (sequence, simulation time, sender, receiver, type, payload) and delivers it
+// to the receiver's mailbox; the receiver takes it with `Router::take`, which records the
+// receipt. The record is made deterministic by its key, not by arrival order: (cycle, step,
+// slot, position within the slot's conversation, send before receipt). A slot is one conversation
+// of the monitor with one processor (step 2: one slot per processor; step 4: one slot per priority
+// group, in execution order); within a slot messages alternate strictly, so their order is fixed
+// whatever the threads do.
 //
 // The record keeps compact typed entries (recorded_payload.hpp); payloads are formatted as
 // JSON only when `record()` is asked for, after the run.
@@ -30,7 +31,7 @@ struct RecordEntry {
   std::uint64_t sequence = 0;  // rank in the deterministic order, from 1
   messages::Rational time{0};
   std::uint64_t cycle = 0;
-  std::uint8_t phase = 0;
+  CycleStep step = CycleStep::start;
   std::uint32_t slot = 0;
   std::uint32_t position = 0;  // within the slot
   messages::ActorId from = 0;
@@ -97,7 +98,7 @@ class Record {
   };
   struct Received {
     std::uint64_t cycle = 0;
-    std::uint8_t phase = 0;
+    CycleStep step = CycleStep::start;
     std::uint32_t slot = 0;
     std::uint32_t position = 0;
     std::uint64_t order = 0;  // the receiver's logical order
@@ -113,8 +114,13 @@ class Router {
   /// actors run on more than one OS thread (the router's counters are then locked).
   Router(std::size_t actors, bool record, bool concurrent = true);
 
+  /// A blank letter from the pool (every field to be set by the sender), for `send`.
+  Letter letter() { return pool_.letter(); }
+  /// Records a filled letter (its position in the conversation is assigned here) and delivers
+  /// it to its receiver's mailbox.
+  void send(Letter&& l);
   /// `m` (a NetworkMessage or one of its types) from `from` to `to` in `conversation`: put
-  /// into a letter from the pool, recorded and delivered.
+  /// into a letter from the pool and sent.
   template <typename M>
   void send(messages::ActorId from, messages::ActorId to, const Conversation& conversation, M&& m) {
     Letter l = pool_.letter();
@@ -122,19 +128,11 @@ class Router {
     l->to = to;
     l->conversation = conversation;
     fill(l->message, std::forward<M>(m));
-    post(std::move(l));
+    send(std::move(l));
   }
-  void send(Envelope&& e) { post(pool_.letter_of(std::move(e))); }
-  /// A blank letter from the pool (every field to be set), for `post`.
-  Letter letter() { return pool_.letter(); }
-  /// Records and delivers a filled letter (its position is assigned here).
-  void post(Letter&& l);
   /// The next letter of `self`'s mailbox (waits for it), its receipt recorded: the oldest one
-  /// from `from`, or from anyone. The receiver gives it back by dropping it.
+  /// from `from`, or from anyone. The receiver gives it back by dropping it, or replies in it.
   Letter take(messages::ActorId self, std::optional<messages::ActorId> from = std::nullopt);
-  /// The same, moved into `into`.
-  void receive(messages::ActorId self, Envelope& into,
-               std::optional<messages::ActorId> from = std::nullopt);
   /// The record so far, moved out (call when the actors are done).
   Record take_record();
   std::size_t message_count() const;
@@ -146,11 +144,11 @@ class Router {
   };
 
   std::uint32_t next_position(const Conversation& c) {
-    // Within one (cycle, phase, slot) messages strictly alternate, so counting them in arrival
+    // Within one (cycle, step, slot) messages strictly alternate, so counting them in arrival
     // order is deterministic; a counter is valid for the cycle it names.
-    auto& phase = counters_[std::min<std::size_t>(c.phase, kPhases - 1)];
-    if (phase.size() <= c.slot) phase.resize(c.slot + 1);
-    Counter& k = phase[c.slot];
+    auto& step = counters_[std::min<std::size_t>(static_cast<std::size_t>(c.step), kSteps - 1)];
+    if (step.size() <= c.slot) step.resize(c.slot + 1);
+    Counter& k = step[c.slot];
     if (k.cycle != c.cycle) k = Counter{c.cycle, 0};
     return k.next++;
   }
@@ -162,9 +160,9 @@ class Router {
   bool concurrent_;
   mutable std::mutex mutex_;
   Record record_data_;
-  // Next position per (phase, slot), valid for the cycle it names.
-  static constexpr std::size_t kPhases = 8;
-  std::array<std::vector<Counter>, kPhases> counters_;
+  // Next position per (step, slot), valid for the cycle it names.
+  static constexpr std::size_t kSteps = 8;
+  std::array<std::vector<Counter>, kSteps> counters_;
   // Messages taken so far, per actor.
   std::vector<std::uint64_t> taken_;
   std::uint64_t count_ = 0;

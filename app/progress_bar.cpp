@@ -16,14 +16,7 @@ constexpr auto kRedraw = std::chrono::milliseconds(100);
 
 double fraction_of(const Rational& now, const Rational& end) {
   if (end <= Rational(0)) return 1.0;
-  const Rational f = std::min(now / end, Rational(1));
-  return static_cast<double>(f.numerator()) / static_cast<double>(f.denominator());
-}
-
-std::string text_of(const Rational& r) {
-  std::string s = std::to_string(r.numerator());
-  if (r.denominator() != 1) s += "/" + std::to_string(r.denominator());
-  return s;
+  return messages::to_double(std::min(now / end, Rational(1)));
 }
 
 }  // namespace
@@ -44,7 +37,7 @@ std::string ProgressBar::render(double fraction, const Rational& now, const Rati
   std::snprintf(percent, sizeof percent, "%3d%%", static_cast<int>(fraction * 100 + 1e-9));
   return "[" + std::string(static_cast<std::size_t>(filled), '#') +
          std::string(static_cast<std::size_t>(kWidth - filled), '.') + "] " + percent +
-         "  t = " + text_of(now) + " of " + text_of(end);
+         "  t = " + messages::to_string(now) + " of " + messages::to_string(end);
 }
 
 void ProgressBar::draw(const Rational& now) {

@@ -14,7 +14,7 @@ enum class ProgressMode { never, automatic, always };
 
 class ProgressBar {
  public:
-  /// `end`: the score's expected end in time units (monitor::score_end).
+  /// `end`: the score's expected end in time units (messages::score_end).
   ProgressBar(std::ostream& err, ProgressMode mode, bool err_is_terminal, messages::Rational end);
 
   /// The simulation reached time `now`.

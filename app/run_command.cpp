@@ -18,7 +18,7 @@
 #include "exporters/report.hpp"
 #include "exporters/trace.hpp"
 #include "monitor/priority.hpp"
-#include "monitor/simulation.hpp"
+#include "network/simulation.hpp"
 #include "notation/score.hpp"
 
 namespace labansim::app {
@@ -39,34 +39,7 @@ struct RunOptions {
   std::string progress = "auto";
 };
 
-double seconds_of(const Rational& t, const Rational& per_unit) {
-  const Rational s = t * per_unit;
-  return static_cast<double>(s.numerator()) / static_cast<double>(s.denominator());
-}
-
-std::vector<exporters::Frame> frames_of(const monitor::SimulationResult& r) {
-  std::vector<exporters::Frame> out;
-  if (r.figures.empty()) return out;
-  for (std::size_t k = 0; k < r.figures.front().poses.size(); ++k) {
-    exporters::Frame f;
-    f.time = r.figures.front().poses[k].time;
-    f.seconds = seconds_of(f.time, r.seconds_per_unit);
-    for (const auto& fig : r.figures) {
-      exporters::FigureFrame ff;
-      ff.figure = fig.name;
-      ff.joints = fig.poses[k].joints;
-      ff.segment_crosses = fig.poses[k].crosses;
-      ff.contacts = fig.poses[k].contacts;
-      ff.supports = fig.poses[k].supports;
-      ff.weights = fig.poses[k].weights;
-      f.figures.push_back(std::move(ff));
-    }
-    out.push_back(std::move(f));
-  }
-  return out;
-}
-
-std::vector<exporters::ReportEvent> events_of(const monitor::SimulationResult& r) {
+std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r) {
   using K = messages::InstructionEvent::Kind;
   std::vector<exporters::ReportEvent> out;
   for (const auto& fig : r.figures) {
@@ -149,7 +122,7 @@ std::string actor_name(messages::ActorId id) {
 
 // The routers' records, figure by figure within each cycle: every send, and its receipt as
 // the receiver's mailbox gave it (the routing point records both).
-std::vector<exporters::MessageRecord> records_of(const monitor::SimulationResult& r) {
+std::vector<exporters::MessageRecord> records_of(const network::SimulationResult& r) {
   struct Item {
     std::uint64_t cycle;
     std::size_t figure;
@@ -301,7 +274,7 @@ int run(const RunOptions& o) {
       program.value().settings.convention.value_or(messages::CoordinateConvention::cube);
   interp.shape_paths =
       o.shape_paths == "cubic" ? actors::ShapePaths::cubic : actors::ShapePaths::linear;
-  monitor::SimulationOptions options;
+  network::SimulationOptions options;
   options.threads = o.threads;
   if (o.rate > 0) {
     auto rate = messages::make_rational(static_cast<__int128>(std::llround(o.rate * 1000)), 1000);
@@ -317,9 +290,9 @@ int run(const RunOptions& o) {
                   o.progress == "always"  ? ProgressMode::always
                   : o.progress == "never" ? ProgressMode::never
                                           : ProgressMode::automatic,
-                  isatty(fileno(stderr)) != 0, monitor::score_end(program.value()));
+                  isatty(fileno(stderr)) != 0, messages::score_end(program.value()));
   options.progress = [&bar](const Rational& now) { bar.update(now); };
-  auto result = monitor::simulate(
+  auto result = network::simulate(
       program.value(), dir, options,
       [&] { return std::make_shared<actors::RegisterEngine>(interp, exec); },
       std::shared_ptr<const monitor::PriorityPolicy>(std::move(policy)));
@@ -329,20 +302,18 @@ int run(const RunOptions& o) {
     return 2;
   }
   const auto& r = result.value();
-  const auto frames = frames_of(r);
-  const double fps = static_cast<double>(r.frame_rate.numerator()) /
-                     static_cast<double>(r.frame_rate.denominator());
+  const auto frames = exporters::frames_of(r.figures, r.seconds_per_unit);
+  const double fps = messages::to_double(r.frame_rate);
   if (outputs.bvh.size() != r.figures.size()) return 2;  // one network per figure of the score
   exporters::write_frames(outputs.frames->stream(), frames);
   for (std::size_t i = 0; i < r.figures.size(); ++i) {
     const auto& fig = r.figures[i];
-    const auto rest = exporters::figure_frame_of(fig.standard, fig.name);
-    exporters::write_bvh(outputs.bvh[i]->stream(), rest, frames, fig.name, fps);
+    exporters::write_bvh(outputs.bvh[i]->stream(), messages::pose_of(fig.standard, Rational(0)),
+                         fig.poses, fps);
   }
   exporters::write_report(outputs.report->stream(), frames, events_of(r));
   exporters::TraceOptions topt;
-  topt.microseconds_per_time_unit = 1e6 * static_cast<double>(r.seconds_per_unit.numerator()) /
-                                    static_cast<double>(r.seconds_per_unit.denominator());
+  topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
   exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
   if (!outputs.commit()) return 2;
   std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << frames.size()

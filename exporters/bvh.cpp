@@ -40,8 +40,8 @@ double unwrap(double angle, double near) {
   return angle + turn * std::round((near - angle) / turn);
 }
 
-void add_node(std::vector<BvhNode>& nodes, const FigureFrame& rest, const body::Rooting& tree,
-              JointName joint, int parent, const Vec3& offset) {
+void add_node(std::vector<BvhNode>& nodes, const messages::PoseRecord& rest,
+              const body::Rooting& tree, JointName joint, int parent, const Vec3& offset) {
   const auto& distal = tree.distal_segments(joint);
   BvhNode node;
   node.name = std::string(body::name(joint));
@@ -128,7 +128,7 @@ std::size_t write_node(std::ostream& out, const std::vector<BvhNode>& nodes, std
 
 Vec3 to_bvh_axes(const Vec3& room) { return {room.y, room.z, room.x}; }
 
-std::vector<BvhNode> bvh_hierarchy(const FigureFrame& rest) {
+std::vector<BvhNode> bvh_hierarchy(const messages::PoseRecord& rest) {
   const body::Rooting tree(JointName::center_hip);
   std::vector<BvhNode> nodes;
   nodes.reserve(body::kBodyJointCount + 4);
@@ -162,15 +162,15 @@ Vec3 euler_zxy(const Mat3& r, const Vec3& previous) {
   return distance(twin) < distance(first) ? twin : first;
 }
 
-BvhWriter::BvhWriter(const FigureFrame& rest, double frame_rate)
+BvhWriter::BvhWriter(const messages::PoseRecord& rest, double frame_rate)
     : nodes_(bvh_hierarchy(rest)),
-      rest_crosses_(rest.segment_crosses),
+      rest_crosses_(rest.crosses),
       frame_rate_(frame_rate),
       previous_(nodes_.size(), Vec3(0.0)) {
   assert(frame_rate > 0);
 }
 
-void BvhWriter::add(const FigureFrame& pose) {
+void BvhWriter::add(const messages::PoseRecord& pose) {
   // World rotation of each node relative to the rest pose, in room axes: the rotation of the
   // segment it carries, cross_now * transpose(cross_rest); a leaf keeps its parent's.
   std::vector<Mat3> world(nodes_.size(), Mat3(1.0));
@@ -181,9 +181,9 @@ void BvhWriter::add(const FigureFrame& pose) {
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const BvhNode& n = nodes_[i];
     const Mat3 parent = n.parent < 0 ? Mat3(1.0) : world[static_cast<std::size_t>(n.parent)];
-    world[i] = n.segment ? pose.segment_crosses[at(*n.segment)] *
-                               glm::transpose(rest_crosses_[at(*n.segment)])
-                         : parent;
+    world[i] = n.segment
+                   ? pose.crosses[at(*n.segment)] * glm::transpose(rest_crosses_[at(*n.segment)])
+                   : parent;
     const Mat3 local = rotation_in_bvh_axes(glm::transpose(parent) * world[i]);
     previous_[i] = euler_zxy(local, previous_[i]);
     line += ' ';
@@ -201,28 +201,17 @@ void BvhWriter::write(std::ostream& out) const {
   for (const std::string& l : lines_) out << l << '\n';
 }
 
-void write_bvh(std::ostream& out, const FigureFrame& rest, std::span<const Frame> frames,
-               std::string_view figure, double frame_rate) {
+void write_bvh(std::ostream& out, const messages::PoseRecord& rest,
+               std::span<const messages::PoseRecord> poses, double frame_rate) {
   BvhWriter writer(rest, frame_rate);
-  for (const Frame& f : frames) {
-    bool found = false;
-    for (const FigureFrame& ff : f.figures) {
-      if (ff.figure != figure) continue;
-      writer.add(ff);
-      found = true;
-      break;
-    }
-    assert(found && "every frame carries every figure");
-    (void)found;
-  }
+  for (const messages::PoseRecord& p : poses) writer.add(p);
   writer.write(out);
 }
 
-Result<void> write_bvh_file(const std::filesystem::path& path, const FigureFrame& rest,
-                            std::span<const Frame> frames, std::string_view figure,
-                            double frame_rate) {
-  return write_file_atomically(
-      path, [&](std::ostream& out) { write_bvh(out, rest, frames, figure, frame_rate); });
+Result<void> write_bvh_file(const std::filesystem::path& path, const messages::PoseRecord& rest,
+                            std::span<const messages::PoseRecord> poses, double frame_rate) {
+  return write_file_atomically(path,
+                               [&](std::ostream& out) { write_bvh(out, rest, poses, frame_rate); });
 }
 
 std::filesystem::path bvh_path_for(const std::filesystem::path& path, std::string_view figure,

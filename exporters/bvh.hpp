@@ -46,7 +46,7 @@ struct BvhNode {
 };
 
 /// The hierarchy for a figure whose rest pose (the standard position) is `rest`.
-std::vector<BvhNode> bvh_hierarchy(const FigureFrame& rest);
+std::vector<BvhNode> bvh_hierarchy(const messages::PoseRecord& rest);
 
 /// Room vector -> BVH axes: (x, y, z) -> (y, z, x); lengths unchanged (metres).
 body::Vec3 to_bvh_axes(const body::Vec3& room);
@@ -59,12 +59,12 @@ body::Vec3 euler_zxy(const body::Mat3& r, const body::Vec3& previous = body::Vec
 /// produces them; the header needs the frame count, so the file is written at the end.
 class BvhWriter {
  public:
-  /// `rest`: the figure's standard position (BodyDataBase::standard() of its dimensions, via
-  /// figure_frame_of). `frame_rate`: output frames per second (Frame Time = 1 / rate).
-  BvhWriter(const FigureFrame& rest, double frame_rate);
+  /// `rest`: the figure's standard position (messages::pose_of its BodyDataBase::standard()).
+  /// `frame_rate`: output frames per second (Frame Time = 1 / rate).
+  BvhWriter(const messages::PoseRecord& rest, double frame_rate);
 
   /// Appends one frame of the figure (the pose, not the rest).
-  void add(const FigureFrame& pose);
+  void add(const messages::PoseRecord& pose);
   std::size_t frame_count() const { return lines_.size(); }
   const std::vector<BvhNode>& hierarchy() const { return nodes_; }
   /// The whole file: HIERARCHY, MOTION, one line per frame.
@@ -79,12 +79,11 @@ class BvhWriter {
   std::vector<std::string> lines_;
 };
 
-/// The figure named `figure` of every frame (frames without it are a programming error).
-void write_bvh(std::ostream& out, const FigureFrame& rest, std::span<const Frame> frames,
-               std::string_view figure, double frame_rate);
-Result<void> write_bvh_file(const std::filesystem::path& path, const FigureFrame& rest,
-                            std::span<const Frame> frames, std::string_view figure,
-                            double frame_rate);
+/// One figure's file: its rest pose, then one motion line per record of `poses`.
+void write_bvh(std::ostream& out, const messages::PoseRecord& rest,
+               std::span<const messages::PoseRecord> poses, double frame_rate);
+Result<void> write_bvh_file(const std::filesystem::path& path, const messages::PoseRecord& rest,
+                            std::span<const messages::PoseRecord> poses, double frame_rate);
 /// One file per figure: `path` itself for a score of one figure, else `<stem>.<figure><ext>`
 /// beside it (out/walk.bvh -> out/walk.dancer.bvh).
 std::filesystem::path bvh_path_for(const std::filesystem::path& path, std::string_view figure,

@@ -17,7 +17,7 @@ void append_names(std::string& out, const std::vector<std::string>& names) {
 }
 
 // The figure's members, without braces: joints, supports, contacts[, weights].
-void append_figure_members(std::string& out, const FigureFrame& f) {
+void append_figure_members(std::string& out, const messages::PoseRecord& f) {
   out += "\"joints\":{";
   for (int i = 0; i < body::kJointCount; ++i) {
     if (i > 0) out += ',';
@@ -56,22 +56,22 @@ std::string frame_line(const Frame& frame) {
   out += "{\"t\":";
   append_number(out, frame.seconds, kFrameDecimals);
   out += ",\"time\":";
-  append_json_string(out, rational_text(frame.time));
+  append_json_string(out, messages::to_string(frame.time));
   // One figure: the shape, the figure's members at the top; several: nested by name.
   if (frame.figures.size() == 1) {
     out += ",\"figure\":";
-    append_json_string(out, frame.figures[0].figure);
+    append_json_string(out, frame.figures[0].name);
     out += ',';
-    append_figure_members(out, frame.figures[0]);
+    append_figure_members(out, *frame.figures[0].pose);
     out += "}\n";
     return out;
   }
   out += ",\"figures\":{";
   for (std::size_t i = 0; i < frame.figures.size(); ++i) {
     if (i > 0) out += ',';
-    append_json_string(out, frame.figures[i].figure);
+    append_json_string(out, frame.figures[i].name);
     out += ":{";
-    append_figure_members(out, frame.figures[i]);
+    append_figure_members(out, *frame.figures[i].pose);
     out += '}';
   }
   out += "}}\n";

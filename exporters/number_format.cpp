@@ -33,13 +33,4 @@ std::string number_text(double value, int decimals) {
   return s;
 }
 
-std::string rational_text(const messages::Rational& r) {
-  std::string s = std::to_string(r.numerator());
-  if (r.denominator() != 1) {
-    s += '/';
-    s += std::to_string(r.denominator());
-  }
-  return s;
-}
-
 }  // namespace labansim::exporters

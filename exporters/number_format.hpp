@@ -1,7 +1,7 @@
 #pragma once
 // Deterministic number text for every output format (docs/outputs.md, "Numbers"): fixed
 // precision, correctly rounded (std::to_chars), trailing zeros dropped, never "-0", and
-// exact rationals as "n/d".
+// exact rationals as "n/d" (messages::to_string).
 #include <string>
 
 #include "messages/rational.hpp"
@@ -13,8 +13,5 @@ namespace labansim::exporters {
 /// builds and asserts in debug builds: outputs never hold NaN).
 void append_number(std::string& out, double value, int decimals);
 std::string number_text(double value, int decimals);
-
-/// The exact rational as "n" or "n/d" (reduced, denominator positive).
-std::string rational_text(const messages::Rational& r);
 
 }  // namespace labansim::exporters

@@ -4,18 +4,6 @@
 
 namespace labansim::exporters {
 
-FigureFrame figure_frame_of(const body::BodyDataBase& db, std::string figure) {
-  FigureFrame f;
-  f.figure = std::move(figure);
-  for (int i = 0; i < body::kJointCount; ++i) {
-    f.joints[static_cast<std::size_t>(i)] = db.position(body::joint_at(i));
-  }
-  for (int i = 0; i < body::kBodySegmentCount; ++i) {
-    f.segment_crosses[static_cast<std::size_t>(i)] = db.cross(body::segment_at(i));
-  }
-  return f;
-}
-
 std::string_view kind_name(const ReportEvent& e) {
   struct Namer {
     std::string_view operator()(const InstructionStarted&) const { return "started"; }

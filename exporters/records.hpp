@@ -1,9 +1,8 @@
 #pragma once
 // The plain data the exporters write: what the simulator hands over after (or during) a run.
-// Frames (joint positions and segment crosses of every figure at one output time), report
-// events (§2.3: "a textual report of the model's position, contacts, and collisions") and the
-// message record of the routing point (issue #4). No behaviour beyond a conversion from the
-// body data base; docs/outputs.md says how each is written.
+// Frames (every figure's messages::PoseRecord at one output time), report events (§2.3: "a
+// textual report of the model's position, contacts, and collisions") and the message record of
+// the routing point. docs/outputs.md says how each is written.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -14,45 +13,47 @@
 #include <vector>
 
 #include "body/collision.hpp"
-#include "body/data_base.hpp"
 #include "body/geometry.hpp"
 #include "body/skeleton.hpp"
+#include "messages/pose_record.hpp"
 #include "messages/rational.hpp"
 
 namespace labansim::exporters {
 
-/// One figure at one output time.
-struct FigureFrame {
-  /// The figure's name in the score (unique within the score).
-  std::string figure;
-  /// Room positions in metres, index = body::JointName (the 24 body joints, then
-  /// center_of_gravity).
-  std::array<body::Vec3, body::kJointCount> joints{};
-  /// World rotation of each body segment's cross at its distal end, twist included, index =
-  /// body::SegmentName, as body::BodyDataBase::cross() gives it.
-  std::array<body::Mat3, body::kBodySegmentCount> segment_crosses{};
-  /// What the figure stands on (joint or feature names), in the simulator's order.
-  std::vector<std::string> supports;
-  /// Contacts in force (joint or feature names, "a - b" pairs), in the simulator's order.
-  std::vector<std::string> contacts;
-  /// §5.2 the weight register: the newtons each support contact in force bears ("a - b", the
-  /// names of `contacts`), in the simulator's order, each pair once; the supports bearing none
-  /// are left out.
-  std::vector<std::pair<std::string, double>> weights;
-};
-
-/// All figures at one output time (frames come at the fixed frame rate).
+/// One output frame: every figure's step-6 record at one output time, in score order. A view:
+/// the records stay where the simulation keeps them and must outlive the frame.
 struct Frame {
   /// Simulation time in time units, exact (§2.3).
   messages::Rational time{0};
   /// The same time in seconds (time units times the score's seconds per unit).
   double seconds = 0;
+  struct Figure {
+    /// The figure's name in the score (unique within the score).
+    std::string_view name;
+    const messages::PoseRecord* pose = nullptr;
+  };
   /// Every figure of the score, in score order.
-  std::vector<FigureFrame> figures;
+  std::vector<Figure> figures;
 };
 
-/// The figure as the data base holds it now: positions and crosses of every segment.
-FigureFrame figure_frame_of(const body::BodyDataBase& db, std::string figure);
+/// The frames of a run: `figures` is a range of every figure's results in score order, each
+/// with its `name` and its step-6 records `poses` (the same number of records in every figure,
+/// at the same times); seconds from `seconds_per_unit`. The frames point into `figures`.
+template <typename Figures>
+std::vector<Frame> frames_of(const Figures& figures, const messages::Rational& seconds_per_unit) {
+  std::vector<Frame> out;
+  if (std::empty(figures)) return out;
+  const std::size_t count = std::begin(figures)->poses.size();
+  out.reserve(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    Frame f;
+    f.time = std::begin(figures)->poses[k].time;
+    f.seconds = messages::to_double(f.time * seconds_per_unit);
+    for (const auto& fig : figures) f.figures.push_back({fig.name, &fig.poses[k]});
+    out.push_back(std::move(f));
+  }
+  return out;
+}
 
 // --- Report events -------------------------------------------------------------------------
 

@@ -46,8 +46,8 @@ std::string feature_of(body::SegmentName s, const std::string& feature) {
 
 struct Describe {
   std::string operator()(const InstructionStarted& e) const {
-    return with_source(e.processor + ": " + e.instruction + " for " + rational_text(e.duration),
-                       e.source);
+    return with_source(
+        e.processor + ": " + e.instruction + " for " + messages::to_string(e.duration), e.source);
   }
   std::string operator()(const InstructionFinished& e) const {
     return with_source(e.processor + ": " + e.instruction + (e.completed ? "" : " (stopped short)"),
@@ -91,8 +91,8 @@ struct Describe {
   std::string operator()(const NoteEvent& e) const { return e.text; }
 };
 
-void write_positions(std::ostream& out, const FigureFrame& f, int decimals) {
-  out << "  " << f.figure << '\n';
+void write_positions(std::ostream& out, const Frame::Figure& f, int decimals) {
+  out << "  " << f.name << '\n';
   std::string header = "    joint";
   pad_right(header, kNameColumn + 4);
   header +=
@@ -101,7 +101,7 @@ void write_positions(std::ostream& out, const FigureFrame& f, int decimals) {
   for (int i = 0; i < body::kJointCount; ++i) {
     std::string row = "    " + std::string(body::name(body::joint_at(i)));
     pad_right(row, kNameColumn + 4);
-    const body::Vec3& p = f.joints[static_cast<std::size_t>(i)];
+    const body::Vec3& p = f.pose->joints[static_cast<std::size_t>(i)];
     for (int k = 0; k < 3; ++k) {
       std::string n;
       append_number(n, p[k], decimals);
@@ -114,24 +114,24 @@ void write_positions(std::ostream& out, const FigureFrame& f, int decimals) {
     }
     out << row << '\n';
   }
-  out << "    supports: " << joined(f.supports) << '\n';
+  out << "    supports: " << joined(f.pose->supports) << '\n';
   // §5.2 the weight register of the support contacts bearing weight (docs/outputs.md).
-  if (!f.weights.empty()) {
+  if (!f.pose->weights.empty()) {
     std::vector<std::string> borne;
-    for (const auto& [pair, newtons] : f.weights) {
+    for (const auto& [pair, newtons] : f.pose->weights) {
       std::string w = pair + " ";
       append_number(w, newtons, kWeightDecimals);  // 1 mN
       borne.push_back(w + " N");
     }
     out << "    weights: " << joined(borne) << '\n';
   }
-  out << "    contacts: " << joined(f.contacts) << '\n';
+  out << "    contacts: " << joined(f.pose->contacts) << '\n';
 }
 
 }  // namespace
 
 std::string event_line(const ReportEvent& e) {
-  std::string s = rational_text(e.time);
+  std::string s = messages::to_string(e.time);
   pad_right(s, 10);
   s += "  ";
   s += e.figure.empty() ? "-" : e.figure;
@@ -167,10 +167,10 @@ void write_report(std::ostream& out, std::span<const Frame> frames,
     }
   };
   for (const Frame& f : frames) {
-    out << "\nframe at " << number_text(f.seconds, 6) << " s (time " << rational_text(f.time)
+    out << "\nframe at " << number_text(f.seconds, 6) << " s (time " << messages::to_string(f.time)
         << ")\n";
     if (options.positions) {
-      for (const FigureFrame& ff : f.figures) write_positions(out, ff, options.decimals);
+      for (const Frame::Figure& ff : f.figures) write_positions(out, ff, options.decimals);
     }
     write_events_until(&f.time);
   }

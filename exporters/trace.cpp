@@ -17,9 +17,7 @@ using Json = nlohmann::ordered_json;
 
 constexpr double kSliceShare = 0.8;
 
-double to_double(const messages::Rational& r) {
-  return static_cast<double>(r.numerator()) / static_cast<double>(r.denominator());
-}
+using messages::to_double;
 
 /// pid per network and tid per actor, numbered from 1 in order of first appearance.
 class Tracks {
@@ -161,7 +159,7 @@ void write_trace(std::ostream& out, std::span<const MessageRecord> records,
     Json args{{"sequence", r.sequence},
               {"message", r.message},
               {"cycle", r.cycle},
-              {"time", rational_text(r.time)},
+              {"time", messages::to_string(r.time)},
               {"from", actor_text(r.sender)},
               {"to", actor_text(r.receiver)}};
     if (!sent) args["receipt_order"] = r.receipt_order;

@@ -1,7 +1,7 @@
 # messages: the paper's instruction types (§2.2, §2.3, §4.1, §6) as plain value data, and exact
 # rational time with overflow-checked arithmetic. No printing, no parsing. Depends on body
 # (joint names only: body/skeleton.hpp).
-add_library(labansim_messages network.cpp rational.cpp stream.cpp)
+add_library(labansim_messages network.cpp pose_record.cpp program.cpp rational.cpp stream.cpp)
 target_include_directories(labansim_messages PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(labansim_messages PUBLIC labansim_body labansim_support Boost::headers
   PRIVATE labansim_warnings)

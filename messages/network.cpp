@@ -9,12 +9,6 @@
 namespace labansim::messages {
 namespace {
 
-std::string rat(const Rational& r) {
-  return r.denominator() == 1
-             ? std::to_string(r.numerator())
-             : std::to_string(r.numerator()) + "/" + std::to_string(r.denominator());
-}
-
 std::string num(double v) {
   char b[48];
   std::snprintf(b, sizeof b, "%.9f", v == 0 ? 0.0 : v);
@@ -44,19 +38,20 @@ std::string payload_json(const NetworkMessage& m) {
   return std::visit(
       Overloaded{
           [](const BeginCycle& b) {
-            return "{\"time\":" + q(rat(b.time)) + ",\"elapsed\":" + q(rat(b.elapsed)) + "}";
+            return "{\"time\":" + q(to_string(b.time)) + ",\"elapsed\":" + q(to_string(b.elapsed)) +
+                   "}";
           },
           [](const CycleReport& r) {
             std::string ids;
             for (const auto& a : r.active) ids += (ids.empty() ? "" : ",") + std::to_string(a.id);
             return "{\"active\":[" + ids + "],\"shortest_delay\":" +
-                   (r.shortest_delay ? q(rat(*r.shortest_delay)) : std::string("null")) +
+                   (r.shortest_delay ? q(to_string(*r.shortest_delay)) : std::string("null")) +
                    ",\"dormant\":" + (r.dormant ? "true" : "false") + "}";
           },
           [](const Execute& e) {
             std::string ids;
             for (auto i : e.ids) ids += (ids.empty() ? "" : ",") + std::to_string(i);
-            return "{\"ids\":[" + ids + "],\"interval\":" + q(rat(e.interval)) +
+            return "{\"ids\":[" + ids + "],\"interval\":" + q(to_string(e.interval)) +
                    (e.answer ? ",\"answer\":" + vec(e.answer->position) : std::string()) + "}";
           },
           [](const ExecuteDone& d) {
@@ -90,9 +85,9 @@ std::string payload_json(const NetworkMessage& m) {
           [](const AttachContact& a) {
             return "{\"block\":" + std::to_string(a.block) +
                    ",\"place\":" + std::to_string(a.place) + ",\"pair\":" + std::to_string(a.pair) +
-                   ",\"at\":" + q(rat(a.at)) +
-                   ",\"duration_interval\":" + q(rat(a.duration_interval)) +
-                   ",\"generated\":" + q(rat(a.generated)) + "}";
+                   ",\"at\":" + q(to_string(a.at)) +
+                   ",\"duration_interval\":" + q(to_string(a.duration_interval)) +
+                   ",\"generated\":" + q(to_string(a.generated)) + "}";
           },
           [](const ContactAck& a) {
             return "{\"pair\":" + (a.pair ? std::to_string(a.pair->id) : std::string("null")) + "}";
@@ -116,10 +111,13 @@ std::string payload_json(const NetworkMessage& m) {
                                    : std::string()) +
                    "}";
           },
-          [](const AchieveContacts& a) { return "{\"interval\":" + q(rat(a.interval)) + "}"; },
-          [](const ProgressionStart& p) { return "{\"time\":" + q(rat(p.time)) + "}"; },
+          [](const AchieveContacts& a) {
+            return "{\"interval\":" + q(to_string(a.interval)) + "}";
+          },
+          [](const ProgressionStart& p) { return "{\"time\":" + q(to_string(p.time)) + "}"; },
           [](const Progress& p) {
-            return "{\"time\":" + q(rat(p.time)) + ",\"interval\":" + q(rat(p.interval)) + "}";
+            return "{\"time\":" + q(to_string(p.time)) +
+                   ",\"interval\":" + q(to_string(p.interval)) + "}";
           },
           [](const ProgressReport& r) {
             std::string c;
@@ -128,8 +126,8 @@ std::string payload_json(const NetworkMessage& m) {
               c += (c.empty() ? "" : ",") + std::string("{\"action\":") +
                    q(g.action == GeneratedContact::Action::make ? "make" : "release") +
                    ",\"joint\":" + q(body::name(g.joint)) +
-                   ",\"part\":" + q(parts[static_cast<int>(g.part)]) + ",\"at\":" + q(rat(g.at)) +
-                   "}";
+                   ",\"part\":" + q(parts[static_cast<int>(g.part)]) +
+                   ",\"at\":" + q(to_string(g.at)) + "}";
             }
             // The dispatches only when there are some (older records stay as they were).
             const std::string d = r.dispatches.empty()
@@ -139,7 +137,7 @@ std::string payload_json(const NetworkMessage& m) {
                    d + "}";
           },
           [](const Balance& b) {
-            return "{\"time\":" + q(rat(b.time)) +
+            return "{\"time\":" + q(to_string(b.time)) +
                    ",\"supports\":" + std::to_string(b.supports.size()) + "}";
           },
           [](const BalanceReport& r) {
@@ -150,9 +148,9 @@ std::string payload_json(const NetworkMessage& m) {
             static constexpr std::string_view kinds[] = {"direction", "revolution", "facing",
                                                          "shape", "null"};
             return "{\"processor\":" + q(body::name(d.processor)) +
-                   ",\"start\":" + q(rat(d.start)) + ",\"instruction\":" +
+                   ",\"start\":" + q(to_string(d.start)) + ",\"instruction\":" +
                    q(std::string(kinds[d.instruction.index()]) + " " +
-                     rat(duration_of(d.instruction))) +
+                     to_string(duration_of(d.instruction))) +
                    "}";
           },
           [](const DispatchAck& a) {

@@ -100,4 +100,9 @@ struct Program {
   bool operator==(const Program&) const = default;
 };
 
+/// The time at which the last stream, progression instruction or contact sign of the score
+/// ends: the simulation's expected end (a run stops when every processor is dormant, which is
+/// then). 0 for a score with nothing in it.
+Rational score_end(const Program& program);
+
 }  // namespace labansim::messages

@@ -74,4 +74,13 @@ int compare(const Rational& a, const Rational& b) {
   return l < r ? -1 : (l > r ? 1 : 0);
 }
 
+std::string to_string(const Rational& r) {
+  std::string s = std::to_string(r.numerator());
+  if (r.denominator() != 1) {
+    s += '/';
+    s += std::to_string(r.denominator());
+  }
+  return s;
+}
+
 }  // namespace labansim::messages

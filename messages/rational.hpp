@@ -3,6 +3,7 @@
 // units") with arithmetic that reports overflow instead of wrapping or crashing.
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include <boost/rational.hpp>
 
@@ -156,5 +157,9 @@ inline double quotient_to_double(const Rational& a, const Rational& b) {
 
 /// Exact three-way comparison (-1, 0, 1) without overflow.
 int compare(const Rational& a, const Rational& b);
+
+/// The exact rational as text: "n" when the denominator is 1, else "n/d" (reduced, the
+/// denominator positive). The one rational printer of every output and message.
+std::string to_string(const Rational& r);
 
 }  // namespace labansim::messages

@@ -182,7 +182,7 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
   if (b.initial_distance == 0.0) b.initial_distance = a.initial_distance;
   (place == 1 ? b.duration_interval_1 : b.duration_interval_2) = a.duration_interval;
   const auto ack =
-      std::get<messages::ContactAck>(m.converse(delegate, 1, messages::NetworkMessage(a)));
+      std::get<messages::ContactAck>(m.converse(delegate, actors::CycleStep::contacts, messages::NetworkMessage(a)));
   if (!ack.pair) return;
   (place == 1 ? s.pair_1 : s.pair_2) = ack.pair->id;
   if (a.pair == 0) m.add_pair(*ack.pair);
@@ -333,7 +333,7 @@ void ContactProcessor::after_execute(Monitor& m, const Rational& time, const Rat
       }
       for (body::JointName j : delegates) {
         const auto done = std::get<messages::ExecuteDone>(m.converse(
-            j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, turn, r > 0})));
+            j, actors::CycleStep::execute, messages::NetworkMessage(messages::AchieveContacts{interval, turn, r > 0})));
         progress(done.contacts);
         m.note_events(done.events);
       }

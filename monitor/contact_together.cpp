@@ -153,7 +153,7 @@ void ContactProcessor::achieve_together(Monitor& m, State& s, const Rational& in
     snapshot_ = snap;
     for (body::JointName j : delegates) {
       const auto done = std::get<messages::ExecuteDone>(m.converse(
-          j, 4, messages::NetworkMessage(messages::AchieveContacts{interval, {b.id}, false})));
+          j, actors::CycleStep::execute, messages::NetworkMessage(messages::AchieveContacts{interval, {b.id}, false})));
       progress(done.contacts);
       m.note_events(done.events);
     }

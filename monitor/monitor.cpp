@@ -128,23 +128,23 @@ actors::Letter Monitor::serve_until_reply(messages::ActorId from) {
       answer(m, *reply);
     }
     in.reset();  // the request's envelope back to the pool
-    router_.post(std::move(reply));
+    router_.send(std::move(reply));
   }
 }
 
-messages::NetworkMessage Monitor::converse(body::JointName processor, std::uint8_t phase,
+messages::NetworkMessage Monitor::converse(body::JointName processor, actors::CycleStep step,
                                            messages::NetworkMessage m) {
   const auto id = messages::processor_actor(processor);
   // A dormant processor given an instruction (a generated one, §5.2.1) is live again.
   const auto at = std::lower_bound(live_.begin(), live_.end(), processor);
   if (at == live_.end() || *at != processor) live_.insert(at, processor);
-  send(id, phase, slot_++, std::move(m));
+  send(id, step, slot_++, std::move(m));
   return std::move(serve_until_reply(id)->message);
 }
 
-NetworkMessage Monitor::converse(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
+NetworkMessage Monitor::converse(messages::ActorId to, actors::CycleStep step, std::uint32_t slot,
                                  NetworkMessage m) {
-  send(to, phase, slot, std::move(m));
+  send(to, step, slot, std::move(m));
   return std::move(serve_until_reply(to)->message);
 }
 
@@ -153,7 +153,9 @@ void Monitor::wake(body::JointName processor) {
   if (at == live_.end() || *at != processor) live_.insert(at, processor);
 }
 
-void Monitor::converse_stop(messages::ActorId to) { send(to, 6, 0, messages::Stop{}); }
+void Monitor::converse_stop(messages::ActorId to) {
+  send(to, actors::CycleStep::stop, actors::slots::kFirst, messages::Stop{});
+}
 
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
   for (const auto& e : events) events_.push_back({time, e});
@@ -171,7 +173,7 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
   // order: what each is told is what the sequential order would tell it, whatever the threads.
   for (body::JointName j : live_) {
     const auto id = messages::processor_actor(j);
-    send(id, 2, id, messages::BeginCycle{time, elapsed});
+    send(id, actors::CycleStep::interrogate, id, messages::BeginCycle{time, elapsed});
   }
   for (body::JointName j : live_) {
     const actors::Letter reply = serve_until_reply(messages::processor_actor(j));
@@ -192,14 +194,23 @@ std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rationa
 }
 
 void Monitor::run_cycle(const Rational& interval, bool frame) {
-  slot_ = 1000;                                        // step 1's conversations
+  slot_ = actors::slots::kFirstContact;
   if (hooks_.contacts) hooks_.contacts(*this, time_);  // step 1
   auto order = scheduler_(pairs_, db_);                // step 2, second half
   // MOVE's plans live for one step (body/data_base.hpp begin_step).
   db_.begin_step();
   if (hooks_.progression) hooks_.progression(*this, time_, interval);  // step 3
-  // Step 4: the pairs in priority order; one conversation (slot) per group.
   db_.begin_step();
+  execute(order, interval);  // step 4
+  slot_ = actors::slots::kFirstAfterExecute;
+  if (contacts_ != nullptr) contacts_->after_execute(*this, time_, interval);
+  if (hooks_.balance) hooks_.balance(*this, time_, interval);  // step 5
+  // Step 6: final positions for the graphic processor.
+  if (frame) record_pose(time_ + interval);
+}
+
+void Monitor::execute(std::vector<messages::PairIds>& order, const Rational& interval) {
+  // One conversation (slot) per group, in priority order.
   std::uint32_t slot = 0;
   std::size_t next = 0;  // where the previous group's pair was, plus one: the search starts there
   for (auto& group : order) {
@@ -220,7 +231,7 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
     actors::Letter out = router_.letter();
     out->from = messages::kMonitor;
     out->to = id;
-    out->conversation = actors::Conversation{time_, cycle_, 4, slot++};
+    out->conversation = actors::Conversation{time_, cycle_, actors::CycleStep::execute, slot++};
     messages::Execute* ex = std::get_if<messages::Execute>(&out->message);
     if (ex == nullptr) ex = &out->message.emplace<messages::Execute>();
     ex->ids = std::move(group);
@@ -231,17 +242,37 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
     } else {
       ex->answer.reset();
     }
-    router_.post(std::move(out));
+    router_.send(std::move(out));
     const actors::Letter reply = serve_until_reply(id);
     auto& done = std::get<messages::ExecuteDone>(reply->message);
     note(done.events, time_);
     if (contacts_ != nullptr) contacts_->progress(done.contacts);
   }
-  slot_ = 2000;
-  if (contacts_ != nullptr) contacts_->after_execute(*this, time_, interval);
-  if (hooks_.balance) hooks_.balance(*this, time_, interval);  // step 5
-  // Step 6: final positions for the graphic processor.
-  if (frame) record_pose(time_ + interval);
+}
+
+MonitorRun Monitor::run(Clock& clock, std::uint64_t max_cycles) {
+  MonitorRun out;
+  Rational time(0), elapsed(0);
+  start(time);
+  record_pose(time);
+  for (std::uint64_t c = 0; max_cycles == 0 || c < max_cycles; ++c) {
+    auto proposal = begin_cycle(time, elapsed);
+    // §5.2: contact times, the starts of generated approaches and `until`s begin cycles.
+    if (contacts_ != nullptr) {
+      if (const auto t = contacts_->next_time(time)) {
+        if (!proposal || *t - time < *proposal) proposal = *t - time;
+      }
+    }
+    const auto a = clock.agree(proposal);
+    if (a.over) break;
+    run_cycle(a.interval, a.frame);
+    time += a.interval;
+    elapsed = a.interval;
+    out.cycles = c + 1;
+  }
+  out.end = time;
+  stop();
+  return out;
 }
 
 void Monitor::start(const Rational& time) {
@@ -249,20 +280,14 @@ void Monitor::start(const Rational& time) {
   if (hooks_.start) hooks_.start(*this, time);
 }
 
-PoseRecord pose_of(const body::BodyDataBase& db, const Rational& time) {
-  PoseRecord p;
-  p.time = time;
-  for (int i = 0; i < body::kJointCount; ++i)
-    p.joints[static_cast<std::size_t>(i)] = db.position(body::joint_at(i));
-  for (int i = 0; i < body::kBodySegmentCount; ++i) {
-    p.crosses[static_cast<std::size_t>(i)] = db.cross(body::segment_at(i));
-  }
+messages::PoseRecord pose_of(const body::BodyDataBase& db, const Rational& time) {
+  messages::PoseRecord p = messages::pose_of(db, time);
   p.collisions = body::find_collisions(db);
   return p;
 }
 
 void Monitor::record_pose(const Rational& time) {
-  PoseRecord p = pose_of(db_, time);
+  messages::PoseRecord p = pose_of(db_, time);
   // The supports the progression processor generated (its support ledger), then those of the
   // score's own support contact signs (§5.2 contact blocks).
   if (hooks_.supports) p.supports = hooks_.supports(*this, time);
@@ -278,7 +303,8 @@ void Monitor::record_pose(const Rational& time) {
 
 void Monitor::stop() {
   for (int i = 0; i < body::kBodyJointCount; ++i) {
-    send(messages::processor_actor(body::joint_at(i)), 6, 0, messages::Stop{});
+    send(messages::processor_actor(body::joint_at(i)), actors::CycleStep::stop,
+         actors::slots::kFirst, messages::Stop{});
   }
   if (hooks_.stop) hooks_.stop(*this);
 }

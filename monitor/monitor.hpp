@@ -12,6 +12,8 @@
 #include "actors/router.hpp"
 #include "body/collision.hpp"
 #include "body/data_base.hpp"
+#include "messages/pose_record.hpp"
+#include "monitor/clock.hpp"
 
 namespace labansim::monitor {
 
@@ -43,29 +45,21 @@ struct CycleHooks {
   std::function<void(Monitor&)> stop;
 };
 
-/// The figure as step 6 leaves it at an output frame.
-struct PoseRecord {
-  messages::Rational time{0};
-  std::array<body::Vec3, body::kJointCount> joints{};
-  std::array<body::Mat3, body::kBodySegmentCount> crosses{};
-  std::vector<body::Collision> collisions;
-  /// §5.2 the contacts in force ("place - place"), when contact processing runs.
-  std::vector<std::string> contacts;
-  /// What the figure stands on: the progression processor's supports (monitor/support_ledger.hpp
-  /// names), then the score's support contacts; and the ledger's support points.
-  std::vector<std::string> supports;
-  std::vector<messages::SupportPoint> support_points;
-  /// §5.2 the weight (newtons) each support contact in force bears ("place - place").
-  std::vector<std::pair<std::string, double>> weights;
-};
-
 /// Step 6: the figure as the data base holds it at `time`, collisions checked.
-PoseRecord pose_of(const body::BodyDataBase& db, const messages::Rational& time);
+messages::PoseRecord pose_of(const body::BodyDataBase& db, const messages::Rational& time);
 
 /// Something for the report, with its time.
 struct TimedEvent {
   messages::Rational time{0};
   messages::InstructionEvent event;
+};
+
+/// What a monitor's run leaves besides its records: where its clock stopped.
+struct MonitorRun {
+  /// The time of the last cycle's end (the run's end for this figure).
+  messages::Rational end{0};
+  /// Cycles run.
+  std::uint64_t cycles = 0;
 };
 
 class Monitor {
@@ -74,7 +68,14 @@ class Monitor {
           actors::Router& router, Scheduler scheduler, CycleHooks hooks = {});
 
   const std::string& figure() const { return figure_; }
-  body::BodyDataBase& data_base() { return db_; }
+  /// The body data base, read-only: only the monitor's own primitives change it (§3.3).
+  const body::BodyDataBase& data_base() const { return db_; }
+
+  /// The monitor actor's whole life (its fiber's body): the start and the initial pose, then
+  /// cycles (step 2's interrogation, the clock's agreement on the interval, steps 1 and 3-6)
+  /// until the clock says the run is over or `max_cycles` (0: no bound) have run; then Stop to
+  /// every processor.
+  MonitorRun run(Clock& clock, std::uint64_t max_cycles);
 
   /// Step 2, first half: every live processor fetches and interprets (§4.1) and reports its
   /// active pairs and shortest delay. Returns the shortest delay of the figure (nullopt when
@@ -92,9 +93,14 @@ class Monitor {
   void stop();
 
   bool dormant() const { return live_.empty(); }
-  /// One conversation with a processor: sends `m` and serves its queries and mutations until
-  /// its reply arrives (for the hooks' conversations with the progression processor).
-  messages::NetworkMessage converse(messages::ActorId to, std::uint8_t phase, std::uint32_t slot,
+  /// One conversation with a processor: sends `m` in (step, slot) and serves its queries and
+  /// mutations until its reply arrives, which it returns (the hooks' conversations with the
+  /// progression processor, and what they pass on).
+  messages::NetworkMessage converse(messages::ActorId to, actors::CycleStep step,
+                                    std::uint32_t slot, messages::NetworkMessage m);
+  /// One conversation with a joint processor in `step`, in the next slot of the step's
+  /// contact conversations (actors::slots).
+  messages::NetworkMessage converse(body::JointName processor, actors::CycleStep step,
                                     messages::NetworkMessage m);
   /// Sends Stop to a processor (no reply).
   void converse_stop(messages::ActorId to);
@@ -106,12 +112,14 @@ class Monitor {
                    const messages::Rational& time) {
     note(events, time);
   }
+  /// Adds processors' events to the report at the current time.
+  void note_events(const std::vector<messages::InstructionEvent>& events) { note(events, time_); }
   /// Notes a support contact made or broken (for the report).
   void note_contact(const messages::GeneratedContact& c) { contact_notes_.push_back(c); }
   const std::vector<messages::GeneratedContact>& contact_notes() const { return contact_notes_; }
-  const std::vector<PoseRecord>& poses() const { return poses_; }
+  const std::vector<messages::PoseRecord>& poses() const { return poses_; }
   /// The step 6 records, moved out (after the run).
-  std::vector<PoseRecord> take_poses() { return std::move(poses_); }
+  std::vector<messages::PoseRecord> take_poses() { return std::move(poses_); }
   /// Room for `frames` step 6 records, so that recording them never copies the earlier ones.
   void reserve_poses(std::size_t frames) { poses_.reserve(frames); }
   const std::vector<TimedEvent>& events() const { return events_; }
@@ -124,18 +132,12 @@ class Monitor {
   /// The cycle's active pairs (after step 2's interrogation), and one more (a generated one).
   const std::vector<messages::ActivePair>& pairs() const { return pairs_; }
   void add_pair(messages::ActivePair pair) { pairs_.push_back(std::move(pair)); }
-  /// One conversation with a processor in `phase`: sends `m`, serves its requests, returns its
-  /// reply.
-  messages::NetworkMessage converse(body::JointName processor, std::uint8_t phase,
-                                    messages::NetworkMessage m);
-  /// Adds processors' events to the report at the current time.
-  void note_events(const std::vector<messages::InstructionEvent>& events) { note(events, time_); }
 
  private:
-  /// Sends `m` to `to` in this cycle's conversation (phase, slot).
+  /// Sends `m` to `to` in this cycle's conversation (step, slot).
   template <typename M>
-  void send(messages::ActorId to, std::uint8_t phase, std::uint32_t slot, M&& m) {
-    router_.send(messages::kMonitor, to, actors::Conversation{time_, cycle_, phase, slot},
+  void send(messages::ActorId to, actors::CycleStep step, std::uint32_t slot, M&& m) {
+    router_.send(messages::kMonitor, to, actors::Conversation{time_, cycle_, step, slot},
                  std::forward<M>(m));
   }
   /// Serves the queries and mutations of `from` until its reply arrives; returns the reply.
@@ -146,6 +148,8 @@ class Monitor {
   /// The answer to resolve_with_position(cross, joint) now, sent with an Execute: into `a`
   /// (every field set).
   void step_answer(const body::Reference& cross, body::JointName joint, messages::StepAnswer& a);
+  /// Step 4: one Execute conversation per priority group, in order.
+  void execute(std::vector<messages::PairIds>& order, const messages::Rational& interval);
   void note(const std::vector<messages::InstructionEvent>& events, const messages::Rational& time);
 
   std::string figure_;
@@ -155,12 +159,12 @@ class Monitor {
   Scheduler scheduler_;
   CycleHooks hooks_;
   ContactProcessor* contacts_ = nullptr;
-  std::uint32_t slot_ = 0;
+  std::uint32_t slot_ = 0;  // the next slot of the step's contact conversations
   std::uint64_t cycle_ = 0;
   messages::Rational time_{0};
   std::vector<messages::ActivePair> pairs_;
   std::vector<body::JointName> still_live_;  // step 2's work list, kept for its storage
-  std::vector<PoseRecord> poses_;
+  std::vector<messages::PoseRecord> poses_;
   std::vector<TimedEvent> events_;
   std::vector<messages::GeneratedContact> contact_notes_;
 };

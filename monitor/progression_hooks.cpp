@@ -4,17 +4,19 @@ namespace labansim::monitor {
 namespace {
 
 using messages::Rational;
+using Step = actors::CycleStep;
+using actors::slots::kFirst;
 
 // §6: "the progression processor may dispatch any of these instructions to another joint
 // processor": the monitor passes each on at once, in the same step (slots after the
-// progression processor's own conversation, slot 0).
-void pass_on(Monitor& m, const std::vector<messages::Dispatch>& dispatches, std::uint8_t phase,
+// progression processor's own conversation).
+void pass_on(Monitor& m, const std::vector<messages::Dispatch>& dispatches, actors::CycleStep step,
              const Rational& time) {
-  std::uint32_t slot = 1;
+  std::uint32_t slot = actors::slots::kFirstDispatch;
   for (const auto& d : dispatches) {
     m.wake(d.processor);
     const auto ack = std::get<messages::DispatchAck>(
-        m.converse(messages::processor_actor(d.processor), phase, slot++, d));
+        m.converse(messages::processor_actor(d.processor), step, slot++, d));
     if (!ack.in_time) {
       m.note_events({{messages::InstructionEvent::Kind::limit,
                       0,
@@ -29,10 +31,10 @@ void pass_on(Monitor& m, const std::vector<messages::Dispatch>& dispatches, std:
 }
 
 void assimilate(Monitor& m, SupportLedger& ledger, const messages::ProgressReport& r,
-                std::uint8_t phase, const Rational& time) {
+                actors::CycleStep step, const Rational& time) {
   m.note_events(r.events, time);
   ledger.assimilate(r.contacts);
-  pass_on(m, r.dispatches, phase, time);
+  pass_on(m, r.dispatches, step, time);
 }
 
 // Contacts made or broken by `time` go into the report.
@@ -46,28 +48,30 @@ CycleHooks progression_hooks(std::shared_ptr<SupportLedger> ledger) {
   CycleHooks h;
   h.start = [ledger](Monitor& m, const Rational& time) {
     auto r = std::get<messages::ProgressReport>(
-        m.converse(messages::kProgression, 0, 0, messages::ProgressionStart{time}));
-    assimilate(m, *ledger, r, 0, time);
+        m.converse(messages::kProgression, Step::start, kFirst, messages::ProgressionStart{time}));
+    assimilate(m, *ledger, r, Step::start, time);
     update(m, *ledger, time);
   };
   h.begin = [](Monitor& m, const Rational& time, const Rational& elapsed) {
     // §2.3 step 2: the progression processor's slot follows the joint processors'.
-    auto r = std::get<messages::CycleReport>(m.converse(
-        messages::kProgression, 2, messages::kProgression, messages::BeginCycle{time, elapsed}));
+    auto r = std::get<messages::CycleReport>(m.converse(messages::kProgression, Step::interrogate,
+                                                        messages::kProgression,
+                                                        messages::BeginCycle{time, elapsed}));
     m.note_events(r.events, time);
     return r.shortest_delay;
   };
   h.contacts = [ledger](Monitor& m, const Rational& time) { update(m, *ledger, time); };
   h.progression = [ledger](Monitor& m, const Rational& time, const Rational& interval) {
-    auto r = std::get<messages::ProgressReport>(
-        m.converse(messages::kProgression, 3, 0, messages::Progress{time, interval}));
-    assimilate(m, *ledger, r, 3, time);
+    auto r = std::get<messages::ProgressReport>(m.converse(
+        messages::kProgression, Step::progression, kFirst, messages::Progress{time, interval}));
+    assimilate(m, *ledger, r, Step::progression, time);
   };
   h.balance = [ledger](Monitor& m, const Rational& time, const Rational& interval) {
     const Rational end = time + interval;
     update(m, *ledger, end);
     messages::Balance b{end, ledger->supports(m.data_base())};
-    auto r = std::get<messages::BalanceReport>(m.converse(messages::kProgression, 5, 0, b));
+    auto r = std::get<messages::BalanceReport>(
+        m.converse(messages::kProgression, Step::balance, kFirst, b));
     m.note_events(r.events, time);
   };
   h.supports = [ledger](Monitor& m, const Rational& time) {

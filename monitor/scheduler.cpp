@@ -30,7 +30,7 @@ struct Entry {
 }  // namespace
 
 Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
-                         std::function<ContactContext()> contacts) {
+                         std::function<ContactContext(const body::BodyDataBase&)> contacts) {
   struct Cache {
     std::vector<PairShape> pairs;
     body::JointName root = body::JointName::center_hip;
@@ -45,7 +45,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
   return [policy, cache, contacts](const std::vector<messages::ActivePair>& pairs,
                                    const body::BodyDataBase& db) {
     const body::JointName root = db.rooting().root();
-    const ContactContext now = contacts ? contacts() : ContactContext{};
+    const ContactContext now = contacts ? contacts(db) : ContactContext{};
     std::vector<messages::PairIds> out;
     if (cache->valid && cache->root == root && cache->pairs.size() == pairs.size() &&
         cache->contacts.supporting_joints == now.supporting_joints &&

@@ -18,9 +18,10 @@ struct ContactContext {
 };
 
 /// A Scheduler for one Monitor from a policy (its cache is its own: one per figure).
-/// `contacts` gives the supports and passive contact points of the cycle (monitor/
-/// contact_processor.hpp); without it both are empty.
+/// `contacts` gives the supports and passive contact points of the cycle from the monitor's
+/// data base (monitor/contact_processor.hpp, monitor/support_ledger.hpp); without it both are
+/// empty.
 Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
-                         std::function<ContactContext()> contacts = {});
+                         std::function<ContactContext(const body::BodyDataBase&)> contacts = {});
 
 }  // namespace labansim::monitor

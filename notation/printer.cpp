@@ -327,11 +327,7 @@ class Printer {
 
 }  // namespace
 
-std::string print(const messages::Rational& r) {
-  std::string s = std::to_string(r.numerator());
-  if (r.denominator() != 1) s += '/' + std::to_string(r.denominator());
-  return s;
-}
+std::string print(const messages::Rational& r) { return messages::to_string(r); }
 
 std::string print_real(double v) {
   char buf[64];

@@ -403,12 +403,15 @@ messages::NetworkMessage ProgressionProcessor::handle(const messages::NetworkMes
 
 void ProgressionProcessor::run(actors::Router& router) {
   actors::MessageBodyPort port(router, id(), messages::kMonitor);
-  actors::Envelope in;
   for (;;) {
-    router.receive(id(), in);
-    if (std::holds_alternative<messages::Stop>(in.message)) return;
-    port.set_context(in);
-    router.send(actors::envelope_of(id(), in.from, in.conversation, handle(in.message, port)));
+    actors::Letter in = router.take(id(), messages::kMonitor);
+    if (std::holds_alternative<messages::Stop>(in->message)) return;
+    port.set_context(*in);
+    // The reply goes back in the request's own letter, in the same conversation.
+    actors::fill(in->message, handle(in->message, port));
+    in->to = in->from;
+    in->from = id();
+    router.send(std::move(in));
   }
 }
 

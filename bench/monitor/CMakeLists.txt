@@ -1,3 +1,3 @@
 add_executable(network_bench network_bench.cpp)
 set_target_properties(network_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(network_bench PRIVATE labansim_monitor labansim_actors benchmark::benchmark labansim_warnings)
+target_link_libraries(network_bench PRIVATE labansim_network labansim_monitor labansim_actors benchmark::benchmark labansim_warnings)

@@ -7,8 +7,8 @@
 #include "actors/joint_processor.hpp"
 #include "actors/register_engine.hpp"
 #include "monitor/scheduler.hpp"
-#include "monitor/simulation.hpp"
 #include "monitor/support_ledger.hpp"
+#include "network/simulation.hpp"
 #include "progression/progression_processor.hpp"
 
 namespace labansim::monitor {
@@ -95,12 +95,12 @@ messages::Program arms_moving() {
 template <messages::Program (*Score)()>
 void network_cycles(benchmark::State& state) {
   const auto program = Score();
-  SimulationOptions o;
+  network::SimulationOptions o;
   o.threads = static_cast<int>(state.range(0));
   o.record = state.range(1) != 0;
   std::uint64_t cycles = 0, messages = 0;
   for (auto _ : state) {
-    auto r = simulate(program, "", o, engine, make_policy("paper"));
+    auto r = network::simulate(program, "", o, engine, make_policy("paper"));
     cycles += r.value().cycles;
     messages += r.value().figures[0].messages;
   }
@@ -136,7 +136,7 @@ void direct_cycles(benchmark::State& state) {
     popt.seconds_per_unit = Rational(1);
     progression::ProgressionProcessor progression(program.figures[0].progression, popt);
     SupportLedger ledger;
-    auto scheduler = make_scheduler(make_policy("paper"), [&ledger, &db] {
+    auto scheduler = make_scheduler(make_policy("paper"), [&ledger](const body::BodyDataBase& db) {
       ContactContext c;
       for (auto j : ledger.supporting_joints(db)) c.supporting_joints.set(body::index(j));
       return c;
@@ -146,7 +146,7 @@ void direct_cycles(benchmark::State& state) {
         progression.handle(messages::ProgressionStart{time}, port));
     ledger.assimilate(start.contacts);
     ledger.update(time);
-    std::vector<PoseRecord> poses{pose_of(db, time)};
+    std::vector<messages::PoseRecord> poses{pose_of(db, time)};
     const Rational step(1, kRate);
     for (;;) {
       db.begin_cycle();

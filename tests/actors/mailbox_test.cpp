@@ -18,7 +18,7 @@ using messages::Rational;
 EnvelopePool pool(false);
 
 Letter from(messages::ActorId sender, std::uint32_t position) {
-  Envelope e = envelope_of(sender, messages::kMonitor, Conversation{Rational(0), 1, 2, sender},
+  Envelope e = envelope_of(sender, messages::kMonitor, Conversation{Rational(0), 1, CycleStep::interrogate, sender},
                            messages::Stop{});
   e.position = position;
   return pool.letter_of(std::move(e));

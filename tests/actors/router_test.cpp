@@ -13,11 +13,15 @@ namespace {
 
 using messages::Rational;
 
-Envelope query(messages::ActorId from, std::uint32_t slot, body::JointName j) {
+messages::Query query(body::JointName j) {
   messages::Query q;
   q.kind = messages::Query::Kind::position;
   q.joint = j;
-  return envelope_of(from, messages::kMonitor, Conversation{Rational(1, 3), 7, 4, slot}, q);
+  return q;
+}
+
+Conversation conversation(std::uint32_t slot) {
+  return Conversation{Rational(1, 3), 7, CycleStep::execute, slot};
 }
 
 // Actor 1 asks ten queries and actor 0 answers each, on `threads` threads (run_fibers: the
@@ -26,25 +30,24 @@ Envelope query(messages::ActorId from, std::uint32_t slot, body::JointName j) {
 void exchange(Router& router, int threads, bool burst) {
   std::vector<std::function<void()>> actors;
   actors.push_back([&] {
-    Envelope in;
     for (int i = 0; i < 10; ++i) {
-      router.receive(messages::kMonitor, in);
-      const auto& q = std::get<messages::Query>(in.message);
+      Letter in = router.take(messages::kMonitor);
+      const auto& q = std::get<messages::Query>(in->message);
       EXPECT_EQ(q.joint, body::joint_at(i));  // first in, first out
       messages::QueryReply r;
       r.vector = body::Vec3(i, 0, 0);
-      router.send(envelope_of(messages::kMonitor, in.from, in.conversation, r));
+      router.send(messages::kMonitor, in->from, in->conversation, r);
     }
   });
   actors.push_back([&, burst] {
-    Envelope in;
     if (burst) {
-      for (int i = 0; i < 10; ++i) router.send(query(1, 0, body::joint_at(i)));
+      for (int i = 0; i < 10; ++i)
+        router.send(1, messages::kMonitor, conversation(0), query(body::joint_at(i)));
     }
     for (int i = 0; i < 10; ++i) {
-      if (!burst) router.send(query(1, 0, body::joint_at(i)));
-      router.receive(1, in);
-      EXPECT_EQ(std::get<messages::QueryReply>(in.message).vector.x, i);
+      if (!burst) router.send(1, messages::kMonitor, conversation(0), query(body::joint_at(i)));
+      Letter in = router.take(1);
+      EXPECT_EQ(std::get<messages::QueryReply>(in->message).vector.x, i);
     }
   });
   run_fibers(actors, threads);

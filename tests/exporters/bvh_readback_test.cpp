@@ -70,13 +70,13 @@ TEST(BvhReadBack, ThreeJsBvhLoaderReproducesEveryJointOfEveryFrame) {
                                 << fs::path(LABANSIM_NODE_DIR).parent_path().string()
                                 << " scripts/setup.sh --test";
 
-  const auto frames = testing::sample_motion(13);
+  const auto motion = testing::sample_motion(13);
   const fs::path dir = fs::path(::testing::TempDir()) / "labansim_bvh_readback";
   fs::create_directories(dir);
   const fs::path bvh = dir / "motion.bvh";
   const fs::path jsonl = dir / "motion.frames.jsonl";
-  ASSERT_TRUE(write_bvh_file(bvh, testing::rest_of("dancer"), frames, "dancer", testing::kRate));
-  ASSERT_TRUE(write_frames_file(jsonl, frames));
+  ASSERT_TRUE(write_bvh_file(bvh, testing::rest_pose(), motion.poses, testing::kRate));
+  ASSERT_TRUE(write_frames_file(jsonl, motion.frames));
 
   const CommandRun r = run("node " + quoted(script) + " " + quoted(modules) + " " + quoted(bvh) +
                            " " + quoted(jsonl) + " dancer 0.0001 2>&1");

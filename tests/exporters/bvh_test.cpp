@@ -111,14 +111,14 @@ std::vector<Vec3> forward_kinematics(const ParsedBvh& p, int f) {
   return pos;
 }
 
-std::string bvh_text(const std::vector<Frame>& frames) {
+std::string bvh_text(const testing::Motion& motion) {
   std::ostringstream out;
-  write_bvh(out, testing::rest_of("dancer"), frames, "dancer", testing::kRate);
+  write_bvh(out, testing::rest_pose(), motion.poses, testing::kRate);
   return out.str();
 }
 
 TEST(BvhHierarchy, TheBodyTreeRootedAtCenterHipWithHelpersAtTheBranchingJoints) {
-  const auto nodes = bvh_hierarchy(testing::rest_of("dancer"));
+  const auto nodes = bvh_hierarchy(testing::rest_pose());
   ASSERT_EQ(nodes.size(), 28u);  // 24 joints + 4 helpers
   EXPECT_EQ(nodes[0].name, "center_hip");
   EXPECT_EQ(nodes[0].parent, -1);
@@ -173,8 +173,8 @@ TEST(Bvh, HeaderChannelsAndOffsetsInCentimetresYUpFacingZ) {
 }
 
 TEST(Bvh, ForwardKinematicsOfTheFileReproducesEveryJoint) {
-  const auto frames = testing::sample_motion(13);
-  const ParsedBvh p = parse(bvh_text(frames));
+  const auto motion = testing::sample_motion(13);
+  const ParsedBvh p = parse(bvh_text(motion));
   ASSERT_EQ(p.frames, 13);
   double worst = 0;
   for (int f = 0; f < p.frames; ++f) {
@@ -185,8 +185,7 @@ TEST(Bvh, ForwardKinematicsOfTheFileReproducesEveryJoint) {
       const Vec3 b = pos[i] / 100.0;
       const Vec3 room(b.z, b.x, b.y);
       const double e =
-          glm::length(room - frames[static_cast<std::size_t>(f)]
-                                 .figures[0]
+          glm::length(room - motion.poses[static_cast<std::size_t>(f)]
                                  .joints[static_cast<std::size_t>(body::index(*joint))]);
       worst = std::max(worst, e);
     }

@@ -29,13 +29,14 @@ TEST(NumberText, FixedPrecisionWithoutTrailingZerosOrNegativeZero) {
   EXPECT_EQ(number_text(1234.5678901234, 9), "1234.567890123");
   EXPECT_EQ(number_text(-92.75, 6), "-92.75");
   EXPECT_EQ(number_text(100.0, 0), "100");
-  EXPECT_EQ(rational_text(messages::Rational(3, 6)), "1/2");
-  EXPECT_EQ(rational_text(messages::Rational(-2)), "-2");
-  EXPECT_EQ(rational_text(messages::Rational(0)), "0");
+  EXPECT_EQ(messages::to_string(messages::Rational(3, 6)), "1/2");
+  EXPECT_EQ(messages::to_string(messages::Rational(-2)), "-2");
+  EXPECT_EQ(messages::to_string(messages::Rational(0)), "0");
 }
 
 TEST(Frames, OneLinePerFrameInAFixedShape) {
-  const auto frames = testing::sample_motion(5);
+  const auto motion = testing::sample_motion(5);
+  const auto& frames = motion.frames;
   std::ostringstream out;
   write_frames(out, frames);
   const auto lines = lines_of(out.str());
@@ -51,14 +52,14 @@ TEST(Frames, OneLinePerFrameInAFixedShape) {
     EXPECT_EQ(keys,
               (std::vector<std::string>{"t", "time", "figure", "joints", "supports", "contacts"}));
     EXPECT_DOUBLE_EQ(j["t"].get<double>(), frames[k].seconds);
-    EXPECT_EQ(j["time"], rational_text(frames[k].time));
+    EXPECT_EQ(j["time"], messages::to_string(frames[k].time));
     EXPECT_EQ(j["figure"], "dancer");
     const auto& fig = j;
     ASSERT_EQ(fig["joints"].size(), 25u);
     int i = 0;
     for (const auto& [name, xyz] : fig["joints"].items()) {
       EXPECT_EQ(name, body::name(body::joint_at(i)));
-      const body::Vec3& p = frames[k].figures[0].joints[static_cast<std::size_t>(i)];
+      const body::Vec3& p = frames[k].figures[0].pose->joints[static_cast<std::size_t>(i)];
       for (int c = 0; c < 3; ++c) {
         EXPECT_NEAR(xyz[static_cast<std::size_t>(c)].get<double>(), p[c], 0.5e-9) << name;
       }
@@ -70,12 +71,14 @@ TEST(Frames, OneLinePerFrameInAFixedShape) {
 }
 
 TEST(Frames, SeveralFiguresAreNestedInScoreOrder) {
+  const messages::PoseRecord zoe = testing::rest_pose();
+  messages::PoseRecord al = testing::rest_pose();
+  al.contacts = {"left_end_of_hand - zoe:right_end_of_hand"};
   Frame f;
   f.time = messages::Rational(7, 3);
   f.seconds = 7.0 / 3.0;
-  f.figures.push_back(testing::rest_of("zoe"));
-  f.figures.push_back(testing::rest_of("al \"the\" second"));
-  f.figures[1].contacts = {"left_end_of_hand - zoe:right_end_of_hand"};
+  f.figures.push_back({"zoe", &zoe});
+  f.figures.push_back({"al \"the\" second", &al});
   const std::string line = frame_line(f);
   EXPECT_EQ(line.back(), '\n');
   EXPECT_EQ(line.find('\n'), line.size() - 1);
@@ -90,13 +93,14 @@ TEST(Frames, SeveralFiguresAreNestedInScoreOrder) {
 }
 
 TEST(Frames, SupportWeightsFollowTheContactsInTheirOrder) {
+  messages::PoseRecord stander = testing::rest_pose();
   Frame f;
-  f.figures.push_back(testing::rest_of("stander"));
-  f.figures[0].contacts = {"stander right_foot - the floor", "stander left_foot - the floor"};
+  f.figures.push_back({"stander", &stander});
+  stander.contacts = {"stander right_foot - the floor", "stander left_foot - the floor"};
   // No support bearing weight: no "weights" key at all.
   EXPECT_EQ(frame_line(f).find("weights"), std::string::npos);
-  f.figures[0].weights = {{"stander right_foot - the floor", 300.1234564},
-                          {"stander left_foot - the floor", 386.25}};
+  stander.weights = {{"stander right_foot - the floor", 300.1234564},
+                     {"stander left_foot - the floor", 386.25}};
   const std::string line = frame_line(f);
   EXPECT_NE(line.find(R"("weights":{"stander right_foot - the floor":300.123456,)"
                       R"("stander left_foot - the floor":386.25}})"),
@@ -111,7 +115,8 @@ TEST(Frames, SupportWeightsFollowTheContactsInTheirOrder) {
 }
 
 TEST(Frames, TheFileHoldsExactlyTheStreamedBytes) {
-  const auto frames = testing::sample_motion(3);
+  const auto motion = testing::sample_motion(3);
+  const auto& frames = motion.frames;
   std::ostringstream out;
   write_frames(out, frames);
   const auto path = std::filesystem::path(::testing::TempDir()) / "labansim_frames.jsonl";
@@ -122,7 +127,7 @@ TEST(Frames, TheFileHoldsExactlyTheStreamedBytes) {
   EXPECT_EQ(s.str(), out.str());
   // Twice the same: nothing depends on the run.
   std::ostringstream again;
-  write_frames(again, testing::sample_motion(3));
+  write_frames(again, testing::sample_motion(3).frames);
   EXPECT_EQ(again.str(), out.str());
 }
 

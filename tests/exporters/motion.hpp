@@ -14,18 +14,38 @@ namespace labansim::exporters::testing {
 
 inline constexpr double kRate = 25.0;
 
-inline FigureFrame rest_of(const std::string& figure) {
-  return figure_frame_of(body::BodyDataBase::standard(), figure);
+/// The standard position, the BVH's rest pose.
+inline messages::PoseRecord rest_pose() {
+  return messages::pose_of(body::BodyDataBase::standard(), messages::Rational(0));
 }
 
-/// Frame k at time k/25 (k = 0 is the standard position). Every primitive is checked for a
+/// One figure's records and the frames that show them (views into `poses`: a Motion is moved,
+/// never copied).
+struct Motion {
+  std::string name;
+  std::vector<messages::PoseRecord> poses;
+  std::vector<Frame> frames;
+
+  Motion() = default;
+  Motion(Motion&&) = default;
+  Motion(const Motion&) = delete;
+  /// Makes `frames` from `poses` (a time unit is a second).
+  void frame() {
+    frames.clear();
+    for (const auto& p : poses)
+      frames.push_back({p.time, messages::to_double(p.time), {{name, &p}}});
+  }
+};
+
+/// Record k at time k/25 (k = 0 is the standard position). Every primitive is checked for a
 /// malformed request; limits may stop some of them, which only makes the motion less regular.
-inline std::vector<Frame> sample_motion(int count = 13, const std::string& figure = "dancer") {
+inline Motion sample_motion(int count = 13, const std::string& figure = "dancer") {
   using body::JointName;
   using body::kDegree;
   using body::Vec3;
   auto db = body::BodyDataBase::standard();
-  std::vector<Frame> frames;
+  Motion m;
+  m.name = figure;
   std::vector<std::string> refused;
   auto check = [&](const body::PrimitiveResult& r, const char* what) {
     if (r.refused) refused.push_back(std::string(what) + ": " + *r.refused);
@@ -58,15 +78,12 @@ inline std::vector<Frame> sample_motion(int count = 13, const std::string& figur
         db.reroot(JointName::center_hip);
       }
     }
-    Frame f;
-    f.time = messages::Rational(k, static_cast<int>(kRate));
-    f.seconds = k / kRate;
-    f.figures.push_back(figure_frame_of(db, figure));
-    f.figures.back().supports = {"right_end_of_foot"};
-    frames.push_back(std::move(f));
+    m.poses.push_back(messages::pose_of(db, messages::Rational(k, static_cast<int>(kRate))));
+    m.poses.back().supports = {"right_end_of_foot"};
   }
   EXPECT_TRUE(refused.empty()) << refused.front();
-  return frames;
+  m.frame();
+  return m;
 }
 
 }  // namespace labansim::exporters::testing

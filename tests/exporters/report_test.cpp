@@ -69,8 +69,9 @@ TEST(Report, AFacingCutShortNamesTheAngleLeftAndTheLimit) {
 }
 
 TEST(Report, SupportWeightsAreListedWithTheSupports) {
-  auto frames = testing::sample_motion(2);
-  frames[1].figures[0].weights = {{"dancer right_foot - the floor", 686.70049}};
+  auto motion = testing::sample_motion(2);
+  motion.poses[1].weights = {{"dancer right_foot - the floor", 686.70049}};
+  const auto& frames = motion.frames;
   std::ostringstream out;
   write_report(out, frames, {});
   const std::string text = out.str();
@@ -82,7 +83,8 @@ TEST(Report, SupportWeightsAreListedWithTheSupports) {
 }
 
 TEST(Report, PositionsPerFrameThenTheEventsLeadingUpToIt) {
-  const auto frames = testing::sample_motion(3);  // t = 0, 1/25, 2/25
+  const auto motion = testing::sample_motion(3);  // t = 0, 1/25, 2/25
+  const auto& frames = motion.frames;
   std::ostringstream out;
   ReportOptions options;
   options.title = "sample";
@@ -113,7 +115,8 @@ TEST(Report, PositionsPerFrameThenTheEventsLeadingUpToIt) {
 }
 
 TEST(Report, EventsOnlyAndDeterministic) {
-  const auto frames = testing::sample_motion(2);
+  const auto motion = testing::sample_motion(2);
+  const auto& frames = motion.frames;
   ReportOptions options;
   options.positions = false;
   std::ostringstream a;

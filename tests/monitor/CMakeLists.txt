@@ -5,7 +5,8 @@ if(LABANSIM_MONITOR_TESTS AND TARGET labansim_monitor)
 endif()
 # §5.2 contact processing: the steps, the compile, the delegates, and whole scores.
 file(GLOB LABANSIM_CONTACT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/contact_*_test.cpp)
-if(LABANSIM_CONTACT_TESTS AND TARGET labansim_monitor AND TARGET labansim_notation)
+if(LABANSIM_CONTACT_TESTS AND TARGET labansim_network AND TARGET labansim_notation)
+  # They run whole scores through the network (contact_run.hpp).
   labansim_add_test(contact_tests SOURCES ${LABANSIM_CONTACT_TESTS}
-                    LIBS labansim_monitor labansim_notation)
+                    LIBS labansim_network labansim_notation)
 endif()

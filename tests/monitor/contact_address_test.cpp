@@ -12,6 +12,7 @@
 namespace labansim::monitor {
 namespace {
 
+using messages::PoseRecord;
 using body::JointName;
 using body::Vec3;
 using messages::Rational;

@@ -13,6 +13,8 @@
 namespace labansim::monitor {
 namespace {
 
+using messages::PoseRecord;
+using network::FigureResult;
 using body::JointName;
 using body::Mat3;
 using body::SegmentName;

@@ -13,6 +13,7 @@
 namespace labansim::monitor {
 namespace {
 
+using messages::PoseRecord;
 using body::JointName;
 using body::SegmentName;
 using body::Vec3;

@@ -10,10 +10,16 @@
 #include "actors/register_engine.hpp"
 #include "monitor/contact_compile.hpp"
 #include "monitor/contact_processor.hpp"
-#include "monitor/simulation.hpp"
+#include "network/simulation.hpp"
 #include "notation/score.hpp"
 
 namespace labansim::monitor::contact_test {
+
+using messages::PoseRecord;
+using network::FigureResult;
+using network::simulate;
+using network::SimulationOptions;
+using network::SimulationResult;
 
 inline std::string read(const std::string& path) {
   std::ifstream in(path);

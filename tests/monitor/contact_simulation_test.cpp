@@ -8,7 +8,7 @@
 
 #include "actors/register_engine.hpp"
 #include "monitor/contact_processor.hpp"
-#include "monitor/simulation.hpp"
+#include "network/simulation.hpp"
 #include "notation/score.hpp"
 #include "tests/monitor/contact_run.hpp"
 
@@ -21,6 +21,11 @@ using messages::Rational;
 using Status = ContactRecord::Status;
 
 using contact_test::read;
+using messages::PoseRecord;
+using network::simulate;
+using network::SimulationOptions;
+using network::SimulationResult;
+using network::FigureResult;
 
 SimulationResult run(const std::string& text, int threads = 1) {
   auto p = notation::read_score(text, "test.score");

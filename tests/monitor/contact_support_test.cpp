@@ -13,6 +13,8 @@
 namespace labansim::monitor {
 namespace {
 
+using messages::PoseRecord;
+using network::FigureResult;
 using body::SegmentName;
 using body::Vec3;
 using messages::Rational;

@@ -35,17 +35,17 @@ double above_floor(const testing::PoseGeometry& g, SegmentName foot, std::size_t
 class CrossBehind : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    result_ = new monitor::SimulationResult(
+    result_ = new network::SimulationResult(
         testing::run_program(testing::read_example("cross_behind.score")));
   }
   static void TearDownTestSuite() {
     delete result_;
     result_ = nullptr;
   }
-  static const monitor::FigureResult& figure() { return result_->figures[0]; }
-  static monitor::SimulationResult* result_;
+  static const network::FigureResult& figure() { return result_->figures[0]; }
+  static network::SimulationResult* result_;
 };
-monitor::SimulationResult* CrossBehind::result_ = nullptr;
+network::SimulationResult* CrossBehind::result_ = nullptr;
 
 // From the landing at 2 to the end at 3 the crossed foot's heel sphere changes its height by at
 // most 1.5 cm a frame (0.04 s), and the change reverses its sign at most once (chosen: its lift

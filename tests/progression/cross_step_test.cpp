@@ -27,10 +27,10 @@ void expect_cross(const std::string& score, double sense) {
   const auto& f = r.figures[0];
   ASSERT_GT(f.poses.size(), 60u);
   // The stance does not turn: forward is +X, left +Y throughout.
-  const auto side = [&](const monitor::PoseRecord& p) {
+  const auto side = [&](const messages::PoseRecord& p) {
     return at(p, JointName::left_ankle).y - at(p, JointName::right_ankle).y;
   };
-  const auto ahead = [&](const monitor::PoseRecord& p) {
+  const auto ahead = [&](const messages::PoseRecord& p) {
     return sense * (at(p, JointName::left_ankle).x - at(p, JointName::right_ankle).x);
   };
   // Before the cross (its foot lifts at 3/2) the left ankle is left of the right one by the

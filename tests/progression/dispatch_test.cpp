@@ -25,7 +25,7 @@ using testing::at;
 // The yaw of a foot (degrees): the direction from its ankle to its end, on the floor.
 using testing::pose_at;
 
-std::vector<actors::RecordEntry> dispatches_to(const monitor::FigureResult& f, JointName j) {
+std::vector<actors::RecordEntry> dispatches_to(const network::FigureResult& f, JointName j) {
   std::vector<actors::RecordEntry> out;
   for (const auto& e : f.record.entries()) {
     if (e.type == "Dispatch" && e.to == messages::processor_actor(j)) out.push_back(e);
@@ -33,7 +33,7 @@ std::vector<actors::RecordEntry> dispatches_to(const monitor::FigureResult& f, J
   return out;
 }
 
-const monitor::SimulationResult& walk() {
+const network::SimulationResult& walk() {
   static const auto r = testing::run_program(testing::read_example("walk.score"));
   return r;
 }

@@ -15,7 +15,7 @@ using body::JointName;
 using body::SegmentName;
 using messages::Rational;
 
-const monitor::FigureResult& leaper() {
+const network::FigureResult& leaper() {
   static const auto r = testing::run_program(testing::read_example("high_jump.score"));
   return r.figures[0];
 }
@@ -27,7 +27,7 @@ struct FootHeights {
 
 // The heel sphere is the one whose centre is nearest the ankle, the toe sphere the one farthest
 // from it.
-FootHeights heights(const monitor::PoseRecord& p, SegmentName foot, JointName ankle) {
+FootHeights heights(const messages::PoseRecord& p, SegmentName foot, JointName ankle) {
   const testing::PoseGeometry g{leaper().standard, p};
   std::size_t heel = 0, toe = 0;
   for (std::size_t i = 0; i < g.spheres(foot); ++i) {

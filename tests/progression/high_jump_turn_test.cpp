@@ -25,7 +25,7 @@ struct Toe {
 };
 
 // The heel sphere is the one nearest the ankle, the toe sphere the one farthest from it.
-Toe toe_of(const monitor::FigureResult& f, const monitor::PoseRecord& p, SegmentName foot,
+Toe toe_of(const network::FigureResult& f, const messages::PoseRecord& p, SegmentName foot,
            JointName ankle) {
   const testing::PoseGeometry g{f.standard, p};
   std::size_t heel = 0, toe = 0;
@@ -50,8 +50,8 @@ TEST(HighJumpTurn, TurnsAQuarterInTheAirAndLandsOnTheBallsOfTheFeet) {
   const auto& last = f.poses.back();
   // The frames (25 a second) fall between the score's quarter seconds: the last before the
   // lift-off at 1 and the first after the landing at 2.
-  const monitor::PoseRecord* lift_p = &first;
-  const monitor::PoseRecord* landed_p = &last;
+  const messages::PoseRecord* lift_p = &first;
+  const messages::PoseRecord* landed_p = &last;
   for (const auto& p : f.poses) {
     if (p.time <= Rational(1)) lift_p = &p;
   }

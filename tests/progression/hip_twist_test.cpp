@@ -23,14 +23,14 @@ using messages::to_double;
 using testing::at;
 
 // The hip line's yaw: the direction from the right hip to the left hip, turned to the front.
-double hip_line(const monitor::PoseRecord& p) {
+double hip_line(const messages::PoseRecord& p) {
   return yaw_of(at(p, JointName::left_hip) - at(p, JointName::right_hip)) - 90.0;
 }
-double shoulder_line(const monitor::PoseRecord& p) {
+double shoulder_line(const messages::PoseRecord& p) {
   return yaw_of(at(p, JointName::left_shoulder) - at(p, JointName::right_shoulder)) - 90.0;
 }
 
-const body::Mat3& cross_of(const monitor::PoseRecord& p, SegmentName s) {
+const body::Mat3& cross_of(const messages::PoseRecord& p, SegmentName s) {
   return p.crosses[static_cast<std::size_t>(body::index(s))];
 }
 
@@ -65,7 +65,7 @@ const Leg kLegs[] = {{JointName::left_hip, JointName::left_knee, JointName::left
 // Every frame: both feet where they stood at the start (ankle within 1 mm, frame within 1°),
 // each knee at its thigh's length from the hip and its shank's from the ankle (on the circle
 // that hip and ankle leave it). Returns the worst ankle drift (m) and foot turn (degrees).
-std::pair<double, double> expect_feet_fixed(const monitor::FigureResult& f) {
+std::pair<double, double> expect_feet_fixed(const network::FigureResult& f) {
   double drift = 0, turn = 0;
   const auto& p0 = f.poses.front();
   for (const auto& p : f.poses) {
@@ -85,7 +85,7 @@ std::pair<double, double> expect_feet_fixed(const monitor::FigureResult& f) {
   return {drift, turn};
 }
 
-std::size_t limits_of(const monitor::FigureResult& f) {
+std::size_t limits_of(const network::FigureResult& f) {
   std::size_t n = 0;
   for (const auto& e : f.events) {
     if (e.event.kind == messages::InstructionEvent::Kind::limit &&
@@ -121,7 +121,7 @@ TEST(HipTwist, AnEighthTurnsTheHipLineBetweenTheFixedFeet) {
   // The hips' twist is taken at the hip joints: each thigh turns against the pelvis by most of
   // the eighth, while in the room it turns little (its knee stays over the toes).
   for (const Leg& l : kLegs) {
-    auto relative = [&](const monitor::PoseRecord& p) {
+    auto relative = [&](const messages::PoseRecord& p) {
       return glm::transpose(cross_of(p, SegmentName::pelvis)) * cross_of(p, l.thigh);
     };
     EXPECT_GT(turned(relative(p0), relative(p1)), 30.0) << body::name(l.thigh);

@@ -20,7 +20,7 @@ body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
 using testing::pose_at;
 
-double step_length(const monitor::FigureResult& f) {
+double step_length(const network::FigureResult& f) {
   return progression::ProgressionOptions{}.step_fraction *
          f.standard.position(JointName::left_hip).z;
 }
@@ -61,7 +61,7 @@ TEST(TravellingJump, TheCentreOfGravityFliesABallisticPathOneStepForward) {
 }
 
 // The supporting legs' hip-to-ankle distance, relative to thigh + shank.
-double reach_fraction(const monitor::FigureResult& f, const monitor::PoseRecord& p, JointName hip,
+double reach_fraction(const network::FigureResult& f, const messages::PoseRecord& p, JointName hip,
                       JointName ankle) {
   const double reach = f.standard.segment(SegmentName::left_thigh).distance +
                        f.standard.segment(SegmentName::left_shank).distance;
@@ -133,7 +133,7 @@ TEST(SupportLevels, HighLiftsTheHeelsLowBendsTheKnees) {
 }
 
 // A walk score and the same walk with every support sign at middle level.
-std::pair<monitor::SimulationResult, monitor::SimulationResult> walk_and_middle(
+std::pair<network::SimulationResult, network::SimulationResult> walk_and_middle(
     const std::string& score) {
   auto program = testing::read_example(score);
   auto walk = testing::run_program(program);

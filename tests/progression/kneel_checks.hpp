@@ -22,7 +22,7 @@ inline double lowest(const PoseGeometry& g, body::SegmentName s) {
   return low;
 }
 
-inline bool supports_with(const monitor::PoseRecord& p, const std::string& prefix) {
+inline bool supports_with(const messages::PoseRecord& p, const std::string& prefix) {
   for (const auto& s : p.supports) {
     if (s.rfind(prefix, 0) == 0) return true;
   }
@@ -30,7 +30,7 @@ inline bool supports_with(const monitor::PoseRecord& p, const std::string& prefi
 }
 
 // Nothing below the floor by more than 1 mm, in any frame from `from`; the lowest point seen.
-inline double expect_above_floor(const monitor::FigureResult& f,
+inline double expect_above_floor(const network::FigureResult& f,
                                  const messages::Rational& from = messages::Rational(0)) {
   double worst = 1e300;
   for (const auto& p : f.poses) {
@@ -49,7 +49,7 @@ inline double expect_above_floor(const monitor::FigureResult& f,
 
 // While a knee supports (its name in the frame's supports), every sphere of its shank and foot
 // that touches the floor in two successive frames keeps its floor point within 1 mm.
-inline std::size_t expect_knee_no_slide(const monitor::FigureResult& f, const std::string& name,
+inline std::size_t expect_knee_no_slide(const network::FigureResult& f, const std::string& name,
                                         body::SegmentName shank, body::SegmentName foot,
                                         double& worst) {
   std::size_t compared = 0;
@@ -74,7 +74,7 @@ inline std::size_t expect_knee_no_slide(const monitor::FigureResult& f, const st
 
 // How far (metres, horizontally) the centre of gravity's projection lies outside the polygon
 // (or line, or point) of the frame's support points (§6.2); 0 inside.
-inline double outside_support(const monitor::PoseRecord& p) {
+inline double outside_support(const messages::PoseRecord& p) {
   std::vector<body::Vec3> points;
   for (const auto& s : p.support_points) points.push_back(s.point);
   const auto hull = progression::convex_hull(points);
@@ -86,14 +86,14 @@ inline double outside_support(const monitor::PoseRecord& p) {
 }
 
 // The centre of gravity over the polygon of the frame's support points (§6.2).
-inline bool balanced(const monitor::PoseRecord& p) {
+inline bool balanced(const messages::PoseRecord& p) {
   std::vector<body::Vec3> points;
   for (const auto& s : p.support_points) points.push_back(s.point);
   const auto hull = progression::convex_hull(points);
   return hull.size() >= 3 && progression::inside(hull, at(p, body::JointName::center_of_gravity));
 }
 
-inline bool has_contact(const monitor::FigureResult& f, messages::GeneratedContact::Action action,
+inline bool has_contact(const network::FigureResult& f, messages::GeneratedContact::Action action,
                         body::JointName j, const messages::Rational& t) {
   for (const auto& c : f.contact_notes) {
     if (c.action == action && c.joint == j && c.at == t) return true;

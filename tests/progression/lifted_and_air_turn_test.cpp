@@ -20,16 +20,16 @@ using messages::Rational;
 using testing::at;
 using testing::pose_at;
 
-double yaw_of(const monitor::PoseRecord& p, SegmentName s, int axis) {
+double yaw_of(const messages::PoseRecord& p, SegmentName s, int axis) {
   const body::Mat3& m = p.crosses[static_cast<std::size_t>(body::index(s))];
   return std::atan2(m[axis].y, m[axis].x) / body::kDegree;
 }
-double pelvis_yaw(const monitor::PoseRecord& p) { return yaw_of(p, SegmentName::pelvis, 0); }
+double pelvis_yaw(const messages::PoseRecord& p) { return yaw_of(p, SegmentName::pelvis, 0); }
 // A foot's Z runs from the ankle toward the toes.
-double foot_yaw(const monitor::PoseRecord& p, SegmentName foot) { return yaw_of(p, foot, 2); }
+double foot_yaw(const messages::PoseRecord& p, SegmentName foot) { return yaw_of(p, foot, 2); }
 
 // The first recorded pose at or after t (frames fall on the frame rate, not on every unit).
-const monitor::PoseRecord& pose_from(const monitor::FigureResult& f, const Rational& t) {
+const messages::PoseRecord& pose_from(const network::FigureResult& f, const Rational& t) {
   for (const auto& p : f.poses) {
     if (p.time >= t) return p;
   }
@@ -43,7 +43,7 @@ std::string slurp_example(const std::string& name) {
   return ss.str();
 }
 
-void expect_lifted_foot_turns(const monitor::FigureResult& f, const char* where) {
+void expect_lifted_foot_turns(const network::FigureResult& f, const char* where) {
   SCOPED_TRACE(where);
   const auto& p2 = pose_at(f, Rational(2));
   const auto& p3 = pose_at(f, Rational(3));

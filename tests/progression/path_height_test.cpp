@@ -49,7 +49,7 @@ progression::LaidPath laid(const std::string& score) {
 
 // The floor point of a foot's toe sphere (the sphere farthest along the foot): a foot landing on
 // its ball keeps it where the flat foot would have it (support_levels.cpp, raised_ankle).
-body::Vec3 toe_point(const monitor::FigureResult& f, const monitor::PoseRecord& p,
+body::Vec3 toe_point(const network::FigureResult& f, const messages::PoseRecord& p,
                      body::SegmentName foot) {
   const testing::PoseGeometry g{f.standard, p};
   const auto& surface = f.standard.segment(foot).surface;

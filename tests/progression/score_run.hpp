@@ -13,7 +13,7 @@
 
 #include "actors/register_engine.hpp"
 #include "body/data_base.hpp"
-#include "monitor/simulation.hpp"
+#include "network/simulation.hpp"
 #include "notation/score.hpp"
 
 namespace labansim::testing {
@@ -28,12 +28,12 @@ inline messages::Program read_example(const std::string& name) {
   return p.value();
 }
 
-inline monitor::SimulationResult run_program(const messages::Program& program, int threads = 1) {
-  monitor::SimulationOptions o;
+inline network::SimulationResult run_program(const messages::Program& program, int threads = 1) {
+  network::SimulationOptions o;
   o.threads = threads;
   actors::InterpretOptions interp;
   interp.convention = program.settings.convention.value_or(messages::CoordinateConvention::cube);
-  auto r = monitor::simulate(
+  auto r = network::simulate(
       program, std::string(LABANSIM_SOURCE_DIR) + "/examples", o,
       [&] { return std::make_shared<actors::RegisterEngine>(interp, actors::ExecutionOptions{}); },
       monitor::make_policy("paper"));
@@ -44,7 +44,7 @@ inline monitor::SimulationResult run_program(const messages::Program& program, i
 using messages::to_double;
 
 /// A joint's room position in a recorded pose.
-inline body::Vec3 at(const monitor::PoseRecord& p, body::JointName j) {
+inline body::Vec3 at(const messages::PoseRecord& p, body::JointName j) {
   return p.joints[static_cast<std::size_t>(body::index(j))];
 }
 
@@ -52,26 +52,26 @@ inline body::Vec3 at(const monitor::PoseRecord& p, body::JointName j) {
 inline double yaw_of(const body::Vec3& v) { return std::atan2(v.y, v.x) / body::kDegree; }
 
 /// The pelvis's facing (its forward axis's heading), in degrees.
-inline double pelvis_yaw(const monitor::PoseRecord& p) {
+inline double pelvis_yaw(const messages::PoseRecord& p) {
   return yaw_of(p.crosses[static_cast<std::size_t>(body::index(body::SegmentName::pelvis))][0]);
 }
 
 /// A foot's heading from its ankle to its end, in degrees.
-inline double foot_yaw(const monitor::PoseRecord& p, body::JointName ankle, body::JointName end) {
+inline double foot_yaw(const messages::PoseRecord& p, body::JointName ankle, body::JointName end) {
   return yaw_of(at(p, end) - at(p, ankle));
 }
 
 /// The left ankle's offset from the right one along the room's Y (the stance's left at the start).
-inline double side(const monitor::PoseRecord& p) {
+inline double side(const messages::PoseRecord& p) {
   return at(p, body::JointName::left_ankle).y - at(p, body::JointName::right_ankle).y;
 }
 /// The left ankle's offset from the right one along the room's X (forward at the start).
-inline double ahead(const monitor::PoseRecord& p) {
+inline double ahead(const messages::PoseRecord& p) {
   return at(p, body::JointName::left_ankle).x - at(p, body::JointName::right_ankle).x;
 }
 
 /// Whether the frame lists a support of `joint` (its report name, e.g. "left_ankle").
-inline bool supports(const monitor::PoseRecord& p, const std::string& joint) {
+inline bool supports(const messages::PoseRecord& p, const std::string& joint) {
   for (const auto& s : p.supports) {
     if (s.rfind(joint + ":", 0) == 0) return true;
   }
@@ -86,7 +86,7 @@ inline double wrapped(double degrees) {
 }
 
 /// The recorded pose at exactly time `t`.
-inline const monitor::PoseRecord& pose_at(const monitor::FigureResult& f,
+inline const messages::PoseRecord& pose_at(const network::FigureResult& f,
                                           const messages::Rational& t) {
   for (const auto& p : f.poses) {
     if (p.time == t) return p;
@@ -95,7 +95,7 @@ inline const monitor::PoseRecord& pose_at(const monitor::FigureResult& f,
 }
 
 /// Every bone of every frame keeps the standard body's length to 1e-9 relative.
-inline void expect_bone_lengths(const monitor::FigureResult& f) {
+inline void expect_bone_lengths(const network::FigureResult& f) {
   for (const auto& p : f.poses) {
     for (int i = 0; i < body::kBodySegmentCount; ++i) {
       const auto s = body::segment_at(i);
@@ -111,7 +111,7 @@ inline void expect_bone_lengths(const monitor::FigureResult& f) {
 /// that the sphere geometry of a frame can be read with the data base's own functions.
 struct PoseGeometry {
   const body::BodyDataBase& standard;
-  const monitor::PoseRecord& pose;
+  const messages::PoseRecord& pose;
 
   body::Vec3 joint(body::JointName j) const {
     return pose.joints[static_cast<std::size_t>(body::index(j))];
@@ -144,7 +144,7 @@ inline body::Vec3 floor_centre(const PoseGeometry& g, body::SegmentName foot) {
 // A foot that `pivots` (foot, time of the later frame) may turn on the spot: then the centre of
 // its spheres' floor points keeps within 1 mm instead. A foot that `rolls` is not compared (the
 // caller checks it: a foot turning on its toe sphere).
-inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst = nullptr,
+inline std::size_t expect_no_slide(const network::FigureResult& f, double* worst = nullptr,
                                    std::function<bool(body::SegmentName, double)> pivots = {},
                                    std::function<bool(body::SegmentName, double)> rolls = {}) {
   std::size_t compared = 0;
@@ -179,7 +179,7 @@ inline std::size_t expect_no_slide(const monitor::FigureResult& f, double* worst
 
 /// The legs never meet: no collision in the report between a left and a right leg segment
 /// (thigh, shank, foot), each one a failure with its time and depth.
-inline void expect_legs_never_meet(const monitor::FigureResult& f) {
+inline void expect_legs_never_meet(const network::FigureResult& f) {
   const auto left = [](body::SegmentName s) {
     return s == body::SegmentName::left_thigh || s == body::SegmentName::left_shank ||
            s == body::SegmentName::left_foot;

@@ -21,12 +21,12 @@ constexpr double kRadius = 1.5;
 using testing::at;
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
-double pelvis_yaw(const monitor::PoseRecord& p) {
+double pelvis_yaw(const messages::PoseRecord& p) {
   const body::Mat3& pelvis = p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))];
   return std::atan2(pelvis[0].y, pelvis[0].x);
 }
 
-const monitor::FigureResult& circler() {
+const network::FigureResult& circler() {
   static const auto r = testing::run_program(testing::read_example("circle_walk.score"));
   return r.figures[0];
 }

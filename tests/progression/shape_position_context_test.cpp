@@ -21,7 +21,7 @@ using testing::wrapped;
 
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
-monitor::FigureResult run_text(const std::string& blocks) {
+network::FigureResult run_text(const std::string& blocks) {
   const std::string text =
       "seconds per time unit 1\nfigure d {\n  progression {\n" + blocks + "  }\n}\n";
   auto program = notation::read_score(text, "inline.score");
@@ -33,7 +33,7 @@ const std::string kFirst =
     "      shape 2 proximal center hip path ((0, 0.06, 0), (0, -0.06, 0), (1, 1, 0), (1, -1, 0)) "
     "position\n";
 
-std::string refusals(const monitor::FigureResult& f) {
+std::string refusals(const network::FigureResult& f) {
   std::string why;
   for (const auto& e : f.events) {
     if (e.event.kind == messages::InstructionEvent::Kind::limit &&
@@ -46,7 +46,7 @@ std::string refusals(const monitor::FigureResult& f) {
 // The turned-out first position reached at `end`, read in the stance whose forward heading is
 // `facing` degrees: the right ankle 0.12 m to the right of the left within 1 mm, the feet
 // turned out 45 degrees within 1 degree, both on the floor.
-void expect_first_position(const monitor::FigureResult& f, const Rational& end, double facing,
+void expect_first_position(const network::FigureResult& f, const Rational& end, double facing,
                            bool legs_apart = true) {
   const auto& p = testing::pose_at(f, end);
   const double a = facing * body::kDegree;
@@ -65,7 +65,7 @@ void expect_first_position(const monitor::FigureResult& f, const Rational& end, 
 }
 
 // The deepest collision between the two legs in a frame (0 when apart).
-double legs_depth(const monitor::PoseRecord& p) {
+double legs_depth(const messages::PoseRecord& p) {
   const auto leg = [](body::SegmentName s) {
     using body::SegmentName;
     return s == SegmentName::left_thigh || s == SegmentName::left_shank ||

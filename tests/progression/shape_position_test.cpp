@@ -24,17 +24,17 @@ using testing::supports;
 
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
-const monitor::FigureResult& dancer() {
+const network::FigureResult& dancer() {
   static const auto r = testing::run_program(testing::read_example("foot_positions.score"));
   return r.figures[0];
 }
-const monitor::FigureResult& walker() {
+const network::FigureResult& walker() {
   static const auto r = testing::run_program(testing::read_example("walk_to_position.score"));
   return r.figures[0];
 }
 
 // The right ankle's place from the left one's in the pelvis's cross (x forward, y left).
-body::Vec3 right_from_left(const monitor::PoseRecord& p) {
+body::Vec3 right_from_left(const messages::PoseRecord& p) {
   const body::Mat3& pelvis = p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))];
   const body::Vec3 fwd = glm::normalize(flat(pelvis[0]));
   const body::Vec3 left(-fwd.y, fwd.x, 0);
@@ -186,7 +186,7 @@ std::string steps_after(const std::string& shape_start, const std::string& befor
          "  }\n}\n";
 }
 
-int refusals(const monitor::FigureResult& f) {
+int refusals(const network::FigureResult& f) {
   int n = 0;
   for (const auto& e : f.events) {
     if (e.event.kind == messages::InstructionEvent::Kind::limit &&

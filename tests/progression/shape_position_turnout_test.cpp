@@ -25,22 +25,22 @@ using testing::wrapped;
 
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
-const monitor::FigureResult& dancer() {
+const network::FigureResult& dancer() {
   static const auto r = testing::run_program(testing::read_example("turned_out_positions.score"));
   return r.figures[0];
 }
 
 // A foot's yaw from the whole body's forward at the start (the room's X: the figure does not
 // turn), in degrees.
-double left_yaw(const monitor::PoseRecord& p) {
+double left_yaw(const messages::PoseRecord& p) {
   return testing::foot_yaw(p, JointName::left_ankle, JointName::left_end_of_foot);
 }
-double right_yaw(const monitor::PoseRecord& p) {
+double right_yaw(const messages::PoseRecord& p) {
   return testing::foot_yaw(p, JointName::right_ankle, JointName::right_end_of_foot);
 }
 
 // The heel sphere's floor point of a foot (its first sphere, the one farthest back).
-body::Vec3 heel(const monitor::FigureResult& f, const monitor::PoseRecord& p, SegmentName foot) {
+body::Vec3 heel(const network::FigureResult& f, const messages::PoseRecord& p, SegmentName foot) {
   const testing::PoseGeometry g{f.standard, p};
   std::size_t back = 0;
   const auto& surface = f.standard.segment(foot).surface;
@@ -134,7 +134,7 @@ TEST(ShapePositionTurnOut, TheCentreOfGravityStaysInsideTheSupportEveryFrame) {
   EXPECT_LT(worst, 1e-3);
 }
 
-monitor::FigureResult run_text(const std::string& path) {
+network::FigureResult run_text(const std::string& path) {
   const std::string text =
       "seconds per time unit 1\nfigure d {\n  progression {\n    agent whole body start 0 {\n"
       "      shape 2 proximal center hip path " +
@@ -144,7 +144,7 @@ monitor::FigureResult run_text(const std::string& path) {
   return testing::run_program(program.value()).figures[0];
 }
 
-std::string refusal(const monitor::FigureResult& f) {
+std::string refusal(const network::FigureResult& f) {
   std::string why;
   for (const auto& e : f.events) {
     if (e.event.kind == messages::InstructionEvent::Kind::limit &&

@@ -27,7 +27,7 @@ using testing::pose_at;
 struct Measures {
   double step = 0, side = 0, w = 0;
 };
-Measures measures(const monitor::FigureResult& f) {
+Measures measures(const network::FigureResult& f) {
   const double leg = f.standard.position(JointName::left_hip).z;
   const double w = (f.standard.position(JointName::left_ankle).y -
                     f.standard.position(JointName::right_ankle).y) /

@@ -23,12 +23,12 @@ constexpr int kSigns = 8;
 using testing::at;
 body::Vec3 flat(const body::Vec3& v) { return {v.x, v.y, 0.0}; }
 
-const monitor::FigureResult& stepper() {
+const network::FigureResult& stepper() {
   static const auto r = testing::run_program(testing::read_example("side_circle.score"));
   return r.figures[0];
 }
 
-const monitor::PoseRecord& pose_at(const Rational& t) {
+const messages::PoseRecord& pose_at(const Rational& t) {
   for (const auto& p : stepper().poses) {
     if (p.time == t) return p;
   }
@@ -62,7 +62,7 @@ body::Vec3 midpoint(const Rational& t0, const Rational& t1) {
 
 // The signed distance of an ankle from the body's sagittal plane (through the pelvis, spanned
 // by its forward and up): positive on the body's left.
-double leftward(const monitor::PoseRecord& p, JointName ankle) {
+double leftward(const messages::PoseRecord& p, JointName ankle) {
   const body::Mat3& pelvis = p.crosses[static_cast<std::size_t>(body::index(SegmentName::pelvis))];
   return glm::dot(at(p, ankle) - at(p, JointName::center_hip), pelvis[1]);
 }

@@ -21,7 +21,7 @@ using messages::Rational;
 using testing::at;
 using testing::pose_at;
 
-double right_foot_yaw(const monitor::PoseRecord& p) {
+double right_foot_yaw(const messages::PoseRecord& p) {
   return yaw_of(at(p, JointName::right_end_of_foot) - at(p, JointName::right_ankle));
 }
 

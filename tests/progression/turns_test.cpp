@@ -20,7 +20,7 @@ using testing::at;
 
 // The centre of a foot's contact area as the processor reads it: the mean of the floor points
 // below its spheres.
-body::Vec3 contact_centre(const monitor::FigureResult& f, const monitor::PoseRecord& p,
+body::Vec3 contact_centre(const network::FigureResult& f, const messages::PoseRecord& p,
                           SegmentName foot) {
   const testing::PoseGeometry g{f.standard, p};
   body::Vec3 sum(0.0);

@@ -25,7 +25,7 @@ using testing::side;
 
 // `crossed_from`..`uncross_land`: the left foot stands across (right of the right foot); the
 // right foot lifts at `lift` and lands at `uncross_land` at its own side.
-void expect_uncross(const monitor::FigureResult& f, const Rational& crossed_from,
+void expect_uncross(const network::FigureResult& f, const Rational& crossed_from,
                     const Rational& lift, const Rational& uncross_land) {
   for (const auto& p : f.poses) {
     if (p.time >= crossed_from && p.time <= lift) {

@@ -11,14 +11,14 @@ namespace {
 using body::JointName;
 using messages::Rational;
 
-const monitor::SimulationResult& walk() {
+const network::SimulationResult& walk() {
   static const auto r = testing::run_program(testing::read_example("walk.score"));
   return r;
 }
 
 using testing::at;
 
-const monitor::PoseRecord& pose_at(const Rational& t) {
+const messages::PoseRecord& pose_at(const Rational& t) {
   for (const auto& p : walk().figures[0].poses) {
     if (p.time == t) return p;
   }

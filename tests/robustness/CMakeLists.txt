@@ -1,2 +1,2 @@
 labansim_add_test(robustness_tests SOURCES mutated_scores_test.cpp odd_bodies_test.cpp
-  LIBS labansim_monitor labansim_progression labansim_notation)
+  LIBS labansim_network labansim_notation)

@@ -136,7 +136,7 @@ TEST(MutatedScores, ReadWithDiagnosticsOrSimulateSoundly) {
         continue;
       }
       // Keep the suite short: long scores and fine frame rates are not what is tested here.
-      if (monitor::score_end(program.value()) > messages::Rational(12)) {
+      if (messages::score_end(program.value()) > messages::Rational(12)) {
         ++tally.too_long;
         continue;
       }

@@ -13,7 +13,7 @@
 
 #include "actors/register_engine.hpp"
 #include "body/data_base.hpp"
-#include "monitor/simulation.hpp"
+#include "network/simulation.hpp"
 
 namespace labansim::testing {
 
@@ -28,15 +28,15 @@ inline std::string slurp(const std::filesystem::path& p) {
 }
 
 /// The program through the whole network (paper policy, unrecorded, at most 3000 cycles).
-inline Result<monitor::SimulationResult> simulate(const messages::Program& program,
+inline Result<network::SimulationResult> simulate(const messages::Program& program,
                                                   int threads = 1) {
-  monitor::SimulationOptions o;
+  network::SimulationOptions o;
   o.record = false;
   o.max_cycles = 3000;
   o.threads = threads;
   actors::InterpretOptions interp;
   interp.convention = program.settings.convention.value_or(messages::CoordinateConvention::cube);
-  return monitor::simulate(
+  return network::simulate(
       program, kExamples.string(), o,
       [&] { return std::make_shared<actors::RegisterEngine>(interp, actors::ExecutionOptions{}); },
       monitor::make_policy("paper"));
@@ -44,7 +44,7 @@ inline Result<monitor::SimulationResult> simulate(const messages::Program& progr
 
 // Every bone of every pose keeps this body's length (below); every position is finite. Returns the
 // unsound poses and describes the first.
-inline int unsound_poses(const monitor::FigureResult& f, std::string* first) {
+inline int unsound_poses(const network::FigureResult& f, std::string* first) {
   int bad = 0;
   for (std::size_t k = 0; k < f.poses.size(); ++k) {
     const auto& p = f.poses[k];

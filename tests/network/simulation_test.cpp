@@ -1,7 +1,7 @@
 // The processor network as a whole: fibers, the monitor's cycle, the clock, the record.
 // Determinism in the manner of Box2D's test: one hash over the message record and the poses,
 // equal for 1, 2 and 4 threads and over reruns.
-#include "monitor/simulation.hpp"
+#include "network/simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <cstring>
 
-namespace labansim::monitor {
+namespace labansim::network {
 namespace {
 
 using messages::Rational;
@@ -106,7 +106,8 @@ SimulationResult run(int threads) {
   SimulationOptions o;
   o.threads = threads;
   auto r = simulate(
-      two_figures(), "", o, [] { return std::make_shared<TurnEngine>(); }, make_policy("paper"));
+      two_figures(), "", o, [] { return std::make_shared<TurnEngine>(); },
+      monitor::make_policy("paper"));
   EXPECT_TRUE(r);
   return r.value();
 }
@@ -196,4 +197,4 @@ TEST(Simulation, DeterministicForOneTwoAndFourThreadsAndReruns) {
 }
 
 }  // namespace
-}  // namespace labansim::monitor
+}  // namespace labansim::network

@@ -6,9 +6,9 @@
 #include <cstring>
 
 #include "actors/register_engine.hpp"
-#include "monitor/simulation.hpp"
+#include "network/simulation.hpp"
 
-namespace labansim::monitor {
+namespace labansim::network {
 namespace {
 
 using messages::Rational;
@@ -85,7 +85,7 @@ SimulationResult run(bool answered) {
     return std::make_shared<actors::RegisterEngine>(actors::InterpretOptions{},
                                                     actors::ExecutionOptions{});
   };
-  return simulate(whole_body(), "", o, make, make_policy("paper")).value();
+  return simulate(whole_body(), "", o, make, monitor::make_policy("paper")).value();
 }
 
 bool same_bits(const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; }
@@ -119,4 +119,4 @@ TEST(StepAnswer, SamePosesWithAndWithoutAndFewerMessages) {
 }
 
 }  // namespace
-}  // namespace labansim::monitor
+}  // namespace labansim::network

@@ -1,0 +1,85 @@
+#include "network/figure_network.hpp"
+
+#include "monitor/progression_hooks.hpp"
+#include "monitor/scheduler.hpp"
+
+namespace labansim::network {
+namespace {
+
+const messages::Stream& stream_of(const messages::FigureProgram& figure, body::JointName j) {
+  static const messages::Stream kEmpty{};
+  for (const auto& s : figure.streams) {
+    if (s.joint == j) return s.stream;
+  }
+  return kEmpty;
+}
+
+// §5.1 heuristics 1 and 2: the supports of the progression processor's ledger and of the
+// score's support contacts, and the passive contact points; the ledger reads the pose.
+std::function<monitor::ContactContext(const body::BodyDataBase&)> contact_context(
+    const monitor::ContactProcessor* cp, std::shared_ptr<const monitor::SupportLedger> ledger) {
+  return [cp, ledger](const body::BodyDataBase& db) {
+    monitor::ContactContext c;
+    for (const auto& s : cp->supports()) c.supporting_joints.set(body::index(s.joint));
+    for (auto j : ledger->supporting_joints(db)) c.supporting_joints.set(body::index(j));
+    for (auto j : cp->passive_points()) c.passive_contact_points.set(body::index(j));
+    return c;
+  };
+}
+
+}  // namespace
+
+FigureNetwork::FigureNetwork(const messages::FigureProgram& figure, std::size_t index,
+                             body::BodyDataBase body, const NetworkSetup& setup)
+    : name_(figure.name),
+      standard_(body),
+      router_(std::make_unique<actors::Router>(messages::kActorCount, setup.record,
+                                               /*concurrent=*/false)),
+      ledger_(std::make_shared<monitor::SupportLedger>()) {
+  std::vector<body::JointName> joints;
+  for (int i = 0; i < body::kBodyJointCount; ++i) {
+    const auto j = body::joint_at(i);
+    processors_.push_back(
+        std::make_unique<actors::JointProcessor>(j, stream_of(figure, j), setup.make_engine()));
+    joints.push_back(j);
+  }
+  progression_ =
+      std::make_unique<progression::ProgressionProcessor>(figure.progression, setup.progression);
+  // §5.2.1 "the single simulation interval prior to the contact": one frame step (docs).
+  contacts_ = std::make_unique<monitor::ContactProcessor>(index, setup.blocks, setup.room,
+                                                          setup.frame_step, setup.end);
+  monitor::ContactProcessor* cp = contacts_.get();
+  monitor::CycleHooks hooks = monitor::progression_hooks(ledger_);
+  hooks.contacts = [cp](monitor::Monitor& m, const messages::Rational& time) { cp->step(m, time); };
+  monitor_ = std::make_unique<monitor::Monitor>(
+      name_, std::move(body), joints, *router_,
+      monitor::make_scheduler(setup.policy, contact_context(cp, ledger_)), hooks);
+  monitor_->set_contact_processor(cp);
+}
+
+std::vector<std::function<void()>> FigureNetwork::actors(monitor::Clock& clock,
+                                                         std::uint64_t max_cycles) {
+  std::vector<std::function<void()>> group;
+  actors::Router* router = router_.get();
+  for (auto& p : processors_) {
+    actors::JointProcessor* proc = p.get();
+    group.push_back([proc, router] { proc->run(*router); });
+  }
+  progression::ProgressionProcessor* prog = progression_.get();
+  group.push_back([prog, router] { prog->run(*router); });
+  group.push_back([this, &clock, max_cycles] { run_ = monitor_->run(clock, max_cycles); });
+  return group;
+}
+
+FigureResult FigureNetwork::take_result() {
+  FigureResult r{name_, standard_, {}, {}, {}, {}, 0, {}, run_};
+  r.poses = monitor_->take_poses();
+  r.events = monitor_->events();
+  r.contact_notes = monitor_->contact_notes();
+  r.record = router_->take_record();
+  r.messages = router_->message_count();
+  r.contacts = contacts_->records();
+  return r;
+}
+
+}  // namespace labansim::network

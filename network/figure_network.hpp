@@ -1,0 +1,96 @@
+#pragma once
+// One figure's network of processors (§2.1, Figure 2.8): its routing point, one joint processor
+// per body joint with that joint's stream, the progression processor with the progression
+// stream (§6), and the monitor that owns the figure's body data base, with its contact
+// processing (§5.2) and support ledger (§6.1). Every exchange between them is a message through
+// the routing point; the network's fibers all run on one OS thread, so its router needs no lock.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "actors/engine.hpp"
+#include "actors/joint_processor.hpp"
+#include "actors/router.hpp"
+#include "messages/pose_record.hpp"
+#include "messages/program.hpp"
+#include "monitor/clock.hpp"
+#include "monitor/contact_processor.hpp"
+#include "monitor/monitor.hpp"
+#include "monitor/priority.hpp"
+#include "monitor/support_ledger.hpp"
+#include "progression/progression_processor.hpp"
+
+namespace labansim::network {
+
+/// What every figure's network of a run is built with.
+struct NetworkSetup {
+  /// §5.1: the priority policy every monitor orders its pairs by.
+  std::shared_ptr<const monitor::PriorityPolicy> policy;
+  /// Makes each joint processor's engine (it interprets and executes its instructions).
+  std::function<std::shared_ptr<actors::InstructionEngine>()> make_engine;
+  /// The progression processor's settings (seconds per unit, the score's convention).
+  progression::ProgressionOptions progression;
+  /// §5.2: every compiled contact block of the score, and the room they share.
+  std::vector<monitor::CompiledBlock> blocks;
+  std::shared_ptr<monitor::Room> room;
+  /// Time units between output frames (the lead of a generated approach, §5.2.1), and the
+  /// score's end (messages::score_end).
+  messages::Rational frame_step{1, 25};
+  messages::Rational end{0};
+  /// Keep the routing point's record.
+  bool record = true;
+};
+
+/// What one figure's network leaves after its run.
+struct FigureResult {
+  std::string name;
+  /// The figure in its standard position (BVH offsets, report).
+  body::BodyDataBase standard;
+  /// Step 6's records, one per output frame, the first at time 0.
+  std::vector<messages::PoseRecord> poses;
+  std::vector<monitor::TimedEvent> events;
+  /// Contacts made and broken (the support ledger's), with their times.
+  std::vector<messages::GeneratedContact> contact_notes;
+  /// The routing point's record (formatted by `record.entries()`).
+  actors::Record record;
+  std::uint64_t messages = 0;
+  /// §5.2: the contacts this figure's monitor judged (made, maintained, broken, failed).
+  std::vector<monitor::ContactRecord> contacts;
+  /// The monitor's run: its last time and its cycles.
+  monitor::MonitorRun run;
+};
+
+class FigureNetwork {
+ public:
+  /// The network of figure number `index` of the score, standing as `body`.
+  FigureNetwork(const messages::FigureProgram& figure, std::size_t index, body::BodyDataBase body,
+                const NetworkSetup& setup);
+  FigureNetwork(const FigureNetwork&) = delete;
+  FigureNetwork& operator=(const FigureNetwork&) = delete;
+
+  /// The bodies of the network's fibers: every joint processor's loop, the progression
+  /// processor's, then the monitor's run under `clock` (at most `max_cycles`, 0: no bound).
+  /// They are to run on one OS thread; the network must outlive them.
+  std::vector<std::function<void()>> actors(monitor::Clock& clock, std::uint64_t max_cycles);
+  /// Room for the poses of `frames` output frames.
+  void reserve_frames(std::size_t frames) { monitor_->reserve_poses(frames); }
+  const monitor::Monitor& monitor() const { return *monitor_; }
+  actors::Router& router() { return *router_; }
+  /// The run's results, moved out once every fiber has returned.
+  FigureResult take_result();
+
+ private:
+  std::string name_;
+  body::BodyDataBase standard_;
+  std::unique_ptr<actors::Router> router_;
+  std::vector<std::unique_ptr<actors::JointProcessor>> processors_;
+  std::unique_ptr<progression::ProgressionProcessor> progression_;
+  std::shared_ptr<monitor::SupportLedger> ledger_;
+  std::unique_ptr<monitor::ContactProcessor> contacts_;
+  std::unique_ptr<monitor::Monitor> monitor_;
+  monitor::MonitorRun run_;
+};
+
+}  // namespace labansim::network
