@@ -147,6 +147,9 @@ class Mailbox {
     put(std::move(e));
     if (waiting_ != nullptr && (!waiting_for_ || *waiting_for_ == from)) wake();
   }
+  /// Its owner waits in `pop` for a message that has not arrived (one thread only: with
+  /// `concurrent` always false).
+  bool owner_waiting() const { return waiting_ != nullptr; }
   /// The oldest message from `from` (from anyone: nullopt), waiting until there is one.
   Letter pop(std::optional<messages::ActorId> from) {
     if (concurrent_) return pop_locked(from);

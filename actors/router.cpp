@@ -35,6 +35,7 @@ void Router::send(Letter&& l) {
   if (!concurrent_ && !record_) {  // one thread, no record: count, rank, deliver
     ++count_;
     l->position = next_position(l->conversation);
+    if (gate_ != nullptr) return gate_->hold(std::move(l));
     Mailbox& to = *mailboxes_[l->to];
     to.push(std::move(l));
     return;
@@ -48,6 +49,7 @@ void Router::send(Letter&& l) {
                                                 recorded_payload(l->message, record_data_.lists_)});
     }
   }
+  if (gate_ != nullptr) return gate_->hold(std::move(l));
   Mailbox& to = *mailboxes_[l->to];
   to.push(std::move(l));
 }

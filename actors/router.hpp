@@ -108,6 +108,16 @@ class Record {
   RecordedLists lists_;
 };
 
+/// Holds the letters of a router between their send and their delivery, so that a test can
+/// run a network one message at a time (network/stepping.hpp, after CAF's deterministic test
+/// fixture). A letter the router hands to its gate is recorded; it reaches its receiver only
+/// when the gate gives it to `Router::deliver`.
+class Gate {
+ public:
+  virtual ~Gate() = default;
+  virtual void hold(Letter&& l) = 0;
+};
+
 class Router {
  public:
   /// `actors` mailboxes (ids 0 .. actors-1); `record` keeps the message record; `concurrent`:
@@ -130,6 +140,13 @@ class Router {
     fill(l->message, std::forward<M>(m));
     send(std::move(l));
   }
+  /// From now on `send` hands every letter to `gate` (nullptr: delivers at once). The gate
+  /// must outlive the router's use of it; only for a router of one thread.
+  void set_gate(Gate* gate) { gate_ = gate; }
+  /// Puts a letter the gate held into its receiver's mailbox.
+  void deliver(Letter&& l) { mailboxes_[l->to]->push(std::move(l)); }
+  /// The actor `self` waits in `take` for a letter that has not arrived (one thread only).
+  bool waiting(messages::ActorId self) const { return mailboxes_[self]->owner_waiting(); }
   /// The next letter of `self`'s mailbox (waits for it), its receipt recorded: the oldest one
   /// from `from`, or from anyone. The receiver gives it back by dropping it, or replies in it.
   Letter take(messages::ActorId self, std::optional<messages::ActorId> from = std::nullopt);
@@ -158,6 +175,7 @@ class Router {
   std::vector<std::unique_ptr<Mailbox>> mailboxes_;
   bool record_;
   bool concurrent_;
+  Gate* gate_ = nullptr;
   mutable std::mutex mutex_;
   Record record_data_;
   // Next position per (step, slot), valid for the cycle it names.

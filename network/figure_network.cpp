@@ -71,6 +71,14 @@ std::vector<std::function<void()>> FigureNetwork::actors(monitor::Clock& clock,
   return group;
 }
 
+std::vector<messages::ActorId> FigureNetwork::actor_ids() const {
+  std::vector<messages::ActorId> ids;
+  for (const auto& p : processors_) ids.push_back(p->id());
+  ids.push_back(progression_->id());
+  ids.push_back(messages::kMonitor);
+  return ids;
+}
+
 FigureResult FigureNetwork::take_result() {
   FigureResult r{name_, standard_, {}, {}, {}, {}, 0, {}, run_};
   r.poses = monitor_->take_poses();

@@ -74,6 +74,8 @@ class FigureNetwork {
   /// processor's, then the monitor's run under `clock` (at most `max_cycles`, 0: no bound).
   /// They are to run on one OS thread; the network must outlive them.
   std::vector<std::function<void()>> actors(monitor::Clock& clock, std::uint64_t max_cycles);
+  /// The actor of each of `actors()`, in the same order.
+  std::vector<messages::ActorId> actor_ids() const;
   /// Room for the poses of `frames` output frames.
   void reserve_frames(std::size_t frames) { monitor_->reserve_poses(frames); }
   const monitor::Monitor& monitor() const { return *monitor_; }

@@ -48,48 +48,57 @@ std::size_t expected_frames(const Rational& end, const Rational& frame_step) {
 
 }  // namespace
 
-Result<SimulationResult> simulate(
+Result<ScoreNetworks> build_networks(
     const messages::Program& program, const std::string& score_dir,
     const SimulationOptions& options,
     const std::function<std::shared_ptr<actors::InstructionEngine>()>& make_engine,
     std::shared_ptr<const monitor::PriorityPolicy> policy) {
-  SimulationResult result;
-  result.seconds_per_unit = program.settings.seconds_per_time_unit.value_or(Rational(1));
-  result.frame_rate =
-      options.frame_rate.value_or(program.settings.frame_rate.value_or(Rational(25)));
+  ScoreNetworks n;
+  n.seconds_per_unit = program.settings.seconds_per_time_unit.value_or(Rational(1));
+  n.frame_rate = options.frame_rate.value_or(program.settings.frame_rate.value_or(Rational(25)));
   std::vector<body::BodyDataBase> bodies;
   for (const auto& fig : program.figures) {
     auto db = make_body(fig, score_dir);
     if (!db) return failure(db.error());
     bodies.push_back(std::move(db.value()));
   }
-  NetworkSetup setup;
+  NetworkSetup& setup = n.setup;
   setup.policy = std::move(policy);
   setup.make_engine = make_engine;
-  setup.progression.seconds_per_unit = result.seconds_per_unit;
+  setup.progression.seconds_per_unit = n.seconds_per_unit;
   setup.progression.convention =
       program.settings.convention.value_or(messages::CoordinateConvention::cube);
   // Frames come every 1/rate seconds = 1/(rate * seconds per unit) time units.
-  setup.frame_step = Rational(1) / (result.frame_rate * result.seconds_per_unit);
+  setup.frame_step = Rational(1) / (n.frame_rate * n.seconds_per_unit);
   setup.end = messages::score_end(program);
   setup.record = options.record;
   prepare_contacts(program, bodies, setup);
-
-  std::vector<std::unique_ptr<FigureNetwork>> networks;
   for (std::size_t f = 0; f < program.figures.size(); ++f) {
-    networks.push_back(
+    n.figures.push_back(
         std::make_unique<FigureNetwork>(program.figures[f], f, std::move(bodies[f]), setup));
+    n.figures.back()->reserve_frames(expected_frames(setup.end, setup.frame_step));
   }
-  SharedClock clock(networks.size(), setup.frame_step, options.progress);
+  return n;
+}
+
+Result<SimulationResult> simulate(
+    const messages::Program& program, const std::string& score_dir,
+    const SimulationOptions& options,
+    const std::function<std::shared_ptr<actors::InstructionEngine>()>& make_engine,
+    std::shared_ptr<const monitor::PriorityPolicy> policy) {
+  auto built = build_networks(program, score_dir, options, make_engine, std::move(policy));
+  if (!built) return failure(built.error());
+  ScoreNetworks& n = built.value();
+  SharedClock clock(n.figures.size(), n.setup.frame_step, options.progress);
   std::vector<std::vector<std::function<void()>>> groups;
-  for (auto& n : networks) {
-    n->reserve_frames(expected_frames(setup.end, setup.frame_step));
-    groups.push_back(n->actors(clock, options.max_cycles));
-  }
+  for (auto& f : n.figures) groups.push_back(f->actors(clock, options.max_cycles));
   actors::run_fiber_groups(groups, options.threads);
 
-  for (auto& n : networks) {
-    result.figures.push_back(n->take_result());
+  SimulationResult result;
+  result.seconds_per_unit = n.seconds_per_unit;
+  result.frame_rate = n.frame_rate;
+  for (auto& f : n.figures) {
+    result.figures.push_back(f->take_result());
     const FigureResult& fr = result.figures.back();
     result.end_time = std::max(result.end_time, fr.run.end);
     result.cycles = std::max(result.cycles, fr.run.cycles);

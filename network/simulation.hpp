@@ -45,6 +45,23 @@ struct SimulationResult {
   std::uint64_t cycles = 0;
 };
 
+/// Every figure's network of a program, built and not yet run, with what they share.
+struct ScoreNetworks {
+  NetworkSetup setup;
+  /// In score order; each network's fibers must run on one OS thread.
+  std::vector<std::unique_ptr<FigureNetwork>> figures;
+  messages::Rational seconds_per_unit{1};
+  messages::Rational frame_rate{25};
+};
+
+/// The networks `simulate` runs (every argument as there), for simulate and for running a
+/// network another way (network/stepping.hpp).
+Result<ScoreNetworks> build_networks(
+    const messages::Program& program, const std::string& score_dir,
+    const SimulationOptions& options,
+    const std::function<std::shared_ptr<actors::InstructionEngine>()>& make_engine,
+    std::shared_ptr<const monitor::PriorityPolicy> policy);
+
 /// Runs the program. `make_engine` makes each joint processor's engine (it interprets and
 /// executes the processor's instructions); `policy` orders the pairs (§5.1). Errors: a body
 /// file that cannot be read (with its diagnostics).
