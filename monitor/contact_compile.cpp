@@ -127,6 +127,85 @@ messages::VirtualContact body_contact(body::BodyDataBase& db, std::size_t figure
   return vc;
 }
 
+namespace {
+
+// Contact 1 of a sign: the first person whose relation is not passive (§5.2.1: always
+// active); nullopt when there is none.
+std::optional<std::size_t> first_active(const messages::ContactSign& sign) {
+  for (std::size_t i = 0; i < sign.contacts.size(); ++i) {
+    const auto& c = sign.contacts[i];
+    if (std::holds_alternative<messages::HumanObject>(c.object) &&
+        c.relation.kind != RelationKind::passive)
+      return i;
+  }
+  return std::nullopt;
+}
+
+// §2.2.4: a maintained contact lasts until a later sign for the same pair without "maintain"
+// cancels it, else to the score's end.
+Rational maintained_until(const messages::ContactSign& sign, const messages::Contact& c1,
+                          const messages::Contact& c2,
+                          const std::vector<const messages::ContactSign*>& signs,
+                          const Rational& score_end) {
+  for (const messages::ContactSign* later : signs) {
+    if (!(later->time > sign.time)) continue;
+    bool cancels = false;
+    for (const auto& x : later->contacts)
+      for (const auto& y : later->contacts)
+        if (&x != &y && same_pair(c1, c2, x, y) && !has(x.relation, ContactModifier::maintain) &&
+            !has(y.relation, ContactModifier::maintain))
+          cancels = true;
+    if (cancels) return later->time;
+  }
+  return score_end;
+}
+
+// The block of contacts 1 and 2 of a sign, before its places: kind, tolerance, timing.
+CompiledBlock block_of(std::uint32_t sign_id, const messages::ContactSign& sign,
+                       const messages::Contact& c1, const messages::Contact& c2,
+                       const std::vector<const messages::ContactSign*>& signs,
+                       const Rational& score_end) {
+  auto mods = [&](ContactModifier m) { return has(c1.relation, m) || has(c2.relation, m); };
+  CompiledBlock base;
+  base.maintain = mods(ContactModifier::maintain);
+  base.slide = mods(ContactModifier::slide);
+  auto& b = base.block;
+  b.sign = sign_id;
+  b.kind = block_kind(c1.relation.kind);
+  const Tolerance t = tolerance_of(b.kind);
+  b.lower_limit = t.lower;
+  b.upper_limit = t.upper;
+  if (b.kind == BlockKind::support) b.weight = 0.0;
+  b.at = sign.time;
+  b.duration_remaining = sign.time;
+  if (mods(ContactModifier::in_passing)) {
+    b.until = b.at;
+  } else if (base.maintain) {
+    b.until = maintained_until(sign, c1, c2, signs, score_end);
+    if (*b.until < b.at) b.until = b.at;
+  }
+  return base;
+}
+
+// Surround separates a place into three blocks, at a quarter, half and three quarters of its
+// surface (docs/contacts.md).
+void surround(std::vector<messages::Surface>& which) {
+  const messages::Surface s = which.front();
+  which.clear();
+  for (const Rational d : {Rational(1, 4), Rational(1, 2), Rational(3, 4)}) {
+    messages::Surface x = s;
+    x.displacement = d;
+    which.push_back(x);
+  }
+}
+
+std::string place_name(const std::string& person, const messages::VirtualContact& place) {
+  return person + " " +
+         std::string(body::name(std::get<messages::VirtualContact::BodySource>(place.source).which));
+}
+
+}  // namespace
+
 std::vector<CompiledBlock> compile_contacts(const messages::Program& program,
                                             std::vector<body::BodyDataBase>& bodies,
                                             const std::vector<AuxiliaryObject>& objects,
@@ -141,56 +220,14 @@ std::vector<CompiledBlock> compile_contacts(const messages::Program& program,
   std::uint32_t sign_id = 0;
   for (const messages::ContactSign* sign : signs) {
     ++sign_id;
-    // Contact 1: the first person whose relation is not passive (§5.2.1: always active).
-    std::size_t first = sign->contacts.size();
-    for (std::size_t i = 0; i < sign->contacts.size(); ++i) {
-      const auto& c = sign->contacts[i];
-      if (std::holds_alternative<messages::HumanObject>(c.object) &&
-          c.relation.kind != RelationKind::passive) {
-        first = i;
-        break;
-      }
-    }
-    if (first == sign->contacts.size()) continue;
-    const messages::Contact& c1 = sign->contacts[first];
+    const auto first = first_active(*sign);
+    if (!first) continue;
+    const messages::Contact& c1 = sign->contacts[*first];
     for (std::size_t k = 0; k < sign->contacts.size(); ++k) {
-      if (k == first) continue;
+      if (k == *first) continue;
       const messages::Contact& c2 = sign->contacts[k];
-      auto mods = [&](ContactModifier m) { return has(c1.relation, m) || has(c2.relation, m); };
-      CompiledBlock base;
-      base.maintain = mods(ContactModifier::maintain);
-      base.slide = mods(ContactModifier::slide);
-      auto& b = base.block;
-      b.sign = sign_id;
-      b.kind = block_kind(c1.relation.kind);
-      const Tolerance t = tolerance_of(b.kind);
-      b.lower_limit = t.lower;
-      b.upper_limit = t.upper;
-      if (b.kind == BlockKind::support) b.weight = 0.0;
-      b.at = sign->time;
-      b.duration_remaining = sign->time;
-      if (mods(ContactModifier::in_passing)) {
-        b.until = b.at;
-      } else if (base.maintain) {
-        // §2.2.4: cancelled by a later sign for the same pair without "maintain".
-        b.until = score_end;
-        for (const messages::ContactSign* later : signs) {
-          if (!(later->time > sign->time)) continue;
-          bool cancels = false;
-          for (const auto& x : later->contacts)
-            for (const auto& y : later->contacts)
-              if (&x != &y && same_pair(c1, c2, x, y) &&
-                  !has(x.relation, ContactModifier::maintain) &&
-                  !has(y.relation, ContactModifier::maintain))
-                cancels = true;
-          if (cancels) {
-            b.until = later->time;
-            break;
-          }
-        }
-        if (*b.until < b.at) b.until = b.at;
-      }
-      // The places; surround separates one into three blocks (docs/contacts.md).
+      CompiledBlock base = block_of(sign_id, *sign, c1, c2, signs, score_end);
+      // The places.
       const auto& h1 = std::get<messages::HumanObject>(c1.object);
       const auto f1 = figure_index(program, h1.person);
       if (!f1) continue;
@@ -199,17 +236,9 @@ std::vector<CompiledBlock> compile_contacts(const messages::Program& program,
       const auto* h2 = std::get_if<messages::HumanObject>(&c2.object);
       std::vector<messages::Surface> surfaces_2;
       if (h2) surfaces_2.push_back(h2->place);
-      if (mods(ContactModifier::surround)) {
-        auto& which =
-            (has(c1.relation, ContactModifier::surround) || !h2) ? surfaces_1 : surfaces_2;
-        const messages::Surface s = which.front();
-        which.clear();
-        for (const Rational d : {Rational(1, 4), Rational(1, 2), Rational(3, 4)}) {
-          messages::Surface x = s;
-          x.displacement = d;
-          which.push_back(x);
-        }
-      }
+      if (has(c1.relation, ContactModifier::surround) ||
+          has(c2.relation, ContactModifier::surround))
+        surround((has(c1.relation, ContactModifier::surround) || !h2) ? surfaces_1 : surfaces_2);
       std::optional<std::size_t> f2;
       std::optional<std::size_t> object;
       if (h2) {
@@ -220,24 +249,18 @@ std::vector<CompiledBlock> compile_contacts(const messages::Program& program,
         if (!object) continue;
       }
       base.figure_2 = f2;
-      b.role = (h2 && c2.relation.kind != RelationKind::passive)
-                   ? messages::ContactBlock::Role::active
-                   : messages::ContactBlock::Role::passive;
+      base.block.role = (h2 && c2.relation.kind != RelationKind::passive)
+                            ? messages::ContactBlock::Role::active
+                            : messages::ContactBlock::Role::passive;
       for (const auto& s1 : surfaces_1) {
         for (std::size_t j = 0; j < std::max<std::size_t>(1, surfaces_2.size()); ++j) {
           CompiledBlock cb = base;
           cb.block.place_1 = body_contact(bodies[*f1], *f1, s1, cb.slide);
-          cb.name_1 =
-              h1.person + " " +
-              std::string(body::name(
-                  std::get<messages::VirtualContact::BodySource>(cb.block.place_1.source).which));
+          cb.name_1 = place_name(h1.person, cb.block.place_1);
           if (h2) {
             cb.block.place_2 = body_contact(bodies[*f2], *f2, surfaces_2[j], cb.slide);
             cb.surface_2 = bodies[*f2].segment(segment_of(cb.block.place_2)).surface;
-            cb.name_2 =
-                h2->person + " " +
-                std::string(body::name(
-                    std::get<messages::VirtualContact::BodySource>(cb.block.place_2.source).which));
+            cb.name_2 = place_name(h2->person, cb.block.place_2);
           } else {
             cb.block.place_2.source = messages::VirtualContact::ObjectSource{*object};
             cb.block.place_2.location = cb.slide ? messages::VirtualContact::Location::sliding
