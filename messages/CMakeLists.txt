@@ -1,6 +1,7 @@
-# messages: the paper's instruction types (§2.2, §2.3, §4.1, §6) as plain value data, and exact
-# rational time with overflow-checked arithmetic. No printing, no parsing. Depends on body
-# (joint names only: body/skeleton.hpp).
+# messages: the paper's instruction types (§2.2, §2.3, §4.1, §6), the network's messages and the
+# step-6 pose record as plain value data, and exact rational time with overflow-checked
+# arithmetic. See README.md. Depends on body (names, geometry, the primitives' results) and
+# support.
 add_library(labansim_messages network.cpp pose_record.cpp program.cpp rational.cpp stream.cpp)
 target_include_directories(labansim_messages PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(labansim_messages PUBLIC labansim_body labansim_support Boost::headers
