@@ -20,8 +20,8 @@ constexpr double kUnmovedJoint = 1e-12;
 
 /// One step's cycle: the fraction of the instruction's duration it covers, and its times.
 /// The duration remaining after the cycle is computed once, here; the times at the cycle's
-/// start and end (exact sums) only when a step asks for them (a hold asks for neither; they
-/// were most of its step's arithmetic: docs/performance.md "Seventh round").
+/// start and end (exact sums) only when a step asks for them (a hold asks for neither:
+/// docs/performance.md "Seventh round").
 class Cycle {
  public:
   Cycle(const Rational& duration, const Rational& remaining, const Rational& interval,

@@ -6,8 +6,8 @@
 //
 // A message travels in a letter: an envelope lent by the router's pool, filled in place by the
 // sender, passed from queue to receiver by pointer and given back to the pool when the
-// receiver is done with it (implementation choice, docs/performance.md "Fifth round": moving
-// a 576-byte envelope into and out of every queue was most of a message's cost).
+// receiver is done with it (implementation choice: an envelope is never copied or moved
+// between queues; docs/performance.md "Fifth round").
 #include <boost/fiber/condition_variable.hpp>
 #include <boost/fiber/context.hpp>
 #include <boost/fiber/mutex.hpp>

@@ -1,9 +1,8 @@
 #pragma once
-// What the routing point keeps of a message's payload (issue #4): a compact typed copy of the
-// fields `messages::payload_json` prints, taken when the message is sent, formatted only when
-// the record is read (after the run). Formatting text for every message as it was sent cost
-// five times the rest of the network. Message types without a compact form here are
-// formatted at once (correct, only slower).
+// What the routing point keeps of a message's payload: a compact typed copy of the fields
+// `messages::payload_json` prints, taken when the message is sent and given back to
+// payload_json as a message when the record is read (after the run), so that no text is made
+// while the network runs. Message types without a compact form here are formatted at once.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -72,8 +72,8 @@ class RegisterState final : public ExecutionState {
     }
     notes_.clear();
     // Without a delayed register every register has begun and runs the whole interval: the
-    // time since the start is then read by nothing (it is kept only for delays; its exact sum
-    // was a fifth of a hold's step: docs/performance.md "Seventh round").
+    // time since the start is then read by nothing (it is kept only for delays, its exact sum
+    // being costly: docs/performance.md "Seventh round").
     const messages::Rational end = delayed_ ? elapsed_ + interval : interval;
     for (Delayed& d : registers_) {
       if (delayed_ && !(d.delay < end)) continue;  // not begun by the end of this cycle

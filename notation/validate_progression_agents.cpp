@@ -33,8 +33,8 @@ void Validator::progression_agents(const m::ProgressionStream& p, const std::str
     if (joint && *joint == body::JointName::center_of_gravity) continue;  // validator.cpp
     if (joint && !supports_or_kneels(*joint) && *joint != body::JointName::center_hip) {
       // §6: the progression processor moves the support joints; a gesture of another joint
-      // is that joint's own stream (its signs were read as support signs before: the feet
-      // left the floor).
+      // is that joint's own stream (read as support signs, they would lift the feet off the
+      // floor).
       report(pp + "/agent", "the progression block's agents are the support joints",
              "'left ankle', 'right ankle', 'left knee', 'right knee', 'center hip' or 'whole "
              "body'; another joint's instructions go in its own stream",
