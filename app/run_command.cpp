@@ -292,6 +292,15 @@ int run(const RunOptions& o) {
                                           : ProgressMode::automatic,
                   isatty(fileno(stderr)) != 0, messages::score_end(program.value()));
   options.progress = [&bar](const Rational& now) { bar.update(now); };
+  // The frames file is written as the simulation produces the frames.
+  std::vector<std::string> names;
+  for (const auto& fig : program.value().figures) names.push_back(fig.name);
+  const Rational per_unit = program.value().settings.seconds_per_time_unit.value_or(Rational(1));
+  std::size_t frame_count = 0;
+  options.frames = [&](std::span<const messages::PoseRecord* const> poses) {
+    exporters::write_frame(outputs.frames->stream(), exporters::frame_of(names, poses, per_unit));
+    ++frame_count;
+  };
   auto result = network::simulate(
       program.value(), dir, options,
       [&] { return std::make_shared<actors::RegisterEngine>(interp, exec); },
@@ -305,7 +314,6 @@ int run(const RunOptions& o) {
   const auto frames = exporters::frames_of(r.figures, r.seconds_per_unit);
   const double fps = messages::to_double(r.frame_rate);
   if (outputs.bvh.size() != r.figures.size()) return 2;  // one network per figure of the score
-  exporters::write_frames(outputs.frames->stream(), frames);
   for (std::size_t i = 0; i < r.figures.size(); ++i) {
     const auto& fig = r.figures[i];
     exporters::write_bvh(outputs.bvh[i]->stream(), messages::pose_of(fig.standard, Rational(0)),
@@ -316,7 +324,7 @@ int run(const RunOptions& o) {
   topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
   exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
   if (!outputs.commit()) return 2;
-  std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << frames.size()
+  std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << frame_count
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
   return 0;
 }

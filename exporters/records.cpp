@@ -4,6 +4,16 @@
 
 namespace labansim::exporters {
 
+Frame frame_of(std::span<const std::string> names,
+               std::span<const messages::PoseRecord* const> poses,
+               const messages::Rational& seconds_per_unit) {
+  Frame f;
+  f.time = poses.front()->time;
+  f.seconds = messages::to_double(f.time * seconds_per_unit);
+  for (std::size_t i = 0; i < poses.size(); ++i) f.figures.push_back({names[i], poses[i]});
+  return f;
+}
+
 std::string_view kind_name(const ReportEvent& e) {
   struct Namer {
     std::string_view operator()(const InstructionStarted&) const { return "started"; }

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -36,9 +37,15 @@ struct Frame {
   std::vector<Figure> figures;
 };
 
+/// One output frame of figures named `names` whose records of one time are `poses` (score
+/// order, at least one); seconds from `seconds_per_unit`. The frame points into both.
+Frame frame_of(std::span<const std::string> names,
+               std::span<const messages::PoseRecord* const> poses,
+               const messages::Rational& seconds_per_unit);
+
 /// The frames of a run: `figures` is a range of every figure's results in score order, each
 /// with its `name` and its step-6 records `poses` (the same number of records in every figure,
-/// at the same times); seconds from `seconds_per_unit`. The frames point into `figures`.
+/// at the same times). The frames point into `figures`.
 template <typename Figures>
 std::vector<Frame> frames_of(const Figures& figures, const messages::Rational& seconds_per_unit) {
   std::vector<Frame> out;

@@ -298,7 +298,8 @@ void Monitor::record_pose(const Rational& time) {
     p.weights = contacts_->weights();
     for (const auto& sp : contacts_->supports()) p.supports.emplace_back(body::name(sp.joint));
   }
-  poses_.push_back(std::move(p));
+  if (pose_sink_) pose_sink_(p);
+  if (keep_poses_) poses_.push_back(std::move(p));
 }
 
 void Monitor::stop() {

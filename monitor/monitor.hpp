@@ -89,6 +89,12 @@ class Monitor {
   void start(const messages::Rational& time);
   /// Records the pose now (the initial frame).
   void record_pose(const messages::Rational& time);
+  /// Step 6 hands every record to `sink` as it makes it ("final positions for the graphic
+  /// processor"); `keep`: it also keeps them (`poses()`). Without a sink it keeps them.
+  void set_pose_sink(std::function<void(const messages::PoseRecord&)> sink, bool keep) {
+    pose_sink_ = std::move(sink);
+    keep_poses_ = keep;
+  }
   /// Tells every processor to stop.
   void stop();
 
@@ -165,6 +171,8 @@ class Monitor {
   std::vector<messages::ActivePair> pairs_;
   std::vector<body::JointName> still_live_;  // step 2's work list, kept for its storage
   std::vector<messages::PoseRecord> poses_;
+  std::function<void(const messages::PoseRecord&)> pose_sink_;
+  bool keep_poses_ = true;
   std::vector<TimedEvent> events_;
   std::vector<messages::GeneratedContact> contact_notes_;
 };

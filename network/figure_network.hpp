@@ -78,6 +78,10 @@ class FigureNetwork {
   std::vector<messages::ActorId> actor_ids() const;
   /// Room for the poses of `frames` output frames.
   void reserve_frames(std::size_t frames) { monitor_->reserve_poses(frames); }
+  /// Step 6's records go to `sink` as they are made; `keep`: the result keeps them too.
+  void set_pose_sink(std::function<void(const messages::PoseRecord&)> sink, bool keep) {
+    monitor_->set_pose_sink(std::move(sink), keep);
+  }
   const monitor::Monitor& monitor() const { return *monitor_; }
   actors::Router& router() { return *router_; }
   /// The run's results, moved out once every fiber has returned.

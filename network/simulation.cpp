@@ -1,6 +1,7 @@
 #include "network/simulation.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "actors/runtime.hpp"
 #include "monitor/contact_compile.hpp"
@@ -76,7 +77,8 @@ Result<ScoreNetworks> build_networks(
   for (std::size_t f = 0; f < program.figures.size(); ++f) {
     n.figures.push_back(
         std::make_unique<FigureNetwork>(program.figures[f], f, std::move(bodies[f]), setup));
-    n.figures.back()->reserve_frames(expected_frames(setup.end, setup.frame_step));
+    if (options.keep_poses)
+      n.figures.back()->reserve_frames(expected_frames(setup.end, setup.frame_step));
   }
   return n;
 }
@@ -90,6 +92,17 @@ Result<SimulationResult> simulate(
   if (!built) return failure(built.error());
   ScoreNetworks& n = built.value();
   SharedClock clock(n.figures.size(), n.setup.frame_step, options.progress);
+  std::optional<FrameAssembler> assembler;
+  if (options.frames) assembler.emplace(n.figures.size(), options.frames);
+  for (std::size_t f = 0; f < n.figures.size(); ++f) {
+    if (assembler) {
+      n.figures[f]->set_pose_sink(
+          [&assembler, f](const messages::PoseRecord& p) { assembler->add(f, p); },
+          options.keep_poses);
+    } else if (!options.keep_poses) {
+      n.figures[f]->set_pose_sink({}, false);
+    }
+  }
   std::vector<std::vector<std::function<void()>>> groups;
   for (auto& f : n.figures) groups.push_back(f->actors(clock, options.max_cycles));
   actors::run_fiber_groups(groups, options.threads);

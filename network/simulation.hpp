@@ -14,6 +14,7 @@
 #include "messages/program.hpp"
 #include "monitor/priority.hpp"
 #include "network/figure_network.hpp"
+#include "network/frame_assembler.hpp"
 #include "support/result.hpp"
 
 namespace labansim::network {
@@ -31,6 +32,12 @@ struct SimulationOptions {
   /// Called once per cycle with the clock's new time (for a progress display). Never reaches
   /// an output; called from whichever fiber completes the clock's agreement, under its lock.
   std::function<void(const messages::Rational& now)> progress;
+  /// Gets every output frame as soon as every figure has recorded it, in time order (the
+  /// writers of outputs that stream); may be empty.
+  FrameSink frames;
+  /// The figures' results keep their poses (FigureResult::poses); false with a `frames` sink
+  /// keeps the run's memory from growing with its length.
+  bool keep_poses = true;
 };
 
 struct SimulationResult {
