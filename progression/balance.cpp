@@ -32,12 +32,12 @@ messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b
   // Chosen: while a support sign is active its own path governs (the walk's double support
   // passes outside the polygon for a moment, as walking does).
   // Chosen: a kneel's own path governs too, from its start until its rise has ended (kneel.cpp).
-  if (supported_at(b.time) || kneel_governs(b.time)) return report;
+  if (supported_at(context_.plan, b.time) || kneel_governs(b.time)) return report;
   if (joints.size() == 1) {
     // §6.2: one support: "whether or not an adjustment is made depends on the time until the
     // next support instruction".
-    const auto next = next_support_start(b.time);
-    if (next && seconds(*next - b.time) <= options_.balance_horizon) return report;
+    const auto next = next_support_start(context_.plan, b.time);
+    if (next && context_.seconds(*next - b.time) <= context_.options.balance_horizon) return report;
   }
   const auto hull = convex_hull(points);
   const Vec3 cog = port.position(JointName::center_of_gravity);

@@ -114,8 +114,8 @@ std::optional<std::pair<double, std::optional<body::LimitHit>>> ProgressionProce
 void ProgressionProcessor::twist_hips(const Rational& t, const Rational& interval,
                                       actors::BodyPort& port,
                                       std::vector<messages::InstructionEvent>& events) {
-  for (std::size_t i = 0; i < hip_twists_.size(); ++i) {
-    const HipTwist& h = hip_twists_[i];
+  for (std::size_t i = 0; i < context_.hip_twists.size(); ++i) {
+    const HipTwist& h = context_.hip_twists[i];
     const Rational d = messages::duration_of(*h.sign);
     if (t < h.start || t >= h.start + d || d <= kZero) continue;
     if (twisting_ != i) {

@@ -15,24 +15,14 @@ Vec3 ProgressionProcessor::jump_travel(const Rational& land, actors::BodyPort& p
   // direction, read in the stance, changed by bend/stretch like a step); none: on the spot.
   Vec3 sum(0.0);
   int n = 0;
-  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-    if (plan_.signs[k].start != land || !sign_at(k) || !feet_.count(plan_.signs[k].joint)) continue;
-    sum += displacement_of(*sign_at(k), port);
+  for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+    if (context_.plan.signs[k].start != land || !context_.sign_at(k) ||
+        !feet_.count(context_.plan.signs[k].joint))
+      continue;
+    sum += context_.displacement_of(*context_.sign_at(k), port);
     ++n;
   }
   return n > 0 ? sum / static_cast<double>(n) : sum;
-}
-
-bool ProgressionProcessor::lands_from_jump(std::size_t sign) const {
-  // Chosen: the landing sign's displacement was flown in the air; on the floor it only takes
-  // the weight (its centre of gravity does not travel a step again).
-  if (sign >= plan_.signs.size()) return false;
-  const SignInterval& sg = plan_.signs[sign];
-  for (const auto& s : plan_.swings) {
-    if (s.kind == Between::jump && s.land && *s.land == sg.start && s.joint == sg.joint)
-      return true;
-  }
-  return false;
 }
 
 void ProgressionProcessor::plan_landing(actors::BodyPort& port) {
@@ -46,17 +36,17 @@ void ProgressionProcessor::plan_landing(actors::BodyPort& port) {
   fl.z1 = fl.z0;
   fl.hip0 = port.position(body::JointName::center_hip);
   double up = 0;
-  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-    const SignInterval& sg = plan_.signs[k];
-    if (sg.start != fl.land || !sign_at(k) || !feet_.count(sg.joint)) continue;
-    if (support_level(*sign_at(k)) != messages::Level::high) continue;
+  for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+    const SignInterval& sg = context_.plan.signs[k];
+    if (sg.start != fl.land || !context_.sign_at(k) || !feet_.count(sg.joint)) continue;
+    if (support_level(*context_.sign_at(k)) != messages::Level::high) continue;
     const Foot& f = feet_.at(sg.joint);
     Foot landing = f;
     landing.spot = f.spot + fl.travel;
     Flight::Landing l;
     l.p0 = port.position(sg.joint);
     l.f0 = port.cross(f.leg.foot);
-    l.rise = options_.high_rise;
+    l.rise = context_.options.high_rise;
     l.p1 = raised_ankle(landing, l.rise);
     l.f1 = raised_frame(landing, l.rise);
     // From the ankle's height at the take-off (raised too: support_levels.cpp, take_off_rise).

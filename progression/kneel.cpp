@@ -284,7 +284,7 @@ void ProgressionProcessor::kneel_pose(const KneelState& k, double s, bool rising
     const Vec3& a0 = rising ? k.a_end : k.a0;
     const Mat3& f0 = rising ? k.f_end : k.f0;
     const Vec3 p = a0 + h * flat(k.a1 - a0) + up * (s * (k.a1.z - a0.z)) +
-                   up * (kKneelClearance * leg_length_ * std::sin(body::kPi * s));
+                   up * (kKneelClearance * context_.figure.leg_length * std::sin(body::kPi * s));
     place_leg(port, leg, p, body::partial_rotation(k.f1 * glm::transpose(f0), s) * f0);
     return;
   }

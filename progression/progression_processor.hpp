@@ -23,45 +23,16 @@
 #include "actors/program_counters.hpp"
 #include "actors/router.hpp"
 #include "messages/program.hpp"
+#include "progression/context.hpp"
 #include "progression/dispatch.hpp"
 #include "progression/kneel.hpp"
+#include "progression/options.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
 #include "progression/shape_positions.hpp"
 #include "progression/support_geometry.hpp"
 
 namespace labansim::progression {
-
-/// The processor's defaults where the paper gives no number (docs/progression.md).
-struct ProgressionOptions {
-  /// Seconds per time unit (ballistic flight and the balance horizon are in seconds).
-  Rational seconds_per_unit{1};
-  /// §6.1 assumption 2: the preparation phase, a fraction of the previous direction sign.
-  Rational preparation{1, 2};
-  /// Step length as a fraction of leg length (hip joint height); a slow walk (docs).
-  double step_fraction = 0.45;
-  /// A side step's displacement of the centre of gravity as a fraction of leg length (chosen;
-  /// docs/progression.md, "Side steps").
-  double side_fraction = 0.15;
-  /// Distance hip to ankle of a supporting leg as a fraction of thigh + shank.
-  double support_reach = 0.995;
-  /// Largest distance hip to ankle of a rear foot before its heel lifts, same fraction.
-  double rear_reach = 0.999;
-  /// Swing foot clearance at mid-swing, fraction of leg length.
-  double clearance = 0.05;
-  /// §6.2: one support needs balance when no support sign is active and none begins within
-  /// this many seconds.
-  double balance_horizon = 0.5;
-  double gravity = 9.81;
-  /// A support sign at low level (bent legs): hip to ankle as a fraction of thigh + shank
-  /// (chosen, limited by the ankle's 20° dorsiflexion; docs/progression.md).
-  double low_reach = 0.94;
-  /// A support sign at high level (on the balls of the feet): the heel's lift about the toe
-  /// sphere, radians (chosen; docs/progression.md).
-  double high_rise = 0.5;
-  /// The score's convention, for the direction of a whole-body facing sign.
-  messages::CoordinateConvention convention = messages::CoordinateConvention::cube;
-};
 
 class ProgressionProcessor {
  public:
@@ -72,13 +43,15 @@ class ProgressionProcessor {
   messages::NetworkMessage handle(const messages::NetworkMessage& in, actors::BodyPort& port);
   void run(actors::Router& router);
 
-  const Plan& plan() const { return plan_; }
+  const Plan& plan() const { return context_.plan; }
   const ProgressionRegisters& registers() const { return registers_; }
   bool dormant() const;
   /// Step length of a sign with no bend or stretch, once the figure is known (metres).
-  double step_length() const { return step_length_; }
+  double step_length() const { return context_.figure.step_length; }
 
  private:
+  // The stream as read, and the figure as measured (context.hpp).
+  ProgressionContext context_;
   // What this processor last set in each foot joint's forbidden register (handle()).
   actors::ForbiddenSent forbidden_sent_;
   struct Foot {
@@ -115,14 +88,6 @@ class ProgressionProcessor {
     Vec3 forward{1, 0, 0};   // the stance's forward when it was planned (horizontal)
     double yaw = 0;          // the turn a revolution of the swinging foot has given it so far
   };
-  // A revolution of a foot during its step's swing (swing_dispatch.cpp): the foot turns about
-  // the vertical through its ankle by `amount` (radians, counterclockwise) over [start, end).
-  struct SwingTurn {
-    body::JointName joint = body::JointName::left_ankle;
-    Rational start{0}, end{0};
-    double amount = 0;
-  };
-  std::vector<SwingTurn> swing_turns_;
   // The turn the revolutions of `joint`'s foot during a swing have reached at t.
   double swing_turn_at(body::JointName joint, const Rational& t) const;
   struct Flight {
@@ -148,7 +113,6 @@ class ProgressionProcessor {
   messages::BalanceReport balance(const messages::Balance& b, actors::BodyPort& port);
 
   void measure(actors::BodyPort& port);
-  Vec3 displacement_of(const messages::DirectionSign& d, actors::BodyPort& port) const;
   // Where a stepping foot lands from the centre of gravity's place at the onset, for a step of
   // displacement `delta` read in `stance`; under a path, from its step's midpoint (side_steps).
   // `cross`: a cross step (crosses(), never under a path).
@@ -164,12 +128,10 @@ class ProgressionProcessor {
   void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
   // The least heel lift (radians) that lets a leg whose hip is at `hip` reach the foot `f`.
   double reaching_rise(const Foot& f, const Vec3& hip) const;
-  double toe_radius_ = 0;  // the toe sphere's radius (measure())
   // The lowest of the heights the hip of `hip_joint` may have, moved by `d`, for each leg to
   // reach its foot across (while stepping to the side; side_steps.cpp).
   double reach_across(const Rational& t, body::JointName hip_joint, const Vec3& d,
                       actors::BodyPort& port) const;
-  const messages::DirectionSign* sign_at(std::size_t k) const;
   void begin_sign(std::size_t k, actors::BodyPort& port);
   void begin_swing(const Swing& s, actors::BodyPort& port);
   void settle(const Rational& t, const Vec3& c, body::JointName hip, double z_offset,
@@ -186,19 +148,7 @@ class ProgressionProcessor {
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
   double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
   void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
-  // §6.1 a whole-body turn "unless a simultaneous step is called for": how long within [a, b)
-  // and [from, to) some foot is in a step's swing (turns.cpp); a turn that overlaps a step is
-  // taken by it: done while a foot swings, about the supporting foot.
-  Rational stepping_during(const Rational& a, const Rational& b, const Rational& from,
-                           const Rational& to) const;
-  bool turn_taken_by_step(const Rational& lift, const Rational& end) const;
-  // A turn that overlaps a jump's flight is done in the air (turns.cpp): how long within
-  // [a, b) and [from, to) the body flies; the turn of one cycle in the air.
-  Rational flying_during(const Rational& a, const Rational& b, const Rational& from,
-                         const Rational& to) const;
   void turn_in_air(double delta, actors::BodyPort& port);
-  // Whether the foot of `ankle` is in the air at t by the plan (a swing lifted and not landed).
-  bool lifted_at(body::JointName ankle, const Rational& t) const;
   void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
   // A turn taken by a step under a shape path: added to the path's facing (turns.cpp).
   void turn_on_path(double delta);
@@ -217,21 +167,12 @@ class ProgressionProcessor {
                       std::vector<messages::Dispatch>& out);
   void adopt_turns(const Rational& t, actors::BodyPort& port);
   bool turned_by_processor(body::JointName ankle, const Rational& t) const;
-  bool supported_at(const Rational& t) const;
-  std::optional<Rational> next_support_start(const Rational& t) const;
-  double seconds(const Rational& r) const;
-
-  const messages::ProgressionStream& stream_;
-  ProgressionOptions options_;
-  Plan plan_;
   ProgressionRegisters registers_;
   std::vector<std::unique_ptr<actors::ProgramCounters>> counters_;
   std::vector<messages::Stream> actions_;
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
-  std::vector<std::pair<const messages::Instruction*, Rational>> whole_body_;  // with start
   std::map<body::JointName, Foot> feet_;
-  std::vector<const messages::DirectionSign*> signs_;  // parallel to plan_.signs
   std::optional<Active> active_;
   std::optional<Flight> flight_;
   std::map<body::JointName, SwingState> swinging_;
@@ -239,19 +180,6 @@ class ProgressionProcessor {
   std::vector<bool> issued_;            // generated contacts already issued
   std::optional<std::size_t> turning_;  // index into whole_body_
   double turn_angle_ = 0;
-  struct Pivot {  // §6.1 a revolution of a support joint
-    const messages::RevolutionSign* sign = nullptr;
-    Rational start{0};
-    body::JointName joint = body::JointName::right_ankle;
-  };
-  std::vector<Pivot> pivots_;
-  // §4.2.1 the twist of the hips between the supports: a revolution or a facing sign of the
-  // agent center hip (progression/hip_twist.cpp).
-  struct HipTwist {
-    const messages::Instruction* sign = nullptr;  // a RevolutionSign or a FacingSign
-    Rational start{0};
-  };
-  std::vector<HipTwist> hip_twists_;
   std::optional<std::size_t> twisting_;  // index into hip_twists_
   double twist_amount_ = 0;              // the sign's whole twist (radians, about +Z)
   double twist_done_ = 0;                // how much of it is done
@@ -263,8 +191,7 @@ class ProgressionProcessor {
   std::optional<std::pair<double, std::optional<body::LimitHit>>> twist_by(double a,
                                                                            const Vec3& centre,
                                                                            actors::BodyPort& port);
-  // §6.1 instructions passed on to the support joints' processors, and whether sent yet.
-  std::vector<PassedOn> passed_on_;
+  // §6.1 whether each instruction passed on (context_.passed_on) is sent yet.
   std::vector<bool> passed_;
   // The swings dispatched (by index into plan_.swings), with their planned landings.
   std::map<std::size_t, SwingState> planned_;
@@ -288,10 +215,6 @@ class ProgressionProcessor {
   };
   std::map<body::JointName, HeelLift> heel_lifts_;
   Rational now_{0};
-  bool measured_ = false;
-  double step_length_ = 0;
-  double reach_ = 0;
-  double leg_length_ = 0;
   // §6.1 shape descriptions as paths of the centre of gravity (shape_paths.cpp).
   void lay_shapes(const Rational& t, actors::BodyPort& port);
   const PathStep* path_step(std::size_t sign) const;
@@ -316,7 +239,6 @@ class ProgressionProcessor {
   std::optional<std::size_t> level_sign_;
   // Travelling jumps (jumps.cpp).
   Vec3 jump_travel(const Rational& land, actors::BodyPort& port) const;
-  bool lands_from_jump(std::size_t sign) const;
   void plan_landing(actors::BodyPort& port);
   void fly_feet(double done, actors::BodyPort& port);
   // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).

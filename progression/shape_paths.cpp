@@ -139,11 +139,12 @@ std::optional<double> midpoint_arc(const LaidPath& path, const Vec3& c0, double 
 }
 
 void ProgressionProcessor::lay_shapes(const Rational& t, actors::BodyPort& port) {
-  if (laid_.size() != whole_body_.size()) laid_.assign(whole_body_.size(), false);
-  if (path_steps_.size() != plan_.signs.size()) path_steps_.assign(plan_.signs.size(), {});
-  for (std::size_t i = 0; i < whole_body_.size(); ++i) {
-    const auto* shape = std::get_if<messages::ShapeDescription>(whole_body_[i].first);
-    const Rational start = whole_body_[i].second;
+  if (laid_.size() != context_.whole_body.size()) laid_.assign(context_.whole_body.size(), false);
+  if (path_steps_.size() != context_.plan.signs.size())
+    path_steps_.assign(context_.plan.signs.size(), {});
+  for (std::size_t i = 0; i < context_.whole_body.size(); ++i) {
+    const auto* shape = std::get_if<messages::ShapeDescription>(context_.whole_body[i].first);
+    const Rational start = context_.whole_body[i].second;
     if (laid_[i] || !shape || start > t) continue;
     laid_[i] = true;
     // §6.1: "A shape description of the position kind must describe the relative positions of
@@ -163,13 +164,13 @@ void ProgressionProcessor::lay_shapes(const Rational& t, actors::BodyPort& port)
     double yaw = yaw_of(flat(stance[0]));
     std::vector<std::size_t> chain;
     std::optional<Rational> previous_start;
-    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-      const SignInterval& sg = plan_.signs[k];
-      if (sg.start < p.start || sg.start >= p.end || !sign_at(k) || !feet_.count(sg.joint))
+    for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+      const SignInterval& sg = context_.plan.signs[k];
+      if (sg.start < p.start || sg.start >= p.end || !context_.sign_at(k) || !feet_.count(sg.joint))
         continue;
       if (path_steps_[k] || (previous_start && *previous_start == sg.start)) continue;
       previous_start = sg.start;
-      const Vec3 delta = displacement_of(*sign_at(k), port);
+      const Vec3 delta = context_.displacement_of(*context_.sign_at(k), port);
       const double length = glm::length(delta);
       PathStep ps;
       ps.path = index;
@@ -212,8 +213,10 @@ double ProgressionProcessor::path_rise_at(const PathStep& ps, double w) const {
   // The centre of gravity at `w` of its step (0 at c0, 1 at c1): its station along the path is
   // from half a step before the midpoint to half a step after.
   const double station = ps.mid_arc + (w - 0.5) * glm::length(ps.c1 - ps.c0);
-  return std::clamp(paths_.at(ps.path).height(station),
-                    -(options_.support_reach - options_.low_reach) * reach_, high_lift());
+  return std::clamp(
+      paths_.at(ps.path).height(station),
+      -(context_.options.support_reach - context_.options.low_reach) * context_.figure.reach,
+      high_lift());
 }
 
 const PathStep* ProgressionProcessor::path_step(std::size_t sign) const {
@@ -225,8 +228,8 @@ void ProgressionProcessor::follow_path(const Rational& t, const Rational& t1,
   // The sign under a path that is active now (the latest begun).
   const PathStep* ps = nullptr;
   const SignInterval* sg = nullptr;
-  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-    const SignInterval& s = plan_.signs[k];
+  for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+    const SignInterval& s = context_.plan.signs[k];
     if (s.start <= t && t < s.end && path_step(k)) {
       ps = path_step(k);
       sg = &s;
@@ -241,7 +244,8 @@ void ProgressionProcessor::follow_path(const Rational& t, const Rational& t1,
   // to half a step after, as the pendulum carries it), within what the legs can do (chosen: down to
   // the low level's bend, up to the high level's rise; docs/progression.md, "Paths that rise").
   double w = f;  // where the centre of gravity is along its step: the pendulum's parameter
-  if (active_ && &plan_.signs[active_->sign] == sg && std::abs(active_->s1 - active_->s0) > 1e-12)
+  if (active_ && &context_.plan.signs[active_->sign] == sg &&
+      std::abs(active_->s1 - active_->s0) > 1e-12)
     w = (std::sin(active_->theta0 + (active_->theta1 - active_->theta0) * f) - active_->s0) /
         (active_->s1 - active_->s0);
   path_rise_ = path_rise_at(*ps, w);

@@ -102,7 +102,7 @@ double footprint_gap(actors::BodyPort& port, body::SegmentName a, const Vec3& sp
 }  // namespace
 
 void ProgressionProcessor::position_times(std::vector<Rational>& times) const {
-  for (const auto& [i, t] : whole_body_) {
+  for (const auto& [i, t] : context_.whole_body) {
     const auto* shape = std::get_if<messages::ShapeDescription>(i);
     if (!shape || shape->kind != messages::DescriptionKind::position) continue;
     const PositionPhases p = phases_of(t, shape->duration);
@@ -112,7 +112,7 @@ void ProgressionProcessor::position_times(std::vector<Rational>& times) const {
 }
 
 void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& port) {
-  const auto& shape = std::get<messages::ShapeDescription>(*whole_body_[ps.index].first);
+  const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[ps.index].first);
   Foot& left = feet_.at(JointName::left_ankle);
   Foot& right = feet_.at(JointName::right_ankle);
   // Chosen: the foot that moves is a lifted one (§2.4's freed foot); with both on the floor,
@@ -175,21 +175,21 @@ void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& p
 
 void ProgressionProcessor::check_positions(const Rational& t,
                                            std::vector<messages::InstructionEvent>& events) {
-  for (std::size_t i = 0; i < whole_body_.size(); ++i) {
-    const auto* shape = std::get_if<messages::ShapeDescription>(whole_body_[i].first);
-    if (!shape || shape->kind != messages::DescriptionKind::position || whole_body_[i].second > t ||
-        positions_.count(i))
+  for (std::size_t i = 0; i < context_.whole_body.size(); ++i) {
+    const auto* shape = std::get_if<messages::ShapeDescription>(context_.whole_body[i].first);
+    if (!shape || shape->kind != messages::DescriptionKind::position ||
+        context_.whole_body[i].second > t || positions_.count(i))
       continue;
     PositionShape& ps = positions_[i];
     ps.index = i;
-    ps.times = phases_of(whole_body_[i].second, shape->duration);
+    ps.times = phases_of(context_.whole_body[i].second, shape->duration);
     ps.relative = right_from_left(*shape);
     // Not assumed (reported once, when it begins): places the validator refuses, or a plan
     // that lifts a foot during the shape (a step or jump planned between support signs).
     std::string why;
     if (!ps.relative || !foot_turns(*shape))
       why = "its path is not two places on the floor (and two horizontal directions)";
-    for (const auto& s : plan_.swings) {
+    for (const auto& s : context_.plan.swings) {
       const Rational until = s.land ? *s.land : s.swing_end;
       if (s.lift < ps.times.end && until > ps.times.start)
         why = "the plan lifts a foot during it (support signs around it)";
@@ -206,7 +206,7 @@ void ProgressionProcessor::check_positions(const Rational& t,
     // Chosen: a twist of the hips before or during the shape turns the whole body's cross off
     // the feet, in which the places would be read (measured by hand: the feet landed 4 to 7 cm
     // off their places, the left foot 5 degrees short of its turn).
-    for (const auto& h : hip_twists_) {
+    for (const auto& h : context_.hip_twists) {
       if (h.start < ps.times.end)
         why = "a twist of the hips before it (the places are read in the whole body's cross)";
     }
@@ -228,7 +228,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
     if (p.times.start <= t && t < p.times.end) index = i;
   }
   if (!index) return false;
-  const auto& shape = std::get<messages::ShapeDescription>(*whole_body_[*index].first);
+  const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[*index].first);
   PositionShape& ps = positions_.at(*index);
   if (ps.refused || flight_ || active_) return false;
   if (!ps.begun) {
@@ -277,13 +277,14 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
     }
     if (phase == 1) reach(moving, ps.target);
     // While the foot is in the air the hip does not rise (chosen); it sinks no lower than the
-    // staying leg's low-level bend (options_.low_reach, the ankle's dorsiflexion: a place beyond
-    // the moving leg's reach from there is not reached, the foot lands short and it is reported).
+    // staying leg's low-level bend (context_.options.low_reach, the ankle's dorsiflexion: a place
+    // beyond the moving leg's reach from there is not reached, the foot lands short and it is
+    // reported).
     ps.z_to = ps.z_from + (dz < 1e299 ? (phase == 1 ? std::min(0.0, dz) : dz) : 0.0);
     if (phase != 2) {
       const Vec3 ankle = staying.rise > 0 ? raised_ankle(staying, staying.rise) : ps.stay_end;
       const Vec3 h = flat(port.position(staying.leg.hip) + d - ankle);
-      const double low = options_.low_reach * reach_;
+      const double low = context_.options.low_reach * context_.figure.reach;
       const double floor = ankle.z + std::sqrt(std::max(0.0, low * low - glm::dot(h, h))) +
                            (ps.z_from - port.position(staying.leg.hip).z);
       ps.z_floor = std::min(floor, ps.z_from);
@@ -372,7 +373,8 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
   const auto flat_foot = [&] {
     const Vec3 hip = port.position(staying.leg.hip);
     return staying.rise > 0 ||
-           (glm::length(hip - staying.spot) <= options_.rear_reach * reach_ &&
+           (glm::length(hip - staying.spot) <=
+                context_.options.rear_reach * context_.figure.reach &&
             leg_residual(port, staying.leg, staying.spot, staying.frame) < 1e-6);
   };
   if (!flat_foot()) {

@@ -115,8 +115,9 @@ double ProgressionProcessor::reach_across(const Rational& t, body::JointName hip
   // left taken at the support level's reach (the legs open as in a second position; the
   // sagittal part is a rear foot's, whose heel lifts as in the walk: support_movements.cpp).
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
-  bool aside = active_ && sign_at(active_->sign) &&
-               steps_aside(displacement_of(*sign_at(active_->sign), port), stance);
+  bool aside =
+      active_ && context_.sign_at(active_->sign) &&
+      steps_aside(context_.displacement_of(*context_.sign_at(active_->sign), port), stance);
   for (const auto& [ankle, sw] : swinging_) aside = aside || (sw.side && !sw.dispatched);
   double top = 1e300;
   if (!aside) return top;

@@ -21,19 +21,8 @@ Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 }  // namespace
 
 void ProgressionProcessor::measure(actors::BodyPort& port) {
-  if (measured_) return;
-  measured_ = true;
-  const Leg left = leg_of(JointName::left_ankle);
-  leg_length_ = port.position(left.hip).z;
-  reach_ = port.segment(left.thigh).distance + port.segment(left.shank).distance;
-  step_length_ = options_.step_fraction * leg_length_;
-  double far = -1e300;  // the toe sphere: the foot's farthest from the ankle (toe_pivot)
-  for (const auto& sp : port.segment(left.foot).surface) {
-    if (sp.origin.z > far) {
-      far = sp.origin.z;
-      toe_radius_ = sp.radius;
-    }
-  }
+  if (context_.figure.measured) return;
+  context_.figure = measure_figure(port, context_.options);
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   const Vec3 cog = port.position(JointName::center_of_gravity);
   for (JointName a : kAnkles) {
@@ -68,7 +57,8 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   }
   {
     const Foot& f = feet_.begin()->second;
-    const double drop = port.position(f.leg.hip).z - f.spot.z - options_.support_reach * reach_;
+    const double drop = port.position(f.leg.hip).z - f.spot.z -
+                        context_.options.support_reach * context_.figure.reach;
     const Vec3 cog = port.position(JointName::center_of_gravity);
     port.move(JointName::center_of_gravity, cog - Vec3(0, 0, std::max(0.0, drop)),
               JointName::center_of_gravity);
@@ -84,11 +74,11 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   // position at this time will appear to be in the midst of the walk": a step that begins at
   // the start has its foot already half a step ahead of the centre of gravity, the others
   // half a step behind.
-  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-    const auto& sg = plan_.signs[k];
-    if (sg.start != s.time || !sign_at(k) || !feet_.count(sg.joint)) continue;
+  for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+    const auto& sg = context_.plan.signs[k];
+    if (sg.start != s.time || !context_.sign_at(k) || !feet_.count(sg.joint)) continue;
     const PathStep* ps = path_step(k);  // under a shape path: the step's chord (§6.1)
-    const Vec3 delta = ps ? ps->c1 - ps->c0 : displacement_of(*sign_at(k), port);
+    const Vec3 delta = ps ? ps->c1 - ps->c0 : context_.displacement_of(*context_.sign_at(k), port);
     if (glm::length(delta) < 1e-12) break;
     free_feet(port);
     const Mat3 stance = port.cross(body::SegmentName::whole_body);
@@ -104,7 +94,7 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
       f.crossed = cross;  // planted across: its knee may turn (support_movements.cpp)
       // On the ball of the foot, as a cross step lands (swing_dispatch.cpp): its heel lowers
       // over the sign (support_levels.cpp).
-      if (cross) f.rise = 0.5 * options_.high_rise;
+      if (cross) f.rise = 0.5 * context_.options.high_rise;
     }
     // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
     Active a;

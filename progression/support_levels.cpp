@@ -28,7 +28,7 @@ messages::Level support_level(const messages::DirectionSign& d) {
 }
 
 double ProgressionProcessor::support_radius() const {
-  return (level_reach_ > 0 ? level_reach_ : options_.support_reach) * reach_;
+  return (level_reach_ > 0 ? level_reach_ : context_.options.support_reach) * context_.figure.reach;
 }
 
 Vec3 ProgressionProcessor::raised_ankle(const Foot& f, double rise) const {
@@ -42,7 +42,7 @@ Vec3 ProgressionProcessor::raised_ankle(const Foot& f, double rise) const {
 double ProgressionProcessor::high_lift() const {
   if (feet_.empty()) return 0.0;
   const Foot& f = feet_.begin()->second;
-  return raised_ankle(f, options_.high_rise).z - f.spot.z;
+  return raised_ankle(f, context_.options.high_rise).z - f.spot.z;
 }
 
 Mat3 ProgressionProcessor::raised_frame(const Foot& f, double rise) const {
@@ -52,7 +52,7 @@ Mat3 ProgressionProcessor::raised_frame(const Foot& f, double rise) const {
 }
 
 void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) {
-  if (level_reach_ <= 0) level_reach_ = options_.support_reach;
+  if (level_reach_ <= 0) level_reach_ = context_.options.support_reach;
   // Each support sign moves to its level over its duration (smoothstep, chosen) from where the
   // previous one left it; the level holds after the sign until the next one changes it.
   auto progress_in = [&](const SignInterval& s) {
@@ -60,17 +60,20 @@ void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) 
     return d > Rational(0) ? smoothstep(std::clamp(to_double((t1 - s.start) / d), 0.0, 1.0)) : 1.0;
   };
   std::optional<std::size_t> latest;
-  for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-    if (plan_.signs[k].start <= t && sign_at(k) && feet_.count(plan_.signs[k].joint)) latest = k;
+  for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+    if (context_.plan.signs[k].start <= t && context_.sign_at(k) &&
+        feet_.count(context_.plan.signs[k].joint))
+      latest = k;
   }
   if (latest) {
     if (level_sign_ != latest) {
       level_sign_ = latest;
       level_from_ = level_reach_;
     }
-    const messages::Level l = support_level(*sign_at(*latest));
-    const double target = l == messages::Level::low ? options_.low_reach : options_.support_reach;
-    level_reach_ = level_from_ + (target - level_from_) * progress_in(plan_.signs[*latest]);
+    const messages::Level l = support_level(*context_.sign_at(*latest));
+    const double target =
+        l == messages::Level::low ? context_.options.low_reach : context_.options.support_reach;
+    level_reach_ = level_from_ + (target - level_from_) * progress_in(context_.plan.signs[*latest]);
   }
   // High: the heel of each foot whose own latest sign is high lifts. A foot in the air has the
   // lift its swing gives it: a step lands on the ball of the foot when its sign is high
@@ -78,17 +81,20 @@ void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) 
   for (auto& [ankle, f] : feet_) {
     if (!f.planted) continue;
     std::optional<std::size_t> own;
-    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-      if (plan_.signs[k].joint == ankle && plan_.signs[k].start <= t && sign_at(k)) own = k;
+    for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+      if (context_.plan.signs[k].joint == ankle && context_.plan.signs[k].start <= t &&
+          context_.sign_at(k))
+        own = k;
     }
     if (!own) continue;
     if (f.level_sign != own) {
       f.level_sign = own;
       f.rise_from = f.rise;
     }
-    const double target =
-        support_level(*sign_at(*own)) == messages::Level::high ? options_.high_rise : 0.0;
-    f.rise = f.rise_from + (target - f.rise_from) * progress_in(plan_.signs[*own]);
+    const double target = support_level(*context_.sign_at(*own)) == messages::Level::high
+                              ? context_.options.high_rise
+                              : 0.0;
+    f.rise = f.rise_from + (target - f.rise_from) * progress_in(context_.plan.signs[*own]);
     f.rise = std::max(f.rise, take_off_rise(ankle, *own, t1));
   }
 }
@@ -99,19 +105,21 @@ double ProgressionProcessor::take_off_rise(JointName ankle, std::size_t present,
   // writes the level on the landing support): the heel lifts to high_rise about the toe sphere
   // over §6.1's preparation phase (assumption 2: a fixed fraction of the previous direction
   // sign) before the lift-off, so that the toe sphere is the last to leave the floor.
-  for (const auto& s : plan_.swings) {
+  for (const auto& s : context_.plan.swings) {
     if (s.joint != ankle || s.kind != Between::jump || !s.land || s.lift < t1) continue;
     bool high = false;
-    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-      high = high || (plan_.signs[k].joint == ankle && plan_.signs[k].start == *s.land &&
-                      sign_at(k) && support_level(*sign_at(k)) == messages::Level::high);
+    for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+      high = high ||
+             (context_.plan.signs[k].joint == ankle && context_.plan.signs[k].start == *s.land &&
+              context_.sign_at(k) && support_level(*context_.sign_at(k)) == messages::Level::high);
     }
     if (!high) return 0.0;
-    const SignInterval& sg = plan_.signs[present];
-    const Rational prep = options_.preparation * (sg.end - sg.start);
+    const SignInterval& sg = context_.plan.signs[present];
+    const Rational prep = context_.options.preparation * (sg.end - sg.start);
     const Rational from = s.lift - prep;
     if (prep <= Rational(0) || t1 <= from) return 0.0;
-    return options_.high_rise * smoothstep(std::clamp(to_double((t1 - from) / prep), 0.0, 1.0));
+    return context_.options.high_rise *
+           smoothstep(std::clamp(to_double((t1 - from) / prep), 0.0, 1.0));
   }
   return 0.0;
 }

@@ -82,7 +82,7 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
   // enough (§2.4 toe-off): the heel lifts about the toe sphere's centre, so that its floor
   // point does not move. The least lift that the leg can take is found by bisection.
   const Vec3 hip = port.position(f.leg.hip);
-  const double limit = options_.rear_reach * reach_;
+  const double limit = context_.options.rear_reach * context_.figure.reach;
   const bool crossed = f.crossed;  // landed from a cross step (side_steps.cpp)
   // A crossed foot continues from its last lift: the least lift that works no lower than the
   // last cycle's less kLowering (its heel lowers smoothly rather than jumping between windows).
@@ -97,7 +97,7 @@ bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot
       memory->cycle = now_;
     }
     if (memory->before >= 0)
-      floor_lift = memory->before - kLowering * seconds(now_ - memory->before_cycle);
+      floor_lift = memory->before - kLowering * context_.seconds(now_ - memory->before_cycle);
   }
   auto took = [&](double phi, bool failed) {
     if (memory == nullptr) return;
@@ -242,10 +242,10 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     const Vec3 p1 = sw.rise > 0 ? raised_ankle(landing, sw.rise) : sw.p1;
     const Mat3 f1 = sw.rise > 0 ? raised_frame(landing, sw.rise) : sw.f1;
     Vec3 p = swing_path(sw, p1, u);
-    p.z += options_.clearance * leg_length_ * std::sin(body::kPi * u);
+    p.z += context_.options.clearance * context_.figure.leg_length * std::sin(body::kPi * u);
     // Within the leg's reach (chosen: a step lands shorter rather than off the floor).
     const Vec3 hip = port.position(f.leg.hip);
-    const double limit = options_.rear_reach * reach_;
+    const double limit = context_.options.rear_reach * context_.figure.reach;
     const Vec3 d = p - hip;
     if (glm::length(d) > limit && std::abs(d.z) < limit) {
       const Vec3 h = flat(d);
@@ -334,7 +334,7 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   }
   // The swing itself was dispatched in advance to the leg's processors with its planned
   // landing (swing_dispatch.cpp); the foot is theirs until it lands.
-  const std::size_t i = static_cast<std::size_t>(&s - plan_.swings.data());
+  const std::size_t i = static_cast<std::size_t>(&s - context_.plan.swings.data());
   if (const auto p = planned_.find(i); p != planned_.end()) {
     SwingState sw = p->second;
     if (!sw.dispatched) {  // moved here from the foot's pose at the lift-off
@@ -346,21 +346,23 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
 }
 
 void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
-  const SignInterval& sg = plan_.signs[k];
+  const SignInterval& sg = context_.plan.signs[k];
   const auto foot = feet_.find(sg.joint);
   active_.reset();
-  if (foot == feet_.end() || !sign_at(k)) return;
+  if (foot == feet_.end() || !context_.sign_at(k)) return;
   Active a;
   a.sign = k;
   a.start = sg.start;
   a.end = sg.end;
   a.joint = sg.joint;
   a.c0 = flat(port.position(JointName::center_of_gravity));
-  Vec3 delta = lands_from_jump(k) ? Vec3(0.0) : displacement_of(*sign_at(k), port);
+  Vec3 delta = lands_from_jump(context_.plan, k)
+                   ? Vec3(0.0)
+                   : context_.displacement_of(*context_.sign_at(k), port);
   const PathStep* ps = path_step(k);  // §6.1 under a shape path (shape_paths.cpp)
   if (ps) delta = ps->c1 - ps->c0;
   bool last = true;  // no support instruction after this one
-  for (const auto& other : plan_.signs) {
+  for (const auto& other : context_.plan.signs) {
     if (other.start >= sg.end) last = false;
   }
   // §2.4: with nothing to follow, "leaves the body balanced by bringing the center of gravity

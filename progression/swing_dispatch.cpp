@@ -53,7 +53,7 @@ messages::DirectionSign reaching(const Vec3& to, JointName proximal, JointName j
 
 double ProgressionProcessor::swing_turn_at(JointName joint, const Rational& t) const {
   double yaw = 0;
-  for (const auto& st : swing_turns_) {
+  for (const auto& st : context_.swing_turns) {
     if (st.joint != joint || st.end <= st.start || t <= st.start) continue;
     yaw += st.amount *
            messages::to_double(std::min(Rational(1), (t - st.start) / (st.end - st.start)));
@@ -66,7 +66,7 @@ double ProgressionProcessor::reaching_rise(const Foot& f, const Vec3& hip) const
   // the leg's reach of `hip` (a little inside it: the hip's place is predicted), by bisection;
   // none when it is within reach flat; at most kMostRise (chosen, as a rear foot's toe-off).
   constexpr double kMostRise = 1.0;
-  const double limit = (options_.rear_reach - 1e-3) * reach_;
+  const double limit = (context_.options.rear_reach - 1e-3) * context_.figure.reach;
   auto reaches = [&](double phi) { return glm::length(raised_ankle(f, phi) - hip) <= limit; };
   if (reaches(0.0)) return 0.0;
   if (!reaches(kMostRise)) return kMostRise;
@@ -85,14 +85,14 @@ void ProgressionProcessor::keep_clear(JointName joint, const Vec3& delta, SwingS
   for (const auto& [a, g] : feet_) {
     if (a == joint || !g.planted) continue;
     const double sense = glm::dot(delta, sw.forward) > 0 ? 1.0 : -1.0;
-    const double clear = glm::length(g.toe) + 2 * toe_radius_;
+    const double clear = glm::length(g.toe) + 2 * context_.figure.toe_radius;
     const double ahead = sense * glm::dot(sw.p1 - g.spot, sw.forward);
     if (ahead < clear) sw.p1 += sense * (clear - ahead) * sw.forward;
   }
 }
 
 bool ProgressionProcessor::turned_by_processor(JointName ankle, const Rational& t) const {
-  for (const auto& p : passed_on_) {
+  for (const auto& p : context_.passed_on) {
     const auto& d = p.dispatch;
     if (d.processor == ankle && turns(d.instruction) && d.start <= t &&
         t < d.start + messages::duration_of(d.instruction))
@@ -106,7 +106,7 @@ void ProgressionProcessor::adopt_turns(const Rational& t, actors::BodyPort& port
   // vertical (chosen: its yaw; the foot stays flat on its spot).
   for (auto& [ankle, f] : feet_) {
     bool turned = false;
-    for (const auto& p : passed_on_) {
+    for (const auto& p : context_.passed_on) {
       const auto& d = p.dispatch;
       if (d.processor == ankle && turns(d.instruction) && d.start < t &&
           t <= d.start + messages::duration_of(d.instruction))
@@ -123,8 +123,8 @@ void ProgressionProcessor::adopt_turns(const Rational& t, actors::BodyPort& port
 
 void ProgressionProcessor::pass_on_due(const Rational& t1, std::vector<messages::Dispatch>& out) {
   // §6.1 passed on in advance: by the cycle before the one they start in.
-  for (std::size_t i = 0; i < passed_on_.size(); ++i) {
-    const auto& p = passed_on_[i];
+  for (std::size_t i = 0; i < context_.passed_on.size(); ++i) {
+    const auto& p = context_.passed_on[i];
     if (passed_[i] || p.dispatch.start > t1) continue;
     passed_[i] = true;
     out.push_back(p.dispatch);
@@ -137,20 +137,16 @@ void ProgressionProcessor::dispatch_swings(const Rational& t, actors::BodyPort& 
   // §6 "the progression processor must determine a movement in advance of its actual starting
   // time": a swing is dispatched when the last support sign beginning before its lift-off
   // begins (as its contacts are issued: §2.4's right foot at 0 for its lift-off at 1/2).
-  for (std::size_t i = 0; i < plan_.swings.size(); ++i) {
-    const Swing& s = plan_.swings[i];
+  for (std::size_t i = 0; i < context_.plan.swings.size(); ++i) {
+    const Swing& s = context_.plan.swings[i];
     if (s.kind == Between::jump || planned_.count(i) || !feet_.count(s.joint)) continue;
-    Rational issue(0);
-    for (const auto& sg : plan_.signs) {
-      if (sg.start < s.lift) issue = sg.start;
-    }
-    if (issue <= t) dispatch_swing(i, port, out);
+    if (issue_time(context_.plan, s.lift) <= t) dispatch_swing(i, port, out);
   }
 }
 
 void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
                                           std::vector<messages::Dispatch>& out) {
-  const Swing& s = plan_.swings[i];
+  const Swing& s = context_.plan.swings[i];
   Foot& f = feet_[s.joint];
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   const Vec3 cog = flat(port.position(JointName::center_of_gravity));
@@ -167,12 +163,14 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     if (active_->end == s.swing_end) {
       // At the sign's end its support level is reached (support_levels.cpp): the leg's reach,
       // and the supporting ankle raised on the ball of the foot at high level.
-      const messages::Level level =
-          sign_at(active_->sign) ? support_level(*sign_at(active_->sign)) : messages::Level::middle;
-      const double r =
-          (level == messages::Level::low ? options_.low_reach : options_.support_reach) * reach_;
+      const messages::Level level = context_.sign_at(active_->sign)
+                                        ? support_level(*context_.sign_at(active_->sign))
+                                        : messages::Level::middle;
+      const double r = (level == messages::Level::low ? context_.options.low_reach
+                                                      : context_.options.support_reach) *
+                       context_.figure.reach;
       const Vec3 pivot = level == messages::Level::high
-                             ? raised_ankle(feet_.at(active_->joint), options_.high_rise)
+                             ? raised_ankle(feet_.at(active_->joint), context_.options.high_rise)
                              : active_->pivot;
       const Vec3 h = end - Vec3(pivot.x, pivot.y, end.z);
       // Under a shape path, the path's height where the centre of gravity ends the step.
@@ -200,13 +198,15 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     if (active_ && active_->end == *s.land) c += active_->c1 - cog;
     Vec3 delta(0.0);
     const PathStep* ps = nullptr;
-    for (std::size_t k = 0; k < plan_.signs.size(); ++k) {
-      if (plan_.signs[k].joint == s.joint && plan_.signs[k].start == *s.land && sign_at(k)) {
-        delta = displacement_of(*sign_at(k), port);
+    for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+      if (context_.plan.signs[k].joint == s.joint && context_.plan.signs[k].start == *s.land &&
+          context_.sign_at(k)) {
+        delta = context_.displacement_of(*context_.sign_at(k), port);
         source = k;
         ps = path_step(k);
         // A step at high level comes down on the ball of the foot (support_levels.cpp).
-        if (support_level(*sign_at(k)) == messages::Level::high) sw.rise = options_.high_rise;
+        if (support_level(*context_.sign_at(k)) == messages::Level::high)
+          sw.rise = context_.options.high_rise;
       }
     }
     // A cross step (side_steps.cpp); under a path the chord's side part is the path's bend.
@@ -241,8 +241,8 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     sw.side = steps_aside(delta, stance);
     if (sw.side) sw.dispatched = false;
     // So is a swing while a side or diagonal step is active: the hips sink under it too.
-    if (active_ && sign_at(active_->sign) &&
-        steps_aside(displacement_of(*sign_at(active_->sign), port), stance))
+    if (active_ && context_.sign_at(active_->sign) &&
+        steps_aside(context_.displacement_of(*context_.sign_at(active_->sign), port), stance))
       sw.dispatched = false;
     sw.forward = flat(stance[0]);
     if (glm::length(sw.forward) > 1e-12) sw.forward = glm::normalize(sw.forward);
@@ -251,7 +251,7 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       // Chosen: a crossing foot comes down on the ball of the foot (half the high level's
       // rise) and lowers its heel over its sign (support_levels.cpp): landing flat from the
       // hip's distance, the nearly straight crossing knee met the supporting one.
-      sw.rise = std::max(sw.rise, 0.5 * options_.high_rise);
+      sw.rise = std::max(sw.rise, 0.5 * context_.options.high_rise);
     }
     // The step after a cross (uncrossing, side_steps.cpp): a foot lifting at the other foot's
     // side goes round it, across first; moved here, with the hips sinking as for a cross.
@@ -264,14 +264,15 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     if (sw.rise > 0) sw.dispatched = false;
     // A swing during a whole-body turn that the step takes (turns.cpp): its landing turns with
     // the body while it is in the air, which a dispatched instruction cannot follow.
-    if (turn_taken_by_step(s.lift, s.swing_end)) sw.dispatched = false;
+    if (turn_taken_by_step(context_.plan, context_.whole_body, s.lift, s.swing_end))
+      sw.dispatched = false;
     // So is a swing in which a revolution turns the foot (swing_turn_at): the ankle processor
     // would turn the leg about the hip and miss the landing.
-    for (const auto& st : swing_turns_) {
+    for (const auto& st : context_.swing_turns) {
       if (st.joint == s.joint && st.start < s.swing_end && s.lift < st.end) sw.dispatched = false;
     }
     // And one during a pivot of the supporting foot (turns.cpp): its landing turns with the body.
-    for (const auto& pv : pivots_) {
+    for (const auto& pv : context_.pivots) {
       if (pv.joint != s.joint && pv.start < s.swing_end && s.lift < pv.start + pv.sign->duration)
         sw.dispatched = false;
     }
@@ -286,7 +287,7 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     const Vec3 target = sw.rise > 0 ? raised_ankle(landing, sw.rise) : sw.p1;
     // Within the leg's reach from where the hip will be (chosen: a step lands shorter rather
     // than off the floor).
-    const double limit = options_.rear_reach * reach_;
+    const double limit = context_.options.rear_reach * context_.figure.reach;
     const Vec3 d = target - hip_end;
     if (glm::length(d) > limit && std::abs(d.z) < limit) {
       const Vec3 h = flat(d);
@@ -306,9 +307,9 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     // After a cross step the freed foot is on the far side of the other: it lifts where it is
     // (chosen: going round to its own side would pass through the other leg).
     if (other && glm::dot(f.spot - other->spot, flat(stance[1])) * f.lateral < 0)
-      sw.p1 = f.spot + Vec3(0, 0, options_.clearance * leg_length_);
-    sw.p1.z = f.spot.z + options_.clearance * leg_length_;
-    if (turn_taken_by_step(s.lift, s.swing_end)) {
+      sw.p1 = f.spot + Vec3(0, 0, context_.options.clearance * context_.figure.leg_length);
+    sw.p1.z = f.spot.z + context_.options.clearance * context_.figure.leg_length;
+    if (turn_taken_by_step(context_.plan, context_.whole_body, s.lift, s.swing_end)) {
       sw.dispatched = false;
       planned_[i] = sw;
       return;
@@ -348,9 +349,9 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
   const messages::DirectionSign hold =
       reaching(toe_local, s.joint, f.leg.toe, duration - level, port);
   InterpretedInstruction in;
-  in.agent = plan_.signs.empty() ? s.joint : plan_.signs[source].joint;
-  in.start = plan_.signs.empty() ? s.lift : plan_.signs[source].start;
-  if (sign_at(source)) in.original = *sign_at(source);
+  in.agent = context_.plan.signs.empty() ? s.joint : context_.plan.signs[source].joint;
+  in.start = context_.plan.signs.empty() ? s.lift : context_.plan.signs[source].start;
+  if (context_.sign_at(source)) in.original = *context_.sign_at(source);
   in.dispatched = {
       {s.joint, start, ankle}, {f.leg.toe, start, foot}, {f.leg.toe, start + level, hold}};
   for (const auto& d : in.dispatched) out.push_back(d);

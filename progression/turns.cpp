@@ -46,7 +46,7 @@ double ProgressionProcessor::turn_angle_of(const messages::Instruction& i,
   // vertical that brings the area's outward direction (§2.2.1 surface, as the joint processors
   // read it) over the direction, read in the stance (chosen; a placement modifier is not read).
   const actors::SurfacePoint sp = actors::surface_point(port, facing->area);
-  const auto r = actors::resolve_direction(facing->direction, options_.convention,
+  const auto r = actors::resolve_direction(facing->direction, context_.options.convention,
                                            glm::transpose(stance) * sp.normal);
   if (!r.unit) return 0;
   const Vec3 from = flat(sp.normal), to = flat(stance * *r.unit);
@@ -56,11 +56,11 @@ double ProgressionProcessor::turn_angle_of(const messages::Instruction& i,
 
 void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
                                 actors::BodyPort& port) {
-  for (std::size_t i = 0; i < whole_body_.size(); ++i) {
-    const messages::Instruction& in = *whole_body_[i].first;
+  for (std::size_t i = 0; i < context_.whole_body.size(); ++i) {
+    const messages::Instruction& in = *context_.whole_body[i].first;
     const bool turns = std::holds_alternative<messages::RevolutionSign>(in) ||
                        std::holds_alternative<messages::FacingSign>(in);
-    const Rational start = whole_body_[i].second;
+    const Rational start = context_.whole_body[i].second;
     const Rational d = messages::duration_of(in);
     if (!turns || t < start || t >= start + d || d <= kZero) continue;
     if (turning_ != i) {
@@ -71,18 +71,18 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     // vertical through its centre of gravity while no foot is on the floor, by the sign's
     // amount times the cycle's time in the air over the sign's (chosen; docs/progression.md,
     // "Turns in the air").
-    const Rational flying = flying_during(start, start + d, start, start + d);
+    const Rational flying = flying_during(context_.plan, start, start + d, start, start + d);
     if (flying > kZero) {
-      const Rational now = flying_during(t, t + interval, start, start + d);
+      const Rational now = flying_during(context_.plan, t, t + interval, start, start + d);
       if (now > kZero) turn_in_air(turn_angle_ * to_double(now / flying), port);
       return;
     }
     // §6.1 "These foot movements will appear as swivels (with friction) unless a simultaneous
     // step is called for": a turn that overlaps a step is taken by the step, while a foot is in
     // the air, about the supporting foot (chosen; docs/progression.md, "Turns during a step").
-    const Rational stepping = stepping_during(start, start + d, start, start + d);
+    const Rational stepping = stepping_during(context_.plan, start, start + d, start, start + d);
     if (stepping > kZero) {
-      const Rational now = stepping_during(t, t + interval, start, start + d);
+      const Rational now = stepping_during(context_.plan, t, t + interval, start, start + d);
       if (now > kZero) {
         const double part = turn_angle_ * to_double(now / stepping);
         // Under a shape path the turn adds to the path's facing (turn_on_path; chosen).
@@ -113,7 +113,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     // The swivelled feet stand a little apart from under the hips: the body sinks (the knees
     // bend) as far as the legs need to reach them flat (chosen).
     double drop = 0;
-    const double r = options_.support_reach * reach_;
+    const double r = context_.options.support_reach * context_.figure.reach;
     for (auto& [a, cc] : centres) {
       const Foot& f = feet_[a];
       const Vec3 dv = port.position(f.leg.hip) - f.spot;
@@ -127,57 +127,6 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     place_feet(t, port);
     return;
   }
-}
-
-Rational ProgressionProcessor::stepping_during(const Rational& a, const Rational& b,
-                                               const Rational& from, const Rational& to) const {
-  // The measure of the times in [a, b) ∩ [from, to) at which a step's swing is in the air (the
-  // swings of steps, not of jumps: one foot stays on the floor). Exact: between consecutive
-  // break points a swing covers all or nothing.
-  const Rational lo = std::max(a, from), hi = std::min(b, to);
-  if (hi <= lo) return kZero;
-  std::vector<Rational> cuts = {lo, hi};
-  for (const auto& s : plan_.swings) {
-    if (s.kind == Between::jump) continue;
-    for (const Rational& c : {s.lift, s.swing_end}) {
-      if (lo < c && c < hi) cuts.push_back(c);
-    }
-  }
-  std::sort(cuts.begin(), cuts.end());
-  Rational sum(0);
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    const Rational mid = (cuts[i] + cuts[i + 1]) / Rational(2);
-    const bool air = std::any_of(plan_.swings.begin(), plan_.swings.end(), [&](const Swing& s) {
-      return s.kind != Between::jump && s.lift <= mid && mid < s.swing_end;
-    });
-    if (air) sum += cuts[i + 1] - cuts[i];
-  }
-  return sum;
-}
-
-Rational ProgressionProcessor::flying_during(const Rational& a, const Rational& b,
-                                             const Rational& from, const Rational& to) const {
-  // The measure of [a, b) ∩ [from, to) ∩ the jumps' flights [lift, land), exact (the flights
-  // of one jump share their times; distinct jumps do not overlap).
-  const Rational lo = std::max(a, from), hi = std::min(b, to);
-  Rational sum(0);
-  std::vector<std::pair<Rational, Rational>> seen;
-  for (const auto& s : plan_.swings) {
-    if (s.kind != Between::jump || !s.land) continue;
-    const std::pair<Rational, Rational> f{s.lift, *s.land};
-    if (std::find(seen.begin(), seen.end(), f) != seen.end()) continue;
-    seen.push_back(f);
-    const Rational l = std::max(lo, f.first), h = std::min(hi, f.second);
-    if (l < h) sum += h - l;
-  }
-  return sum;
-}
-
-bool ProgressionProcessor::lifted_at(JointName ankle, const Rational& t) const {
-  for (const auto& s : plan_.swings) {
-    if (s.joint == ankle && s.lift <= t && (!s.land || t < *s.land)) return true;
-  }
-  return false;
 }
 
 void ProgressionProcessor::turn_in_air(double delta, actors::BodyPort& port) {
@@ -204,16 +153,6 @@ void ProgressionProcessor::turn_in_air(double delta, actors::BodyPort& port) {
     l.p1 = round(l.p1, fl.c + fl.travel);
     l.f1 = body::orthonormalized(q * l.f1);
   }
-}
-
-bool ProgressionProcessor::turn_taken_by_step(const Rational& lift, const Rational& end) const {
-  for (const auto& [in, start] : whole_body_) {
-    const bool turns = std::holds_alternative<messages::RevolutionSign>(*in) ||
-                       std::holds_alternative<messages::FacingSign>(*in);
-    const Rational to = start + messages::duration_of(*in);
-    if (turns && stepping_during(lift, end, start, to) > kZero) return true;
-  }
-  return false;
 }
 
 void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
@@ -318,8 +257,8 @@ void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort&
 
 void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
                                  actors::BodyPort& port) {
-  for (std::size_t i = 0; i < pivots_.size(); ++i) {
-    const Pivot& pv = pivots_[i];
+  for (std::size_t i = 0; i < context_.pivots.size(); ++i) {
+    const Pivot& pv = context_.pivots[i];
     const Rational d = pv.sign->duration;
     const auto foot = feet_.find(pv.joint);
     if (t < pv.start || t >= pv.start + d || d <= kZero || foot == feet_.end()) continue;
