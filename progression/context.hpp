@@ -3,7 +3,7 @@
 // measures of the figure at its first message: the plan of its registers (§6), the direction
 // signs of the supports, the whole body's instructions, the revolutions of the support joints
 // and of the hips, and the instructions it passes on (§6.1). Its collaborators read it through
-// a const reference; only the processor writes it (the figure, once).
+// a const reference; only the processor writes it (the figure, once, and its time).
 #include <cstddef>
 #include <vector>
 
@@ -52,7 +52,7 @@ struct SwingTurn {
 };
 
 /// The stream as the processor reads it. Every list is fixed when it is made; `figure` is
-/// filled at the first message.
+/// filled at the first message, `now` at every message.
 struct ProgressionContext {
   /// Reads `stream` (which must outlive the context).
   ProgressionContext(const messages::ProgressionStream& stream, ProgressionOptions options);
@@ -77,6 +77,9 @@ struct ProgressionContext {
   /// flight takes), and the revolutions of a lifted foot, in that order.
   std::vector<PassedOn> passed_on;
   Figure figure;
+  /// The processor's time: its last ProgressionStart or BeginCycle, the end of its last
+  /// Progress (the cycle a heel lift is kept for, a dispatched swing's earliest start).
+  Rational now{0};
 
   /// The direction sign of support sign k (null when none or beyond the plan).
   const messages::DirectionSign* sign_at(std::size_t k) const;

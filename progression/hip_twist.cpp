@@ -42,7 +42,7 @@ std::optional<std::pair<double, std::optional<body::LimitHit>>> ProgressionProce
     double a, const Vec3& centre, actors::BodyPort& port) {
   // The supporting feet: planted and not in a swing.
   std::vector<Foot*> supports;
-  for (auto& [ankle, f] : feet_) {
+  for (auto& [ankle, f] : stance_.feet()) {
     if (f.planted && !swinging_.count(ankle)) supports.push_back(&f);
   }
   const JointName root = port.rooting().root();
@@ -74,7 +74,7 @@ std::optional<std::pair<double, std::optional<body::LimitHit>>> ProgressionProce
   // The hips come off their place over the feet: the body sinks as far as the legs need to
   // reach them at the support level's reach (chosen, as for a whole-body turn).
   double drop = 0;
-  const double r = support_radius();
+  const double r = levels_.support_radius();
   for (const Foot* f : supports) {
     const Vec3 dv = port.position(f->leg.hip) - spot_of(*f);
     const double h2 = glm::dot(flat(dv), flat(dv));
@@ -144,7 +144,7 @@ void ProgressionProcessor::twist_hips(const Rational& t, const Rational& interva
     // ankle when one does ("the normal twist calculations can be performed on the supporting
     // foot"); a body in the air twists about its centre hip.
     std::vector<const Foot*> supports;
-    for (const auto& [ankle, f] : feet_) {
+    for (const auto& [ankle, f] : stance_.feet()) {
       if (f.planted && !swinging_.count(ankle)) supports.push_back(&f);
     }
     const Vec3 centre = supports.size() == 1

@@ -17,7 +17,7 @@ Vec3 ProgressionProcessor::jump_travel(const Rational& land, actors::BodyPort& p
   int n = 0;
   for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
     if (context_.plan.signs[k].start != land || !context_.sign_at(k) ||
-        !feet_.count(context_.plan.signs[k].joint))
+        !stance_.feet().count(context_.plan.signs[k].joint))
       continue;
     sum += context_.displacement_of(*context_.sign_at(k), port);
     ++n;
@@ -38,9 +38,9 @@ void ProgressionProcessor::plan_landing(actors::BodyPort& port) {
   double up = 0;
   for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
     const SignInterval& sg = context_.plan.signs[k];
-    if (sg.start != fl.land || !context_.sign_at(k) || !feet_.count(sg.joint)) continue;
+    if (sg.start != fl.land || !context_.sign_at(k) || !stance_.feet().count(sg.joint)) continue;
     if (support_level(*context_.sign_at(k)) != messages::Level::high) continue;
-    const Foot& f = feet_.at(sg.joint);
+    const Foot& f = stance_.feet().at(sg.joint);
     Foot landing = f;
     landing.spot = f.spot + fl.travel;
     Flight::Landing l;
@@ -67,7 +67,7 @@ void ProgressionProcessor::fly_feet(double done, actors::BodyPort& port) {
   for (const auto& [ankle, l] : fl.feet) {
     const Vec3 target = l.p0 + carried + s * (l.p1 - (l.p0 + total));
     const Mat3 frame = body::partial_rotation(l.f1 * glm::transpose(l.f0), s) * l.f0;
-    place_leg(port, feet_.at(ankle).leg, target, frame);
+    place_leg(port, stance_.feet().at(ankle).leg, target, frame);
   }
 }
 

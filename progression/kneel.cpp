@@ -113,7 +113,7 @@ Vec3 ProgressionProcessor::kneel_hip(const KneelState& k, double s) const {
   const double lambda = k.lambda0 + (k.lambda1 - k.lambda0) * s;
   const double beta = k.beta0 + (k.beta1 - k.beta0) * s;
   const Vec3 up(0, 0, 1);
-  const Vec3 hip = feet_.at(*k.other).spot +
+  const Vec3 hip = stance_.feet().at(*k.other).spot +
                    k.shank * (std::sin(lambda) * k.fwd + std::cos(lambda) * up) +
                    k.thigh * (-std::sin(beta) * k.fwd + std::cos(beta) * up) + k.hip_rest;
   return hip + k.centre_from_other + s * k.shift;
@@ -139,11 +139,12 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
   k.f_end = k.f0;
   Vec3 knee0 = port.position(leg.knee);
   {
-    const auto f = feet_.find(k.sign.ankle);
+    const auto f = stance_.feet().find(k.sign.ankle);
     const JointName other =
         k.sign.ankle == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
-    const auto o = feet_.find(other);
-    if (f != feet_.end() && !f->second.planted && o != feet_.end() && o->second.planted) {
+    const auto o = stance_.feet().find(other);
+    if (f != stance_.feet().end() && !f->second.planted && o != stance_.feet().end() &&
+        o->second.planted) {
       k.lifted = true;
       const Vec3 hip = port.position(leg.hip);
       const Vec3 ahead = o->second.spot - port.position(o->second.leg.hip);
@@ -222,10 +223,11 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
     const Mat3 turn1 = body::rotation_about(left, psi);
     k.a1 = k.toe + turn1 * (k.a0 - k.toe);
     k.f1 = turn1 * k.f0;
-    feet_[k.sign.ankle].planted = false;
+    stance_.feet()[k.sign.ankle].planted = false;
     return;
   }
-  if (const auto f = feet_.find(other_ankle); f != feet_.end() && f->second.planted) {
+  if (const auto f = stance_.feet().find(other_ankle);
+      f != stance_.feet().end() && f->second.planted) {
     const Leg ol = leg_of(other_ankle);
     k.other = other_ankle;
     k.thigh = port.segment(ol.thigh).distance;
@@ -254,7 +256,7 @@ void ProgressionProcessor::begin_kneel(KneelState& k, actors::BodyPort& port) {
   const Vec3 knee1 = hip1 - thigh * up;
   k.a1 = knee1 + turn * (k.a0 - knee0);
   k.f1 = turn * k.f0;
-  feet_[k.sign.ankle].planted = false;
+  stance_.feet()[k.sign.ankle].planted = false;
   if (k.lifted) {  // the descent starts from the lifted foot
     std::swap(k.a0, k.a_end);
     std::swap(k.f0, k.f_end);
@@ -271,7 +273,7 @@ void ProgressionProcessor::kneel_pose(const KneelState& k, double s, bool rising
     port.move(JointName::center_of_gravity, cog + d, JointName::center_of_gravity);
   }
   if (k.other) {
-    const Foot& o = feet_.at(*k.other);
+    const Foot& o = stance_.feet().at(*k.other);
     place_leg(port, o.leg, o.spot, o.frame);
   }
   // The foot's horizontal travel ends before its descent (chosen: by 4/5 of the way), so that
@@ -336,7 +338,7 @@ bool ProgressionProcessor::kneel(const Rational& t, const Rational& t1, actors::
       kneel_pose(k, smoothstep(1 - u), true, port);
       if (u >= 1) {
         k.done = true;
-        Foot& f = feet_[k.sign.ankle];
+        Foot& f = stance_.feet()[k.sign.ankle];
         f.planted = true;
         f.spot = k.a_end;
         f.frame = k.f_end;

@@ -65,7 +65,7 @@ std::vector<messages::GeneratedContact> ProgressionProcessor::due_contacts(const
 
 messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCycle& b) {
   messages::CycleReport report;
-  now_ = b.time;
+  context_.now = b.time;
   // §6: "each substream of a concurrency has an associated program counter with the same
   // semantics as that of a joint processor".
   for (std::size_t i = 0; i < counters_.size(); ++i) {
@@ -129,7 +129,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
       ++it;
       continue;
     }
-    Foot& f = feet_[it->first];
+    Foot& f = stance_.feet()[it->first];
     if (it->second.lands) {
       f.planted = true;
       f.spot = it->second.p1;
@@ -143,10 +143,10 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   if (flight_ && flight_->land <= t) {
     for (const auto& s : context_.plan.swings) {
       if (s.kind != Between::jump || s.land != flight_->land) continue;
-      feet_[s.joint].planted = true;
-      feet_[s.joint].spot += flight_->travel;  // a travelling jump lands on the new spot
+      stance_.feet()[s.joint].planted = true;
+      stance_.feet()[s.joint].spot += flight_->travel;  // a travelling jump lands on the new spot
       if (const auto l = flight_->feet.find(s.joint); l != flight_->feet.end())
-        feet_[s.joint].rise = l->second.rise;  // on the balls of the feet (jumps.cpp)
+        stance_.feet()[s.joint].rise = l->second.rise;  // on the balls of the feet (jumps.cpp)
     }
     flight_.reset();
   }
@@ -172,7 +172,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   pivot(t, p.interval, port);
   twist_hips(t, p.interval, port, report.events);
   follow_path(t, t1, port);
-  update_levels(t, t1);
+  levels_.update(t, t1);
   std::vector<messages::GeneratedContact> kneel_contacts;
   if (kneel(t, t1, port, kneel_contacts)) {
     // A kneel (kneel.cpp) moves the body this cycle.
@@ -190,7 +190,8 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);
     const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
     const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
-    settle(t1, a.c0 + w * (a.c1 - a.c0), feet_[a.joint].leg.hip, a.z_offset * (1 - f), port);
+    settle(t1, a.c0 + w * (a.c1 - a.c0), stance_.feet()[a.joint].leg.hip, a.z_offset * (1 - f),
+           port);
     pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
   } else if (assume_position(t, t1, port, report.events)) {
     // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
@@ -203,7 +204,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
                          position_contacts_.end());
   position_contacts_.clear();
   report.contacts.insert(report.contacts.end(), kneel_contacts.begin(), kneel_contacts.end());
-  now_ = t1;
+  context_.now = t1;
   return report;
 }
 

@@ -30,7 +30,9 @@
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
 #include "progression/shape_positions.hpp"
+#include "progression/stance.hpp"
 #include "progression/support_geometry.hpp"
+#include "progression/support_levels.hpp"
 
 namespace labansim::progression {
 
@@ -52,22 +54,11 @@ class ProgressionProcessor {
  private:
   // The stream as read, and the figure as measured (context.hpp).
   ProgressionContext context_;
+  // The feet (stance.hpp) and the support level (support_levels.hpp).
+  Stance stance_{context_};
+  SupportLevels levels_{context_, stance_};
   // What this processor last set in each foot joint's forbidden register (handle()).
   actors::ForbiddenSent forbidden_sent_;
-  struct Foot {
-    Leg leg;
-    bool planted = true;
-    Vec3 spot{0.0};        // ankle position while planted
-    Mat3 frame{1.0};       // foot frame while planted
-    Mat3 flat_local{1.0};  // the flat foot's frame in the stance
-    double lateral = 0;    // its offset from the centre of gravity along the stance's left
-    Vec3 toe{0.0};         // the toe sphere's centre from the ankle, in the flat foot's frame
-    double rise = 0;       // the heel's lift by the level of its support sign (radians)
-    double rise_from = 0;  // that lift when its latest support sign began
-    std::optional<std::size_t> level_sign;  // its latest support sign begun (plan index)
-    bool crossed = false;       // planted by a cross step, across the other foot (side_steps.cpp)
-    bool pivot_failed = false;  // pivot_on_ball found no turn: not searched again until it lifts
-  };
   struct Active {  // the interpretation of the active support sign
     std::size_t sign = 0;
     Rational start{0}, end{0};
@@ -123,8 +114,6 @@ class ProgressionProcessor {
   // A step toward the other foot's side with a forward or backward part crosses (side_steps).
   bool crosses(const Foot& f, const Vec3& delta, const Mat3& stance) const;
   Vec3 swing_path(const SwingState& sw, const Vec3& p1, double u) const;
-  // Whether a foot stands at the other foot's side (after a cross step: side_steps.cpp).
-  bool on_other_side(body::JointName joint, const Mat3& stance) const;
   void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
   // The least heel lift (radians) that lets a leg whose hip is at `hip` reach the foot `f`.
   double reaching_rise(const Foot& f, const Vec3& hip) const;
@@ -138,13 +127,6 @@ class ProgressionProcessor {
               actors::BodyPort& port);
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
   void place_feet(const Rational& t, actors::BodyPort& port);
-  // Places one planted leg on its foot (rolling a rear foot onto its toes when it must); false
-  // when it could not be placed (support_movements.cpp).
-  bool place_planted_foot(actors::BodyPort& port, const Foot& f);
-  // A foot crossed behind pivots on its ball when its leg cannot reach it (support_movements).
-  void pivot_on_ball(actors::BodyPort& port, Foot& f);
-  // Whether `spot` is behind every other planted foot along `forward` (a cross behind).
-  bool behind_the_others(body::JointName ankle, const Vec3& spot, const Vec3& forward) const;
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
   double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
   void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
@@ -172,7 +154,6 @@ class ProgressionProcessor {
   std::vector<messages::Stream> actions_;
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
-  std::map<body::JointName, Foot> feet_;
   std::optional<Active> active_;
   std::optional<Flight> flight_;
   std::map<body::JointName, SwingState> swinging_;
@@ -206,15 +187,6 @@ class ProgressionProcessor {
   std::optional<Steer> steer_;
   std::optional<std::size_t> pivoting_;  // index into pivots_
   Vec3 pivot_centre_{0.0};
-  // The heel lift (radians about the toe sphere) that a crossed foot's placement took in the
-  // cycle `cycle` and in the one before: the next lift continues from it (support_movements.cpp).
-  struct HeelLift {
-    Rational cycle{-1}, before_cycle{-1};
-    double now = -1, before = -1;
-    bool failed = false, failed_before = false;  // no lift placed the leg
-  };
-  std::map<body::JointName, HeelLift> heel_lifts_;
-  Rational now_{0};
   // §6.1 shape descriptions as paths of the centre of gravity (shape_paths.cpp).
   void lay_shapes(const Rational& t, actors::BodyPort& port);
   const PathStep* path_step(std::size_t sign) const;
@@ -226,17 +198,6 @@ class ProgressionProcessor {
   double path_turn_ = 0;  // the turns taken by steps under a path, added to its facing
   // That rise at `w` of the step `ps` (0 at its start, 1 at its end), within the legs' reach.
   double path_rise_at(const PathStep& ps, double w) const;
-  double high_lift() const;  // how far the ankles rise at high level (support_levels.cpp)
-  // The level of a support sign: low bends the legs, high lifts the heels (support_levels.cpp).
-  void update_levels(const Rational& t, const Rational& t1);
-  // The heel's lift at t1 of a foot whose next swing is a jump landing at high level.
-  double take_off_rise(body::JointName ankle, std::size_t present, const Rational& t1) const;
-  double support_radius() const;
-  Vec3 raised_ankle(const Foot& f, double rise) const;
-  Mat3 raised_frame(const Foot& f, double rise) const;
-  double level_reach_ = 0;  // the body's support level now: hip to ankle / (thigh + shank)
-  double level_from_ = 0;   // that when the latest support sign began
-  std::optional<std::size_t> level_sign_;
   // Travelling jumps (jumps.cpp).
   Vec3 jump_travel(const Rational& land, actors::BodyPort& port) const;
   void plan_landing(actors::BodyPort& port);

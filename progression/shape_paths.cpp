@@ -166,7 +166,8 @@ void ProgressionProcessor::lay_shapes(const Rational& t, actors::BodyPort& port)
     std::optional<Rational> previous_start;
     for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
       const SignInterval& sg = context_.plan.signs[k];
-      if (sg.start < p.start || sg.start >= p.end || !context_.sign_at(k) || !feet_.count(sg.joint))
+      if (sg.start < p.start || sg.start >= p.end || !context_.sign_at(k) ||
+          !stance_.feet().count(sg.joint))
         continue;
       if (path_steps_[k] || (previous_start && *previous_start == sg.start)) continue;
       previous_start = sg.start;
@@ -216,7 +217,7 @@ double ProgressionProcessor::path_rise_at(const PathStep& ps, double w) const {
   return std::clamp(
       paths_.at(ps.path).height(station),
       -(context_.options.support_reach - context_.options.low_reach) * context_.figure.reach,
-      high_lift());
+      levels_.high_lift());
 }
 
 const PathStep* ProgressionProcessor::path_step(std::size_t sign) const {

@@ -113,8 +113,8 @@ void ProgressionProcessor::position_times(std::vector<Rational>& times) const {
 
 void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& port) {
   const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[ps.index].first);
-  Foot& left = feet_.at(JointName::left_ankle);
-  Foot& right = feet_.at(JointName::right_ankle);
+  Foot& left = stance_.feet().at(JointName::left_ankle);
+  Foot& right = stance_.feet().at(JointName::right_ankle);
   // Chosen: the foot that moves is a lifted one (§2.4's freed foot); with both on the floor,
   // the one that bears less weight (farther from the centre of gravity); evenly, the right one.
   if (!left.planted && right.planted) {
@@ -128,8 +128,8 @@ void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& p
     ps.moving = dl > dr + kEvenWeight ? JointName::left_ankle : JointName::right_ankle;
   }
   ps.staying = ps.moving == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
-  const Foot& moving = feet_.at(ps.moving);
-  const Foot& staying = feet_.at(ps.staying);
+  const Foot& moving = stance_.feet().at(ps.moving);
+  const Foot& staying = stance_.feet().at(ps.staying);
   ps.begun = true;
   // The places are read in the whole body's cross of axes when the shape begins (the stance:
   // X forward, Y left), in metres, from the staying ankle's spot after its pivot.
@@ -210,7 +210,7 @@ void ProgressionProcessor::check_positions(const Rational& t,
       if (h.start < ps.times.end)
         why = "a twist of the hips before it (the places are read in the whole body's cross)";
     }
-    if (feet_.size() != 2) why = "the support joints are not the two ankles";
+    if (stance_.feet().size() != 2) why = "the support joints are not the two ankles";
     if (!why.empty()) {
       ps.refused = true;
       events.push_back({messages::InstructionEvent::Kind::limit, next_id_++,
@@ -242,8 +242,8 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
       return false;
     }
   }
-  Foot& moving = feet_.at(ps.moving);
-  Foot& staying = feet_.at(ps.staying);
+  Foot& moving = stance_.feet().at(ps.moving);
+  Foot& staying = stance_.feet().at(ps.staying);
   const int phase = t < ps.times.lift ? 0 : t < ps.times.land ? 1 : 2;
   if (phase != ps.phase) {
     ps.phase = phase;
@@ -262,7 +262,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
     // at the support level's reach (the legs' distances are greatest at the phase's ends); the
     // moving foot's place counts from the start, so that the hip is low enough for the landing.
     const Vec3 d = ps.c_to - ps.c_from;
-    const double r = support_radius();
+    const double r = levels_.support_radius();
     double dz = 1e300;
     auto reach = [&](const Foot& f, const Vec3& ankle) {
       const Vec3 h = flat(port.position(f.leg.hip) + d - ankle);
@@ -333,7 +333,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
     // fourth position without this): the hip sinks further as its leg needs to reach the place.
     const Vec3 hip = port.position(moving.leg.hip);
     const Vec3 h = flat(hip - ps.target);
-    const double r = support_radius();
+    const double r = levels_.support_radius();
     const double need = ps.target.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) -
                         (hip.z - port.position(JointName::center_hip).z);
     if (need < ps.z_to) ps.z_to = std::max(need, ps.z_floor);

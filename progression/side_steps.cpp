@@ -50,20 +50,6 @@ bool ProgressionProcessor::crosses(const Foot& f, const Vec3& delta, const Mat3&
   return side * f.lateral < -1e-9 && std::abs(sagittal) > 1e-9;
 }
 
-bool ProgressionProcessor::on_other_side(body::JointName joint, const Mat3& stance) const {
-  // Chosen: a foot stands at the other foot's side when its offset from every other planted
-  // foot along the stance's left is against its own lateral offset (after a cross step).
-  const Foot& f = feet_.at(joint);
-  const Vec3 left = glm::cross(Vec3(0, 0, 1), horizontal_unit(stance[0], Vec3(1, 0, 0)));
-  bool other = false;
-  for (const auto& [a, g] : feet_) {
-    if (a == joint || !g.planted) continue;
-    if (glm::dot(f.spot - g.spot, left) * f.lateral >= 0) return false;
-    other = true;
-  }
-  return other;
-}
-
 Vec3 ProgressionProcessor::swing_path(const SwingState& sw, const Vec3& p1, double u) const {
   // The ankle's way from its lift-off to p1 (without the clearance): a smoothstep; a cross step
   // goes forward (backward) first and across later, so that the foot passes the supporting
@@ -122,9 +108,9 @@ double ProgressionProcessor::reach_across(const Rational& t, body::JointName hip
   double top = 1e300;
   if (!aside) return top;
   const Vec3 left = glm::cross(Vec3(0, 0, 1), horizontal_unit(stance[0], Vec3(1, 0, 0)));
-  const double r = support_radius();
+  const double r = levels_.support_radius();
   const double z = port.position(hip_joint).z;
-  for (const auto& [ankle, f] : feet_) {
+  for (const auto& [ankle, f] : stance_.feet()) {
     Vec3 at = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
     if (!f.planted) {
       const auto sw = swinging_.find(ankle);

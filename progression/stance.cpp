@@ -1,28 +1,76 @@
-// Before the first frame (§2.3 step 0, `ProgressionStart`): the progression processor measures
-// the figure (leg length, step length, the feet) and puts it in its stance: soft knees, and
-// §2.4's "in the midst of the walk" (a step that begins at the start has its foot already where
-// it lands; docs/progression.md, "Stance at the start").
+#include "progression/stance.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
-#include "progression/progression_processor.hpp"
+#include "progression/horizontal.hpp"
 
 namespace labansim::progression {
 
 using body::JointName;
-using messages::Rational;
 
 namespace {
 
 constexpr JointName kAnkles[] = {JointName::left_ankle, JointName::right_ankle};
-
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+// A turned knee or foot mends a small miss only (chosen: beyond 0.3, a metre and a radian
+// summed, the search of place_planted is not tried; a failing one cost 49 placements).
+constexpr double kMendable = 0.3;
+// A crossed foot's heel lowers by at most this much a second from the lift it took in the cycle
+// before (chosen: 1.25 rad/s, 0.05 rad a 0.04 s frame, about 1.2 cm at the heel; its admissible
+// lifts are windows that alternated between frames: docs/progression.md, "Cross steps").
+constexpr double kLowering = 1.25;
 
 }  // namespace
 
-void ProgressionProcessor::measure(actors::BodyPort& port) {
-  if (context_.figure.measured) return;
-  context_.figure = measure_figure(port, context_.options);
+Vec3 raised_ankle(const Foot& f, double rise) {
+  // The heel lifts about the centre of the toe sphere (as at toe-off), so its floor point stays.
+  const Vec3 pivot = f.spot + f.frame * f.toe;
+  const Vec3 d = flat(pivot - f.spot);
+  const Vec3 fwd = glm::length(d) > 1e-12 ? glm::normalize(d) : Vec3(1, 0, 0);
+  return pivot + body::rotation_about(glm::cross(Vec3(0, 0, 1), fwd), rise) * (f.spot - pivot);
+}
+
+Mat3 raised_frame(const Foot& f, double rise) {
+  const Vec3 d = flat(f.frame * f.toe);
+  const Vec3 fwd = glm::length(d) > 1e-12 ? glm::normalize(d) : Vec3(1, 0, 0);
+  return body::rotation_about(glm::cross(Vec3(0, 0, 1), fwd), rise) * f.frame;
+}
+
+bool place_planted(actors::BodyPort& port, const Leg& leg, const Vec3& spot, const Mat3& frame,
+                   bool crossed, bool raised) {
+  if (place_leg(port, leg, spot, frame)) return true;
+  if (!crossed) return false;
+  if (raised) {
+    const auto& surface = port.segment(leg.foot).surface;
+    Vec3 toe(0.0);
+    double far = -1e300;
+    for (const auto& sp : surface) {
+      if (sp.origin.z > far) {
+        far = sp.origin.z;
+        toe = sp.origin;
+      }
+    }
+    const Vec3 axis = frame * toe;
+    if (glm::length(axis) > 1e-9) {
+      for (int k = 1; k <= 8; ++k) {
+        for (const double sense : {1.0, -1.0}) {
+          const Mat3 turned = body::rotation_about(glm::normalize(axis), sense * 0.05 * k) * frame;
+          if (place_leg(port, leg, spot, turned)) return true;
+        }
+      }
+    }
+  }
+  for (int k = 1; k <= 16; ++k) {
+    const double o = 0.05 * k;
+    if (place_leg(port, leg, spot, frame, o) || place_leg(port, leg, spot, frame, -o)) return true;
+  }
+  return place_leg(port, leg, spot, frame);
+}
+
+Stance::Stance(const ProgressionContext& context) : context_(context) {}
+
+void Stance::measure(actors::BodyPort& port) {
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   const Vec3 cog = port.position(JointName::center_of_gravity);
   for (JointName a : kAnkles) {
@@ -37,81 +85,174 @@ void ProgressionProcessor::measure(actors::BodyPort& port) {
   }
 }
 
-messages::ProgressReport ProgressionProcessor::start(const messages::ProgressionStart& s,
-                                                     actors::BodyPort& port) {
-  measure(port);
-  now_ = s.time;
-  messages::ProgressReport report;
-  free_feet(port);
-  // Chosen: the figure stands with soft knees: each knee flexed by a tenth of its range and
-  // the body lowered until hip and ankle are a supporting leg's distance apart, so that the
-  // two-segment MOVE of the legs (which keeps the knee nearest where it was) bends them
-  // forward, in their hinge plane, and never from the straight leg's degenerate circle (the
-  // knee must lie off the line from hip to ankle: the thigh first swings a little forward).
-  const Vec3 left_axis = port.cross(body::SegmentName::whole_body)[1];
-  for (auto& [a, f] : feet_) {
-    const body::JointName knee =
-        a == JointName::left_ankle ? JointName::left_knee : JointName::right_knee;
-    port.rotate(knee, left_axis, -0.15, f.leg.hip);  // the thigh a little forward
-    port.bend(knee, a, 0.1, std::nullopt);
+Stance::HeelLift& Stance::heel_lift_of(JointName ankle) {
+  HeelLift& memory = heel_lifts_[ankle];
+  if (memory.cycle != context_.now) {
+    memory.before = memory.now;
+    memory.failed_before = memory.failed;
+    memory.before_cycle = memory.cycle;
+    memory.cycle = context_.now;
   }
-  {
-    const Foot& f = feet_.begin()->second;
-    const double drop = port.position(f.leg.hip).z - f.spot.z -
-                        context_.options.support_reach * context_.figure.reach;
-    const Vec3 cog = port.position(JointName::center_of_gravity);
-    port.move(JointName::center_of_gravity, cog - Vec3(0, 0, std::max(0.0, drop)),
-              JointName::center_of_gravity);
-    for (auto& [a, g] : feet_) place_leg(port, g.leg, g.spot, g.frame);
-  }
-  lay_shapes(s.time, port);
-  // The figure stands on every foot at the start.
-  for (JointName a : kAnkles) {
-    report.contacts.push_back(
-        {messages::GeneratedContact::Action::make, a, messages::SupportPart::sole, s.time});
-  }
-  // §2.4: "the left heel strike actually occurs at the start of the segment; therefore, the
-  // position at this time will appear to be in the midst of the walk": a step that begins at
-  // the start has its foot already half a step ahead of the centre of gravity, the others
-  // half a step behind.
-  for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
-    const auto& sg = context_.plan.signs[k];
-    if (sg.start != s.time || !context_.sign_at(k) || !feet_.count(sg.joint)) continue;
-    const PathStep* ps = path_step(k);  // under a shape path: the step's chord (§6.1)
-    const Vec3 delta = ps ? ps->c1 - ps->c0 : context_.displacement_of(*context_.sign_at(k), port);
-    if (glm::length(delta) < 1e-12) break;
-    free_feet(port);
-    const Mat3 stance = port.cross(body::SegmentName::whole_body);
-    const Vec3 c = flat(port.position(JointName::center_of_gravity));
-    for (auto& [a, f] : feet_) {
-      // The stepping foot where it lands for this step, the other where it landed for the
-      // same step one sign before (forward: half a step ahead and behind; side_steps.cpp).
-      // (A cross step at the start: only the stepping foot crosses; side_steps.cpp.)
-      const bool cross = !ps && a == sg.joint && crosses(f, delta, stance);
-      const Vec3 spot =
-          c + landing_offset(f, delta, stance, cross) - (a == sg.joint ? 0.0 : 1.0) * delta;
-      f.spot = Vec3(spot.x, spot.y, f.spot.z);
-      f.crossed = cross;  // planted across: its knee may turn (support_movements.cpp)
-      // On the ball of the foot, as a cross step lands (swing_dispatch.cpp): its heel lowers
-      // over the sign (support_levels.cpp).
-      if (cross) f.rise = 0.5 * context_.options.high_rise;
+  return memory;
+}
+
+std::vector<double> Stance::lifts_to_try(const Foot& f, const HeelLift* memory) const {
+  // A foot that no lift placed in the cycle before and that cannot pivot (pivot_failed) starts
+  // from that result: only the lifts 0.05 either side of it are tried (chosen: the full scan,
+  // 20 placements each a MOVE by chain descent, failing again every cycle made an odd score
+  // crawl; docs/performance.md, "Odd scores").
+  const bool failing = memory != nullptr && memory->failed_before && f.pivot_failed;
+  std::vector<double> lifts;
+  if (failing) {
+    for (const double d : {-0.05, 0.0, 0.05}) {
+      const double phi = memory->before + d;
+      if (phi > f.rise && phi <= 1.0 + 1e-9) lifts.push_back(phi);
     }
-    // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
-    Active a;
-    a.sign = k;
-    a.pivot = feet_[sg.joint].spot;
-    a.joint = sg.joint;
-    active_ = a;
-    settle(s.time, c, feet_[sg.joint].leg.hip, 0.0, port);
-    active_.reset();
-    report.contacts.push_back(
-        {messages::GeneratedContact::Action::make, sg.joint, messages::SupportPart::heel, s.time});
-    break;
+  } else {
+    for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) lifts.push_back(phi);
   }
-  hold_feet(port);
-  for (auto& c : due_contacts(s.time)) report.contacts.push_back(c);
-  pass_on_due(s.time, report.dispatches);  // those that start with the first cycle
-  return report;
+  return lifts;
+}
+
+bool Stance::place_planted_foot(actors::BodyPort& port, const Foot& f) {
+  // A support at high level stands on the balls of the feet (support_levels.hpp).
+  Vec3 spot = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
+  Mat3 frame = f.rise > 0 ? raised_frame(f, f.rise) : f.frame;
+  // A rear foot rolls onto its toes when the hip draws away or the ankle cannot bend far
+  // enough (§2.4 toe-off): the heel lifts about the toe sphere's centre, so that its floor
+  // point does not move. The least lift that the leg can take is found by bisection.
+  const Vec3 hip = port.position(f.leg.hip);
+  const double limit = context_.options.rear_reach * context_.figure.reach;
+  const bool crossed = f.crossed;  // landed from a cross step (side_steps.hpp)
+  // A crossed foot continues from its last lift: the least lift that works no lower than the
+  // last cycle's less kLowering (its heel lowers smoothly rather than jumping between windows).
+  double floor_lift = -1e300;
+  HeelLift* memory = nullptr;
+  if (crossed) {
+    memory = &heel_lift_of(f.leg.ankle);
+    if (memory->before >= 0)
+      floor_lift =
+          memory->before - kLowering * context_.seconds(context_.now - memory->before_cycle);
+  }
+  auto took = [&](double phi, bool failed) {
+    if (memory == nullptr) return;
+    memory->now = phi;
+    memory->failed = failed;
+  };
+  if (floor_lift <= f.rise && glm::length(hip - spot) <= limit &&
+      place_planted(port, f.leg, spot, frame, crossed)) {
+    took(f.rise, false);
+    return true;
+  }
+  const Vec3 pivot = f.spot + f.frame * f.toe;
+  const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
+  auto lifted = [&](double phi, Vec3& p, Mat3& fr) {
+    const Mat3 r = body::rotation_about(axis, phi);
+    p = pivot + r * (f.spot - pivot);
+    fr = r * f.frame;
+  };
+  // The least lift that works: scanned upward, then refined (the admissible lifts are a
+  // window: too much lift meets the plantar flexion limit).
+  auto residual = [&](double phi) {
+    Vec3 p;
+    Mat3 fr;
+    lifted(phi, p, fr);
+    if (glm::length(hip - p) > limit) return 1e9;
+    const double r = leg_residual(port, f.leg, p, fr);
+    if (r < 1e-6 || !crossed || r > kMendable) return r;
+    return place_planted(port, f.leg, p, fr, true) ? 0.0 : r;
+  };
+  double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
+  for (const double phi : lifts_to_try(f, memory)) {
+    if (phi < floor_lift) {  // below the continuation's floor: not taken
+      lo = phi;
+      continue;
+    }
+    const double r = residual(phi);
+    if (r < best) {
+      best = r;
+      best_phi = phi;
+    }
+    if (r < 1e-6) {
+      hi = phi;
+      break;
+    }
+    lo = phi;
+  }
+  const bool found = hi >= 0;
+  if (!found) {
+    hi = best_phi;  // nothing admissible: the lift that leaves the least undone
+  } else {
+    lo = std::max(lo, std::min(floor_lift, hi));
+    for (int k = 0; k < 10; ++k) {
+      const double mid = (lo + hi) / 2;
+      (residual(mid) < 1e-6 ? hi : lo) = mid;
+    }
+  }
+  lifted(hi, spot, frame);
+  took(hi, !found);
+  return place_planted(port, f.leg, spot, frame, crossed) || found;
+}
+
+bool Stance::behind_the_others(JointName ankle, const Vec3& spot, const Vec3& forward) const {
+  bool behind = false;
+  for (const auto& [a, g] : feet_) {
+    if (a == ankle || !g.planted) continue;
+    if (glm::dot(spot - g.spot, forward) >= 0) return false;
+    behind = true;
+  }
+  return behind;
+}
+
+bool Stance::on_other_side(JointName joint, const Mat3& stance) const {
+  const Foot& f = feet_.at(joint);
+  const Vec3 left = glm::cross(Vec3(0, 0, 1), horizontal_unit(stance[0], Vec3(1, 0, 0)));
+  bool other = false;
+  for (const auto& [a, g] : feet_) {
+    if (a == joint || !g.planted) continue;
+    if (glm::dot(f.spot - g.spot, left) * f.lateral >= 0) return false;
+    other = true;
+  }
+  return other;
+}
+
+void Stance::pivot_on_ball(actors::BodyPort& port, Foot& f) {
+  // Chosen: the foot turns out behind, as a dancer's; the toe sphere, the only one on the
+  // floor, stays (docs/progression.md, "Cross steps").
+  if (place_planted_foot(port, f) || f.pivot_failed) return;
+  const Foot kept = f;
+  const Vec3 pivot = f.spot + f.frame * f.toe;
+  for (int k = 1; k <= 16; ++k) {
+    for (const double sense : {1.0, -1.0}) {
+      const Mat3 q = body::rotation_about(Vec3(0, 0, 1), sense * 0.05 * k);
+      f.spot = pivot + q * (kept.spot - pivot);
+      f.frame = body::orthonormalized(q * kept.frame);
+      if (place_planted_foot(port, f)) {
+        return;
+      }
+    }
+  }
+  // None works: the foot stays as it was, and later cycles do not search again while it stands
+  // (chosen: a search that failed, 33 leg placements, every cycle made odd scores crawl).
+  f = kept;
+  f.pivot_failed = true;
+  place_planted_foot(port, f);
+}
+
+void Stance::place_planted_feet(actors::BodyPort& port) {
+  const Vec3 forward = horizontal_unit(port.cross(body::SegmentName::whole_body)[0], Vec3(1, 0, 0));
+  for (auto& [ankle, f] : feet_) {
+    if (!f.planted) {
+      f.pivot_failed = false;
+      heel_lifts_.erase(ankle);
+      continue;
+    }
+    if (f.crossed && f.rise > 0 && behind_the_others(ankle, f.spot, forward)) {
+      pivot_on_ball(port, f);
+    } else {
+      place_planted_foot(port, f);
+    }
+  }
 }
 
 }  // namespace labansim::progression

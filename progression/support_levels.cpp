@@ -1,25 +1,14 @@
-// The level of a support sign (Labanotation; the paper's triples carry it, §2.2.1): low = the
-// legs bent, the centre of gravity lowered; middle = the normal, nearly straight legs; high =
-// on the balls of the feet, the heels lifted (docs/progression.md, "Support levels").
+#include "progression/support_levels.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "progression/support_levels.hpp"
-
-#include "progression/progression_processor.hpp"
+#include "progression/horizontal.hpp"
 
 namespace labansim::progression {
 
 using body::JointName;
 using messages::to_double;
-
-namespace {
-
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
-
-double smoothstep(double u) { return u * u * (3 - 2 * u); }
-
-}  // namespace
 
 messages::Level support_level(const messages::DirectionSign& d) {
   if (const auto* t = std::get_if<messages::CoordinateTriple>(&d.direction)) return t->level;
@@ -27,31 +16,20 @@ messages::Level support_level(const messages::DirectionSign& d) {
   return m.head ? m.head->level : messages::Level::middle;
 }
 
-double ProgressionProcessor::support_radius() const {
+SupportLevels::SupportLevels(const ProgressionContext& context, Stance& stance)
+    : context_(context), stance_(stance) {}
+
+double SupportLevels::support_radius() const {
   return (level_reach_ > 0 ? level_reach_ : context_.options.support_reach) * context_.figure.reach;
 }
 
-Vec3 ProgressionProcessor::raised_ankle(const Foot& f, double rise) const {
-  // The heel lifts about the centre of the toe sphere (as at toe-off), so its floor point stays.
-  const Vec3 pivot = f.spot + f.frame * f.toe;
-  const Vec3 d = flat(pivot - f.spot);
-  const Vec3 fwd = glm::length(d) > 1e-12 ? glm::normalize(d) : Vec3(1, 0, 0);
-  return pivot + body::rotation_about(glm::cross(Vec3(0, 0, 1), fwd), rise) * (f.spot - pivot);
-}
-
-double ProgressionProcessor::high_lift() const {
-  if (feet_.empty()) return 0.0;
-  const Foot& f = feet_.begin()->second;
+double SupportLevels::high_lift() const {
+  if (stance_.feet().empty()) return 0.0;
+  const Foot& f = stance_.feet().begin()->second;
   return raised_ankle(f, context_.options.high_rise).z - f.spot.z;
 }
 
-Mat3 ProgressionProcessor::raised_frame(const Foot& f, double rise) const {
-  const Vec3 d = flat(f.frame * f.toe);
-  const Vec3 fwd = glm::length(d) > 1e-12 ? glm::normalize(d) : Vec3(1, 0, 0);
-  return body::rotation_about(glm::cross(Vec3(0, 0, 1), fwd), rise) * f.frame;
-}
-
-void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) {
+void SupportLevels::update(const Rational& t, const Rational& t1) {
   if (level_reach_ <= 0) level_reach_ = context_.options.support_reach;
   // Each support sign moves to its level over its duration (smoothstep, chosen) from where the
   // previous one left it; the level holds after the sign until the next one changes it.
@@ -62,7 +40,7 @@ void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) 
   std::optional<std::size_t> latest;
   for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
     if (context_.plan.signs[k].start <= t && context_.sign_at(k) &&
-        feet_.count(context_.plan.signs[k].joint))
+        stance_.feet().count(context_.plan.signs[k].joint))
       latest = k;
   }
   if (latest) {
@@ -78,7 +56,7 @@ void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) 
   // High: the heel of each foot whose own latest sign is high lifts. A foot in the air has the
   // lift its swing gives it: a step lands on the ball of the foot when its sign is high
   // (begin_swing), a jump lands flat and its sign lifts it.
-  for (auto& [ankle, f] : feet_) {
+  for (auto& [ankle, f] : stance_.feet()) {
     if (!f.planted) continue;
     std::optional<std::size_t> own;
     for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
@@ -99,8 +77,8 @@ void ProgressionProcessor::update_levels(const Rational& t, const Rational& t1) 
   }
 }
 
-double ProgressionProcessor::take_off_rise(JointName ankle, std::size_t present,
-                                           const Rational& t1) const {
+double SupportLevels::take_off_rise(JointName ankle, std::size_t present,
+                                    const Rational& t1) const {
   // A jump that lands at high level takes off from the balls of the feet (chosen; Labanotation
   // writes the level on the landing support): the heel lifts to high_rise about the toe sphere
   // over §6.1's preparation phase (assumption 2: a fixed fraction of the previous direction

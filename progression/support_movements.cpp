@@ -27,212 +27,17 @@ Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
   return glm::length(f) > 1e-12 ? glm::normalize(f) : fallback;
 }
 
-// Places a supporting leg (place_leg) with its knee over the toes or, when the foot cannot then
-// be turned to its frame and the leg is `crossed` (it leans across its foot onto the foot's
-// twist limit), with the knee turned the least about the line from hip to ankle that lets it,
-// in steps of 0.05 rad up to 0.8 (chosen; docs/progression.md, "Cross steps").
-// At a crossing foot's landing on the ball of the foot (`raised`), before that, the foot turned the
-// least about the line from its ankle to its toe sphere's centre, which leaves the toe sphere where
-// it is: the crossed leg's foot stopped by its twist limit turned about its own long axis (chosen,
-// in steps of 0.05 rad up to 0.4; docs/progression.md, "Cross steps").
-bool place_planted(actors::BodyPort& port, const Leg& leg, const Vec3& spot, const Mat3& frame,
-                   bool crossed, bool raised = false) {
-  if (place_leg(port, leg, spot, frame)) return true;
-  if (!crossed) return false;
-  if (raised) {
-    const auto& surface = port.segment(leg.foot).surface;
-    Vec3 toe(0.0);
-    double far = -1e300;
-    for (const auto& sp : surface) {
-      if (sp.origin.z > far) {
-        far = sp.origin.z;
-        toe = sp.origin;
-      }
-    }
-    const Vec3 axis = frame * toe;
-    if (glm::length(axis) > 1e-9) {
-      for (int k = 1; k <= 8; ++k) {
-        for (const double sense : {1.0, -1.0}) {
-          const Mat3 turned = body::rotation_about(glm::normalize(axis), sense * 0.05 * k) * frame;
-          if (place_leg(port, leg, spot, turned)) return true;
-        }
-      }
-    }
-  }
-  for (int k = 1; k <= 16; ++k) {
-    const double o = 0.05 * k;
-    if (place_leg(port, leg, spot, frame, o) || place_leg(port, leg, spot, frame, -o)) return true;
-  }
-  return place_leg(port, leg, spot, frame);
-}
-
 }  // namespace
-
-constexpr double kMendable = 0.3;
-// A crossed foot's heel lowers by at most this much a second from the lift it took in the cycle
-// before (chosen: 1.25 rad/s, 0.05 rad a 0.04 s frame, about 1.2 cm at the heel; its admissible
-// lifts are windows that alternated between frames: docs/progression.md, "Cross steps").
-constexpr double kLowering = 1.25;
-
-bool ProgressionProcessor::place_planted_foot(actors::BodyPort& port, const Foot& f) {
-  // A support at high level stands on the balls of the feet (support_levels.cpp).
-  Vec3 spot = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
-  Mat3 frame = f.rise > 0 ? raised_frame(f, f.rise) : f.frame;
-  // A rear foot rolls onto its toes when the hip draws away or the ankle cannot bend far
-  // enough (§2.4 toe-off): the heel lifts about the toe sphere's centre, so that its floor
-  // point does not move. The least lift that the leg can take is found by bisection.
-  const Vec3 hip = port.position(f.leg.hip);
-  const double limit = context_.options.rear_reach * context_.figure.reach;
-  const bool crossed = f.crossed;  // landed from a cross step (side_steps.cpp)
-  // A crossed foot continues from its last lift: the least lift that works no lower than the
-  // last cycle's less kLowering (its heel lowers smoothly rather than jumping between windows).
-  double floor_lift = -1e300;
-  HeelLift* memory = nullptr;
-  if (crossed) {
-    memory = &heel_lifts_[f.leg.ankle];
-    if (memory->cycle != now_) {
-      memory->before = memory->now;
-      memory->failed_before = memory->failed;
-      memory->before_cycle = memory->cycle;
-      memory->cycle = now_;
-    }
-    if (memory->before >= 0)
-      floor_lift = memory->before - kLowering * context_.seconds(now_ - memory->before_cycle);
-  }
-  auto took = [&](double phi, bool failed) {
-    if (memory == nullptr) return;
-    memory->now = phi;
-    memory->failed = failed;
-  };
-  if (floor_lift <= f.rise && glm::length(hip - spot) <= limit &&
-      place_planted(port, f.leg, spot, frame, crossed)) {
-    took(f.rise, false);
-    return true;
-  }
-  const Vec3 pivot = f.spot + f.frame * f.toe;
-  const Vec3 axis = glm::cross(Vec3(0, 0, 1), horizontal_unit(pivot - f.spot, Vec3(1, 0, 0)));
-  auto lifted = [&](double phi, Vec3& p, Mat3& fr) {
-    const Mat3 r = body::rotation_about(axis, phi);
-    p = pivot + r * (f.spot - pivot);
-    fr = r * f.frame;
-  };
-  // The least lift that works: scanned upward, then refined (the admissible lifts are a
-  // window: too much lift meets the plantar flexion limit).
-  auto residual = [&](double phi) {
-    Vec3 p;
-    Mat3 fr;
-    lifted(phi, p, fr);
-    if (glm::length(hip - p) > limit) return 1e9;
-    const double r = leg_residual(port, f.leg, p, fr);
-    // A turned knee or foot mends a small miss only (chosen: beyond 0.3, a metre and a radian
-    // summed, the search of place_planted is not tried; a failing one cost 49 placements).
-    if (r < 1e-6 || !crossed || r > kMendable) return r;
-    return place_planted(port, f.leg, p, fr, true) ? 0.0 : r;
-  };
-  double lo = f.rise, hi = -1, best = 1e300, best_phi = f.rise;
-  // A foot that no lift placed in the cycle before and that cannot pivot (pivot_failed) starts
-  // from that result: only the lifts 0.05 either side of it are tried (chosen: the full scan,
-  // 20 placements each a MOVE by chain descent, failing again every cycle made an odd score
-  // crawl; docs/performance.md, "Odd scores").
-  const bool failing = memory != nullptr && memory->failed_before && f.pivot_failed;
-  std::vector<double> lifts;
-  if (failing) {
-    for (const double d : {-0.05, 0.0, 0.05}) {
-      const double phi = memory->before + d;
-      if (phi > f.rise && phi <= 1.0 + 1e-9) lifts.push_back(phi);
-    }
-  } else {
-    for (double phi = f.rise + 0.05; phi <= 1.0 + 1e-9; phi += 0.05) lifts.push_back(phi);
-  }
-  for (const double phi : lifts) {
-    if (phi < floor_lift) {  // below the continuation's floor: not taken
-      lo = phi;
-      continue;
-    }
-    const double r = residual(phi);
-    if (r < best) {
-      best = r;
-      best_phi = phi;
-    }
-    if (r < 1e-6) {
-      hi = phi;
-      break;
-    }
-    lo = phi;
-  }
-  const bool found = hi >= 0;
-  if (!found) {
-    hi = best_phi;  // nothing admissible: the lift that leaves the least undone
-  } else {
-    lo = std::max(lo, std::min(floor_lift, hi));
-    for (int k = 0; k < 10; ++k) {
-      const double mid = (lo + hi) / 2;
-      (residual(mid) < 1e-6 ? hi : lo) = mid;
-    }
-  }
-  lifted(hi, spot, frame);
-  took(hi, !found);
-  return place_planted(port, f.leg, spot, frame, crossed) || found;
-}
-
-bool ProgressionProcessor::behind_the_others(JointName ankle, const Vec3& spot,
-                                             const Vec3& forward) const {
-  bool behind = false;
-  for (const auto& [a, g] : feet_) {
-    if (a == ankle || !g.planted) continue;
-    if (glm::dot(spot - g.spot, forward) >= 0) return false;
-    behind = true;
-  }
-  return behind;
-}
-
-void ProgressionProcessor::pivot_on_ball(actors::BodyPort& port, Foot& f) {
-  // A foot crossed behind, on its ball, that its leg cannot reach at its frame (the leg leans
-  // across the foot onto its twist limit) pivots on the ball of the foot: it turns the least
-  // about the vertical through its toe sphere's centre that lets the leg be placed, in steps of
-  // 0.05 rad up to 0.8, and keeps that turn (chosen: the foot turns out behind, as a dancer's;
-  // the toe sphere, the only one on the floor, stays; docs/progression.md, "Cross steps").
-  if (place_planted_foot(port, f) || f.pivot_failed) return;
-  const Foot kept = f;
-  const Vec3 pivot = f.spot + f.frame * f.toe;
-  for (int k = 1; k <= 16; ++k) {
-    for (const double sense : {1.0, -1.0}) {
-      const Mat3 q = body::rotation_about(Vec3(0, 0, 1), sense * 0.05 * k);
-      f.spot = pivot + q * (kept.spot - pivot);
-      f.frame = body::orthonormalized(q * kept.frame);
-      if (place_planted_foot(port, f)) {
-        return;
-      }
-    }
-  }
-  // None works: the foot stays as it was, and later cycles do not search again while it stands
-  // (chosen: a search that failed, 33 leg placements, every cycle made odd scores crawl).
-  f = kept;
-  f.pivot_failed = true;
-  place_planted_foot(port, f);
-}
 
 void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port) {
   if (flight_ && flight_->lift <= t && t < flight_->land) return;  // in the air
-  const Vec3 forward = horizontal_unit(port.cross(body::SegmentName::whole_body)[0], Vec3(1, 0, 0));
-  for (auto& [ankle, f] : feet_) {
-    if (!f.planted) {
-      f.pivot_failed = false;
-      heel_lifts_.erase(ankle);
-      continue;
-    }
-    if (f.crossed && f.rise > 0 && behind_the_others(ankle, f.spot, forward)) {
-      pivot_on_ball(port, f);
-    } else {
-      place_planted_foot(port, f);
-    }
-  }
+  stance_.place_planted_feet(port);
   // A dispatched swing is the ankle and end-of-foot processors' (swing_dispatch.cpp): nothing
   // here. A swing under a shape path that turns the stance is not dispatched (its prediction
   // assumes a stance that does not turn) and is moved here.
   for (auto& [ankle, sw] : swinging_) {
     if (sw.dispatched) continue;
-    Foot& f = feet_.at(ankle);
+    Foot& f = stance_.feet().at(ankle);
     const double u = std::clamp(to_double((t - sw.lift) / (sw.end - sw.lift)), 0.0, 1.0);
     const double s = u * u * (3 - 2 * u);
     // A step at high level comes down on the ball of the foot (support_levels.cpp).
@@ -264,12 +69,13 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
     // A foot crossing in front lands as it will stand (place_planted: on the ball of the foot;
     // behind, the turn about its long axis left the later placements worse: docs).
     bool in_front = sw.cross && sw.rise > 0;
-    for (const auto& [a, g] : feet_) {
+    for (const auto& [a, g] : stance_.feet()) {
       if (a != ankle && g.planted) in_front = in_front && glm::dot(sw.p1 - g.spot, sw.forward) > 0;
     }
     if (u >= 1 && in_front) {
       place_planted(port, f.leg, p, frame, true, true);
-    } else if (u >= 1 && sw.cross && sw.rise > 0 && behind_the_others(ankle, sw.p1, sw.forward)) {
+    } else if (u >= 1 && sw.cross && sw.rise > 0 &&
+               stance_.behind_the_others(ankle, sw.p1, sw.forward)) {
       // Crossing behind, the foot lands as it will stand: pivoting on the ball of the foot
       // (pivot_on_ball); the turn it takes is its landing's.
       Foot landing = f;
@@ -277,11 +83,11 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
       landing.frame = sw.f1;
       landing.rise = sw.rise;
       landing.crossed = true;
-      pivot_on_ball(port, landing);
+      stance_.pivot_on_ball(port, landing);
       sw.p1 = landing.spot;
       sw.f1 = landing.frame;
     } else if (!place_leg(port, f.leg, p, frame) && u > 0.8 &&
-               ((sw.cross && behind_the_others(ankle, sw.p1, sw.forward)) ||
+               ((sw.cross && stance_.behind_the_others(ankle, sw.p1, sw.forward)) ||
                 (sw.uncross && glm::dot(sw.p1 - sw.p0, sw.forward) < 0))) {
       // Crossing behind (or back from behind), the leg reaching across may hold the foot at its
       // twist limit short of its frame, toes down into the floor: near the landing the foot turns
@@ -298,7 +104,7 @@ void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port)
 }
 
 void ProgressionProcessor::free_feet(actors::BodyPort& port) {
-  for (const auto& [ankle, f] : feet_) {
+  for (const auto& [ankle, f] : stance_.feet()) {
     port.forbid(f.leg.ankle, {});
     port.forbid(f.leg.toe, {});
   }
@@ -307,17 +113,17 @@ void ProgressionProcessor::free_feet(actors::BodyPort& port) {
 void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
   // §3.2: the forbidden register keeps a supporting joint where it is for the rest of the cycle
   // (§5.1: "a supporting joint ... cannot be moved with respect to the point of support").
-  for (const auto& [ankle, f] : feet_) {
+  for (const auto& [ankle, f] : stance_.feet()) {
     // A foot that its processor turns this cycle (a dispatched facing or revolution, §6.1) is
     // left free for it.
-    if (!f.planted || turned_by_processor(ankle, now_)) continue;
+    if (!f.planted || turned_by_processor(ankle, context_.now)) continue;
     port.forbid(f.leg.ankle, kHeld);
     port.forbid(f.leg.toe, kHeld);
   }
 }
 
 void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
-  Foot& f = feet_[s.joint];
+  Foot& f = stance_.feet()[s.joint];
   f.planted = false;
   f.crossed = false;
   f.rise = 0;  // the swing starts from the foot's pose as it is
@@ -347,9 +153,9 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
 
 void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
   const SignInterval& sg = context_.plan.signs[k];
-  const auto foot = feet_.find(sg.joint);
+  const auto foot = stance_.feet().find(sg.joint);
   active_.reset();
-  if (foot == feet_.end() || !context_.sign_at(k)) return;
+  if (foot == stance_.feet().end() || !context_.sign_at(k)) return;
   Active a;
   a.sign = k;
   a.start = sg.start;
@@ -371,7 +177,7 @@ void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
   a.pivot = foot->second.spot;
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   a.along = horizontal_unit(delta, horizontal_unit(stance[0], Vec3(1, 0, 0)));
-  const double r = support_radius();
+  const double r = levels_.support_radius();
   a.s0 = std::clamp(glm::dot(a.c0 - flat(a.pivot), a.along) / r, -0.95, 0.95);
   a.s1 = std::clamp(glm::dot(a.c1 - flat(a.pivot), a.along) / r, -0.95, 0.95);
   a.theta0 = std::asin(a.s0);
@@ -386,7 +192,7 @@ void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
 
 void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hip_joint,
                                   double z_offset, actors::BodyPort& port) {
-  const double r = support_radius();  // the support level's (support_levels.cpp)
+  const double r = levels_.support_radius();  // the support level's (support_levels.cpp)
   for (int round = 0; round < kSettleRounds; ++round) {
     const Vec3 cog = port.position(JointName::center_of_gravity);
     const Vec3 hip = port.position(hip_joint);
@@ -405,7 +211,7 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
     if (active_ && hip_joint != JointName::center_hip) {
       // §6.1 assumption 1: the supporting leg turns about its fixed end; the hip stays at
       // the leg's distance from the planted ankle.
-      const Foot& sf = feet_.at(active_->joint);
+      const Foot& sf = stance_.feet().at(active_->joint);
       const Vec3 pivot = sf.rise > 0 ? raised_ankle(sf, sf.rise) : active_->pivot;
       const Vec3 h = flat(hip + d - pivot);
       dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset + path_rise_ -

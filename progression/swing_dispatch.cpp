@@ -82,7 +82,7 @@ void ProgressionProcessor::keep_clear(JointName joint, const Vec3& delta, SwingS
   // A cross step's foot passes the supporting one in front (behind): chosen, it lands at least
   // a foot's length (ankle to toe sphere, plus that sphere's diameter) ahead of (behind) the
   // other ankle, so that neither the feet nor the legs meet.
-  for (const auto& [a, g] : feet_) {
+  for (const auto& [a, g] : stance_.feet()) {
     if (a == joint || !g.planted) continue;
     const double sense = glm::dot(delta, sw.forward) > 0 ? 1.0 : -1.0;
     const double clear = glm::length(g.toe) + 2 * context_.figure.toe_radius;
@@ -104,7 +104,7 @@ bool ProgressionProcessor::turned_by_processor(JointName ankle, const Rational& 
 void ProgressionProcessor::adopt_turns(const Rational& t, actors::BodyPort& port) {
   // A planted foot that its processor turned in the last cycle keeps the turn about the
   // vertical (chosen: its yaw; the foot stays flat on its spot).
-  for (auto& [ankle, f] : feet_) {
+  for (auto& [ankle, f] : stance_.feet()) {
     bool turned = false;
     for (const auto& p : context_.passed_on) {
       const auto& d = p.dispatch;
@@ -139,7 +139,7 @@ void ProgressionProcessor::dispatch_swings(const Rational& t, actors::BodyPort& 
   // begins (as its contacts are issued: §2.4's right foot at 0 for its lift-off at 1/2).
   for (std::size_t i = 0; i < context_.plan.swings.size(); ++i) {
     const Swing& s = context_.plan.swings[i];
-    if (s.kind == Between::jump || planned_.count(i) || !feet_.count(s.joint)) continue;
+    if (s.kind == Between::jump || planned_.count(i) || !stance_.feet().count(s.joint)) continue;
     if (issue_time(context_.plan, s.lift) <= t) dispatch_swing(i, port, out);
   }
 }
@@ -147,7 +147,7 @@ void ProgressionProcessor::dispatch_swings(const Rational& t, actors::BodyPort& 
 void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
                                           std::vector<messages::Dispatch>& out) {
   const Swing& s = context_.plan.swings[i];
-  Foot& f = feet_[s.joint];
+  Foot& f = stance_.feet()[s.joint];
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   const Vec3 cog = flat(port.position(JointName::center_of_gravity));
   const Vec3 hip = port.position(f.leg.hip);
@@ -156,8 +156,8 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
   // its planted ankle (support_movements.cpp, settle), which the steering makes exact.
   Vec3 shift(0.0);
   bool exact = false;
-  if (active_ && feet_.count(active_->joint)) {
-    const Vec3 support = port.position(feet_[active_->joint].leg.hip);
+  if (active_ && stance_.feet().count(active_->joint)) {
+    const Vec3 support = port.position(stance_.feet()[active_->joint].leg.hip);
     Vec3 end = flat(support) + (active_->c1 - cog);
     end.z = support.z;
     if (active_->end == s.swing_end) {
@@ -169,9 +169,10 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       const double r = (level == messages::Level::low ? context_.options.low_reach
                                                       : context_.options.support_reach) *
                        context_.figure.reach;
-      const Vec3 pivot = level == messages::Level::high
-                             ? raised_ankle(feet_.at(active_->joint), context_.options.high_rise)
-                             : active_->pivot;
+      const Vec3 pivot =
+          level == messages::Level::high
+              ? raised_ankle(stance_.feet().at(active_->joint), context_.options.high_rise)
+              : active_->pivot;
       const Vec3 h = end - Vec3(pivot.x, pivot.y, end.z);
       // Under a shape path, the path's height where the centre of gravity ends the step.
       const PathStep* under = path_step(active_->sign);
@@ -255,7 +256,7 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     }
     // The step after a cross (uncrossing, side_steps.cpp): a foot lifting at the other foot's
     // side goes round it, across first; moved here, with the hips sinking as for a cross.
-    sw.uncross = !sw.cross && !ps && on_other_side(s.joint, stance);
+    sw.uncross = !sw.cross && !ps && stance_.on_other_side(s.joint, stance);
     if (sw.uncross) sw.dispatched = false;
     // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
     // landing orientation hits the ankle's stop function at the second landing of
@@ -299,7 +300,7 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
   } else {
     // Freed (§2.4's left foot at the end): lifted free beside the supporting foot.
     const Foot* other = nullptr;
-    for (const auto& [a, g] : feet_) {
+    for (const auto& [a, g] : stance_.feet()) {
       if (a != s.joint && g.planted) other = &g;
     }
     const Vec3 base = other ? other->spot - other->lateral * flat(stance[1]) : sw.p0;
@@ -321,7 +322,7 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
   // clearance a §2.2.1 deviation upward over the whole swing.
   const Mat3 cross = processor_cross(stance);
   const Rational duration = s.swing_end - s.lift;
-  const Rational start = std::max(s.lift, now_);
+  const Rational start = std::max(s.lift, context_.now);
   Vec3 ankle_at = sw.p1;
   Mat3 frame_at = sw.f1;
   if (sw.lands && sw.rise > 0) {

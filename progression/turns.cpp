@@ -97,7 +97,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     const double delta = turn_angle_ * to_double(interval / d);
     // §6.1: the feet swivel (with friction) about their contact centres unless they step.
     std::map<JointName, Vec3> centres;
-    for (auto& [a, f] : feet_) {
+    for (auto& [a, f] : stance_.feet()) {
       if (f.planted) centres[a] = contact_centre(port, f.leg.foot);
     }
     port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
@@ -106,7 +106,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
       // A foot given the revolution too (§6.1: the revolution signs introduced to the support
       // joints) is turned by its own processor (swing_dispatch.cpp): it keeps its spot here.
       if (turned_by_processor(a, t)) continue;
-      Foot& f = feet_[a];
+      Foot& f = stance_.feet()[a];
       f.spot = cc + q * (f.spot - cc);
       f.frame = body::orthonormalized(q * f.frame);
     }
@@ -115,7 +115,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     double drop = 0;
     const double r = context_.options.support_reach * context_.figure.reach;
     for (auto& [a, cc] : centres) {
-      const Foot& f = feet_[a];
+      const Foot& f = stance_.feet()[a];
       const Vec3 dv = port.position(f.leg.hip) - f.spot;
       const double h2 = glm::dot(flat(dv), flat(dv));
       if (glm::length(dv) > r && h2 < r * r) drop = std::max(drop, dv.z - std::sqrt(r * r - h2));
@@ -142,7 +142,7 @@ void ProgressionProcessor::turn_in_air(double delta, actors::BodyPort& port) {
     const Vec3 cc(c.x, c.y, v.z);
     return cc + q * (v - cc);
   };
-  for (auto& [a, f] : feet_) {
+  for (auto& [a, f] : stance_.feet()) {
     f.spot = round(f.spot, fl.c);
     f.frame = body::orthonormalized(q * f.frame);
   }
@@ -159,7 +159,7 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
                                            actors::BodyPort& port) {
   // The supporting foot: the planted one (one foot is in the air).
   Foot* support = nullptr;
-  for (auto& [a, f] : feet_) {
+  for (auto& [a, f] : stance_.feet()) {
     if (f.planted && !swinging_.count(a)) support = &f;
   }
   if (!support) return;
@@ -226,7 +226,7 @@ void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort&
   const double delta = path_pivot_;
   path_pivot_ = 0;
   Foot* support = nullptr;
-  for (auto& [a, f] : feet_) {
+  for (auto& [a, f] : stance_.feet()) {
     if (f.planted && !swinging_.count(a)) support = &f;
   }
   if (!support) return;
@@ -260,8 +260,8 @@ void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
   for (std::size_t i = 0; i < context_.pivots.size(); ++i) {
     const Pivot& pv = context_.pivots[i];
     const Rational d = pv.sign->duration;
-    const auto foot = feet_.find(pv.joint);
-    if (t < pv.start || t >= pv.start + d || d <= kZero || foot == feet_.end()) continue;
+    const auto foot = stance_.feet().find(pv.joint);
+    if (t < pv.start || t >= pv.start + d || d <= kZero || foot == stance_.feet().end()) continue;
     if (!foot->second.planted) continue;  // §6.1: only a supporting joint pivots the body
     if (pivoting_ != i) {
       pivoting_ = i;
@@ -296,7 +296,7 @@ void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
     const Vec3 shift = (p - cog) - q * (p - cog);
     port.move(JointName::center_of_gravity, port.position(JointName::center_of_gravity) + shift,
               JointName::center_of_gravity);
-    for (auto& [a, f] : feet_) {
+    for (auto& [a, f] : stance_.feet()) {
       f.spot = p + q * (f.spot - p);
       f.frame = body::orthonormalized(q * f.frame);
     }
