@@ -54,7 +54,7 @@ messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b
     const Vec3 d = flat(target - now);
     if (glm::length(d) < 1e-9) break;
     port.move(JointName::center_of_gravity, now + d, JointName::center_of_gravity);
-    place_feet(b.time, port);
+    steps_.place_feet(b.time, port);
   }
   hold_feet(port);
   report.adjusted = true;

@@ -43,7 +43,7 @@ std::optional<std::pair<double, std::optional<body::LimitHit>>> ProgressionProce
   // The supporting feet: planted and not in a swing.
   std::vector<Foot*> supports;
   for (auto& [ankle, f] : stance_.feet()) {
-    if (f.planted && !swinging_.count(ankle)) supports.push_back(&f);
+    if (f.planted && !steps_.swinging().count(ankle)) supports.push_back(&f);
   }
   const JointName root = port.rooting().root();
   // The hip line (and the body above and below it) turns rigidly about the vertical through
@@ -145,7 +145,7 @@ void ProgressionProcessor::twist_hips(const Rational& t, const Rational& interva
     // foot"); a body in the air twists about its centre hip.
     std::vector<const Foot*> supports;
     for (const auto& [ankle, f] : stance_.feet()) {
-      if (f.planted && !swinging_.count(ankle)) supports.push_back(&f);
+      if (f.planted && !steps_.swinging().count(ankle)) supports.push_back(&f);
     }
     const Vec3 centre = supports.size() == 1
                             ? (supports[0]->rise > 0 ? raised_ankle(*supports[0], supports[0]->rise)

@@ -124,32 +124,8 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   check_positions(t, report.events);  // §6.1 position shapes (shape_positions.cpp)
   adopt_turns(t, port);
   // Landings and lift-offs due now.
-  for (auto it = swinging_.begin(); it != swinging_.end();) {
-    if (it->second.end > t) {
-      ++it;
-      continue;
-    }
-    Foot& f = stance_.feet()[it->first];
-    if (it->second.lands) {
-      f.planted = true;
-      f.spot = it->second.p1;
-      f.frame = body::rotation_about(Vec3(0, 0, 1), it->second.yaw) * it->second.f1;
-      f.rise = it->second.rise;
-      f.crossed = it->second.cross;
-      steer_.reset();
-    }
-    it = swinging_.erase(it);
-  }
-  if (flight_ && flight_->land <= t) {
-    for (const auto& s : context_.plan.swings) {
-      if (s.kind != Between::jump || s.land != flight_->land) continue;
-      stance_.feet()[s.joint].planted = true;
-      stance_.feet()[s.joint].spot += flight_->travel;  // a travelling jump lands on the new spot
-      if (const auto l = flight_->feet.find(s.joint); l != flight_->feet.end())
-        stance_.feet()[s.joint].rise = l->second.rise;  // on the balls of the feet (jumps.cpp)
-    }
-    flight_.reset();
-  }
+  if (steps_.land_due(t)) steer_.reset();
+  jumps_.land_due(t);
   if (swing_begun_.size() != context_.plan.swings.size())
     swing_begun_.assign(context_.plan.swings.size(), false);
   // The active support sign (the latest begun), interpreted when it begins.
@@ -176,15 +152,10 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   std::vector<messages::GeneratedContact> kneel_contacts;
   if (kneel(t, t1, port, kneel_contacts)) {
     // A kneel (kneel.cpp) moves the body this cycle.
-  } else if (flight_ && flight_->lift <= t) {
-    const double tau = std::max(0.0, context_.seconds(t1 - flight_->lift));
-    const double flight = context_.seconds(flight_->land - flight_->lift);
-    const double done = flight > 0 ? std::min(tau, flight) / flight : 1.0;
-    const double z =
-        flight_->z0 + (flight_->z1 - flight_->z0) * done +
-        0.5 * context_.options.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
-    settle(t1, flight_->c + done * flight_->travel, JointName::center_hip, z, port);
-    fly_feet(done, port);
+  } else if (jumps_.flying(t)) {
+    const Ballistic b = jumps_.ballistic(t1);
+    settle(t1, b.centre, JointName::center_hip, b.hip, port);
+    jumps_.fly_feet(b.done, port);
   } else if (active_) {
     const auto& a = *active_;
     const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);
@@ -195,8 +166,8 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
   } else if (assume_position(t, t1, port, report.events)) {
     // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
-  } else if (!swinging_.empty()) {
-    place_feet(t1, port);
+  } else if (!steps_.swinging().empty()) {
+    steps_.place_feet(t1, port);
   }
   hold_feet(port);
   report.contacts = due_contacts(t);

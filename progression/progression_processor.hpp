@@ -25,12 +25,15 @@
 #include "messages/program.hpp"
 #include "progression/context.hpp"
 #include "progression/dispatch.hpp"
+#include "progression/jumps.hpp"
 #include "progression/kneel.hpp"
 #include "progression/options.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
 #include "progression/shape_positions.hpp"
+#include "progression/side_steps.hpp"
 #include "progression/stance.hpp"
+#include "progression/steps.hpp"
 #include "progression/support_geometry.hpp"
 #include "progression/support_levels.hpp"
 
@@ -57,6 +60,9 @@ class ProgressionProcessor {
   // The feet (stance.hpp) and the support level (support_levels.hpp).
   Stance stance_{context_};
   SupportLevels levels_{context_, stance_};
+  // The jump in the air (jumps.hpp) and the swings in the air (steps.hpp).
+  Jumps jumps_{context_, stance_};
+  Steps steps_{context_, stance_, jumps_};
   // What this processor last set in each foot joint's forbidden register (handle()).
   actors::ForbiddenSent forbidden_sent_;
   struct Active {  // the interpretation of the active support sign
@@ -66,37 +72,6 @@ class ProgressionProcessor {
     Vec3 c0{0.0}, c1{0.0}, pivot{0.0}, along{1, 0, 0};
     double s0 = 0, s1 = 0, theta0 = 0, theta1 = 0, z_offset = 0;
   };
-  struct SwingState {  // a foot in the air on its way from p0 to p1
-    Rational lift{0}, end{0};
-    Vec3 p0{0.0}, p1{0.0};
-    Mat3 f0{1.0}, f1{1.0};
-    bool lands = true;
-    double rise = 0;         // the heel's lift it lands with: a landing at high level (radians)
-    bool dispatched = true;  // to the leg's processors; else moved by place_feet
-    bool side = false;       // its landing sign steps to the side (side_steps.cpp)
-    bool cross = false;      // a cross step: forward (backward) first, across later
-    bool uncross = false;    // from the other foot's side back to its own: across first
-    Vec3 forward{1, 0, 0};   // the stance's forward when it was planned (horizontal)
-    double yaw = 0;          // the turn a revolution of the swinging foot has given it so far
-  };
-  // The turn the revolutions of `joint`'s foot during a swing have reached at t.
-  double swing_turn_at(body::JointName joint, const Rational& t) const;
-  struct Flight {
-    Rational lift{0}, land{0};
-    Vec3 c{0.0};
-    double z0 = 0;
-    Vec3 travel{0.0};  // a travelling jump's horizontal displacement (jumps.cpp)
-    // A landing at high level (jumps.cpp): the hip's height at the landing, and each foot from
-    // its pose at the take-off to its raised pose at the landing.
-    double z1 = 0;
-    Vec3 hip0{0.0};
-    struct Landing {
-      Vec3 p0{0.0}, p1{0.0};
-      Mat3 f0{1.0}, f1{1.0};
-      double rise = 0;
-    };
-    std::map<body::JointName, Landing> feet{};
-  };
 
   messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
   messages::CycleReport begin_cycle(const messages::BeginCycle& b);
@@ -104,16 +79,7 @@ class ProgressionProcessor {
   messages::BalanceReport balance(const messages::Balance& b, actors::BodyPort& port);
 
   void measure(actors::BodyPort& port);
-  // Where a stepping foot lands from the centre of gravity's place at the onset, for a step of
-  // displacement `delta` read in `stance`; under a path, from its step's midpoint (side_steps).
-  // `cross`: a cross step (crosses(), never under a path).
-  Vec3 landing_offset(const Foot& f, const Vec3& delta, const Mat3& stance,
-                      bool cross = false) const;
   Vec3 path_landing(const PathStep& ps, const Vec3& offset) const;
-  bool steps_aside(const Vec3& delta, const Mat3& stance) const;
-  // A step toward the other foot's side with a forward or backward part crosses (side_steps).
-  bool crosses(const Foot& f, const Vec3& delta, const Mat3& stance) const;
-  Vec3 swing_path(const SwingState& sw, const Vec3& p1, double u) const;
   void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
   // The least heel lift (radians) that lets a leg whose hip is at `hip` reach the foot `f`.
   double reaching_rise(const Foot& f, const Vec3& hip) const;
@@ -126,11 +92,9 @@ class ProgressionProcessor {
   void settle(const Rational& t, const Vec3& c, body::JointName hip, double z_offset,
               actors::BodyPort& port);
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
-  void place_feet(const Rational& t, actors::BodyPort& port);
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
   double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
   void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
-  void turn_in_air(double delta, actors::BodyPort& port);
   void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
   // A turn taken by a step under a shape path: added to the path's facing (turns.cpp).
   void turn_on_path(double delta);
@@ -155,8 +119,6 @@ class ProgressionProcessor {
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
   std::optional<Active> active_;
-  std::optional<Flight> flight_;
-  std::map<body::JointName, SwingState> swinging_;
   std::vector<bool> swing_begun_;
   std::vector<bool> issued_;            // generated contacts already issued
   std::optional<std::size_t> turning_;  // index into whole_body_
@@ -198,10 +160,6 @@ class ProgressionProcessor {
   double path_turn_ = 0;  // the turns taken by steps under a path, added to its facing
   // That rise at `w` of the step `ps` (0 at its start, 1 at its end), within the legs' reach.
   double path_rise_at(const PathStep& ps, double w) const;
-  // Travelling jumps (jumps.cpp).
-  Vec3 jump_travel(const Rational& land, actors::BodyPort& port) const;
-  void plan_landing(actors::BodyPort& port);
-  void fly_feet(double done, actors::BodyPort& port);
   // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).
   // Each cycle inside one: true when it moved the body (then nothing else does).
   bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "progression/horizontal.hpp"
 #include "progression/progression_processor.hpp"
 
 namespace labansim::progression {
@@ -15,7 +16,6 @@ using messages::to_double;
 
 namespace {
 
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
 
 // Uniform Catmull-Rom between p1 and p2 at u in [0, 1].
 Vec3 catmull_rom(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, double u) {
@@ -256,6 +256,20 @@ void ProgressionProcessor::follow_path(const Rational& t, const Rational& t1,
   const double delta = std::remainder(target - now, 2 * body::kPi);
   if (std::abs(delta) > 1e-12)
     port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
+}
+
+Vec3 ProgressionProcessor::path_landing(const PathStep& ps, const Vec3& offset) const {
+  // The offset of the foot from its step's midpoint, in the step's facing: its part along the
+  // chord is laid along the path (the foot's station), the rest across the path's tangent there
+  // (so that side steps put both feet on the path, forward steps either side of it).
+  const LaidPath& p = paths_.at(ps.path);
+  const Vec3 u = horizontal_unit(ps.c1 - ps.c0, p.tangent(ps.mid_arc));
+  const double along = glm::dot(offset, u);
+  const Vec3 across = flat(offset) - along * u;
+  const double station = ps.mid_arc + along;
+  const Vec3 t = p.tangent(station);
+  const double turn = std::atan2(glm::cross(u, t).z, glm::dot(u, t));
+  return p.point(station) + body::rotation_about(Vec3(0, 0, 1), turn) * across;
 }
 
 }  // namespace labansim::progression

@@ -230,7 +230,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
   if (!index) return false;
   const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[*index].first);
   PositionShape& ps = positions_.at(*index);
-  if (ps.refused || flight_ || active_) return false;
+  if (ps.refused || jumps_.flight() || active_) return false;
   if (!ps.begun) {
     begin_position(ps, port);
     if (!ps.refusal.empty()) {
@@ -305,8 +305,8 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
       sw.f1 = ps.frame;
       sw.dispatched = false;
       sw.forward = flat(port.cross(body::SegmentName::whole_body)[0]);
-      swinging_[ps.moving] = sw;
-    } else if (phase == 1 && !swinging_.count(ps.moving)) {
+      steps_.swinging()[ps.moving] = sw;
+    } else if (phase == 1 && !steps_.swinging().count(ps.moving)) {
       SwingState sw;  // a freed foot, lifted already: from where it is
       sw.lift = ps.times.lift;
       sw.end = ps.times.land;
@@ -315,7 +315,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
       sw.f0 = port.cross(moving.leg.foot);
       sw.f1 = ps.frame;
       sw.dispatched = false;
-      swinging_[ps.moving] = sw;
+      steps_.swinging()[ps.moving] = sw;
     }
     if (phase == 2 && !ps.reported && moving.planted &&
         glm::length(moving.spot - ps.target) > kLandingTolerance) {
@@ -359,7 +359,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
           flat(c - cog) + Vec3(0, 0, height - port.position(JointName::center_hip).z);
       if (glm::length(delta) > 1e-10)
         port.move(JointName::center_of_gravity, cog + delta, JointName::center_of_gravity);
-      place_feet(t1, port);
+      steps_.place_feet(t1, port);
       if (glm::length(delta) < 1e-8) break;
     }
   };

@@ -29,80 +29,6 @@ Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
 
 }  // namespace
 
-void ProgressionProcessor::place_feet(const Rational& t, actors::BodyPort& port) {
-  if (flight_ && flight_->lift <= t && t < flight_->land) return;  // in the air
-  stance_.place_planted_feet(port);
-  // A dispatched swing is the ankle and end-of-foot processors' (swing_dispatch.cpp): nothing
-  // here. A swing under a shape path that turns the stance is not dispatched (its prediction
-  // assumes a stance that does not turn) and is moved here.
-  for (auto& [ankle, sw] : swinging_) {
-    if (sw.dispatched) continue;
-    Foot& f = stance_.feet().at(ankle);
-    const double u = std::clamp(to_double((t - sw.lift) / (sw.end - sw.lift)), 0.0, 1.0);
-    const double s = u * u * (3 - 2 * u);
-    // A step at high level comes down on the ball of the foot (support_levels.cpp).
-    Foot landing = f;
-    landing.spot = sw.p1;
-    landing.frame = sw.f1;
-    const Vec3 p1 = sw.rise > 0 ? raised_ankle(landing, sw.rise) : sw.p1;
-    const Mat3 f1 = sw.rise > 0 ? raised_frame(landing, sw.rise) : sw.f1;
-    Vec3 p = swing_path(sw, p1, u);
-    p.z += context_.options.clearance * context_.figure.leg_length * std::sin(body::kPi * u);
-    // Within the leg's reach (chosen: a step lands shorter rather than off the floor).
-    const Vec3 hip = port.position(f.leg.hip);
-    const double limit = context_.options.rear_reach * context_.figure.reach;
-    const Vec3 d = p - hip;
-    if (glm::length(d) > limit && std::abs(d.z) < limit) {
-      const Vec3 h = flat(d);
-      const double keep = std::sqrt(limit * limit - d.z * d.z) / glm::length(h);
-      p = hip + Vec3(h.x * keep, h.y * keep, d.z);
-    }
-    if (u >= 1) {  // where it lands
-      sw.p1 = sw.rise > 0 ? sw.p1 + flat(p - p1) : p;
-      f.rise = sw.rise;
-    }
-    // A revolution of the swinging foot turns it about the vertical through its ankle
-    // (swing_turn_at); it lands so turned.
-    sw.yaw = swing_turn_at(ankle, t);
-    const Mat3 frame = body::rotation_about(Vec3(0, 0, 1), sw.yaw) *
-                       body::partial_rotation(f1 * glm::transpose(sw.f0), s) * sw.f0;
-    // A foot crossing in front lands as it will stand (place_planted: on the ball of the foot;
-    // behind, the turn about its long axis left the later placements worse: docs).
-    bool in_front = sw.cross && sw.rise > 0;
-    for (const auto& [a, g] : stance_.feet()) {
-      if (a != ankle && g.planted) in_front = in_front && glm::dot(sw.p1 - g.spot, sw.forward) > 0;
-    }
-    if (u >= 1 && in_front) {
-      place_planted(port, f.leg, p, frame, true, true);
-    } else if (u >= 1 && sw.cross && sw.rise > 0 &&
-               stance_.behind_the_others(ankle, sw.p1, sw.forward)) {
-      // Crossing behind, the foot lands as it will stand: pivoting on the ball of the foot
-      // (pivot_on_ball); the turn it takes is its landing's.
-      Foot landing = f;
-      landing.spot = sw.p1;
-      landing.frame = sw.f1;
-      landing.rise = sw.rise;
-      landing.crossed = true;
-      stance_.pivot_on_ball(port, landing);
-      sw.p1 = landing.spot;
-      sw.f1 = landing.frame;
-    } else if (!place_leg(port, f.leg, p, frame) && u > 0.8 &&
-               ((sw.cross && stance_.behind_the_others(ankle, sw.p1, sw.forward)) ||
-                (sw.uncross && glm::dot(sw.p1 - sw.p0, sw.forward) < 0))) {
-      // Crossing behind (or back from behind), the leg reaching across may hold the foot at its
-      // twist limit short of its frame, toes down into the floor: near the landing the foot turns
-      // the least about the vertical that lets it be placed (as it will pivot on its ball:
-      // pivot_on_ball; chosen).
-      for (int k = 1; k <= 4; ++k) {
-        const double a = 0.05 * k;
-        if (place_leg(port, f.leg, p, body::rotation_about(Vec3(0, 0, 1), a) * frame) ||
-            place_leg(port, f.leg, p, body::rotation_about(Vec3(0, 0, 1), -a) * frame))
-          break;
-      }
-    }
-  }
-}
-
 void ProgressionProcessor::free_feet(actors::BodyPort& port) {
   for (const auto& [ankle, f] : stance_.feet()) {
     port.forbid(f.leg.ankle, {});
@@ -129,26 +55,13 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   f.rise = 0;  // the swing starts from the foot's pose as it is
   f.rise_from = 0;
   if (s.kind == Between::jump) {
-    // §6: no support: the centre of gravity follows a ballistic path until the landing.
-    if (!flight_ || flight_->lift != s.lift) {
-      flight_ = Flight{s.lift, *s.land, flat(port.position(JointName::center_of_gravity)),
-                       port.position(JointName::center_hip).z};
-      flight_->travel = jump_travel(*s.land, port);  // jumps.cpp
-      plan_landing(port);
-    }
+    jumps_.take_off(s, port);
     return;
   }
   // The swing itself was dispatched in advance to the leg's processors with its planned
   // landing (swing_dispatch.cpp); the foot is theirs until it lands.
   const std::size_t i = static_cast<std::size_t>(&s - context_.plan.swings.data());
-  if (const auto p = planned_.find(i); p != planned_.end()) {
-    SwingState sw = p->second;
-    if (!sw.dispatched) {  // moved here from the foot's pose at the lift-off
-      sw.p0 = port.position(s.joint);
-      sw.f0 = port.cross(f.leg.foot);
-    }
-    swinging_[s.joint] = sw;
-  }
+  if (const auto p = planned_.find(i); p != planned_.end()) steps_.begin(s.joint, p->second, port);
 }
 
 void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
@@ -223,9 +136,51 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
     }
     const Vec3 delta = d + Vec3(0, 0, dz);
     if (glm::length(delta) > 1e-10) port.move(JointName::center_of_gravity, cog + delta, hip_joint);
-    place_feet(t, port);
+    steps_.place_feet(t, port);
     if (glm::length(delta) < 1e-8) break;
   }
+}
+
+double ProgressionProcessor::reach_across(const Rational& t, body::JointName hip_joint,
+                                          const Vec3& d, actors::BodyPort& port) const {
+  // Chosen: while a side step is active or a foot swings to a side step's landing, the hips
+  // sink so that each leg reaches its foot across, the part of hip to ankle along the stance's
+  // left taken at the support level's reach (the legs open as in a second position; the
+  // sagittal part is a rear foot's, whose heel lifts as in the walk: support_movements.cpp).
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  bool aside =
+      active_ && context_.sign_at(active_->sign) &&
+      steps_aside(context_.displacement_of(*context_.sign_at(active_->sign), port), stance);
+  for (const auto& [ankle, sw] : steps_.swinging()) aside = aside || (sw.side && !sw.dispatched);
+  double top = 1e300;
+  if (!aside) return top;
+  const Vec3 left = glm::cross(Vec3(0, 0, 1), horizontal_unit(stance[0], Vec3(1, 0, 0)));
+  const double r = levels_.support_radius();
+  const double z = port.position(hip_joint).z;
+  for (const auto& [ankle, f] : stance_.feet()) {
+    Vec3 at = f.rise > 0 ? raised_ankle(f, f.rise) : f.spot;
+    if (!f.planted) {
+      const auto sw = steps_.swinging().find(ankle);
+      if (sw == steps_.swinging().end() || sw->second.dispatched) continue;
+      // Where its swing puts it at t, without the clearance (support_movements.cpp).
+      const SwingState& s = sw->second;
+      const double u = std::clamp(messages::to_double((t - s.lift) / (s.end - s.lift)), 0.0, 1.0);
+      Foot landing = f;
+      landing.spot = s.p1;
+      landing.frame = s.f1;
+      const Vec3 p1 = s.rise > 0 ? raised_ankle(landing, s.rise) : s.p1;
+      at = swing_path(s, p1, u);
+    }
+    const Vec3 hip = port.position(f.leg.hip) + d;
+    double across = glm::dot(flat(hip - at), left);
+    // A foot crossing in the air reaches forward (backward) and across at once: all of its
+    // horizontal distance from the hip counts (chosen: the knees bend for a cross step).
+    const auto sw = steps_.swinging().find(ankle);
+    if (!f.planted && sw != steps_.swinging().end() && (sw->second.cross || sw->second.uncross))
+      across = glm::length(flat(hip - at));
+    top = std::min(top, z + at.z + std::sqrt(std::max(0.0, r * r - across * across)) - hip.z);
+  }
+  return top;
 }
 
 }  // namespace labansim::progression

@@ -51,16 +51,6 @@ messages::DirectionSign reaching(const Vec3& to, JointName proximal, JointName j
 
 }  // namespace
 
-double ProgressionProcessor::swing_turn_at(JointName joint, const Rational& t) const {
-  double yaw = 0;
-  for (const auto& st : context_.swing_turns) {
-    if (st.joint != joint || st.end <= st.start || t <= st.start) continue;
-    yaw += st.amount *
-           messages::to_double(std::min(Rational(1), (t - st.start) / (st.end - st.start)));
-  }
-  return yaw;
-}
-
 double ProgressionProcessor::reaching_rise(const Foot& f, const Vec3& hip) const {
   // The least lift of the heel about the toe sphere (raised_ankle) that brings the ankle within
   // the leg's reach of `hip` (a little inside it: the hip's place is predicted), by bisection;

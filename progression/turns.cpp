@@ -74,7 +74,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     const Rational flying = flying_during(context_.plan, start, start + d, start, start + d);
     if (flying > kZero) {
       const Rational now = flying_during(context_.plan, t, t + interval, start, start + d);
-      if (now > kZero) turn_in_air(turn_angle_ * to_double(now / flying), port);
+      if (now > kZero) jumps_.turn_in_air(turn_angle_ * to_double(now / flying), port);
       return;
     }
     // §6.1 "These foot movements will appear as swivels (with friction) unless a simultaneous
@@ -124,34 +124,8 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
       const Vec3 cog = port.position(JointName::center_of_gravity);
       port.move(JointName::center_of_gravity, cog - Vec3(0, 0, drop), JointName::center_of_gravity);
     }
-    place_feet(t, port);
+    steps_.place_feet(t, port);
     return;
-  }
-}
-
-void ProgressionProcessor::turn_in_air(double delta, actors::BodyPort& port) {
-  // The body turns rigidly about the vertical through its centre of gravity (the legs keep
-  // their pose); where the feet will land turns with it about the flight's path, and so does
-  // a high landing's planned pose (jumps.cpp). The jump's travel, read in the stance at the
-  // take-off, is kept (chosen).
-  if (!flight_) return;
-  Flight& fl = *flight_;
-  port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
-  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-  const auto round = [&](const Vec3& v, const Vec3& c) {
-    const Vec3 cc(c.x, c.y, v.z);
-    return cc + q * (v - cc);
-  };
-  for (auto& [a, f] : stance_.feet()) {
-    f.spot = round(f.spot, fl.c);
-    f.frame = body::orthonormalized(q * f.frame);
-  }
-  fl.hip0 = round(fl.hip0, fl.c);
-  for (auto& [a, l] : fl.feet) {
-    l.p0 = round(l.p0, fl.c);
-    l.f0 = body::orthonormalized(q * l.f0);
-    l.p1 = round(l.p1, fl.c + fl.travel);
-    l.f1 = body::orthonormalized(q * l.f1);
   }
 }
 
@@ -160,7 +134,7 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
   // The supporting foot: the planted one (one foot is in the air).
   Foot* support = nullptr;
   for (auto& [a, f] : stance_.feet()) {
-    if (f.planted && !swinging_.count(a)) support = &f;
+    if (f.planted && !steps_.swinging().count(a)) support = &f;
   }
   if (!support) return;
   // The body turns rigidly about the vertical through the supporting foot's contact centre (a
@@ -186,16 +160,13 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
     a.pivot = round(a.pivot);
     a.along = q * a.along;
   }
-  place_feet(t, port);
+  steps_.place_feet(t, port);
 }
 
 void ProgressionProcessor::turn_landings(const Vec3& centre, const Mat3& q) {
   // The landings of the swings the processor moves (begun, and planned not yet begun).
   auto round = [&](const Vec3& v) { return centre + q * (v - centre); };
-  for (auto& [a, sw] : swinging_) {
-    sw.p1 = round(sw.p1);
-    sw.f1 = body::orthonormalized(q * sw.f1);
-  }
+  steps_.turn_landings(centre, q);
   for (auto& [i, sw] : planned_) {
     if (i < swing_begun_.size() && swing_begun_[i]) continue;
     sw.p1 = round(sw.p1);
@@ -227,7 +198,7 @@ void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort&
   path_pivot_ = 0;
   Foot* support = nullptr;
   for (auto& [a, f] : stance_.feet()) {
-    if (f.planted && !swinging_.count(a)) support = &f;
+    if (f.planted && !steps_.swinging().count(a)) support = &f;
   }
   if (!support) return;
   const auto& surface = port.segment(support->leg.foot).surface;
@@ -252,7 +223,7 @@ void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort&
   support->spot = round(support->spot);
   support->frame = body::orthonormalized(q * support->frame);
   if (active_) active_->pivot = round(active_->pivot);
-  place_feet(t, port);
+  steps_.place_feet(t, port);
 }
 
 void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
@@ -285,7 +256,7 @@ void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
     // While the other foot is in a step's swing, the pivot is the step's: the body turns about
     // the supporting foot as a turn the step takes does, the path and the landing turning with
     // it (turn_on_support; chosen).
-    if (!swinging_.empty()) {
+    if (!steps_.swinging().empty()) {
       turn_on_support(t, delta, port);
       return;
     }
