@@ -14,6 +14,9 @@ using messages::to_double;
 namespace {
 
 const Rational kZero(0);
+// §3.2 the directions a held foot joint may not move in.
+const std::vector<Vec3> kHeld = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -1}};
+
 std::string text_of(const messages::Instruction& i) {
   const Rational d = messages::duration_of(i);
   const std::string dur =
@@ -120,21 +123,16 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   const Rational t = p.time;
   const Rational t1 = p.time + p.interval;
   free_feet(port);
-  lay_shapes(t, port);
+  paths_.lay(t, port);
   check_positions(t, report.events);  // §6.1 position shapes (shape_positions.cpp)
   adopt_turns(t, port);
   // Landings and lift-offs due now.
-  if (steps_.land_due(t)) steer_.reset();
+  if (steps_.land_due(t)) support_.stop_steering();
   jumps_.land_due(t);
   if (swing_begun_.size() != context_.plan.swings.size())
     swing_begun_.assign(context_.plan.swings.size(), false);
   // The active support sign (the latest begun), interpreted when it begins.
-  std::optional<std::size_t> k;
-  for (std::size_t i = 0; i < context_.plan.signs.size(); ++i) {
-    if (context_.plan.signs[i].start <= t && t < context_.plan.signs[i].end) k = i;
-  }
-  if (!k) active_.reset();
-  if (k && (!active_ || active_->sign != *k)) begin_sign(*k, port);
+  support_.update(t, port);
   // §6: in advance, the swings the active sign implies and the instructions passed on.
   dispatch_swings(t, port, report.dispatches);
   pass_on_due(t1, report.dispatches);
@@ -147,22 +145,17 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   turn(t, p.interval, port);
   pivot(t, p.interval, port);
   twist_hips(t, p.interval, port, report.events);
-  follow_path(t, t1, port);
+  paths_.follow(t, t1, port, support_.active());
   levels_.update(t, t1);
   std::vector<messages::GeneratedContact> kneel_contacts;
   if (kneel(t, t1, port, kneel_contacts)) {
     // A kneel (kneel.cpp) moves the body this cycle.
   } else if (jumps_.flying(t)) {
     const Ballistic b = jumps_.ballistic(t1);
-    settle(t1, b.centre, JointName::center_hip, b.hip, port);
+    support_.settle(t1, b.centre, JointName::center_hip, b.hip, port);
     jumps_.fly_feet(b.done, port);
-  } else if (active_) {
-    const auto& a = *active_;
-    const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);
-    const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
-    const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
-    settle(t1, a.c0 + w * (a.c1 - a.c0), stance_.feet()[a.joint].leg.hip, a.z_offset * (1 - f),
-           port);
+  } else if (support_.active()) {
+    support_.move_along(t1, port);
     pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
   } else if (assume_position(t, t1, port, report.events)) {
     // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
@@ -177,6 +170,41 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   report.contacts.insert(report.contacts.end(), kneel_contacts.begin(), kneel_contacts.end());
   context_.now = t1;
   return report;
+}
+
+void ProgressionProcessor::free_feet(actors::BodyPort& port) {
+  for (const auto& [ankle, f] : stance_.feet()) {
+    port.forbid(f.leg.ankle, {});
+    port.forbid(f.leg.toe, {});
+  }
+}
+
+void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
+  // §3.2: the forbidden register keeps a supporting joint where it is for the rest of the cycle
+  // (§5.1: "a supporting joint ... cannot be moved with respect to the point of support").
+  for (const auto& [ankle, f] : stance_.feet()) {
+    // A foot that its processor turns this cycle (a dispatched facing or revolution, §6.1) is
+    // left free for it.
+    if (!f.planted || turned_by_processor(ankle, context_.now)) continue;
+    port.forbid(f.leg.ankle, kHeld);
+    port.forbid(f.leg.toe, kHeld);
+  }
+}
+
+void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
+  Foot& f = stance_.feet()[s.joint];
+  f.planted = false;
+  f.crossed = false;
+  f.rise = 0;  // the swing starts from the foot's pose as it is
+  f.rise_from = 0;
+  if (s.kind == Between::jump) {
+    jumps_.take_off(s, port);
+    return;
+  }
+  // The swing itself was dispatched in advance to the leg's processors with its planned
+  // landing (swing_dispatch.cpp); the foot is theirs until it lands.
+  const std::size_t i = static_cast<std::size_t>(&s - context_.plan.swings.data());
+  if (const auto p = planned_.find(i); p != planned_.end()) steps_.begin(s.joint, p->second, port);
 }
 
 messages::NetworkMessage ProgressionProcessor::handle(const messages::NetworkMessage& in,

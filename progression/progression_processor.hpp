@@ -28,6 +28,7 @@
 #include "progression/jumps.hpp"
 #include "progression/kneel.hpp"
 #include "progression/options.hpp"
+#include "progression/path_following.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
 #include "progression/shape_positions.hpp"
@@ -36,6 +37,7 @@
 #include "progression/steps.hpp"
 #include "progression/support_geometry.hpp"
 #include "progression/support_levels.hpp"
+#include "progression/support_sign.hpp"
 
 namespace labansim::progression {
 
@@ -63,15 +65,11 @@ class ProgressionProcessor {
   // The jump in the air (jumps.hpp) and the swings in the air (steps.hpp).
   Jumps jumps_{context_, stance_};
   Steps steps_{context_, stance_, jumps_};
+  // The shape paths (path_following.hpp) and the active support sign (support_sign.hpp).
+  PathFollowing paths_{context_, stance_, levels_};
+  SupportSign support_{context_, stance_, steps_, levels_, paths_};
   // What this processor last set in each foot joint's forbidden register (handle()).
   actors::ForbiddenSent forbidden_sent_;
-  struct Active {  // the interpretation of the active support sign
-    std::size_t sign = 0;
-    Rational start{0}, end{0};
-    body::JointName joint = body::JointName::left_ankle;
-    Vec3 c0{0.0}, c1{0.0}, pivot{0.0}, along{1, 0, 0};
-    double s0 = 0, s1 = 0, theta0 = 0, theta1 = 0, z_offset = 0;
-  };
 
   messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
   messages::CycleReport begin_cycle(const messages::BeginCycle& b);
@@ -79,18 +77,10 @@ class ProgressionProcessor {
   messages::BalanceReport balance(const messages::Balance& b, actors::BodyPort& port);
 
   void measure(actors::BodyPort& port);
-  Vec3 path_landing(const PathStep& ps, const Vec3& offset) const;
   void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
   // The least heel lift (radians) that lets a leg whose hip is at `hip` reach the foot `f`.
   double reaching_rise(const Foot& f, const Vec3& hip) const;
-  // The lowest of the heights the hip of `hip_joint` may have, moved by `d`, for each leg to
-  // reach its foot across (while stepping to the side; side_steps.cpp).
-  double reach_across(const Rational& t, body::JointName hip_joint, const Vec3& d,
-                      actors::BodyPort& port) const;
-  void begin_sign(std::size_t k, actors::BodyPort& port);
   void begin_swing(const Swing& s, actors::BodyPort& port);
-  void settle(const Rational& t, const Vec3& c, body::JointName hip, double z_offset,
-              actors::BodyPort& port);
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
   double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
@@ -118,7 +108,6 @@ class ProgressionProcessor {
   std::vector<messages::Stream> actions_;
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
-  std::optional<Active> active_;
   std::vector<bool> swing_begun_;
   std::vector<bool> issued_;            // generated contacts already issued
   std::optional<std::size_t> turning_;  // index into whole_body_
@@ -138,28 +127,8 @@ class ProgressionProcessor {
   std::vector<bool> passed_;
   // The swings dispatched (by index into plan_.swings), with their planned landings.
   std::map<std::size_t, SwingState> planned_;
-  // While a dispatched swing is in the air on its way to a landing, the pelvis is drawn from where
-  // the centre of gravity's path puts it toward that path offset as when the swing was dispatched,
-  // reaching it at the landing, so that the hip is then where the ankle processor's
-  // instruction was computed for (docs/progression.md, "Dispatching").
-  struct Steer {
-    Vec3 offset{0.0};
-    Rational from{0}, until{0};
-  };
-  std::optional<Steer> steer_;
   std::optional<std::size_t> pivoting_;  // index into pivots_
   Vec3 pivot_centre_{0.0};
-  // §6.1 shape descriptions as paths of the centre of gravity (shape_paths.cpp).
-  void lay_shapes(const Rational& t, actors::BodyPort& port);
-  const PathStep* path_step(std::size_t sign) const;
-  void follow_path(const Rational& t, const Rational& t1, actors::BodyPort& port);
-  std::vector<LaidPath> paths_;
-  std::vector<std::optional<PathStep>> path_steps_;  // parallel to plan_.signs
-  std::vector<bool> laid_;                           // parallel to whole_body_
-  double path_rise_ = 0;  // the centre of gravity's rise by the path's z (held after it)
-  double path_turn_ = 0;  // the turns taken by steps under a path, added to its facing
-  // That rise at `w` of the step `ps` (0 at its start, 1 at its end), within the legs' reach.
-  double path_rise_at(const PathStep& ps, double w) const;
   // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).
   // Each cycle inside one: true when it moved the body (then nothing else does).
   bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,

@@ -53,7 +53,7 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
               JointName::center_of_gravity);
     for (auto& [a, g] : stance_.feet()) place_leg(port, g.leg, g.spot, g.frame);
   }
-  lay_shapes(s.time, port);
+  paths_.lay(s.time, port);
   // The figure stands on every foot at the start.
   for (JointName a : kAnkles) {
     report.contacts.push_back(
@@ -66,7 +66,7 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
     const auto& sg = context_.plan.signs[k];
     if (sg.start != s.time || !context_.sign_at(k) || !stance_.feet().count(sg.joint)) continue;
-    const PathStep* ps = path_step(k);  // under a shape path: the step's chord (§6.1)
+    const PathStep* ps = paths_.step(k);  // under a shape path: the step's chord (§6.1)
     const Vec3 delta = ps ? ps->c1 - ps->c0 : context_.displacement_of(*context_.sign_at(k), port);
     if (glm::length(delta) < 1e-12) break;
     free_feet(port);
@@ -86,13 +86,7 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
       if (cross) f.rise = 0.5 * context_.options.high_rise;
     }
     // The supporting leg at its reach, its hip at the pendulum's height over the new spot.
-    Active a;
-    a.sign = k;
-    a.pivot = stance_.feet()[sg.joint].spot;
-    a.joint = sg.joint;
-    active_ = a;
-    settle(s.time, c, stance_.feet()[sg.joint].leg.hip, 0.0, port);
-    active_.reset();
+    support_.stand_on(k, sg.joint, stance_.feet()[sg.joint].spot, s.time, c, port);
     report.contacts.push_back(
         {messages::GeneratedContact::Action::make, sg.joint, messages::SupportPart::heel, s.time});
     break;

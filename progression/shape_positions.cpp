@@ -230,7 +230,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
   if (!index) return false;
   const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[*index].first);
   PositionShape& ps = positions_.at(*index);
-  if (ps.refused || jumps_.flight() || active_) return false;
+  if (ps.refused || jumps_.flight() || support_.active()) return false;
   if (!ps.begun) {
     begin_position(ps, port);
     if (!ps.refusal.empty()) {

@@ -146,28 +146,28 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
   // its planted ankle (support_movements.cpp, settle), which the steering makes exact.
   Vec3 shift(0.0);
   bool exact = false;
-  if (active_ && stance_.feet().count(active_->joint)) {
-    const Vec3 support = port.position(stance_.feet()[active_->joint].leg.hip);
-    Vec3 end = flat(support) + (active_->c1 - cog);
+  if (support_.active() && stance_.feet().count(support_.active()->joint)) {
+    const Vec3 support = port.position(stance_.feet()[support_.active()->joint].leg.hip);
+    Vec3 end = flat(support) + (support_.active()->c1 - cog);
     end.z = support.z;
-    if (active_->end == s.swing_end) {
+    if (support_.active()->end == s.swing_end) {
       // At the sign's end its support level is reached (support_levels.cpp): the leg's reach,
       // and the supporting ankle raised on the ball of the foot at high level.
-      const messages::Level level = context_.sign_at(active_->sign)
-                                        ? support_level(*context_.sign_at(active_->sign))
+      const messages::Level level = context_.sign_at(support_.active()->sign)
+                                        ? support_level(*context_.sign_at(support_.active()->sign))
                                         : messages::Level::middle;
       const double r = (level == messages::Level::low ? context_.options.low_reach
                                                       : context_.options.support_reach) *
                        context_.figure.reach;
-      const Vec3 pivot =
-          level == messages::Level::high
-              ? raised_ankle(stance_.feet().at(active_->joint), context_.options.high_rise)
-              : active_->pivot;
+      const Vec3 pivot = level == messages::Level::high
+                             ? raised_ankle(stance_.feet().at(support_.active()->joint),
+                                            context_.options.high_rise)
+                             : support_.active()->pivot;
       const Vec3 h = end - Vec3(pivot.x, pivot.y, end.z);
       // Under a shape path, the path's height where the centre of gravity ends the step.
-      const PathStep* under = path_step(active_->sign);
+      const PathStep* under = paths_.step(support_.active()->sign);
       end.z = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) +
-              (under ? path_rise_at(*under, 1.0) : path_rise_);
+              (under ? paths_.rise_at(*under, 1.0) : paths_.rise());
       exact = true;
     }
     shift = end - support;
@@ -180,13 +180,14 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
   sw.f0 = port.cross(f.leg.foot);
   sw.f1 = stance * f.flat_local;
   sw.lands = s.land.has_value();
-  std::size_t source = active_ ? active_->sign : 0;  // the sign whose interpretation it is
+  std::size_t source =
+      support_.active() ? support_.active()->sign : 0;  // the sign whose interpretation it is
   if (sw.lands) {
     // The landing sign: its displacement from where the centre of gravity will be at onset;
     // the foot lands half a step ahead of it (Figure 6.1's midpoint rule along a straight
     // path). Chosen: half a step ahead of where the pelvis will be, so that the leg reaches.
     Vec3 c = flat(port.position(JointName::center_hip));
-    if (active_ && active_->end == *s.land) c += active_->c1 - cog;
+    if (support_.active() && support_.active()->end == *s.land) c += support_.active()->c1 - cog;
     Vec3 delta(0.0);
     const PathStep* ps = nullptr;
     for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
@@ -194,7 +195,7 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
           context_.sign_at(k)) {
         delta = context_.displacement_of(*context_.sign_at(k), port);
         source = k;
-        ps = path_step(k);
+        ps = paths_.step(k);
         // A step at high level comes down on the ball of the foot (support_levels.cpp).
         if (support_level(*context_.sign_at(k)) == messages::Level::high)
           sw.rise = context_.options.high_rise;
@@ -210,9 +211,9 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       // instruction (computed in the stance of now) cannot foresee: the progression processor
       // moves this swing itself.
       const Mat3 q = body::rotation_about(
-          Vec3(0, 0, 1), ps->yaw + path_turn_ - std::atan2(stance[0].y, stance[0].x));
+          Vec3(0, 0, 1), ps->yaw + paths_.added_turn() - std::atan2(stance[0].y, stance[0].x));
       const Vec3 offset = flat(port.position(JointName::center_hip)) - cog;
-      sw.p1 = path_landing(*ps, q * (offset + landing_offset(f, delta, stance) - 0.5 * delta));
+      sw.p1 = paths_.landing(*ps, q * (offset + landing_offset(f, delta, stance) - 0.5 * delta));
       sw.f1 = q * sw.f1;
       sw.dispatched = false;
     }
@@ -232,8 +233,9 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
     sw.side = steps_aside(delta, stance);
     if (sw.side) sw.dispatched = false;
     // So is a swing while a side or diagonal step is active: the hips sink under it too.
-    if (active_ && context_.sign_at(active_->sign) &&
-        steps_aside(context_.displacement_of(*context_.sign_at(active_->sign), port), stance))
+    if (support_.active() && context_.sign_at(support_.active()->sign) &&
+        steps_aside(context_.displacement_of(*context_.sign_at(support_.active()->sign), port),
+                    stance))
       sw.dispatched = false;
     sw.forward = flat(stance[0]);
     if (glm::length(sw.forward) > 1e-12) sw.forward = glm::normalize(sw.forward);
@@ -286,7 +288,7 @@ void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
       sw.p1 += flat(hip_end + Vec3(h.x * keep, h.y * keep, d.z) - target);
     }
     if (exact)
-      steer_ = Steer{flat(port.position(JointName::center_hip)) - cog, s.lift, s.swing_end};
+      support_.steer(Steer{flat(port.position(JointName::center_hip)) - cog, s.lift, s.swing_end});
   } else {
     // Freed (§2.4's left foot at the end): lifted free beside the supporting foot.
     const Foot* other = nullptr;

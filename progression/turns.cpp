@@ -86,7 +86,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
       if (now > kZero) {
         const double part = turn_angle_ * to_double(now / stepping);
         // Under a shape path the turn adds to the path's facing (turn_on_path; chosen).
-        if (active_ && path_step(active_->sign)) {
+        if (support_.active() && paths_.step(support_.active()->sign)) {
           turn_on_path(part);
         } else {
           turn_on_support(t, part, port);
@@ -153,13 +153,7 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
   support->spot = round(support->spot);
   support->frame = body::orthonormalized(q * support->frame);
   turn_landings(cc, q);
-  if (active_) {
-    Active& a = *active_;
-    a.c0 = flat(round(a.c0));
-    a.c1 = flat(round(a.c1));
-    a.pivot = round(a.pivot);
-    a.along = q * a.along;
-  }
+  support_.turn_path(cc, q);
   steps_.place_feet(t, port);
 }
 
@@ -178,14 +172,14 @@ void ProgressionProcessor::turn_on_path(double delta) {
   // Chosen (the paper is silent; docs/progression.md, "Turns during a step"): a turn taken by a
   // step under a shape path adds to the path's facing. The centre of gravity keeps to the path
   // (the steps' c0 and c1 stay); follow_path turns the body to the path's facing plus the turns
-  // so taken (path_turn_); the supporting foot pivots once the body has moved (pivot_under_path),
-  // and the landings of the swings the processor moves turn about the centre of gravity's place
-  // at their landing.
-  if (!active_) return;
-  path_turn_ += delta;
+  // so taken (paths_.added_turn()); the supporting foot pivots once the body has moved
+  // (pivot_under_path), and the landings of the swings the processor moves turn about the centre of
+  // gravity's place at their landing.
+  if (!support_.active()) return;
+  paths_.add_turn(delta);
   path_pivot_ += delta;
   const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-  turn_landings(flat(active_->c1), q);
+  turn_landings(flat(support_.active()->c1), q);
 }
 
 void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort& port) {
@@ -222,7 +216,7 @@ void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort&
   auto round = [&](const Vec3& v) { return cc + q * (v - cc); };
   support->spot = round(support->spot);
   support->frame = body::orthonormalized(q * support->frame);
-  if (active_) active_->pivot = round(active_->pivot);
+  support_.turn_pivot(cc, q);
   steps_.place_feet(t, port);
 }
 

@@ -1,70 +1,71 @@
-// §6.1 the support movements of the progression processor: feet planted, rolling and
-// swinging, the centre of gravity on its path (docs/progression.md; turns are in turns.cpp).
-#include "progression/progression_processor.hpp"
-
-#include "progression/support_levels.hpp"
+#include "progression/support_sign.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
+
+#include "progression/horizontal.hpp"
+#include "progression/side_steps.hpp"
 
 namespace labansim::progression {
 
 using body::JointName;
-using messages::Rational;
 using messages::to_double;
 
 namespace {
 
-const Rational kZero(0);
 // §6.1: legs change the centre of gravity a little, so a few rounds settle both.
 constexpr int kSettleRounds = 5;
-const std::vector<Vec3> kHeld = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -1}};
-
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
-Vec3 horizontal_unit(const Vec3& v, const Vec3& fallback) {
-  const Vec3 f = flat(v);
-  return glm::length(f) > 1e-12 ? glm::normalize(f) : fallback;
-}
 
 }  // namespace
 
-void ProgressionProcessor::free_feet(actors::BodyPort& port) {
-  for (const auto& [ankle, f] : stance_.feet()) {
-    port.forbid(f.leg.ankle, {});
-    port.forbid(f.leg.toe, {});
+SupportSign::SupportSign(const ProgressionContext& context, const Stance& stance, Steps& steps,
+                         const SupportLevels& levels, const PathFollowing& paths)
+    : context_(context), stance_(stance), steps_(steps), levels_(levels), paths_(paths) {}
+
+void SupportSign::update(const Rational& t, actors::BodyPort& port) {
+  std::optional<std::size_t> k;
+  for (std::size_t i = 0; i < context_.plan.signs.size(); ++i) {
+    if (context_.plan.signs[i].start <= t && t < context_.plan.signs[i].end) k = i;
   }
+  if (!k) active_.reset();
+  if (k && (!active_ || active_->sign != *k)) begin(*k, port);
 }
 
-void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
-  // §3.2: the forbidden register keeps a supporting joint where it is for the rest of the cycle
-  // (§5.1: "a supporting joint ... cannot be moved with respect to the point of support").
-  for (const auto& [ankle, f] : stance_.feet()) {
-    // A foot that its processor turns this cycle (a dispatched facing or revolution, §6.1) is
-    // left free for it.
-    if (!f.planted || turned_by_processor(ankle, context_.now)) continue;
-    port.forbid(f.leg.ankle, kHeld);
-    port.forbid(f.leg.toe, kHeld);
-  }
+void SupportSign::move_along(const Rational& t1, actors::BodyPort& port) {
+  const auto& a = *active_;
+  const double f = std::clamp(to_double((t1 - a.start) / (a.end - a.start)), 0.0, 1.0);
+  const double theta = a.theta0 + (a.theta1 - a.theta0) * f;
+  const double w = std::abs(a.s1 - a.s0) > 1e-12 ? (std::sin(theta) - a.s0) / (a.s1 - a.s0) : f;
+  settle(t1, a.c0 + w * (a.c1 - a.c0), stance_.feet().at(a.joint).leg.hip, a.z_offset * (1 - f),
+         port);
 }
 
-void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
-  Foot& f = stance_.feet()[s.joint];
-  f.planted = false;
-  f.crossed = false;
-  f.rise = 0;  // the swing starts from the foot's pose as it is
-  f.rise_from = 0;
-  if (s.kind == Between::jump) {
-    jumps_.take_off(s, port);
-    return;
-  }
-  // The swing itself was dispatched in advance to the leg's processors with its planned
-  // landing (swing_dispatch.cpp); the foot is theirs until it lands.
-  const std::size_t i = static_cast<std::size_t>(&s - context_.plan.swings.data());
-  if (const auto p = planned_.find(i); p != planned_.end()) steps_.begin(s.joint, p->second, port);
+void SupportSign::stand_on(std::size_t k, JointName joint, const Vec3& pivot, const Rational& t,
+                           const Vec3& c, actors::BodyPort& port) {
+  Active a;
+  a.sign = k;
+  a.pivot = pivot;
+  a.joint = joint;
+  active_ = a;
+  settle(t, c, stance_.feet().at(joint).leg.hip, 0.0, port);
+  active_.reset();
 }
 
-void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
+void SupportSign::turn_path(const Vec3& centre, const Mat3& q) {
+  if (!active_) return;
+  auto round = [&](const Vec3& v) { return centre + q * (v - centre); };
+  Active& a = *active_;
+  a.c0 = flat(round(a.c0));
+  a.c1 = flat(round(a.c1));
+  a.pivot = round(a.pivot);
+  a.along = q * a.along;
+}
+
+void SupportSign::turn_pivot(const Vec3& centre, const Mat3& q) {
+  if (active_) active_->pivot = centre + q * (active_->pivot - centre);
+}
+
+void SupportSign::begin(std::size_t k, actors::BodyPort& port) {
   const SignInterval& sg = context_.plan.signs[k];
   const auto foot = stance_.feet().find(sg.joint);
   active_.reset();
@@ -78,7 +79,7 @@ void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
   Vec3 delta = lands_from_jump(context_.plan, k)
                    ? Vec3(0.0)
                    : context_.displacement_of(*context_.sign_at(k), port);
-  const PathStep* ps = path_step(k);  // §6.1 under a shape path (shape_paths.cpp)
+  const PathStep* ps = paths_.step(k);  // §6.1 under a shape path (path_following.hpp)
   if (ps) delta = ps->c1 - ps->c0;
   bool last = true;  // no support instruction after this one
   for (const auto& other : context_.plan.signs) {
@@ -99,13 +100,13 @@ void ProgressionProcessor::begin_sign(std::size_t k, actors::BodyPort& port) {
   const Vec3 ankle =
       foot->second.rise > 0 ? raised_ankle(foot->second, foot->second.rise) : a.pivot;
   const Vec3 h = flat(hip - ankle);
-  a.z_offset = hip.z - (ankle.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + path_rise_);
+  a.z_offset = hip.z - (ankle.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + paths_.rise());
   active_ = a;
 }
 
-void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hip_joint,
-                                  double z_offset, actors::BodyPort& port) {
-  const double r = levels_.support_radius();  // the support level's (support_levels.cpp)
+void SupportSign::settle(const Rational& t, const Vec3& c, JointName hip_joint, double z_offset,
+                         actors::BodyPort& port) {
+  const double r = levels_.support_radius();  // the support level's (support_levels.hpp)
   for (int round = 0; round < kSettleRounds; ++round) {
     const Vec3 cog = port.position(JointName::center_of_gravity);
     const Vec3 hip = port.position(hip_joint);
@@ -127,9 +128,9 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
       const Foot& sf = stance_.feet().at(active_->joint);
       const Vec3 pivot = sf.rise > 0 ? raised_ankle(sf, sf.rise) : active_->pivot;
       const Vec3 h = flat(hip + d - pivot);
-      dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset + path_rise_ -
+      dz = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) + z_offset + paths_.rise() -
            hip.z;
-      // Stepping to the side, no higher than every leg reaches across (side_steps.cpp).
+      // Stepping to the side, no higher than every leg reaches across (side_steps.hpp).
       dz = std::min(dz, reach_across(t, hip_joint, d, port) - hip.z);
     } else if (hip_joint == JointName::center_hip) {
       dz = z_offset - hip.z;  // ballistic: z_offset is the hip's height
@@ -141,12 +142,12 @@ void ProgressionProcessor::settle(const Rational& t, const Vec3& c, JointName hi
   }
 }
 
-double ProgressionProcessor::reach_across(const Rational& t, body::JointName hip_joint,
-                                          const Vec3& d, actors::BodyPort& port) const {
+double SupportSign::reach_across(const Rational& t, JointName hip_joint, const Vec3& d,
+                                 actors::BodyPort& port) const {
   // Chosen: while a side step is active or a foot swings to a side step's landing, the hips
   // sink so that each leg reaches its foot across, the part of hip to ankle along the stance's
   // left taken at the support level's reach (the legs open as in a second position; the
-  // sagittal part is a rear foot's, whose heel lifts as in the walk: support_movements.cpp).
+  // sagittal part is a rear foot's, whose heel lifts as in the walk: Stance).
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   bool aside =
       active_ && context_.sign_at(active_->sign) &&
@@ -162,7 +163,7 @@ double ProgressionProcessor::reach_across(const Rational& t, body::JointName hip
     if (!f.planted) {
       const auto sw = steps_.swinging().find(ankle);
       if (sw == steps_.swinging().end() || sw->second.dispatched) continue;
-      // Where its swing puts it at t, without the clearance (support_movements.cpp).
+      // Where its swing puts it at t, without the clearance (steps.hpp).
       const SwingState& s = sw->second;
       const double u = std::clamp(messages::to_double((t - s.lift) / (s.end - s.lift)), 0.0, 1.0);
       Foot landing = f;
