@@ -47,7 +47,7 @@ messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b
   // the body is simply displaced horizontally": the body above the supports moves, the
   // supporting legs turn about their planted ankles.
   const Vec3 target = nearest_inside(hull, cog, 0.01);
-  adopt_turns(b.time, port);  // what the feet's processors turned this cycle stays turned
+  pass_on_.adopt_turns(b.time, port);  // what the feet's processors turned this cycle stays turned
   free_feet(port);
   for (int round = 0; round < kSettleRounds; ++round) {
     const Vec3 now = port.position(JointName::center_of_gravity);

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "actors/body_geometry.hpp"
 #include "actors/direction_vector.hpp"
 
 namespace labansim::progression {
 
 using body::JointName;
+using body::Mat3;
 using body::Vec3;
 using messages::Rational;
 
@@ -134,6 +136,28 @@ Vec3 point_named(const messages::ModifiedCoordinateTriple& d, double full, doubl
   const auto r = actors::resolve_direction(d, convention, std::nullopt);
   if (!r.unit) return Vec3(0.0);
   return *r.unit * actors::radial_distance(r.radial, full, minimum, full);
+}
+
+Mat3 processor_cross(const Mat3& stance) {
+  Vec3 forward = Vec3(stance[0].x, stance[0].y, 0.0);
+  forward = glm::length(forward) > 1e-12 ? glm::normalize(forward) : Vec3(1, 0, 0);
+  const Vec3 up(0, 0, 1);
+  return Mat3(forward, glm::cross(up, forward), up);
+}
+
+messages::DirectionSign reaching_sign(const Vec3& to, JointName proximal, JointName joint,
+                                      const Rational& duration, actors::BodyPort& port) {
+  const auto chain = actors::body_path(port.rooting(), proximal, joint);
+  const double full = actors::chain_length(port, chain);
+  const double minimum = chain.size() > 2 ? actors::min_reach(port, chain) : full;
+  // The bend covers the back of the leg (its intermediate joint's MOVE realises it).
+  const messages::Surface back{{proximal, joint}, Rational(1, 2), Rational(1, 2)};
+  messages::DirectionSign d;
+  d.duration = duration;
+  d.direction = direction_to(to, full, minimum, back);
+  d.proximal_joint = proximal;
+  d.kind = messages::DescriptionKind::position;
+  return d;
 }
 
 }  // namespace labansim::progression

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "actors/body_port.hpp"
 #include "body/geometry.hpp"
 #include "messages/network.hpp"
 #include "messages/program.hpp"
@@ -43,5 +44,16 @@ messages::ModifiedCoordinateTriple direction_to(const body::Vec3& to, double ful
 /// distance (actors::resolve_direction, actors::radial_distance), for checking.
 body::Vec3 point_named(const messages::ModifiedCoordinateTriple& d, double full, double minimum,
                        messages::CoordinateConvention convention);
+
+/// The cross a joint processor uses when an instruction has no placement modifier
+/// (actors::default_cross): up against gravity, forward the stance's forward made horizontal.
+body::Mat3 processor_cross(const body::Mat3& stance);
+
+/// A position direction sign of `joint` from `proximal` lasting `duration` that ends at the
+/// point `to` of its processor's cross (direction_to for the chain's straight length and
+/// shortest reach, through the port; the bend covers the back of the chain).
+messages::DirectionSign reaching_sign(const body::Vec3& to, body::JointName proximal,
+                                      body::JointName joint, const messages::Rational& duration,
+                                      actors::BodyPort& port);
 
 }  // namespace labansim::progression

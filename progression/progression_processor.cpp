@@ -38,7 +38,6 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
     : context_(stream, options) {
   kneels_.resize(context_.kneels.size());
   for (std::size_t i = 0; i < context_.kneels.size(); ++i) kneels_[i].sign = context_.kneels[i];
-  passed_.assign(context_.passed_on.size(), false);
   for (const auto& pi : context_.stream.instructions) {
     actions_.push_back(messages::Stream{{pi.action}});
     starts_.push_back(pi.start);
@@ -125,23 +124,16 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   free_feet(port);
   paths_.lay(t, port);
   check_positions(t, report.events);  // §6.1 position shapes (shape_positions.cpp)
-  adopt_turns(t, port);
+  pass_on_.adopt_turns(t, port);
   // Landings and lift-offs due now.
   if (steps_.land_due(t)) support_.stop_steering();
   jumps_.land_due(t);
-  if (swing_begun_.size() != context_.plan.swings.size())
-    swing_begun_.assign(context_.plan.swings.size(), false);
   // The active support sign (the latest begun), interpreted when it begins.
   support_.update(t, port);
   // §6: in advance, the swings the active sign implies and the instructions passed on.
-  dispatch_swings(t, port, report.dispatches);
-  pass_on_due(t1, report.dispatches);
-  for (std::size_t i = 0; i < context_.plan.swings.size(); ++i) {
-    if (!swing_begun_[i] && context_.plan.swings[i].lift <= t) {
-      swing_begun_[i] = true;
-      begin_swing(context_.plan.swings[i], port);
-    }
-  }
+  dispatch_.dispatch_due(t, port, report.dispatches, registers_.interpreted);
+  pass_on_.due(t1, report.dispatches, registers_.interpreted);
+  for (const std::size_t i : dispatch_.begin_due(t)) begin_swing(context_.plan.swings[i], port);
   turn(t, p.interval, port);
   pivot(t, p.interval, port);
   twist_hips(t, p.interval, port, report.events);
@@ -185,7 +177,7 @@ void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
   for (const auto& [ankle, f] : stance_.feet()) {
     // A foot that its processor turns this cycle (a dispatched facing or revolution, §6.1) is
     // left free for it.
-    if (!f.planted || turned_by_processor(ankle, context_.now)) continue;
+    if (!f.planted || pass_on_.turns_foot(ankle, context_.now)) continue;
     port.forbid(f.leg.ankle, kHeld);
     port.forbid(f.leg.toe, kHeld);
   }
@@ -204,7 +196,7 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   // The swing itself was dispatched in advance to the leg's processors with its planned
   // landing (swing_dispatch.cpp); the foot is theirs until it lands.
   const std::size_t i = static_cast<std::size_t>(&s - context_.plan.swings.data());
-  if (const auto p = planned_.find(i); p != planned_.end()) steps_.begin(s.joint, p->second, port);
+  if (const SwingState* sw = dispatch_.planned(i)) steps_.begin(s.joint, *sw, port);
 }
 
 messages::NetworkMessage ProgressionProcessor::handle(const messages::NetworkMessage& in,

@@ -28,6 +28,7 @@
 #include "progression/jumps.hpp"
 #include "progression/kneel.hpp"
 #include "progression/options.hpp"
+#include "progression/pass_on.hpp"
 #include "progression/path_following.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
@@ -38,6 +39,7 @@
 #include "progression/support_geometry.hpp"
 #include "progression/support_levels.hpp"
 #include "progression/support_sign.hpp"
+#include "progression/swing_dispatch.hpp"
 
 namespace labansim::progression {
 
@@ -68,6 +70,10 @@ class ProgressionProcessor {
   // The shape paths (path_following.hpp) and the active support sign (support_sign.hpp).
   PathFollowing paths_{context_, stance_, levels_};
   SupportSign support_{context_, stance_, steps_, levels_, paths_};
+  // The instructions passed on (pass_on.hpp) and the swings planned in advance
+  // (swing_dispatch.hpp).
+  PassOn pass_on_{context_, stance_};
+  SwingDispatch dispatch_{context_, stance_, support_, paths_};
   // What this processor last set in each foot joint's forbidden register (handle()).
   actors::ForbiddenSent forbidden_sent_;
 
@@ -77,9 +83,6 @@ class ProgressionProcessor {
   messages::BalanceReport balance(const messages::Balance& b, actors::BodyPort& port);
 
   void measure(actors::BodyPort& port);
-  void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
-  // The least heel lift (radians) that lets a leg whose hip is at `hip` reach the foot `f`.
-  double reaching_rise(const Foot& f, const Vec3& hip) const;
   void begin_swing(const Swing& s, actors::BodyPort& port);
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
   void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
@@ -95,20 +98,11 @@ class ProgressionProcessor {
   double path_pivot_ = 0;  // the part of that turn the supporting foot has still to pivot
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);
-  // §6 dispatching to the joint processors (progression/swing_dispatch.cpp).
-  void pass_on_due(const Rational& t1, std::vector<messages::Dispatch>& out);
-  void dispatch_swings(const Rational& t, actors::BodyPort& port,
-                       std::vector<messages::Dispatch>& out);
-  void dispatch_swing(std::size_t swing, actors::BodyPort& port,
-                      std::vector<messages::Dispatch>& out);
-  void adopt_turns(const Rational& t, actors::BodyPort& port);
-  bool turned_by_processor(body::JointName ankle, const Rational& t) const;
   ProgressionRegisters registers_;
   std::vector<std::unique_ptr<actors::ProgramCounters>> counters_;
   std::vector<messages::Stream> actions_;
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
-  std::vector<bool> swing_begun_;
   std::vector<bool> issued_;            // generated contacts already issued
   std::optional<std::size_t> turning_;  // index into whole_body_
   double turn_angle_ = 0;
@@ -123,10 +117,6 @@ class ProgressionProcessor {
   std::optional<std::pair<double, std::optional<body::LimitHit>>> twist_by(double a,
                                                                            const Vec3& centre,
                                                                            actors::BodyPort& port);
-  // §6.1 whether each instruction passed on (context_.passed_on) is sent yet.
-  std::vector<bool> passed_;
-  // The swings dispatched (by index into plan_.swings), with their planned landings.
-  std::map<std::size_t, SwingState> planned_;
   std::optional<std::size_t> pivoting_;  // index into pivots_
   Vec3 pivot_centre_{0.0};
   // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).

@@ -93,7 +93,8 @@ messages::ProgressReport ProgressionProcessor::start(const messages::Progression
   }
   hold_feet(port);
   for (auto& c : due_contacts(s.time)) report.contacts.push_back(c);
-  pass_on_due(s.time, report.dispatches);  // those that start with the first cycle
+  pass_on_.due(s.time, report.dispatches,
+               registers_.interpreted);  // those that start with the first cycle
   return report;
 }
 

@@ -1,57 +1,326 @@
-// §6 the progression processor dispatching to the joint processors: the swing of a step as
-// direction instructions to the swinging leg's ankle and end-of-foot processors, determined in
-// advance; the instructions passed on to the support joints' processors (§6.1), and what the
-// processor reads back of the feet they turned (docs/progression.md, "Dispatching").
+#include "progression/swing_dispatch.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "actors/body_geometry.hpp"
-#include "progression/progression_processor.hpp"
+#include "progression/dispatch.hpp"
+#include "progression/horizontal.hpp"
+#include "progression/side_steps.hpp"
 #include "progression/support_levels.hpp"
 
 namespace labansim::progression {
 
 using body::JointName;
-using messages::Rational;
 
-namespace {
+SwingDispatch::SwingDispatch(const ProgressionContext& context, Stance& stance,
+                             SupportSign& support, const PathFollowing& paths)
+    : context_(context),
+      stance_(stance),
+      support_(support),
+      paths_(paths),
+      begun_(context.plan.swings.size(), false) {}
 
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
-
-bool turns(const messages::Instruction& i) {
-  return std::holds_alternative<messages::FacingSign>(i) ||
-         std::holds_alternative<messages::RevolutionSign>(i);
+void SwingDispatch::dispatch_due(const Rational& t, actors::BodyPort& port,
+                                 std::vector<messages::Dispatch>& out,
+                                 std::vector<InterpretedInstruction>& interpreted) {
+  // A swing is dispatched when the last support sign beginning before its lift-off begins (as
+  // its contacts are issued: §2.4's right foot at 0 for its lift-off at 1/2).
+  for (std::size_t i = 0; i < context_.plan.swings.size(); ++i) {
+    const Swing& s = context_.plan.swings[i];
+    if (s.kind == Between::jump || planned_.count(i) || !stance_.feet().count(s.joint)) continue;
+    if (issue_time(context_.plan, s.lift) <= t) dispatch(i, port, out, interpreted);
+  }
 }
 
-// The cross a joint processor uses when an instruction has no placement modifier
-// (actors::default_cross): up against gravity, forward the stance's made horizontal.
-Mat3 processor_cross(const Mat3& stance) {
-  Vec3 forward = flat(stance[0]);
-  forward = glm::length(forward) > 1e-12 ? glm::normalize(forward) : Vec3(1, 0, 0);
-  const Vec3 up(0, 0, 1);
-  return Mat3(forward, glm::cross(up, forward), up);
+std::vector<std::size_t> SwingDispatch::begin_due(const Rational& t) {
+  std::vector<std::size_t> due;
+  for (std::size_t i = 0; i < context_.plan.swings.size(); ++i) {
+    if (!begun_[i] && context_.plan.swings[i].lift <= t) {
+      begun_[i] = true;
+      due.push_back(i);
+    }
+  }
+  return due;
 }
 
-// A position direction sign of `joint` from `proximal` that ends at the point `to` of the
-// processor's cross.
-messages::DirectionSign reaching(const Vec3& to, JointName proximal, JointName joint,
-                                 const Rational& duration, actors::BodyPort& port) {
-  const auto chain = actors::body_path(port.rooting(), proximal, joint);
-  const double full = actors::chain_length(port, chain);
-  const double minimum = chain.size() > 2 ? actors::min_reach(port, chain) : full;
-  // The bend covers the back of the leg (its intermediate joint's MOVE realises it).
-  const messages::Surface back{{proximal, joint}, Rational(1, 2), Rational(1, 2)};
-  messages::DirectionSign d;
-  d.duration = duration;
-  d.direction = direction_to(to, full, minimum, back);
-  d.proximal_joint = proximal;
-  d.kind = messages::DescriptionKind::position;
-  return d;
+const SwingState* SwingDispatch::planned(std::size_t i) const {
+  const auto p = planned_.find(i);
+  return p != planned_.end() ? &p->second : nullptr;
 }
 
-}  // namespace
+void SwingDispatch::turn_landings(const Vec3& centre, const Mat3& q) {
+  auto round = [&](const Vec3& v) { return centre + q * (v - centre); };
+  for (auto& [i, sw] : planned_) {
+    if (i < begun_.size() && begun_[i]) continue;
+    sw.p1 = round(sw.p1);
+    sw.f1 = body::orthonormalized(q * sw.f1);
+  }
+}
 
-double ProgressionProcessor::reaching_rise(const Foot& f, const Vec3& hip) const {
+void SwingDispatch::dispatch(std::size_t i, actors::BodyPort& port,
+                             std::vector<messages::Dispatch>& out,
+                             std::vector<InterpretedInstruction>& interpreted) {
+  const Swing& s = context_.plan.swings[i];
+  Foot& f = stance_.feet()[s.joint];
+  const Mat3 stance = port.cross(body::SegmentName::whole_body);
+  const Vec3 cog = flat(port.position(JointName::center_of_gravity));
+  const Vec3 hip = port.position(f.leg.hip);
+  const HipShift shift = hip_shift(s, cog, port);
+  const Vec3 hip_end = hip + shift.shift;
+  SwingState sw;
+  sw.lift = s.lift;
+  sw.end = s.swing_end;
+  sw.p0 = port.position(s.joint);
+  sw.f0 = port.cross(f.leg.foot);
+  sw.f1 = stance * f.flat_local;
+  sw.lands = s.land.has_value();
+  const std::optional<Active>& active = support_.active();
+  std::size_t source = active ? active->sign : 0;  // the sign whose interpretation it is
+  if (sw.lands) {
+    // The landing sign: its displacement from where the centre of gravity will be at onset;
+    // the foot lands half a step ahead of it (Figure 6.1's midpoint rule along a straight
+    // path). Chosen: half a step ahead of where the pelvis will be, so that the leg reaches.
+    Vec3 c = flat(port.position(JointName::center_hip));
+    if (active && active->end == *s.land) c += active->c1 - cog;
+    const LandingSign l = landing_sign(s, port, sw);
+    if (l.sign) source = *l.sign;
+    aim(f, stance, cog, c, l, port, sw);
+    shape(s, f, stance, l, hip_end, port, sw);
+    if (turned_during(s)) sw.dispatched = false;
+    if (!sw.dispatched) {
+      planned_[i] = sw;
+      return;
+    }
+    within_reach(f, hip_end, sw);
+    if (shift.exact)
+      support_.steer(Steer{flat(port.position(JointName::center_hip)) - cog, s.lift, s.swing_end});
+  } else {
+    free_swing(s, f, stance, sw);
+    if (turn_taken_by_step(context_.plan, context_.whole_body, s.lift, s.swing_end)) {
+      sw.dispatched = false;
+      planned_[i] = sw;
+      return;
+    }
+  }
+  planned_[i] = sw;
+  send(s, f, sw, stance, hip_end, source, port, out, interpreted);
+}
+
+SwingDispatch::HipShift SwingDispatch::hip_shift(const Swing& s, const Vec3& cog,
+                                                 actors::BodyPort& port) const {
+  // Where the hip will be when the swing ends: carried with the pelvis along the active sign's
+  // path; when the sign ends with the swing, the supporting hip at the pendulum's height over
+  // its planted ankle (SupportSign::settle), which the steering makes exact.
+  HipShift out;
+  const std::optional<Active>& active = support_.active();
+  if (!active || !stance_.feet().count(active->joint)) return out;
+  const Vec3 support = port.position(stance_.feet().at(active->joint).leg.hip);
+  Vec3 end = flat(support) + (active->c1 - cog);
+  end.z = support.z;
+  if (active->end == s.swing_end) {
+    // At the sign's end its support level is reached (support_levels.hpp): the leg's reach,
+    // and the supporting ankle raised on the ball of the foot at high level.
+    const messages::Level level = context_.sign_at(active->sign)
+                                      ? support_level(*context_.sign_at(active->sign))
+                                      : messages::Level::middle;
+    const double r = (level == messages::Level::low ? context_.options.low_reach
+                                                    : context_.options.support_reach) *
+                     context_.figure.reach;
+    const Vec3 pivot =
+        level == messages::Level::high
+            ? raised_ankle(stance_.feet().at(active->joint), context_.options.high_rise)
+            : active->pivot;
+    const Vec3 h = end - Vec3(pivot.x, pivot.y, end.z);
+    // Under a shape path, the path's height where the centre of gravity ends the step.
+    const PathStep* under = paths_.step(active->sign);
+    end.z = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) +
+            (under ? paths_.rise_at(*under, 1.0) : paths_.rise());
+    out.exact = true;
+  }
+  out.shift = end - support;
+  return out;
+}
+
+SwingDispatch::LandingSign SwingDispatch::landing_sign(const Swing& s, actors::BodyPort& port,
+                                                       SwingState& sw) const {
+  LandingSign l;
+  for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
+    if (context_.plan.signs[k].joint == s.joint && context_.plan.signs[k].start == *s.land &&
+        context_.sign_at(k)) {
+      l.delta = context_.displacement_of(*context_.sign_at(k), port);
+      l.sign = k;
+      l.path = paths_.step(k);
+      // A step at high level comes down on the ball of the foot (support_levels.hpp).
+      if (support_level(*context_.sign_at(k)) == messages::Level::high)
+        sw.rise = context_.options.high_rise;
+    }
+  }
+  return l;
+}
+
+void SwingDispatch::aim(const Foot& f, const Mat3& stance, const Vec3& cog, const Vec3& onset,
+                        const LandingSign& l, actors::BodyPort& port, SwingState& sw) const {
+  const PathStep* ps = l.path;
+  const Vec3& delta = l.delta;
+  // A cross step (side_steps.hpp); under a path the chord's side part is the path's bend.
+  sw.cross = !ps && crosses(f, delta, stance);
+  sw.p1 = onset + landing_offset(f, delta, stance, sw.cross);
+  if (ps) {
+    // §6.1 under a shape path: the foot lands at its offset from its step's midpoint (on the
+    // path), turned to the step's facing, its part along the step laid along the path
+    // (PathFollowing::landing). The stance turns during such a swing, which the dispatched
+    // instruction (computed in the stance of now) cannot foresee: the progression processor
+    // moves this swing itself.
+    const Mat3 q = body::rotation_about(
+        Vec3(0, 0, 1), ps->yaw + paths_.added_turn() - std::atan2(stance[0].y, stance[0].x));
+    const Vec3 offset = flat(port.position(JointName::center_hip)) - cog;
+    sw.p1 = paths_.landing(*ps, q * (offset + landing_offset(f, delta, stance) - 0.5 * delta));
+    sw.f1 = q * sw.f1;
+    sw.dispatched = false;
+  }
+  sw.p1.z = f.spot.z;
+}
+
+void SwingDispatch::shape(const Swing& s, const Foot& f, const Mat3& stance, const LandingSign& l,
+                          const Vec3& hip_end, actors::BodyPort& port, SwingState& sw) const {
+  const PathStep* ps = l.path;
+  const Vec3& delta = l.delta;
+  // Under a risen path a landing that the leg cannot reach flat from where the hip will be
+  // comes down where the step length says, on the ball of the foot (chosen, as a landing at
+  // high level: docs/progression.md, "Paths that rise"); it lowers its heel over its sign.
+  // Not a side step: for those the hips sink so that the legs reach across (side_steps.hpp).
+  if (ps && !sw.cross && !steps_aside(delta, stance)) {
+    Foot landing = f;
+    landing.spot = sw.p1;
+    landing.frame = sw.f1;
+    sw.rise = std::max(sw.rise, reaching_rise(landing, hip_end));
+  }
+  // A side step is moved here too: the hips sink for the legs to reach across (side_steps.hpp),
+  // which the dispatched instruction, computed for the hip's height without, cannot foresee.
+  sw.side = steps_aside(delta, stance);
+  if (sw.side) sw.dispatched = false;
+  // So is a swing while a side or diagonal step is active: the hips sink under it too.
+  const std::optional<Active>& active = support_.active();
+  if (active && context_.sign_at(active->sign) &&
+      steps_aside(context_.displacement_of(*context_.sign_at(active->sign), port), stance))
+    sw.dispatched = false;
+  sw.forward = flat(stance[0]);
+  if (glm::length(sw.forward) > 1e-12) sw.forward = glm::normalize(sw.forward);
+  if (sw.cross) {
+    keep_clear(s.joint, delta, sw);
+    // Chosen: a crossing foot comes down on the ball of the foot (half the high level's
+    // rise) and lowers its heel over its sign (support_levels.hpp): landing flat from the
+    // hip's distance, the nearly straight crossing knee met the supporting one.
+    sw.rise = std::max(sw.rise, 0.5 * context_.options.high_rise);
+  }
+  // The step after a cross (uncrossing, side_steps.hpp): a foot lifting at the other foot's
+  // side goes round it, across first; moved here, with the hips sinking as for a cross.
+  sw.uncross = !sw.cross && !ps && stance_.on_other_side(s.joint, stance);
+  if (sw.uncross) sw.dispatched = false;
+  // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
+  // landing orientation hits the ankle's stop function at the second landing of
+  // high_walk.score (the end-of-foot processor reports the limit, 4.7 cm not done), the
+  // knee that the ankle's MOVE keeps leaving the shank steeper than place_leg's does.
+  if (sw.rise > 0) sw.dispatched = false;
+}
+
+bool SwingDispatch::turned_during(const Swing& s) const {
+  bool turned = false;
+  // A swing during a whole-body turn that the step takes (turns.hpp): its landing turns with
+  // the body while it is in the air, which a dispatched instruction cannot follow.
+  if (turn_taken_by_step(context_.plan, context_.whole_body, s.lift, s.swing_end)) turned = true;
+  // So is a swing in which a revolution turns the foot (Steps::swing_turn_at): the ankle
+  // processor would turn the leg about the hip and miss the landing.
+  for (const auto& st : context_.swing_turns) {
+    if (st.joint == s.joint && st.start < s.swing_end && s.lift < st.end) turned = true;
+  }
+  // And one during a pivot of the supporting foot (turns.hpp): its landing turns with the body.
+  for (const auto& pv : context_.pivots) {
+    if (pv.joint != s.joint && pv.start < s.swing_end && s.lift < pv.start + pv.sign->duration)
+      turned = true;
+  }
+  return turned;
+}
+
+void SwingDispatch::within_reach(const Foot& f, const Vec3& hip_end, SwingState& sw) const {
+  // Where the ankle lands: on the flat spot, or raised on the ball of the foot.
+  Foot landing = f;
+  landing.spot = sw.p1;
+  landing.frame = sw.f1;
+  const Vec3 target = sw.rise > 0 ? raised_ankle(landing, sw.rise) : sw.p1;
+  // Within the leg's reach from where the hip will be (chosen: a step lands shorter rather
+  // than off the floor).
+  const double limit = context_.options.rear_reach * context_.figure.reach;
+  const Vec3 d = target - hip_end;
+  if (glm::length(d) > limit && std::abs(d.z) < limit) {
+    const Vec3 h = flat(d);
+    const double keep = std::sqrt(limit * limit - d.z * d.z) / glm::length(h);
+    sw.p1 += flat(hip_end + Vec3(h.x * keep, h.y * keep, d.z) - target);
+  }
+}
+
+void SwingDispatch::free_swing(const Swing& s, const Foot& f, const Mat3& stance,
+                               SwingState& sw) const {
+  const Foot* other = nullptr;
+  for (const auto& [a, g] : stance_.feet()) {
+    if (a != s.joint && g.planted) other = &g;
+  }
+  const Vec3 base = other ? other->spot - other->lateral * flat(stance[1]) : sw.p0;
+  sw.p1 = base + f.lateral * flat(stance[1]);
+  // After a cross step the freed foot is on the far side of the other: it lifts where it is
+  // (chosen: going round to its own side would pass through the other leg).
+  if (other && glm::dot(f.spot - other->spot, flat(stance[1])) * f.lateral < 0)
+    sw.p1 = f.spot + Vec3(0, 0, context_.options.clearance * context_.figure.leg_length);
+  sw.p1.z = f.spot.z + context_.options.clearance * context_.figure.leg_length;
+}
+
+void SwingDispatch::send(const Swing& s, const Foot& f, const SwingState& sw, const Mat3& stance,
+                         const Vec3& hip_end, std::size_t source, actors::BodyPort& port,
+                         std::vector<messages::Dispatch>& out,
+                         std::vector<InterpretedInstruction>& interpreted) const {
+  // §6.1 "the direction instructions passed on to the ankle processors": the ankle from the
+  // hip to the landing point, in the cross the ankle processor will have at the end; its
+  // clearance a §2.2.1 deviation upward over the whole swing.
+  const Mat3 cross = processor_cross(stance);
+  const Rational duration = s.swing_end - s.lift;
+  const Rational start = std::max(s.lift, context_.now);
+  Vec3 ankle_at = sw.p1;
+  Mat3 frame_at = sw.f1;
+  if (sw.lands && sw.rise > 0) {
+    Foot landing = f;
+    landing.spot = sw.p1;
+    landing.frame = sw.f1;
+    ankle_at = raised_ankle(landing, sw.rise);
+    frame_at = raised_frame(landing, sw.rise);
+  }
+  messages::DirectionSign ankle = reaching_sign(glm::transpose(cross) * (ankle_at - hip_end),
+                                                f.leg.hip, s.joint, duration, port);
+  ankle.modifiers.deviations.push_back(
+      {duration,
+       messages::CoordinateTriple{messages::Horizontal::place, messages::Level::high,
+                                  messages::Sagittal::place},
+       messages::Degree::normal});
+  // The foot from the ankle to its landing frame: direction instructions to the end-of-foot
+  // processor, the first bringing it level over the first quarter of the swing (so that the
+  // toes, pointing down at toe-off, clear the floor), the second holding it there while the
+  // leg swings (its twist about the foot's own axis stays as the leg carries it).
+  const Vec3 toe = port.position(f.leg.toe) - port.position(s.joint);
+  const Vec3 toe_local = glm::transpose(cross) * (frame_at * (glm::transpose(sw.f0) * toe));
+  const Rational level = duration / 4;
+  const messages::DirectionSign foot = reaching_sign(toe_local, s.joint, f.leg.toe, level, port);
+  const messages::DirectionSign hold =
+      reaching_sign(toe_local, s.joint, f.leg.toe, duration - level, port);
+  InterpretedInstruction in;
+  in.agent = context_.plan.signs.empty() ? s.joint : context_.plan.signs[source].joint;
+  in.start = context_.plan.signs.empty() ? s.lift : context_.plan.signs[source].start;
+  if (context_.sign_at(source)) in.original = *context_.sign_at(source);
+  in.dispatched = {
+      {s.joint, start, ankle}, {f.leg.toe, start, foot}, {f.leg.toe, start + level, hold}};
+  for (const auto& d : in.dispatched) out.push_back(d);
+  interpreted.push_back(std::move(in));
+}
+
+double SwingDispatch::reaching_rise(const Foot& f, const Vec3& hip) const {
   // The least lift of the heel about the toe sphere (raised_ankle) that brings the ankle within
   // the leg's reach of `hip` (a little inside it: the hip's place is predicted), by bisection;
   // none when it is within reach flat; at most kMostRise (chosen, as a rear foot's toe-off).
@@ -68,7 +337,7 @@ double ProgressionProcessor::reaching_rise(const Foot& f, const Vec3& hip) const
   return hi;
 }
 
-void ProgressionProcessor::keep_clear(JointName joint, const Vec3& delta, SwingState& sw) const {
+void SwingDispatch::keep_clear(JointName joint, const Vec3& delta, SwingState& sw) const {
   // A cross step's foot passes the supporting one in front (behind): chosen, it lands at least
   // a foot's length (ankle to toe sphere, plus that sphere's diameter) ahead of (behind) the
   // other ankle, so that neither the feet nor the legs meet.
@@ -79,276 +348,6 @@ void ProgressionProcessor::keep_clear(JointName joint, const Vec3& delta, SwingS
     const double ahead = sense * glm::dot(sw.p1 - g.spot, sw.forward);
     if (ahead < clear) sw.p1 += sense * (clear - ahead) * sw.forward;
   }
-}
-
-bool ProgressionProcessor::turned_by_processor(JointName ankle, const Rational& t) const {
-  for (const auto& p : context_.passed_on) {
-    const auto& d = p.dispatch;
-    if (d.processor == ankle && turns(d.instruction) && d.start <= t &&
-        t < d.start + messages::duration_of(d.instruction))
-      return true;
-  }
-  return false;
-}
-
-void ProgressionProcessor::adopt_turns(const Rational& t, actors::BodyPort& port) {
-  // A planted foot that its processor turned in the last cycle keeps the turn about the
-  // vertical (chosen: its yaw; the foot stays flat on its spot).
-  for (auto& [ankle, f] : stance_.feet()) {
-    bool turned = false;
-    for (const auto& p : context_.passed_on) {
-      const auto& d = p.dispatch;
-      if (d.processor == ankle && turns(d.instruction) && d.start < t &&
-          t <= d.start + messages::duration_of(d.instruction))
-        turned = true;
-    }
-    if (!turned || !f.planted) continue;
-    const Vec3 a0 = flat(f.frame * f.toe), a1 = flat(port.cross(f.leg.foot) * f.toe);
-    if (glm::length(a0) < 1e-9 || glm::length(a1) < 1e-9) continue;
-    const double yaw = std::atan2(glm::cross(a0, a1).z, glm::dot(a0, a1));
-    f.frame = body::orthonormalized(body::rotation_about(Vec3(0, 0, 1), yaw) * f.frame);
-    f.flat_local = glm::transpose(port.cross(body::SegmentName::whole_body)) * f.frame;
-  }
-}
-
-void ProgressionProcessor::pass_on_due(const Rational& t1, std::vector<messages::Dispatch>& out) {
-  // §6.1 passed on in advance: by the cycle before the one they start in.
-  for (std::size_t i = 0; i < context_.passed_on.size(); ++i) {
-    const auto& p = context_.passed_on[i];
-    if (passed_[i] || p.dispatch.start > t1) continue;
-    passed_[i] = true;
-    out.push_back(p.dispatch);
-    registers_.interpreted.push_back({p.agent, p.dispatch.start, p.original, {p.dispatch}});
-  }
-}
-
-void ProgressionProcessor::dispatch_swings(const Rational& t, actors::BodyPort& port,
-                                           std::vector<messages::Dispatch>& out) {
-  // §6 "the progression processor must determine a movement in advance of its actual starting
-  // time": a swing is dispatched when the last support sign beginning before its lift-off
-  // begins (as its contacts are issued: §2.4's right foot at 0 for its lift-off at 1/2).
-  for (std::size_t i = 0; i < context_.plan.swings.size(); ++i) {
-    const Swing& s = context_.plan.swings[i];
-    if (s.kind == Between::jump || planned_.count(i) || !stance_.feet().count(s.joint)) continue;
-    if (issue_time(context_.plan, s.lift) <= t) dispatch_swing(i, port, out);
-  }
-}
-
-void ProgressionProcessor::dispatch_swing(std::size_t i, actors::BodyPort& port,
-                                          std::vector<messages::Dispatch>& out) {
-  const Swing& s = context_.plan.swings[i];
-  Foot& f = stance_.feet()[s.joint];
-  const Mat3 stance = port.cross(body::SegmentName::whole_body);
-  const Vec3 cog = flat(port.position(JointName::center_of_gravity));
-  const Vec3 hip = port.position(f.leg.hip);
-  // Where the hip will be when the swing ends: carried with the pelvis along the active sign's
-  // path; when the sign ends with the swing, the supporting hip at the pendulum's height over
-  // its planted ankle (support_movements.cpp, settle), which the steering makes exact.
-  Vec3 shift(0.0);
-  bool exact = false;
-  if (support_.active() && stance_.feet().count(support_.active()->joint)) {
-    const Vec3 support = port.position(stance_.feet()[support_.active()->joint].leg.hip);
-    Vec3 end = flat(support) + (support_.active()->c1 - cog);
-    end.z = support.z;
-    if (support_.active()->end == s.swing_end) {
-      // At the sign's end its support level is reached (support_levels.cpp): the leg's reach,
-      // and the supporting ankle raised on the ball of the foot at high level.
-      const messages::Level level = context_.sign_at(support_.active()->sign)
-                                        ? support_level(*context_.sign_at(support_.active()->sign))
-                                        : messages::Level::middle;
-      const double r = (level == messages::Level::low ? context_.options.low_reach
-                                                      : context_.options.support_reach) *
-                       context_.figure.reach;
-      const Vec3 pivot = level == messages::Level::high
-                             ? raised_ankle(stance_.feet().at(support_.active()->joint),
-                                            context_.options.high_rise)
-                             : support_.active()->pivot;
-      const Vec3 h = end - Vec3(pivot.x, pivot.y, end.z);
-      // Under a shape path, the path's height where the centre of gravity ends the step.
-      const PathStep* under = paths_.step(support_.active()->sign);
-      end.z = pivot.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) +
-              (under ? paths_.rise_at(*under, 1.0) : paths_.rise());
-      exact = true;
-    }
-    shift = end - support;
-  }
-  const Vec3 hip_end = hip + shift;
-  SwingState sw;
-  sw.lift = s.lift;
-  sw.end = s.swing_end;
-  sw.p0 = port.position(s.joint);
-  sw.f0 = port.cross(f.leg.foot);
-  sw.f1 = stance * f.flat_local;
-  sw.lands = s.land.has_value();
-  std::size_t source =
-      support_.active() ? support_.active()->sign : 0;  // the sign whose interpretation it is
-  if (sw.lands) {
-    // The landing sign: its displacement from where the centre of gravity will be at onset;
-    // the foot lands half a step ahead of it (Figure 6.1's midpoint rule along a straight
-    // path). Chosen: half a step ahead of where the pelvis will be, so that the leg reaches.
-    Vec3 c = flat(port.position(JointName::center_hip));
-    if (support_.active() && support_.active()->end == *s.land) c += support_.active()->c1 - cog;
-    Vec3 delta(0.0);
-    const PathStep* ps = nullptr;
-    for (std::size_t k = 0; k < context_.plan.signs.size(); ++k) {
-      if (context_.plan.signs[k].joint == s.joint && context_.plan.signs[k].start == *s.land &&
-          context_.sign_at(k)) {
-        delta = context_.displacement_of(*context_.sign_at(k), port);
-        source = k;
-        ps = paths_.step(k);
-        // A step at high level comes down on the ball of the foot (support_levels.cpp).
-        if (support_level(*context_.sign_at(k)) == messages::Level::high)
-          sw.rise = context_.options.high_rise;
-      }
-    }
-    // A cross step (side_steps.cpp); under a path the chord's side part is the path's bend.
-    sw.cross = !ps && crosses(f, delta, stance);
-    sw.p1 = c + landing_offset(f, delta, stance, sw.cross);
-    if (ps) {
-      // §6.1 under a shape path: the foot lands at its offset from its step's midpoint (on the
-      // path), turned to the step's facing, its part along the step laid along the path
-      // (side_steps.cpp). The stance turns during such a swing, which the dispatched
-      // instruction (computed in the stance of now) cannot foresee: the progression processor
-      // moves this swing itself.
-      const Mat3 q = body::rotation_about(
-          Vec3(0, 0, 1), ps->yaw + paths_.added_turn() - std::atan2(stance[0].y, stance[0].x));
-      const Vec3 offset = flat(port.position(JointName::center_hip)) - cog;
-      sw.p1 = paths_.landing(*ps, q * (offset + landing_offset(f, delta, stance) - 0.5 * delta));
-      sw.f1 = q * sw.f1;
-      sw.dispatched = false;
-    }
-    sw.p1.z = f.spot.z;
-    // Under a risen path a landing that the leg cannot reach flat from where the hip will be
-    // comes down where the step length says, on the ball of the foot (chosen, as a landing at
-    // high level: docs/progression.md, "Paths that rise"); it lowers its heel over its sign.
-    // Not a side step: for those the hips sink so that the legs reach across (side_steps.cpp).
-    if (ps && !sw.cross && !steps_aside(delta, stance)) {
-      Foot landing = f;
-      landing.spot = sw.p1;
-      landing.frame = sw.f1;
-      sw.rise = std::max(sw.rise, reaching_rise(landing, hip_end));
-    }
-    // A side step is moved here too: the hips sink for the legs to reach across (side_steps.cpp),
-    // which the dispatched instruction, computed for the hip's height without, cannot foresee.
-    sw.side = steps_aside(delta, stance);
-    if (sw.side) sw.dispatched = false;
-    // So is a swing while a side or diagonal step is active: the hips sink under it too.
-    if (support_.active() && context_.sign_at(support_.active()->sign) &&
-        steps_aside(context_.displacement_of(*context_.sign_at(support_.active()->sign), port),
-                    stance))
-      sw.dispatched = false;
-    sw.forward = flat(stance[0]);
-    if (glm::length(sw.forward) > 1e-12) sw.forward = glm::normalize(sw.forward);
-    if (sw.cross) {
-      keep_clear(s.joint, delta, sw);
-      // Chosen: a crossing foot comes down on the ball of the foot (half the high level's
-      // rise) and lowers its heel over its sign (support_levels.cpp): landing flat from the
-      // hip's distance, the nearly straight crossing knee met the supporting one.
-      sw.rise = std::max(sw.rise, 0.5 * context_.options.high_rise);
-    }
-    // The step after a cross (uncrossing, side_steps.cpp): a foot lifting at the other foot's
-    // side goes round it, across first; moved here, with the hips sinking as for a cross.
-    sw.uncross = !sw.cross && !ps && stance_.on_other_side(s.joint, stance);
-    if (sw.uncross) sw.dispatched = false;
-    // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
-    // landing orientation hits the ankle's stop function at the second landing of
-    // high_walk.score (the end-of-foot processor reports the limit, 4.7 cm not done), the
-    // knee that the ankle's MOVE keeps leaving the shank steeper than place_leg's does.
-    if (sw.rise > 0) sw.dispatched = false;
-    // A swing during a whole-body turn that the step takes (turns.cpp): its landing turns with
-    // the body while it is in the air, which a dispatched instruction cannot follow.
-    if (turn_taken_by_step(context_.plan, context_.whole_body, s.lift, s.swing_end))
-      sw.dispatched = false;
-    // So is a swing in which a revolution turns the foot (swing_turn_at): the ankle processor
-    // would turn the leg about the hip and miss the landing.
-    for (const auto& st : context_.swing_turns) {
-      if (st.joint == s.joint && st.start < s.swing_end && s.lift < st.end) sw.dispatched = false;
-    }
-    // And one during a pivot of the supporting foot (turns.cpp): its landing turns with the body.
-    for (const auto& pv : context_.pivots) {
-      if (pv.joint != s.joint && pv.start < s.swing_end && s.lift < pv.start + pv.sign->duration)
-        sw.dispatched = false;
-    }
-    if (!sw.dispatched) {
-      planned_[i] = sw;
-      return;
-    }
-    // Where the ankle lands: on the flat spot, or raised on the ball of the foot.
-    Foot landing = f;
-    landing.spot = sw.p1;
-    landing.frame = sw.f1;
-    const Vec3 target = sw.rise > 0 ? raised_ankle(landing, sw.rise) : sw.p1;
-    // Within the leg's reach from where the hip will be (chosen: a step lands shorter rather
-    // than off the floor).
-    const double limit = context_.options.rear_reach * context_.figure.reach;
-    const Vec3 d = target - hip_end;
-    if (glm::length(d) > limit && std::abs(d.z) < limit) {
-      const Vec3 h = flat(d);
-      const double keep = std::sqrt(limit * limit - d.z * d.z) / glm::length(h);
-      sw.p1 += flat(hip_end + Vec3(h.x * keep, h.y * keep, d.z) - target);
-    }
-    if (exact)
-      support_.steer(Steer{flat(port.position(JointName::center_hip)) - cog, s.lift, s.swing_end});
-  } else {
-    // Freed (§2.4's left foot at the end): lifted free beside the supporting foot.
-    const Foot* other = nullptr;
-    for (const auto& [a, g] : stance_.feet()) {
-      if (a != s.joint && g.planted) other = &g;
-    }
-    const Vec3 base = other ? other->spot - other->lateral * flat(stance[1]) : sw.p0;
-    sw.p1 = base + f.lateral * flat(stance[1]);
-    // After a cross step the freed foot is on the far side of the other: it lifts where it is
-    // (chosen: going round to its own side would pass through the other leg).
-    if (other && glm::dot(f.spot - other->spot, flat(stance[1])) * f.lateral < 0)
-      sw.p1 = f.spot + Vec3(0, 0, context_.options.clearance * context_.figure.leg_length);
-    sw.p1.z = f.spot.z + context_.options.clearance * context_.figure.leg_length;
-    if (turn_taken_by_step(context_.plan, context_.whole_body, s.lift, s.swing_end)) {
-      sw.dispatched = false;
-      planned_[i] = sw;
-      return;
-    }
-  }
-  planned_[i] = sw;
-  // §6.1 "the direction instructions passed on to the ankle processors": the ankle from the
-  // hip to the landing point, in the cross the ankle processor will have at the end; its
-  // clearance a §2.2.1 deviation upward over the whole swing.
-  const Mat3 cross = processor_cross(stance);
-  const Rational duration = s.swing_end - s.lift;
-  const Rational start = std::max(s.lift, context_.now);
-  Vec3 ankle_at = sw.p1;
-  Mat3 frame_at = sw.f1;
-  if (sw.lands && sw.rise > 0) {
-    Foot landing = f;
-    landing.spot = sw.p1;
-    landing.frame = sw.f1;
-    ankle_at = raised_ankle(landing, sw.rise);
-    frame_at = raised_frame(landing, sw.rise);
-  }
-  messages::DirectionSign ankle =
-      reaching(glm::transpose(cross) * (ankle_at - hip_end), f.leg.hip, s.joint, duration, port);
-  ankle.modifiers.deviations.push_back(
-      {duration,
-       messages::CoordinateTriple{messages::Horizontal::place, messages::Level::high,
-                                  messages::Sagittal::place},
-       messages::Degree::normal});
-  // The foot from the ankle to its landing frame: direction instructions to the end-of-foot
-  // processor, the first bringing it level over the first quarter of the swing (so that the
-  // toes, pointing down at toe-off, clear the floor), the second holding it there while the
-  // leg swings (its twist about the foot's own axis stays as the leg carries it).
-  const Vec3 toe = port.position(f.leg.toe) - port.position(s.joint);
-  const Vec3 toe_local = glm::transpose(cross) * (frame_at * (glm::transpose(sw.f0) * toe));
-  const Rational level = duration / 4;
-  const messages::DirectionSign foot = reaching(toe_local, s.joint, f.leg.toe, level, port);
-  const messages::DirectionSign hold =
-      reaching(toe_local, s.joint, f.leg.toe, duration - level, port);
-  InterpretedInstruction in;
-  in.agent = context_.plan.signs.empty() ? s.joint : context_.plan.signs[source].joint;
-  in.start = context_.plan.signs.empty() ? s.lift : context_.plan.signs[source].start;
-  if (context_.sign_at(source)) in.original = *context_.sign_at(source);
-  in.dispatched = {
-      {s.joint, start, ankle}, {f.leg.toe, start, foot}, {f.leg.toe, start + level, hold}};
-  for (const auto& d : in.dispatched) out.push_back(d);
-  registers_.interpreted.push_back(std::move(in));
 }
 
 }  // namespace labansim::progression

@@ -105,7 +105,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     for (auto& [a, cc] : centres) {
       // A foot given the revolution too (§6.1: the revolution signs introduced to the support
       // joints) is turned by its own processor (swing_dispatch.cpp): it keeps its spot here.
-      if (turned_by_processor(a, t)) continue;
+      if (pass_on_.turns_foot(a, t)) continue;
       Foot& f = stance_.feet()[a];
       f.spot = cc + q * (f.spot - cc);
       f.frame = body::orthonormalized(q * f.frame);
@@ -159,13 +159,8 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
 
 void ProgressionProcessor::turn_landings(const Vec3& centre, const Mat3& q) {
   // The landings of the swings the processor moves (begun, and planned not yet begun).
-  auto round = [&](const Vec3& v) { return centre + q * (v - centre); };
   steps_.turn_landings(centre, q);
-  for (auto& [i, sw] : planned_) {
-    if (i < swing_begun_.size() && swing_begun_[i]) continue;
-    sw.p1 = round(sw.p1);
-    sw.f1 = body::orthonormalized(q * sw.f1);
-  }
+  dispatch_.turn_landings(centre, q);
 }
 
 void ProgressionProcessor::turn_on_path(double delta) {
