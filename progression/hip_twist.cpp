@@ -1,13 +1,12 @@
-// §4.2.1 the twist of the hips between fixed feet: "a twist of the center hip with respect to
-// the (fixed) foot positions on the floor ... a line connecting the left and right hips is
-// rotated; and the positions of the knees are computed based on the hip and ankle locations"
-// (docs/progression.md, "The twist of the hips between fixed feet").
+#include "progression/hip_twist.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "actors/execution.hpp"
-#include "progression/progression_processor.hpp"
+#include "progression/horizontal.hpp"
+#include "progression/turns.hpp"
 
 namespace labansim::progression {
 
@@ -23,8 +22,6 @@ const Vec3 kUp(0, 0, 1);
 // halving, this many times (a part of 2^-10 of the cycle's twist is left undone at worst).
 constexpr int kHalvings = 10;
 
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
-
 std::string to_string(const Rational& r) {
   return r.denominator() == 1
              ? std::to_string(r.numerator())
@@ -38,13 +35,21 @@ double pelvis_yaw(actors::BodyPort& port) {
 
 }  // namespace
 
-std::optional<std::pair<double, std::optional<body::LimitHit>>> ProgressionProcessor::twist_by(
-    double a, const Vec3& centre, actors::BodyPort& port) {
-  // The supporting feet: planted and not in a swing.
-  std::vector<Foot*> supports;
-  for (auto& [ankle, f] : stance_.feet()) {
-    if (f.planted && !steps_.swinging().count(ankle)) supports.push_back(&f);
+HipTwists::HipTwists(const ProgressionContext& context, const Stance& stance, const Steps& steps,
+                     const SupportLevels& levels)
+    : context_(context), stance_(stance), steps_(steps), levels_(levels) {}
+
+std::vector<const Foot*> HipTwists::supports() const {
+  std::vector<const Foot*> out;
+  for (const auto& [ankle, f] : stance_.feet()) {
+    if (f.planted && !steps_.swinging().count(ankle)) out.push_back(&f);
   }
+  return out;
+}
+
+std::optional<std::pair<double, std::optional<body::LimitHit>>> HipTwists::twist_by(
+    double a, const Vec3& centre, actors::BodyPort& port) {
+  const std::vector<const Foot*> supports = this->supports();
   const JointName root = port.rooting().root();
   // The hip line (and the body above and below it) turns rigidly about the vertical through
   // `centre`: ROTATE of the root keeping the stance, then the MOVE that puts `centre` back.
@@ -67,7 +72,8 @@ std::optional<std::pair<double, std::optional<body::LimitHit>>> ProgressionProce
   auto frame_of = [&](const Foot& f) { return f.rise > 0 ? raised_frame(f, f.rise) : f.frame; };
   auto place = [&] {
     double residual = 0;
-    for (Foot* f : supports) residual += leg_residual(port, f->leg, spot_of(*f), frame_of(*f));
+    for (const Foot* f : supports)
+      residual += leg_residual(port, f->leg, spot_of(*f), frame_of(*f));
     return residual;
   };
   turn(a);
@@ -87,23 +93,7 @@ std::optional<std::pair<double, std::optional<body::LimitHit>>> ProgressionProce
   const double residual = place();
   if (residual < 1e-6 * static_cast<double>(std::max<std::size_t>(1, supports.size())))
     return std::nullopt;
-  // A limit binds: which one (the MOVE of the ankle, else the foot's turn back to its frame).
-  std::optional<body::LimitHit> hit;
-  for (Foot* f : supports) {
-    if (hit) break;
-    const auto m = port.move(f->leg.ankle, spot_of(*f), f->leg.hip);
-    if (!m.limits.empty()) {
-      hit = m.limits.front();
-      break;
-    }
-    Vec3 axis;
-    const Mat3 now = port.cross(f->leg.foot);
-    const double angle = body::axis_angle(frame_of(*f) * glm::transpose(now), axis);
-    if (angle > 1e-9) {
-      const auto t = port.rotate(f->leg.toe, axis, angle, f->leg.ankle);
-      if (!t.limits.empty()) hit = t.limits.front();
-    }
-  }
+  const std::optional<body::LimitHit> hit = limit_met(supports, port);
   // Undone: the body turned back and raised, the legs placed again.
   sink(drop);
   turn(-a);
@@ -111,49 +101,72 @@ std::optional<std::pair<double, std::optional<body::LimitHit>>> ProgressionProce
   return std::pair{residual, hit};
 }
 
-void ProgressionProcessor::twist_hips(const Rational& t, const Rational& interval,
-                                      actors::BodyPort& port,
-                                      std::vector<messages::InstructionEvent>& events) {
+std::optional<body::LimitHit> HipTwists::limit_met(const std::vector<const Foot*>& supports,
+                                                   actors::BodyPort& port) {
+  std::optional<body::LimitHit> hit;
+  for (const Foot* f : supports) {
+    if (hit) break;
+    const auto m =
+        port.move(f->leg.ankle, f->rise > 0 ? raised_ankle(*f, f->rise) : f->spot, f->leg.hip);
+    if (!m.limits.empty()) {
+      hit = m.limits.front();
+      break;
+    }
+    Vec3 axis;
+    const Mat3 now = port.cross(f->leg.foot);
+    const double angle = body::axis_angle(
+        (f->rise > 0 ? raised_frame(*f, f->rise) : f->frame) * glm::transpose(now), axis);
+    if (angle > 1e-9) {
+      const auto t = port.rotate(f->leg.toe, axis, angle, f->leg.ankle);
+      if (!t.limits.empty()) hit = t.limits.front();
+    }
+  }
+  return hit;
+}
+
+double HipTwists::amount_of(const HipTwist& h, actors::BodyPort& port) const {
+  if (const auto* rev = std::get_if<messages::RevolutionSign>(h.sign)) {
+    // Chosen: about the vertical whatever the sign's axis (the hips turn over the feet);
+    // `stance` is read as `current`, `absolute` from the room's front (the pelvis's yaw).
+    const auto& q = rev->amount;
+    const double sense = q.sign == messages::RevolutionSense::clockwise ? -1 : 1;
+    double amount = sense * to_double(q.magnitude) * 2 * body::kPi;
+    if (q.origin == messages::RevolutionOrigin::absolute)
+      amount = std::remainder(amount - pelvis_yaw(port), 2 * body::kPi);
+    return amount;
+  }
+  // A facing sign of the center hip (chosen, as the whole body's facing sign is read,
+  // turns.hpp): the twist about the vertical that brings the area's outward direction over the
+  // sign's direction, read in the stance.
+  return turn_angle_of(*h.sign, port, context_.options.convention);
+}
+
+void HipTwists::twist(const Rational& t, const Rational& interval, actors::BodyPort& port,
+                      std::vector<messages::InstructionEvent>& events) {
   for (std::size_t i = 0; i < context_.hip_twists.size(); ++i) {
     const HipTwist& h = context_.hip_twists[i];
     const Rational d = messages::duration_of(*h.sign);
     if (t < h.start || t >= h.start + d || d <= kZero) continue;
     if (twisting_ != i) {
       twisting_ = i;
-      twist_done_ = 0;
-      twist_reported_ = false;
-      if (const auto* rev = std::get_if<messages::RevolutionSign>(h.sign)) {
-        // Chosen: about the vertical whatever the sign's axis (the hips turn over the feet);
-        // `stance` is read as `current`, `absolute` from the room's front (the pelvis's yaw).
-        const auto& q = rev->amount;
-        const double sense = q.sign == messages::RevolutionSense::clockwise ? -1 : 1;
-        twist_amount_ = sense * to_double(q.magnitude) * 2 * body::kPi;
-        if (q.origin == messages::RevolutionOrigin::absolute)
-          twist_amount_ = std::remainder(twist_amount_ - pelvis_yaw(port), 2 * body::kPi);
-      } else {
-        // A facing sign of the center hip (chosen, as the whole body's facing sign is read,
-        // turns.cpp): the twist about the vertical that brings the area's outward direction
-        // over the sign's direction, read in the stance, fixed when the sign begins.
-        twist_amount_ = turn_angle_of(*h.sign, port);
-      }
+      done_ = 0;
+      reported_ = false;
+      amount_ = amount_of(h, port);
     }
     // §4.2.1 the revolution's path: the twist evenly over the sign (NPRI, chosen); what a limit
     // left undone is tried again at the next cycle.
-    const double want = twist_amount_ * to_double((t + interval - h.start) / d) - twist_done_;
+    const double want = amount_ * to_double((t + interval - h.start) / d) - done_;
     // About the vertical through the centre hip when two feet support; through the supporting
     // ankle when one does ("the normal twist calculations can be performed on the supporting
     // foot"); a body in the air twists about its centre hip.
-    std::vector<const Foot*> supports;
-    for (const auto& [ankle, f] : stance_.feet()) {
-      if (f.planted && !steps_.swinging().count(ankle)) supports.push_back(&f);
-    }
+    const std::vector<const Foot*> supports = this->supports();
     const Vec3 centre = supports.size() == 1
                             ? (supports[0]->rise > 0 ? raised_ankle(*supports[0], supports[0]->rise)
                                                      : supports[0]->spot)
                             : port.position(JointName::center_hip);
     auto failed = twist_by(want, centre, port);
     if (!failed) {
-      twist_done_ += want;
+      done_ += want;
       return;
     }
     // The largest part of the cycle's twist the legs take: halves, quarters, ... added on.
@@ -161,17 +174,16 @@ void ProgressionProcessor::twist_hips(const Rational& t, const Rational& interva
     for (int k = 0; k < kHalvings; ++k, step /= 2) {
       if (!twist_by(want * step, centre, port)) part += step;
     }
-    twist_done_ += want * part;
-    if (!twist_reported_) {
-      twist_reported_ = true;
+    done_ += want * part;
+    if (!reported_) {
+      reported_ = true;
       const std::optional<body::LimitHit>& hit = failed->second;
       const std::string what = hit ? actors::describe(*hit) : "the legs' reach";
       events.push_back(
-          {messages::InstructionEvent::Kind::limit, next_id_++, JointName::center_hip,
+          {messages::InstructionEvent::Kind::limit, 0, JointName::center_hip,
            (std::holds_alternative<messages::FacingSign>(*h.sign) ? "facing " : "revolution ") +
                to_string(d),
-           "the twist of the hips between the supports: " + what, hit,
-           std::abs(twist_amount_ - twist_done_)});
+           "the twist of the hips between the supports: " + what, hit, std::abs(amount_ - done_)});
     }
     return;
   }

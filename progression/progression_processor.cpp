@@ -134,9 +134,9 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   dispatch_.dispatch_due(t, port, report.dispatches, registers_.interpreted);
   pass_on_.due(t1, report.dispatches, registers_.interpreted);
   for (const std::size_t i : dispatch_.begin_due(t)) begin_swing(context_.plan.swings[i], port);
-  turn(t, p.interval, port);
-  pivot(t, p.interval, port);
-  twist_hips(t, p.interval, port, report.events);
+  turns_.turn(t, p.interval, port);
+  turns_.pivot(t, p.interval, port);
+  hip_twists_.twist(t, p.interval, port, report.events);
   paths_.follow(t, t1, port, support_.active());
   levels_.update(t, t1);
   std::vector<messages::GeneratedContact> kneel_contacts;
@@ -148,7 +148,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
     jumps_.fly_feet(b.done, port);
   } else if (support_.active()) {
     support_.move_along(t1, port);
-    pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
+    turns_.pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
   } else if (assume_position(t, t1, port, report.events)) {
     // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
   } else if (!steps_.swinging().empty()) {
@@ -160,6 +160,8 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
                          position_contacts_.end());
   position_contacts_.clear();
   report.contacts.insert(report.contacts.end(), kneel_contacts.begin(), kneel_contacts.end());
+  // The events of the report are numbered in the order they were found.
+  for (auto& e : report.events) e.id = next_id_++;
   context_.now = t1;
   return report;
 }

@@ -25,6 +25,7 @@
 #include "messages/program.hpp"
 #include "progression/context.hpp"
 #include "progression/dispatch.hpp"
+#include "progression/hip_twist.hpp"
 #include "progression/jumps.hpp"
 #include "progression/kneel.hpp"
 #include "progression/options.hpp"
@@ -40,6 +41,7 @@
 #include "progression/support_levels.hpp"
 #include "progression/support_sign.hpp"
 #include "progression/swing_dispatch.hpp"
+#include "progression/turns.hpp"
 
 namespace labansim::progression {
 
@@ -74,6 +76,9 @@ class ProgressionProcessor {
   // (swing_dispatch.hpp).
   PassOn pass_on_{context_, stance_};
   SwingDispatch dispatch_{context_, stance_, support_, paths_};
+  // The whole-body turns and pivots (turns.hpp) and the twist of the hips (hip_twist.hpp).
+  Turns turns_{context_, stance_, steps_, dispatch_, support_, paths_, jumps_, pass_on_};
+  HipTwists hip_twists_{context_, stance_, steps_, levels_};
   // What this processor last set in each foot joint's forbidden register (handle()).
   actors::ForbiddenSent forbidden_sent_;
 
@@ -85,17 +90,6 @@ class ProgressionProcessor {
   void measure(actors::BodyPort& port);
   void begin_swing(const Swing& s, actors::BodyPort& port);
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
-  void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
-  double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
-  void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
-  void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
-  // A turn taken by a step under a shape path: added to the path's facing (turns.cpp).
-  void turn_on_path(double delta);
-  // Turns the landings of the swings the processor moves by q about the vertical through centre.
-  void turn_landings(const Vec3& centre, const Mat3& q);
-  // Its supporting foot's pivot, once the body has moved this cycle (turns.cpp).
-  void pivot_under_path(const Rational& t, actors::BodyPort& port);
-  double path_pivot_ = 0;  // the part of that turn the supporting foot has still to pivot
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);
   ProgressionRegisters registers_;
@@ -103,22 +97,7 @@ class ProgressionProcessor {
   std::vector<messages::Stream> actions_;
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
-  std::vector<bool> issued_;            // generated contacts already issued
-  std::optional<std::size_t> turning_;  // index into whole_body_
-  double turn_angle_ = 0;
-  std::optional<std::size_t> twisting_;  // index into hip_twists_
-  double twist_amount_ = 0;              // the sign's whole twist (radians, about +Z)
-  double twist_done_ = 0;                // how much of it is done
-  bool twist_reported_ = false;          // its limit reported
-  void twist_hips(const Rational& t, const Rational& interval, actors::BodyPort& port,
-                  std::vector<messages::InstructionEvent>& events);
-  // Turns the hips by `a` about the vertical through `centre` and re-places the supporting legs;
-  // nullopt when they all reach their feet, else the residual and the limit met.
-  std::optional<std::pair<double, std::optional<body::LimitHit>>> twist_by(double a,
-                                                                           const Vec3& centre,
-                                                                           actors::BodyPort& port);
-  std::optional<std::size_t> pivoting_;  // index into pivots_
-  Vec3 pivot_centre_{0.0};
+  std::vector<bool> issued_;  // generated contacts already issued
   // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).
   // Each cycle inside one: true when it moved the body (then nothing else does).
   bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,

@@ -213,8 +213,8 @@ void ProgressionProcessor::check_positions(const Rational& t,
     if (stance_.feet().size() != 2) why = "the support joints are not the two ankles";
     if (!why.empty()) {
       ps.refused = true;
-      events.push_back({messages::InstructionEvent::Kind::limit, next_id_++,
-                        JointName::center_of_gravity, "shape " + duration_text(shape->duration),
+      events.push_back({messages::InstructionEvent::Kind::limit, 0, JointName::center_of_gravity,
+                        "shape " + duration_text(shape->duration),
                         "the position of the supports is not assumed: " + why, std::nullopt, 0});
     }
   }
@@ -235,8 +235,8 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
     begin_position(ps, port);
     if (!ps.refusal.empty()) {
       ps.refused = true;
-      events.push_back({messages::InstructionEvent::Kind::limit, next_id_++,
-                        JointName::center_of_gravity, "shape " + duration_text(shape.duration),
+      events.push_back({messages::InstructionEvent::Kind::limit, 0, JointName::center_of_gravity,
+                        "shape " + duration_text(shape.duration),
                         "the position of the supports is not assumed: " + ps.refusal, std::nullopt,
                         0});
       return false;
@@ -321,7 +321,7 @@ bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1
         glm::length(moving.spot - ps.target) > kLandingTolerance) {
       // The place was out of the leg's reach: it landed short (place_feet's clamp).
       ps.reported = true;
-      events.push_back({messages::InstructionEvent::Kind::limit, next_id_++, ps.moving,
+      events.push_back({messages::InstructionEvent::Kind::limit, 0, ps.moving,
                         "shape " + duration_text(shape.duration),
                         "the position of the supports: the foot landed short of its place",
                         std::nullopt, glm::length(moving.spot - ps.target)});

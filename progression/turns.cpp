@@ -1,12 +1,12 @@
-// §6.1 changes of the whole body's orientation: a revolution or a facing sign of the whole body
-// (a turn about the vertical through the centre of gravity, the feet swivelling on their contact
-// centres), and a revolution of a support joint (a pivot about that foot's contact centre).
+#include "progression/turns.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "actors/body_geometry.hpp"
 #include "actors/direction_vector.hpp"
-#include "progression/progression_processor.hpp"
+#include "progression/horizontal.hpp"
 
 namespace labansim::progression {
 
@@ -18,8 +18,6 @@ namespace {
 
 const Rational kZero(0);
 
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
-
 // The angle about +Z (counterclockwise positive) of a revolution quantity.
 double signed_amount(const messages::RevolutionQuantity& q) {
   const double sense = q.sign == messages::RevolutionSense::clockwise ? -1 : 1;
@@ -28,8 +26,8 @@ double signed_amount(const messages::RevolutionQuantity& q) {
 
 }  // namespace
 
-double ProgressionProcessor::turn_angle_of(const messages::Instruction& i,
-                                           actors::BodyPort& port) const {
+double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port,
+                     messages::CoordinateConvention convention) {
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   if (const auto* rev = std::get_if<messages::RevolutionSign>(&i)) {
     double angle = signed_amount(rev->amount);
@@ -46,16 +44,27 @@ double ProgressionProcessor::turn_angle_of(const messages::Instruction& i,
   // vertical that brings the area's outward direction (§2.2.1 surface, as the joint processors
   // read it) over the direction, read in the stance (chosen; a placement modifier is not read).
   const actors::SurfacePoint sp = actors::surface_point(port, facing->area);
-  const auto r = actors::resolve_direction(facing->direction, context_.options.convention,
-                                           glm::transpose(stance) * sp.normal);
+  const auto r =
+      actors::resolve_direction(facing->direction, convention, glm::transpose(stance) * sp.normal);
   if (!r.unit) return 0;
   const Vec3 from = flat(sp.normal), to = flat(stance * *r.unit);
   if (glm::length(from) < 1e-9 || glm::length(to) < 1e-9) return 0;  // vertical: no turn
   return std::atan2(glm::cross(from, to).z, glm::dot(from, to));
 }
 
-void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
-                                actors::BodyPort& port) {
+Turns::Turns(const ProgressionContext& context, Stance& stance, Steps& steps,
+             SwingDispatch& dispatch, SupportSign& support, PathFollowing& paths, Jumps& jumps,
+             const PassOn& pass_on)
+    : context_(context),
+      stance_(stance),
+      steps_(steps),
+      dispatch_(dispatch),
+      support_(support),
+      paths_(paths),
+      jumps_(jumps),
+      pass_on_(pass_on) {}
+
+void Turns::turn(const Rational& t, const Rational& interval, actors::BodyPort& port) {
   for (std::size_t i = 0; i < context_.whole_body.size(); ++i) {
     const messages::Instruction& in = *context_.whole_body[i].first;
     const bool turns = std::holds_alternative<messages::RevolutionSign>(in) ||
@@ -65,7 +74,7 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
     if (!turns || t < start || t >= start + d || d <= kZero) continue;
     if (turning_ != i) {
       turning_ = i;
-      turn_angle_ = turn_angle_of(in, port);  // the whole turn, fixed when the sign begins
+      turn_angle_ = turn_angle_of(in, port, context_.options.convention);  // fixed at its start
     }
     // A turn during a jump's flight is done in the air: the whole body turns about the
     // vertical through its centre of gravity while no foot is on the floor, by the sign's
@@ -94,43 +103,45 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
       }
       return;
     }
-    const double delta = turn_angle_ * to_double(interval / d);
-    // §6.1: the feet swivel (with friction) about their contact centres unless they step.
-    std::map<JointName, Vec3> centres;
-    for (auto& [a, f] : stance_.feet()) {
-      if (f.planted) centres[a] = contact_centre(port, f.leg.foot);
-    }
-    port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
-    const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-    for (auto& [a, cc] : centres) {
-      // A foot given the revolution too (§6.1: the revolution signs introduced to the support
-      // joints) is turned by its own processor (swing_dispatch.cpp): it keeps its spot here.
-      if (pass_on_.turns_foot(a, t)) continue;
-      Foot& f = stance_.feet()[a];
-      f.spot = cc + q * (f.spot - cc);
-      f.frame = body::orthonormalized(q * f.frame);
-    }
-    // The swivelled feet stand a little apart from under the hips: the body sinks (the knees
-    // bend) as far as the legs need to reach them flat (chosen).
-    double drop = 0;
-    const double r = context_.options.support_reach * context_.figure.reach;
-    for (auto& [a, cc] : centres) {
-      const Foot& f = stance_.feet()[a];
-      const Vec3 dv = port.position(f.leg.hip) - f.spot;
-      const double h2 = glm::dot(flat(dv), flat(dv));
-      if (glm::length(dv) > r && h2 < r * r) drop = std::max(drop, dv.z - std::sqrt(r * r - h2));
-    }
-    if (drop > 0) {
-      const Vec3 cog = port.position(JointName::center_of_gravity);
-      port.move(JointName::center_of_gravity, cog - Vec3(0, 0, drop), JointName::center_of_gravity);
-    }
-    steps_.place_feet(t, port);
+    swivel(t, turn_angle_ * to_double(interval / d), port);
     return;
   }
 }
 
-void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
-                                           actors::BodyPort& port) {
+void Turns::swivel(const Rational& t, double delta, actors::BodyPort& port) {
+  // §6.1: the feet swivel (with friction) about their contact centres unless they step.
+  std::map<JointName, Vec3> centres;
+  for (auto& [a, f] : stance_.feet()) {
+    if (f.planted) centres[a] = contact_centre(port, f.leg.foot);
+  }
+  port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
+  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
+  for (auto& [a, cc] : centres) {
+    // A foot given the revolution too (§6.1: the revolution signs introduced to the support
+    // joints) is turned by its own processor (pass_on.hpp): it keeps its spot here.
+    if (pass_on_.turns_foot(a, t)) continue;
+    Foot& f = stance_.feet()[a];
+    f.spot = cc + q * (f.spot - cc);
+    f.frame = body::orthonormalized(q * f.frame);
+  }
+  // The swivelled feet stand a little apart from under the hips: the body sinks (the knees
+  // bend) as far as the legs need to reach them flat (chosen).
+  double drop = 0;
+  const double r = context_.options.support_reach * context_.figure.reach;
+  for (auto& [a, cc] : centres) {
+    const Foot& f = stance_.feet()[a];
+    const Vec3 dv = port.position(f.leg.hip) - f.spot;
+    const double h2 = glm::dot(flat(dv), flat(dv));
+    if (glm::length(dv) > r && h2 < r * r) drop = std::max(drop, dv.z - std::sqrt(r * r - h2));
+  }
+  if (drop > 0) {
+    const Vec3 cog = port.position(JointName::center_of_gravity);
+    port.move(JointName::center_of_gravity, cog - Vec3(0, 0, drop), JointName::center_of_gravity);
+  }
+  steps_.place_feet(t, port);
+}
+
+void Turns::turn_on_support(const Rational& t, double delta, actors::BodyPort& port) {
   // The supporting foot: the planted one (one foot is in the air).
   Foot* support = nullptr;
   for (auto& [a, f] : stance_.feet()) {
@@ -157,19 +168,19 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
   steps_.place_feet(t, port);
 }
 
-void ProgressionProcessor::turn_landings(const Vec3& centre, const Mat3& q) {
+void Turns::turn_landings(const Vec3& centre, const Mat3& q) {
   // The landings of the swings the processor moves (begun, and planned not yet begun).
   steps_.turn_landings(centre, q);
   dispatch_.turn_landings(centre, q);
 }
 
-void ProgressionProcessor::turn_on_path(double delta) {
+void Turns::turn_on_path(double delta) {
   // Chosen (the paper is silent; docs/progression.md, "Turns during a step"): a turn taken by a
   // step under a shape path adds to the path's facing. The centre of gravity keeps to the path
-  // (the steps' c0 and c1 stay); follow_path turns the body to the path's facing plus the turns
-  // so taken (paths_.added_turn()); the supporting foot pivots once the body has moved
-  // (pivot_under_path), and the landings of the swings the processor moves turn about the centre of
-  // gravity's place at their landing.
+  // (the steps' c0 and c1 stay); PathFollowing::follow turns the body to the path's facing plus
+  // the turns so taken; the supporting foot pivots once the body has moved (pivot_under_path),
+  // and the landings of the swings the processor moves turn about the centre of gravity's place
+  // at their landing.
   if (!support_.active()) return;
   paths_.add_turn(delta);
   path_pivot_ += delta;
@@ -177,7 +188,7 @@ void ProgressionProcessor::turn_on_path(double delta) {
   turn_landings(flat(support_.active()->c1), q);
 }
 
-void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort& port) {
+void Turns::pivot_under_path(const Rational& t, actors::BodyPort& port) {
   // The supporting foot turns by the cycle's part of the turn about the vertical through the
   // centre of its spheres on the floor as it stands once the body has moved this cycle (the
   // sole's centre when flat, the ball when a rear foot has rolled onto its toes: chosen, so that
@@ -215,8 +226,7 @@ void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort&
   steps_.place_feet(t, port);
 }
 
-void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
-                                 actors::BodyPort& port) {
+void Turns::pivot(const Rational& t, const Rational& interval, actors::BodyPort& port) {
   for (std::size_t i = 0; i < context_.pivots.size(); ++i) {
     const Pivot& pv = context_.pivots[i];
     const Rational d = pv.sign->duration;
