@@ -2,7 +2,7 @@
 // Kneeling (§6.2 "unless a new supporting joint is indicated"; docs/progression.md, "Kneeling"):
 // a progression instruction whose agent is a knee, a direction sign `place low place`, brings
 // that knee to the floor as a support; the next instruction of that leg's ankle rises back onto
-// the foot. Plain data and free functions; the movement is the processor's (kneel.cpp).
+// the foot. Plain data and free functions; the movement is Kneels' (kneels.hpp).
 #include <optional>
 #include <vector>
 

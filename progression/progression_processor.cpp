@@ -36,8 +36,6 @@ JointName agent_joint(const messages::Agent& a) {
 ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
                                            ProgressionOptions options)
     : context_(stream, options) {
-  kneels_.resize(context_.kneels.size());
-  for (std::size_t i = 0; i < context_.kneels.size(); ++i) kneels_[i].sign = context_.kneels[i];
   for (const auto& pi : context_.stream.instructions) {
     actions_.push_back(messages::Stream{{pi.action}});
     starts_.push_back(pi.start);
@@ -95,7 +93,7 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
     times.push_back(h.start + messages::duration_of(*h.sign));
   for (const auto& c : context_.plan.contacts) times.push_back(c.at);
   for (const auto& s : context_.plan.swings) times.push_back(s.swing_end);
-  position_times(times);  // §6.1 shapes of the position kind (shape_positions.cpp)
+  positions_.times(times);  // §6.1 shapes of the position kind (shape_positions.cpp)
   for (const auto& t : times) {
     if (t > b.time && (!report.shortest_delay || t - b.time < *report.shortest_delay))
       report.shortest_delay = t - b.time;
@@ -123,7 +121,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   const Rational t1 = p.time + p.interval;
   free_feet(port);
   paths_.lay(t, port);
-  check_positions(t, report.events);  // §6.1 position shapes (shape_positions.cpp)
+  positions_.check(t, report.events);  // §6.1 position shapes (shape_positions.cpp)
   pass_on_.adopt_turns(t, port);
   // Landings and lift-offs due now.
   if (steps_.land_due(t)) support_.stop_steering();
@@ -140,7 +138,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   paths_.follow(t, t1, port, support_.active());
   levels_.update(t, t1);
   std::vector<messages::GeneratedContact> kneel_contacts;
-  if (kneel(t, t1, port, kneel_contacts)) {
+  if (kneels_.kneel(t, t1, port, kneel_contacts)) {
     // A kneel (kneel.cpp) moves the body this cycle.
   } else if (jumps_.flying(t)) {
     const Ballistic b = jumps_.ballistic(t1);
@@ -149,16 +147,16 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   } else if (support_.active()) {
     support_.move_along(t1, port);
     turns_.pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
-  } else if (assume_position(t, t1, port, report.events)) {
+  } else if (positions_.assume(t, t1, port, report.events,
+                               !jumps_.flight() && !support_.active())) {
     // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
   } else if (!steps_.swinging().empty()) {
     steps_.place_feet(t1, port);
   }
   hold_feet(port);
   report.contacts = due_contacts(t);
-  report.contacts.insert(report.contacts.end(), position_contacts_.begin(),
-                         position_contacts_.end());
-  position_contacts_.clear();
+  const std::vector<messages::GeneratedContact> position = positions_.take_contacts();
+  report.contacts.insert(report.contacts.end(), position.begin(), position.end());
   report.contacts.insert(report.contacts.end(), kneel_contacts.begin(), kneel_contacts.end());
   // The events of the report are numbered in the order they were found.
   for (auto& e : report.events) e.id = next_id_++;

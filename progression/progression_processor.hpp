@@ -28,9 +28,11 @@
 #include "progression/hip_twist.hpp"
 #include "progression/jumps.hpp"
 #include "progression/kneel.hpp"
+#include "progression/kneels.hpp"
 #include "progression/options.hpp"
 #include "progression/pass_on.hpp"
 #include "progression/path_following.hpp"
+#include "progression/position_shapes.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
 #include "progression/shape_positions.hpp"
@@ -79,6 +81,10 @@ class ProgressionProcessor {
   // The whole-body turns and pivots (turns.hpp) and the twist of the hips (hip_twist.hpp).
   Turns turns_{context_, stance_, steps_, dispatch_, support_, paths_, jumps_, pass_on_};
   HipTwists hip_twists_{context_, stance_, steps_, levels_};
+  // The shapes of the position kind (position_shapes.hpp).
+  PositionShapes positions_{context_, stance_, steps_, levels_};
+  // Kneeling (kneels.hpp).
+  Kneels kneels_{context_, stance_};
   // What this processor last set in each foot joint's forbidden register (handle()).
   actors::ForbiddenSent forbidden_sent_;
 
@@ -98,40 +104,6 @@ class ProgressionProcessor {
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
   std::vector<bool> issued_;  // generated contacts already issued
-  // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).
-  // Each cycle inside one: true when it moved the body (then nothing else does).
-  bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,
-                       std::vector<messages::InstructionEvent>& events);
-  void begin_position(PositionShape& ps, actors::BodyPort& port);
-  // Each position shape begun by t: what cannot be assumed is reported (once, at its start).
-  void check_positions(const Rational& t, std::vector<messages::InstructionEvent>& events);
-  void position_times(std::vector<Rational>& times) const;     // its phases fall on cycles
-  std::map<std::size_t, PositionShape> positions_;             // by index into whole_body_
-  std::vector<messages::GeneratedContact> position_contacts_;  // due to the monitor
-  // Kneeling: a knee's sign brings it to the floor, its ankle's next sign rises (kneel.cpp).
-  struct KneelState {
-    KneelSign sign;
-    bool begun = false, rising = false, done = false;
-    std::optional<body::JointName> other;  // the other ankle while its foot supports
-    Vec3 fwd{1, 0, 0}, centre0{0.0}, a0{0.0}, a1{0.0}, hip_rest{0.0}, centre_from_other{0.0};
-    Mat3 f0{1.0}, f1{1.0};
-    bool both = false;  // with the other knee at once: pivoting on the toes
-    Vec3 left{0, 1, 0}, knee0{0.0}, toe{0.0}, thigh_dir0{0, 0, 1}, hip_from_centre{0.0};
-    Mat3 thigh_turn{1.0};
-    // Where the rise sets the foot down: its spot, or below it, flat, when it was lifted.
-    bool lifted = false;
-    Vec3 a_end{0.0};
-    Mat3 f_end{1.0};
-    Vec3 shift{0.0};  // the hips' sideways shift at the bottom (one knee)
-    double psi = 0, thigh = 0, shank = 0, lambda0 = 0, lambda1 = 0, beta0 = 0, beta1 = 0;
-  };
-  std::vector<KneelState> kneels_;
-  bool kneel(const Rational& t, const Rational& t1, actors::BodyPort& port,
-             std::vector<messages::GeneratedContact>& contacts);
-  bool kneel_governs(const Rational& t) const;
-  void begin_kneel(KneelState& k, actors::BodyPort& port);
-  Vec3 kneel_hip(const KneelState& k, double s) const;
-  void kneel_pose(const KneelState& k, double s, bool rising, actors::BodyPort& port);
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 

@@ -1,13 +1,9 @@
-// §6.1 whole-body shapes of the position kind: the relative places of the support joints,
-// assumed by a step of one foot while the other supports (docs/progression.md, "Shapes of the
-// position kind").
-#include "progression/shape_positions.hpp"
-
 #include <algorithm>
 #include <cmath>
-#include <string>
 
-#include "progression/progression_processor.hpp"
+#include "progression/horizontal.hpp"
+#include "progression/registers.hpp"
+#include "progression/shape_positions.hpp"
 #include "progression/support_geometry.hpp"
 
 namespace labansim::progression {
@@ -17,29 +13,71 @@ using messages::to_double;
 
 namespace {
 
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
+// Chosen: places farther apart than this (metres) are not read (nothing two feet could stand on).
+constexpr double kMaxSeparation = 1e4;
 
-// Chosen: the feet's weights are taken as equal (the right foot moves) when the centre of gravity
-// is within this of the same distance from both contact centres (metres).
-constexpr double kEvenWeight = 0.01;
-// Chosen: two feet's footprints are to stay at least this apart (metres): they may stand close
-// but not touch (the collision records would count a touch).
-constexpr double kFootGap = 1e-3;
-// Chosen: the hip's rise that keeps the staying foot flat, in steps (metres, count).
-constexpr double kHipStep = 0.002;
-constexpr int kHipSteps = 40;
-// A landing farther than this from its place is reported (metres).
-constexpr double kLandingTolerance = 1e-3;
+}  // namespace
 
-std::string duration_text(const Rational& d) {
-  return d.denominator() == 1
-             ? std::to_string(d.numerator())
-             : std::to_string(d.numerator()) + "/" + std::to_string(d.denominator());
+std::optional<Vec3> right_from_left(const messages::ShapeDescription& shape) {
+  if (shape.path.size() != 2 && shape.path.size() != 4) return std::nullopt;
+  const auto& l = shape.path[0];
+  const auto& r = shape.path[1];
+  const Vec3 d(r.x - l.x, r.y - l.y, 0.0);
+  // On the floor: equal z (this also refuses what is not finite).
+  if (!(std::abs(r.z - l.z) <= 1e-9) || !(glm::length(d) <= kMaxSeparation)) return std::nullopt;
+  return d;
 }
 
-// Where the centre of gravity stands over a foot (chosen): the point of the line from its
-// ankle's floor point to its contact centre (the mean of its spheres' floor points) nearest to
-// `c`, within that segment: the back half of the foot, where a standing figure's weight is.
+std::optional<FootTurns> foot_turns(const messages::ShapeDescription& shape) {
+  if (shape.path.size() == 2) return FootTurns{};  // parallel
+  if (shape.path.size() != 4) return std::nullopt;
+  double turn[2] = {0, 0};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& d = shape.path[2 + k];
+    if (!std::isfinite(d.x) || !std::isfinite(d.y) || !(std::abs(d.z) <= 1e-9) ||
+        !(std::hypot(d.x, d.y) > 1e-9))
+      return std::nullopt;
+    turn[k] = std::atan2(d.y, d.x);
+    if (!(std::abs(turn[k]) <= kMaxFootTurn + 1e-12)) return std::nullopt;
+  }
+  return FootTurns{turn[0], turn[1]};
+}
+
+PositionPhases phases_of(const Rational& start, const Rational& duration) {
+  return {start, start + duration / Rational(4), start + duration * Rational(3, 4),
+          start + duration};
+}
+
+double phase_weight(const Rational& from, const Rational& to, const Rational& t) {
+  if (!(from < to)) return 1.0;
+  const double u = std::clamp(to_double((t - from) / (to - from)), 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+
+Rational standing_until(const messages::ProgressionStream& stream) {
+  std::optional<Rational> first;  // the first direction sign of an ankle
+  for (const auto& sg : sign_intervals(stream)) {
+    if (sg.joint != JointName::left_ankle && sg.joint != JointName::right_ankle) continue;
+    if (!first || sg.start < *first) first = sg.start;
+  }
+  Rational until(0);
+  for (const auto& pi : stream.instructions) {
+    if (!std::holds_alternative<messages::WholeBody>(pi.agent) || pi.action.substreams.empty())
+      continue;
+    std::optional<Rational> t = pi.start;
+    for (const auto& i : pi.action.substreams.front().instructions) {
+      const auto end = messages::checked_add(*t, messages::duration_of(i));
+      if (!end) break;
+      const auto* shape = std::get_if<messages::ShapeDescription>(&i);
+      if (shape && shape->kind == messages::DescriptionKind::position &&
+          (!first || *end <= *first) && until < *end)
+        until = *end;
+      t = end;
+    }
+  }
+  return until;
+}
+
 Vec3 standing_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& ankle,
                     const Vec3& c) {
   const Vec3 a = flat(ankle), b = flat(contact_centre(port, foot));
@@ -49,26 +87,6 @@ Vec3 standing_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& 
   return a + u * ab;
 }
 
-std::string millimetres(double metres) {
-  const long tenths = std::lround(metres * 1e4);
-  return (tenths < 0 ? "-" : "") + std::to_string(std::labs(tenths) / 10) + "." +
-         std::to_string(std::labs(tenths) % 10) + " mm";
-}
-
-double heading(const Mat3& frame, const Vec3& toe) {
-  const Vec3 d = frame * toe;
-  return std::atan2(d.y, d.x);
-}
-
-// An angle wrapped into (−π, π].
-double wrapped(double a) {
-  while (a > body::kPi) a -= 2 * body::kPi;
-  while (a <= -body::kPi) a += 2 * body::kPi;
-  return a;
-}
-
-// The floor point of a foot's heel sphere (the one farthest back along the foot, from the ankle
-// toward the toe sphere) standing with its ankle at `spot` and its frame `frame`.
 Vec3 heel_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& toe, const Vec3& spot,
                 const Mat3& frame) {
   Vec3 best = spot;
@@ -82,10 +100,6 @@ Vec3 heel_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& toe,
   return flat(best);
 }
 
-// The least gap between two feet's footprints (chosen: each sphere of a foot as the disc of its
-// radius about its floor point), standing at the given spots and frames (metres; negative: they
-// overlap). A sphere's distance in space is never less than its floor points', so feet whose
-// footprints are apart do not collide.
 double footprint_gap(actors::BodyPort& port, body::SegmentName a, const Vec3& spot_a,
                      const Mat3& frame_a, body::SegmentName b, const Vec3& spot_b,
                      const Mat3& frame_b) {
@@ -97,300 +111,6 @@ double footprint_gap(actors::BodyPort& port, body::SegmentName a, const Vec3& sp
     }
   }
   return gap;
-}
-
-}  // namespace
-
-void ProgressionProcessor::position_times(std::vector<Rational>& times) const {
-  for (const auto& [i, t] : context_.whole_body) {
-    const auto* shape = std::get_if<messages::ShapeDescription>(i);
-    if (!shape || shape->kind != messages::DescriptionKind::position) continue;
-    const PositionPhases p = phases_of(t, shape->duration);
-    times.push_back(p.lift);
-    times.push_back(p.land);
-  }
-}
-
-void ProgressionProcessor::begin_position(PositionShape& ps, actors::BodyPort& port) {
-  const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[ps.index].first);
-  Foot& left = stance_.feet().at(JointName::left_ankle);
-  Foot& right = stance_.feet().at(JointName::right_ankle);
-  // Chosen: the foot that moves is a lifted one (§2.4's freed foot); with both on the floor,
-  // the one that bears less weight (farther from the centre of gravity); evenly, the right one.
-  if (!left.planted && right.planted) {
-    ps.moving = JointName::left_ankle;
-  } else if (left.planted && !right.planted) {
-    ps.moving = JointName::right_ankle;
-  } else {
-    const Vec3 c = flat(port.position(JointName::center_of_gravity));
-    const double dl = glm::length(flat(contact_centre(port, left.leg.foot)) - c);
-    const double dr = glm::length(flat(contact_centre(port, right.leg.foot)) - c);
-    ps.moving = dl > dr + kEvenWeight ? JointName::left_ankle : JointName::right_ankle;
-  }
-  ps.staying = ps.moving == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
-  const Foot& moving = stance_.feet().at(ps.moving);
-  const Foot& staying = stance_.feet().at(ps.staying);
-  ps.begun = true;
-  // The places are read in the whole body's cross of axes when the shape begins (the stance:
-  // X forward, Y left), in metres, from the staying ankle's spot after its pivot.
-  const Mat3 stance = port.cross(body::SegmentName::whole_body);
-  const FootTurns turns = foot_turns(shape).value_or(FootTurns{});
-  const auto turned = [&](const Foot& f, JointName a) {
-    const double turn = a == JointName::left_ankle ? turns.left : turns.right;
-    return body::rotation_about(Vec3(0, 0, 1), turn) * stance * f.flat_local;
-  };
-  // The staying foot turns to its direction by pivoting on its heel (chosen: the heel sphere's
-  // floor point stays, the toes swivel, as a dancer turns the feet out in first position).
-  ps.stay_spot = staying.spot;
-  ps.stay_frame = staying.frame;
-  const Mat3 stay_final = turned(staying, ps.staying);
-  ps.stay_turn = wrapped(heading(stay_final, staying.toe) - heading(staying.frame, staying.toe));
-  ps.heel = heel_point(port, staying.leg.foot, staying.toe, staying.spot, staying.frame);
-  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), ps.stay_turn);
-  ps.stay_end = ps.heel + q * (staying.spot - ps.heel);
-  ps.stay_end.z = staying.spot.z;
-  const Vec3 rel = flat(stance * *ps.relative);
-  ps.target = ps.stay_end + (ps.moving == JointName::right_ankle ? rel : -rel);
-  ps.target.z = moving.spot.z;  // its own flat ankle height
-  ps.frame = turned(moving, ps.moving);
-  if (std::abs(ps.stay_turn) > 1e-9 && staying.rise > 0) {
-    ps.refusal = "the staying foot stands on its ball and cannot pivot on its heel";
-    return;
-  }
-  // The feet's places checked against each other: footprints that overlap are refused.
-  const double gap = footprint_gap(port, staying.leg.foot, ps.stay_end, q * staying.frame,
-                                   moving.leg.foot, ps.target, ps.frame);
-  if (gap < kFootGap) {
-    ps.refusal = "the feet would collide at their places (their footprints " + millimetres(gap) +
-                 " apart, at least " + millimetres(kFootGap) + " needed)";
-    return;
-  }
-  using Action = messages::GeneratedContact::Action;
-  if (moving.planted)
-    position_contacts_.push_back(
-        {Action::release, ps.moving, messages::SupportPart::toe, ps.times.lift});
-  position_contacts_.push_back(
-      {Action::make, ps.moving, messages::SupportPart::sole, ps.times.land});
-}
-
-void ProgressionProcessor::check_positions(const Rational& t,
-                                           std::vector<messages::InstructionEvent>& events) {
-  for (std::size_t i = 0; i < context_.whole_body.size(); ++i) {
-    const auto* shape = std::get_if<messages::ShapeDescription>(context_.whole_body[i].first);
-    if (!shape || shape->kind != messages::DescriptionKind::position ||
-        context_.whole_body[i].second > t || positions_.count(i))
-      continue;
-    PositionShape& ps = positions_[i];
-    ps.index = i;
-    ps.times = phases_of(context_.whole_body[i].second, shape->duration);
-    ps.relative = right_from_left(*shape);
-    // Not assumed (reported once, when it begins): places the validator refuses, or a plan
-    // that lifts a foot during the shape (a step or jump planned between support signs).
-    std::string why;
-    if (!ps.relative || !foot_turns(*shape))
-      why = "its path is not two places on the floor (and two horizontal directions)";
-    for (const auto& s : context_.plan.swings) {
-      const Rational until = s.land ? *s.land : s.swing_end;
-      if (s.lift < ps.times.end && until > ps.times.start)
-        why = "the plan lifts a foot during it (support signs around it)";
-    }
-    // Chosen: a crossed place (fifth position: the right ankle's place on or across the left
-    // ankle's line, along the stance's left) is refused: the moving foot's swing is a straight
-    // path past the other foot (measured: a fifth from turned-out first, the right ankle's
-    // place (0.19, 0.06) m from the left, met the left heel 9.1 mm deep at 68/25 and landed
-    // short), and the way around it is not searched.
-    if (ps.relative && !(ps.relative->y < 0))
-      why =
-          "its places are crossed (the right ankle's place on or left of the left ankle's); "
-          "the swing around the other foot is not searched";
-    // Chosen: a twist of the hips before or during the shape turns the whole body's cross off
-    // the feet, in which the places would be read (measured by hand: the feet landed 4 to 7 cm
-    // off their places, the left foot 5 degrees short of its turn).
-    for (const auto& h : context_.hip_twists) {
-      if (h.start < ps.times.end)
-        why = "a twist of the hips before it (the places are read in the whole body's cross)";
-    }
-    if (stance_.feet().size() != 2) why = "the support joints are not the two ankles";
-    if (!why.empty()) {
-      ps.refused = true;
-      events.push_back({messages::InstructionEvent::Kind::limit, 0, JointName::center_of_gravity,
-                        "shape " + duration_text(shape->duration),
-                        "the position of the supports is not assumed: " + why, std::nullopt, 0});
-    }
-  }
-}
-
-bool ProgressionProcessor::assume_position(const Rational& t, const Rational& t1,
-                                           actors::BodyPort& port,
-                                           std::vector<messages::InstructionEvent>& events) {
-  std::optional<std::size_t> index;
-  for (const auto& [i, p] : positions_) {
-    if (p.times.start <= t && t < p.times.end) index = i;
-  }
-  if (!index) return false;
-  const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[*index].first);
-  PositionShape& ps = positions_.at(*index);
-  if (ps.refused || jumps_.flight() || support_.active()) return false;
-  if (!ps.begun) {
-    begin_position(ps, port);
-    if (!ps.refusal.empty()) {
-      ps.refused = true;
-      events.push_back({messages::InstructionEvent::Kind::limit, 0, JointName::center_of_gravity,
-                        "shape " + duration_text(shape.duration),
-                        "the position of the supports is not assumed: " + ps.refusal, std::nullopt,
-                        0});
-      return false;
-    }
-  }
-  Foot& moving = stance_.feet().at(ps.moving);
-  Foot& staying = stance_.feet().at(ps.staying);
-  const int phase = t < ps.times.lift ? 0 : t < ps.times.land ? 1 : 2;
-  if (phase != ps.phase) {
-    ps.phase = phase;
-    ps.c_from = flat(port.position(JointName::center_of_gravity));
-    ps.z_from = port.position(JointName::center_hip).z;
-    // Over the staying foot while the other is lifted; between the feet at the end.
-    // Over the staying ankle while the other foot is lifted (the leg upright over its foot, as
-    // far from the ankle's dorsiflexion limit as it stands); between the feet at the end.
-    const Vec3 over = phase == 2 ? standing_point(port, staying.leg.foot, staying.spot, ps.c_from)
-                                 : flat(ps.stay_end);
-    ps.c_to = phase == 2
-                  ? 0.5 * (over + standing_point(port, moving.leg.foot, moving.spot, ps.c_from))
-                  : over;
-    if (phase == 1) ps.c_to = ps.c_from;
-    // The centre hip's height at the phase's end: as high as every leg then reaches its ankle
-    // at the support level's reach (the legs' distances are greatest at the phase's ends); the
-    // moving foot's place counts from the start, so that the hip is low enough for the landing.
-    const Vec3 d = ps.c_to - ps.c_from;
-    const double r = levels_.support_radius();
-    double dz = 1e300;
-    auto reach = [&](const Foot& f, const Vec3& ankle) {
-      const Vec3 h = flat(port.position(f.leg.hip) + d - ankle);
-      const double up = std::sqrt(std::max(0.0, r * r - glm::dot(h, h)));
-      dz = std::min(dz, ankle.z + up - port.position(f.leg.hip).z);
-    };
-    reach(staying, staying.rise > 0 ? raised_ankle(staying, staying.rise) : ps.stay_end);
-    if (moving.planted && phase == 2) reach(moving, moving.spot);
-    if (phase == 0) {
-      if (moving.planted) reach(moving, moving.spot);
-      reach(moving, ps.target);
-    }
-    if (phase == 1) reach(moving, ps.target);
-    // While the foot is in the air the hip does not rise (chosen); it sinks no lower than the
-    // staying leg's low-level bend (context_.options.low_reach, the ankle's dorsiflexion: a place
-    // beyond the moving leg's reach from there is not reached, the foot lands short and it is
-    // reported).
-    ps.z_to = ps.z_from + (dz < 1e299 ? (phase == 1 ? std::min(0.0, dz) : dz) : 0.0);
-    if (phase != 2) {
-      const Vec3 ankle = staying.rise > 0 ? raised_ankle(staying, staying.rise) : ps.stay_end;
-      const Vec3 h = flat(port.position(staying.leg.hip) + d - ankle);
-      const double low = context_.options.low_reach * context_.figure.reach;
-      const double floor = ankle.z + std::sqrt(std::max(0.0, low * low - glm::dot(h, h))) +
-                           (ps.z_from - port.position(staying.leg.hip).z);
-      ps.z_floor = std::min(floor, ps.z_from);
-      ps.z_to = std::max(ps.z_to, ps.z_floor);
-    }
-    if (phase == 1 && moving.planted) {
-      // The lift-off: the foot is moved by this processor from its pose to its place, with the
-      // swings' clearance (support_movements.cpp, place_feet).
-      moving.planted = false;
-      moving.crossed = false;
-      moving.rise = 0;
-      SwingState sw;
-      sw.lift = ps.times.lift;
-      sw.end = ps.times.land;
-      sw.p0 = port.position(ps.moving);
-      sw.p1 = ps.target;
-      sw.f0 = port.cross(moving.leg.foot);
-      sw.f1 = ps.frame;
-      sw.dispatched = false;
-      sw.forward = flat(port.cross(body::SegmentName::whole_body)[0]);
-      steps_.swinging()[ps.moving] = sw;
-    } else if (phase == 1 && !steps_.swinging().count(ps.moving)) {
-      SwingState sw;  // a freed foot, lifted already: from where it is
-      sw.lift = ps.times.lift;
-      sw.end = ps.times.land;
-      sw.p0 = port.position(ps.moving);
-      sw.p1 = ps.target;
-      sw.f0 = port.cross(moving.leg.foot);
-      sw.f1 = ps.frame;
-      sw.dispatched = false;
-      steps_.swinging()[ps.moving] = sw;
-    }
-    if (phase == 2 && !ps.reported && moving.planted &&
-        glm::length(moving.spot - ps.target) > kLandingTolerance) {
-      // The place was out of the leg's reach: it landed short (place_feet's clamp).
-      ps.reported = true;
-      events.push_back({messages::InstructionEvent::Kind::limit, 0, ps.moving,
-                        "shape " + duration_text(shape.duration),
-                        "the position of the supports: the foot landed short of its place",
-                        std::nullopt, glm::length(moving.spot - ps.target)});
-    }
-  }
-  if (phase == 1) {
-    // While the foot swings, the centre of gravity is held over the staying ankle, so the
-    // pelvis goes back as the leg goes forward (measured: 1 mm short at the landing of a 0.25 m
-    // fourth position without this): the hip sinks further as its leg needs to reach the place.
-    const Vec3 hip = port.position(moving.leg.hip);
-    const Vec3 h = flat(hip - ps.target);
-    const double r = levels_.support_radius();
-    const double need = ps.target.z + std::sqrt(std::max(0.0, r * r - glm::dot(h, h))) -
-                        (hip.z - port.position(JointName::center_hip).z);
-    if (need < ps.z_to) ps.z_to = std::max(need, ps.z_floor);
-  }
-  const Rational from = phase == 0 ? ps.times.start : phase == 1 ? ps.times.lift : ps.times.land;
-  const Rational to = phase == 0 ? ps.times.lift : phase == 1 ? ps.times.land : ps.times.end;
-  const double w = phase_weight(from, to, t1);
-  if (phase == 0 && std::abs(ps.stay_turn) > 1e-12) {
-    // The staying foot pivots on its heel to its direction as the weight comes over it.
-    const Mat3 q = body::rotation_about(Vec3(0, 0, 1), w * ps.stay_turn);
-    staying.spot = ps.heel + q * (ps.stay_spot - ps.heel);
-    staying.spot.z = ps.stay_spot.z;
-    staying.frame = body::orthonormalized(q * ps.stay_frame);
-  }
-  const Vec3 c = ps.c_from + w * (ps.c_to - ps.c_from);
-  double z = std::max(ps.z_from + w * (ps.z_to - ps.z_from), ps.z_flat);
-  // As settle does (support_movements.cpp): the body translated, the planted legs re-placed, a
-  // few rounds (the legs shift the centre of gravity).
-  const auto settle_at = [&](double height) {
-    for (int round = 0; round < 5; ++round) {
-      const Vec3 cog = port.position(JointName::center_of_gravity);
-      const Vec3 delta =
-          flat(c - cog) + Vec3(0, 0, height - port.position(JointName::center_hip).z);
-      if (glm::length(delta) > 1e-10)
-        port.move(JointName::center_of_gravity, cog + delta, JointName::center_of_gravity);
-      steps_.place_feet(t1, port);
-      if (glm::length(delta) < 1e-8) break;
-    }
-  };
-  settle_at(z);
-  // Chosen: the staying foot stands flat. A turned foot meets its ankle's dorsiflexion limit
-  // sooner as the hip sinks (measured: a 45° turned-out left foot lifted its heel at 2.84 in
-  // examples/turned_out_positions.score and balance then moved the body 0.15 m onto its toe
-  // sphere), so the hip rises in steps of 2 mm until it does, up to 8 cm, and sinks no lower
-  // for the rest of the shape (a place then out of reach lands short and is reported); when no
-  // rise makes it flat the hip stays where it was.
-  const auto flat_foot = [&] {
-    const Vec3 hip = port.position(staying.leg.hip);
-    return staying.rise > 0 ||
-           (glm::length(hip - staying.spot) <=
-                context_.options.rear_reach * context_.figure.reach &&
-            leg_residual(port, staying.leg, staying.spot, staying.frame) < 1e-6);
-  };
-  if (!flat_foot()) {
-    double raised = z;
-    for (int k = 0; k < kHipSteps; ++k) {
-      raised += kHipStep;
-      settle_at(raised);
-      if (flat_foot()) break;
-    }
-    if (flat_foot()) {
-      ps.z_flat = raised;
-    } else {
-      settle_at(z);  // no rise helps: as it was
-    }
-  }
-  return true;
 }
 
 }  // namespace labansim::progression

@@ -5,10 +5,11 @@
 // and the right ankle (its first and second point) in the whole body's cross of axes, in metres
 // (X forward, Y left; both on the floor). Only their difference is read: one foot moves, the
 // other stays (docs/progression.md, "Shapes of the position kind"). Plain data and free
-// functions; the processor's side is in shape_positions.cpp.
+// functions; the processor's side is PositionShapes (position_shapes.hpp).
 #include <optional>
 #include <string>
 
+#include "actors/body_port.hpp"
 #include "body/geometry.hpp"
 #include "body/skeleton.hpp"
 #include "messages/instructions.hpp"
@@ -55,7 +56,7 @@ struct PositionShape {
   PositionPhases times;
   std::size_t index = 0;         ///< its place in the processor's whole-body instructions
   std::optional<Vec3> relative;  ///< right_from_left of the shape
-  bool refused = false;          ///< not assumed (reported once: shape_positions.cpp)
+  bool refused = false;          ///< not assumed (reported once: position_shapes.hpp)
   bool begun = false;
   body::JointName moving = body::JointName::right_ankle;  ///< the foot that is put in its place
   body::JointName staying = body::JointName::left_ankle;  ///< the foot that keeps its spot
@@ -83,5 +84,24 @@ Rational standing_until(const messages::ProgressionStream& stream);
 
 /// Where the centre of gravity is along a phase: a smoothstep of the phase's elapsed fraction.
 double phase_weight(const Rational& from, const Rational& to, const Rational& t);
+
+/// Where the centre of gravity stands over a foot (chosen): the point of the line from its
+/// ankle's floor point to its contact centre (the mean of its spheres' floor points) nearest to
+/// `c`, within that segment: the back half of the foot, where a standing figure's weight is.
+Vec3 standing_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& ankle,
+                    const Vec3& c);
+
+/// The floor point of a foot's heel sphere (the one farthest back along the foot, from the ankle
+/// toward the toe sphere's centre `toe`) standing with its ankle at `spot` and its frame `frame`.
+Vec3 heel_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& toe, const Vec3& spot,
+                const Mat3& frame);
+
+/// The least gap between two feet's footprints (chosen: each sphere of a foot as the disc of its
+/// radius about its floor point), standing at the given spots and frames (metres; negative: they
+/// overlap). A sphere's distance in space is never less than its floor points', so feet whose
+/// footprints are apart do not collide.
+double footprint_gap(actors::BodyPort& port, body::SegmentName a, const Vec3& spot_a,
+                     const Mat3& frame_a, body::SegmentName b, const Vec3& spot_b,
+                     const Mat3& frame_b);
 
 }  // namespace labansim::progression
