@@ -1,6 +1,7 @@
 #include "progression/kneel.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace labansim::progression {
 
@@ -73,6 +74,44 @@ messages::ProgressionStream without_kneels(const messages::ProgressionStream& st
     });
   });
   return out;
+}
+
+LowerLegTurn lower_leg_turn(actors::BodyPort& port, const Leg& leg, const Vec3& left,
+                            const Vec3& knee0) {
+  struct Ball {
+    Vec3 rel;
+    double r;
+  };
+  std::vector<Ball> knee_ball, foot_balls;
+  {
+    const auto& shank = port.segment(leg.shank).surface;
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < shank.size(); ++i) {
+      if (shank[i].origin.z < shank[nearest].origin.z) nearest = i;
+    }
+    if (!shank.empty())
+      knee_ball.push_back(
+          {port.point_on(leg.shank, shank[nearest].origin) - knee0, shank[nearest].radius});
+    for (const auto& sp : port.segment(leg.foot).surface)
+      foot_balls.push_back({port.point_on(leg.foot, sp.origin) - knee0, sp.radius});
+  }
+  auto lowest = [&](const std::vector<Ball>& balls, double psi) {
+    const Mat3 r = body::rotation_about(left, psi);
+    double low = 1e300;
+    for (const auto& b : balls) low = std::min(low, (r * b.rel).z - b.r);
+    return low;
+  };
+  auto gap = [&](double psi) { return lowest(knee_ball, psi) - lowest(foot_balls, psi); };
+  double psi = body::kPi / 2;
+  for (double lo = 0; lo < 3.0 && !knee_ball.empty() && !foot_balls.empty(); lo += 0.01) {
+    if (gap(lo) > 0 && gap(lo + 0.01) <= 0) {
+      double a = lo, b = lo + 0.01;
+      for (int n = 0; n < 50; ++n) ((gap((a + b) / 2) > 0) ? a : b) = (a + b) / 2;
+      psi = (a + b) / 2;
+      break;
+    }
+  }
+  return {psi, knee_ball.empty() ? 0.0 : -lowest(knee_ball, psi)};
 }
 
 }  // namespace labansim::progression

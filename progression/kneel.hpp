@@ -6,7 +6,9 @@
 #include <optional>
 #include <vector>
 
+#include "actors/body_port.hpp"
 #include "messages/stream.hpp"
+#include "progression/support_geometry.hpp"
 
 namespace labansim::progression {
 
@@ -34,5 +36,17 @@ std::vector<KneelSign> kneel_signs(const messages::ProgressionStream& stream);
 /// registers plan (§6) as steps and jumps of the ankles.
 messages::ProgressionStream without_kneels(const messages::ProgressionStream& stream,
                                            const std::vector<KneelSign>& kneels);
+
+/// The turn of a kneeling leg's lower leg (shank and foot as they are, through the port) about
+/// the knee's lateral axis `left` at which its lowest knee-sphere point and its lowest foot
+/// point meet the floor together (`psi`, radians, scanned by 0.01 from 0 to 3 and bisected;
+/// a quarter turn when none is found), and the knee sphere's height from the knee `knee0` then
+/// (`knee_z`, metres; 0 without a knee sphere).
+struct LowerLegTurn {
+  double psi = 0;
+  double knee_z = 0;
+};
+LowerLegTurn lower_leg_turn(actors::BodyPort& port, const Leg& leg, const Vec3& left,
+                            const Vec3& knee0);
 
 }  // namespace labansim::progression

@@ -54,14 +54,6 @@ class Kneels {
   // After a step the kneeling leg may be free, lifted beside the other: the kneel then starts
   // from the leg standing straight below its hip (its knee there is returned).
   Vec3 start_from_lifted(KneelState& k, const Leg& leg, const Mat3& stance, actors::BodyPort& port);
-  // The lower leg's turn about the knee's lateral axis at which its lowest knee-sphere point and
-  // its lowest foot point meet the floor together, and the knee sphere's height then.
-  struct LowerLeg {
-    double psi = 0;
-    double knee_z = 0;
-  };
-  LowerLeg lower_leg(const Leg& leg, const Vec3& left, const Vec3& knee0,
-                     actors::BodyPort& port) const;
   // Both knees at once: the lower leg about the toe sphere's centre, the thigh leaning back.
   void begin_both(KneelState& k, const Leg& leg, const Vec3& hip_now, double thigh,
                   actors::BodyPort& port);

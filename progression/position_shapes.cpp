@@ -14,9 +14,6 @@ using body::JointName;
 
 namespace {
 
-// Chosen: the feet's weights are taken as equal (the right foot moves) when the centre of gravity
-// is within this of the same distance from both contact centres (metres).
-constexpr double kEvenWeight = 0.01;
 // Chosen: two feet's footprints are to stay at least this apart (metres): they may stand close
 // but not touch (the collision records would count a touch).
 constexpr double kFootGap = 1e-3;
@@ -36,18 +33,6 @@ std::string millimetres(double metres) {
   const long tenths = std::lround(metres * 1e4);
   return (tenths < 0 ? "-" : "") + std::to_string(std::labs(tenths) / 10) + "." +
          std::to_string(std::labs(tenths) % 10) + " mm";
-}
-
-double heading(const Mat3& frame, const Vec3& toe) {
-  const Vec3 d = frame * toe;
-  return std::atan2(d.y, d.x);
-}
-
-// An angle wrapped into (−π, π].
-double wrapped(double a) {
-  while (a > body::kPi) a -= 2 * body::kPi;
-  while (a <= -body::kPi) a += 2 * body::kPi;
-  return a;
 }
 
 }  // namespace
@@ -74,20 +59,8 @@ void PositionShapes::times(std::vector<Rational>& out) const {
 
 void PositionShapes::begin(PositionShape& ps, actors::BodyPort& port) {
   const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[ps.index].first);
-  Foot& left = stance_.feet().at(JointName::left_ankle);
-  Foot& right = stance_.feet().at(JointName::right_ankle);
-  // Chosen: the foot that moves is a lifted one (§2.4's freed foot); with both on the floor,
-  // the one that bears less weight (farther from the centre of gravity); evenly, the right one.
-  if (!left.planted && right.planted) {
-    ps.moving = JointName::left_ankle;
-  } else if (left.planted && !right.planted) {
-    ps.moving = JointName::right_ankle;
-  } else {
-    const Vec3 c = flat(port.position(JointName::center_of_gravity));
-    const double dl = glm::length(flat(contact_centre(port, left.leg.foot)) - c);
-    const double dr = glm::length(flat(contact_centre(port, right.leg.foot)) - c);
-    ps.moving = dl > dr + kEvenWeight ? JointName::left_ankle : JointName::right_ankle;
-  }
+  ps.moving = moving_foot(stance_.feet().at(JointName::left_ankle),
+                          stance_.feet().at(JointName::right_ankle), port);
   ps.staying = ps.moving == JointName::left_ankle ? JointName::right_ankle : JointName::left_ankle;
   const Foot& moving = stance_.feet().at(ps.moving);
   const Foot& staying = stance_.feet().at(ps.staying);
@@ -95,25 +68,8 @@ void PositionShapes::begin(PositionShape& ps, actors::BodyPort& port) {
   // The places are read in the whole body's cross of axes when the shape begins (the stance:
   // X forward, Y left), in metres, from the staying ankle's spot after its pivot.
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
-  const FootTurns turns = foot_turns(shape).value_or(FootTurns{});
-  const auto turned = [&](const Foot& f, JointName a) {
-    const double turn = a == JointName::left_ankle ? turns.left : turns.right;
-    return body::rotation_about(Vec3(0, 0, 1), turn) * stance * f.flat_local;
-  };
-  // The staying foot turns to its direction by pivoting on its heel (chosen: the heel sphere's
-  // floor point stays, the toes swivel, as a dancer turns the feet out in first position).
-  ps.stay_spot = staying.spot;
-  ps.stay_frame = staying.frame;
-  const Mat3 stay_final = turned(staying, ps.staying);
-  ps.stay_turn = wrapped(heading(stay_final, staying.toe) - heading(staying.frame, staying.toe));
-  ps.heel = heel_point(port, staying.leg.foot, staying.toe, staying.spot, staying.frame);
+  place_position(ps, shape, stance, staying, moving, port);
   const Mat3 q = body::rotation_about(Vec3(0, 0, 1), ps.stay_turn);
-  ps.stay_end = ps.heel + q * (staying.spot - ps.heel);
-  ps.stay_end.z = staying.spot.z;
-  const Vec3 rel = flat(stance * *ps.relative);
-  ps.target = ps.stay_end + (ps.moving == JointName::right_ankle ? rel : -rel);
-  ps.target.z = moving.spot.z;  // its own flat ankle height
-  ps.frame = turned(moving, ps.moving);
   if (std::abs(ps.stay_turn) > 1e-9 && staying.rise > 0) {
     ps.refusal = "the staying foot stands on its ball and cannot pivot on its heel";
     return;
@@ -142,33 +98,9 @@ void PositionShapes::check(const Rational& t, std::vector<messages::InstructionE
     ps.index = i;
     ps.times = phases_of(context_.whole_body[i].second, shape->duration);
     ps.relative = right_from_left(*shape);
-    // Not assumed (reported once, when it begins): places the validator refuses, or a plan
-    // that lifts a foot during the shape (a step or jump planned between support signs).
-    std::string why;
-    if (!ps.relative || !foot_turns(*shape))
-      why = "its path is not two places on the floor (and two horizontal directions)";
-    for (const auto& s : context_.plan.swings) {
-      const Rational until = s.land ? *s.land : s.swing_end;
-      if (s.lift < ps.times.end && until > ps.times.start)
-        why = "the plan lifts a foot during it (support signs around it)";
-    }
-    // Chosen: a crossed place (fifth position: the right ankle's place on or across the left
-    // ankle's line, along the stance's left) is refused: the moving foot's swing is a straight
-    // path past the other foot (measured: a fifth from turned-out first, the right ankle's
-    // place (0.19, 0.06) m from the left, met the left heel 9.1 mm deep at 68/25 and landed
-    // short), and the way around it is not searched.
-    if (ps.relative && !(ps.relative->y < 0))
-      why =
-          "its places are crossed (the right ankle's place on or left of the left ankle's); "
-          "the swing around the other foot is not searched";
-    // Chosen: a twist of the hips before or during the shape turns the whole body's cross off
-    // the feet, in which the places would be read (measured by hand: the feet landed 4 to 7 cm
-    // off their places, the left foot 5 degrees short of its turn).
-    for (const auto& h : context_.hip_twists) {
-      if (h.start < ps.times.end)
-        why = "a twist of the hips before it (the places are read in the whole body's cross)";
-    }
-    if (stance_.feet().size() != 2) why = "the support joints are not the two ankles";
+    // Not assumed (reported once, when it begins).
+    const std::string why =
+        refusal_of(ps, *shape, context_.plan, context_.hip_twists, stance_.feet().size());
     if (!why.empty()) {
       ps.refused = true;
       events.push_back({messages::InstructionEvent::Kind::limit, 0, JointName::center_of_gravity,
@@ -316,34 +248,26 @@ void PositionShapes::phase_height(PositionShape& ps, int phase, actors::BodyPort
 }
 
 void PositionShapes::lift_off(const PositionShape& ps, actors::BodyPort& port) {
+  // The lift-off: the foot is moved by this processor from its pose to its place, with the
+  // swings' clearance (Steps::place_feet); a freed foot, lifted already, from where it is.
   Foot& moving = stance_.feet().at(ps.moving);
-  if (moving.planted) {
-    // The lift-off: the foot is moved by this processor from its pose to its place, with the
-    // swings' clearance (Steps::place_feet).
+  const bool planted = moving.planted;
+  if (!planted && steps_.swings(ps.moving)) return;
+  if (planted) {
     moving.planted = false;
     moving.crossed = false;
     moving.rise = 0;
-    SwingState sw;
-    sw.lift = ps.times.lift;
-    sw.end = ps.times.land;
-    sw.p0 = port.position(ps.moving);
-    sw.p1 = ps.target;
-    sw.f0 = port.cross(moving.leg.foot);
-    sw.f1 = ps.frame;
-    sw.dispatched = false;
-    sw.forward = flat(port.cross(body::SegmentName::whole_body)[0]);
-    steps_.swinging()[ps.moving] = sw;
-  } else if (!steps_.swinging().count(ps.moving)) {
-    SwingState sw;  // a freed foot, lifted already: from where it is
-    sw.lift = ps.times.lift;
-    sw.end = ps.times.land;
-    sw.p0 = port.position(ps.moving);
-    sw.p1 = ps.target;
-    sw.f0 = port.cross(moving.leg.foot);
-    sw.f1 = ps.frame;
-    sw.dispatched = false;
-    steps_.swinging()[ps.moving] = sw;
   }
+  SwingState sw;
+  sw.lift = ps.times.lift;
+  sw.end = ps.times.land;
+  sw.p0 = port.position(ps.moving);
+  sw.p1 = ps.target;
+  sw.f0 = port.cross(moving.leg.foot);
+  sw.f1 = ps.frame;
+  sw.dispatched = false;
+  if (planted) sw.forward = flat(port.cross(body::SegmentName::whole_body)[0]);
+  steps_.swinging()[ps.moving] = sw;
 }
 
 void PositionShapes::settle_at(const Vec3& c, double height, const Rational& t1,

@@ -1,9 +1,9 @@
+#include "progression/shape_positions.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 #include "progression/horizontal.hpp"
-#include "progression/registers.hpp"
-#include "progression/shape_positions.hpp"
 #include "progression/support_geometry.hpp"
 
 namespace labansim::progression {
@@ -15,6 +15,21 @@ namespace {
 
 // Chosen: places farther apart than this (metres) are not read (nothing two feet could stand on).
 constexpr double kMaxSeparation = 1e4;
+// Chosen: the feet's weights are taken as equal (the right foot moves) when the centre of gravity
+// is within this of the same distance from both contact centres (metres).
+constexpr double kEvenWeight = 0.01;
+
+double heading(const Mat3& frame, const Vec3& toe) {
+  const Vec3 d = frame * toe;
+  return std::atan2(d.y, d.x);
+}
+
+// An angle wrapped into (−π, π].
+double wrapped(double a) {
+  while (a > body::kPi) a -= 2 * body::kPi;
+  while (a <= -body::kPi) a += 2 * body::kPi;
+  return a;
+}
 
 }  // namespace
 
@@ -111,6 +126,65 @@ double footprint_gap(actors::BodyPort& port, body::SegmentName a, const Vec3& sp
     }
   }
   return gap;
+}
+
+std::string refusal_of(const PositionShape& ps, const messages::ShapeDescription& shape,
+                       const Plan& plan, const std::vector<HipTwist>& hip_twists,
+                       std::size_t supports) {
+  std::string why;
+  if (!ps.relative || !foot_turns(shape))
+    why = "its path is not two places on the floor (and two horizontal directions)";
+  for (const auto& s : plan.swings) {
+    const Rational until = s.land ? *s.land : s.swing_end;
+    if (s.lift < ps.times.end && until > ps.times.start)
+      why = "the plan lifts a foot during it (support signs around it)";
+  }
+  // A crossed place (fifth position) is refused: the moving foot's swing is a straight path
+  // past the other foot (measured: a fifth from turned-out first, the right ankle's place
+  // (0.19, 0.06) m from the left, met the left heel 9.1 mm deep at 68/25 and landed short).
+  if (ps.relative && !(ps.relative->y < 0))
+    why =
+        "its places are crossed (the right ankle's place on or left of the left ankle's); "
+        "the swing around the other foot is not searched";
+  // A twist of the hips before or during the shape turns the whole body's cross off the feet,
+  // in which the places would be read (measured by hand: the feet landed 4 to 7 cm off their
+  // places, the left foot 5 degrees short of its turn).
+  for (const auto& h : hip_twists) {
+    if (h.start < ps.times.end)
+      why = "a twist of the hips before it (the places are read in the whole body's cross)";
+  }
+  if (supports != 2) why = "the support joints are not the two ankles";
+  return why;
+}
+
+JointName moving_foot(const Foot& left, const Foot& right, actors::BodyPort& port) {
+  if (!left.planted && right.planted) return JointName::left_ankle;
+  if (left.planted && !right.planted) return JointName::right_ankle;
+  const Vec3 c = flat(port.position(JointName::center_of_gravity));
+  const double dl = glm::length(flat(contact_centre(port, left.leg.foot)) - c);
+  const double dr = glm::length(flat(contact_centre(port, right.leg.foot)) - c);
+  return dl > dr + kEvenWeight ? JointName::left_ankle : JointName::right_ankle;
+}
+
+void place_position(PositionShape& ps, const messages::ShapeDescription& shape, const Mat3& stance,
+                    const Foot& staying, const Foot& moving, actors::BodyPort& port) {
+  const FootTurns turns = foot_turns(shape).value_or(FootTurns{});
+  const auto turned = [&](const Foot& f, JointName a) {
+    const double turn = a == JointName::left_ankle ? turns.left : turns.right;
+    return body::rotation_about(Vec3(0, 0, 1), turn) * stance * f.flat_local;
+  };
+  ps.stay_spot = staying.spot;
+  ps.stay_frame = staying.frame;
+  const Mat3 stay_final = turned(staying, ps.staying);
+  ps.stay_turn = wrapped(heading(stay_final, staying.toe) - heading(staying.frame, staying.toe));
+  ps.heel = heel_point(port, staying.leg.foot, staying.toe, staying.spot, staying.frame);
+  const Mat3 q = body::rotation_about(Vec3(0, 0, 1), ps.stay_turn);
+  ps.stay_end = ps.heel + q * (staying.spot - ps.heel);
+  ps.stay_end.z = staying.spot.z;
+  const Vec3 rel = flat(stance * *ps.relative);
+  ps.target = ps.stay_end + (ps.moving == JointName::right_ankle ? rel : -rel);
+  ps.target.z = moving.spot.z;  // its own flat ankle height
+  ps.frame = turned(moving, ps.moving);
 }
 
 }  // namespace labansim::progression

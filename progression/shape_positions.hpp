@@ -6,14 +6,19 @@
 // (X forward, Y left; both on the floor). Only their difference is read: one foot moves, the
 // other stays (docs/progression.md, "Shapes of the position kind"). Plain data and free
 // functions; the processor's side is PositionShapes (position_shapes.hpp).
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "actors/body_port.hpp"
 #include "body/geometry.hpp"
 #include "body/skeleton.hpp"
 #include "messages/instructions.hpp"
 #include "messages/stream.hpp"
+#include "progression/context.hpp"
+#include "progression/registers.hpp"
+#include "progression/stance.hpp"
 
 namespace labansim::progression {
 
@@ -103,5 +108,29 @@ Vec3 heel_point(actors::BodyPort& port, body::SegmentName foot, const Vec3& toe,
 double footprint_gap(actors::BodyPort& port, body::SegmentName a, const Vec3& spot_a,
                      const Mat3& frame_a, body::SegmentName b, const Vec3& spot_b,
                      const Mat3& frame_b);
+
+/// Why the position shape `ps` (its times and relative places read) cannot be assumed, as read
+/// when it begins; empty when it can. Refused: places the validator refuses, a plan that lifts a
+/// foot during it (a step or jump planned between support signs), crossed places (chosen: the
+/// right ankle's place on or left of the left ankle's; the swing around the other foot is not
+/// searched), a hip twist beginning before its end (chosen: the places are read in the whole
+/// body's cross), `supports` other than the two ankles. The last reason found is given.
+std::string refusal_of(const PositionShape& ps, const messages::ShapeDescription& shape,
+                       const Plan& plan, const std::vector<HipTwist>& hip_twists,
+                       std::size_t supports);
+
+/// The foot that moves to assume a position (chosen): a lifted one (§2.4's freed foot); with
+/// both on the floor, the one that bears less weight (farther from the centre of gravity; within
+/// 1 cm of the same distance, the right one).
+body::JointName moving_foot(const Foot& left, const Foot& right, actors::BodyPort& port);
+
+/// The places of the position shape `ps` as it begins (ps.moving, ps.staying and ps.relative
+/// set), read in `stance` (X forward, Y left) from the feet as they stand: the staying foot
+/// pivots on its heel to its turn (stay_spot, stay_frame, stay_turn, heel, stay_end; chosen: the
+/// heel sphere's floor point stays, the toes swivel), the moving ankle's place is the relative
+/// place from the staying ankle's spot after its pivot, at its own flat height, its frame turned
+/// as the shape says (target, frame).
+void place_position(PositionShape& ps, const messages::ShapeDescription& shape, const Mat3& stance,
+                    const Foot& staying, const Foot& moving, actors::BodyPort& port);
 
 }  // namespace labansim::progression
