@@ -31,7 +31,7 @@ messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b
   }
   // Chosen: while a support sign is active its own path governs (the walk's double support
   // passes outside the polygon for a moment, as walking does).
-  // Chosen: a kneel's own path governs too, from its start until its rise has ended (kneel.cpp).
+  // Chosen: a kneel's own path governs too, from its start until its rise has ended (kneels.hpp).
   if (supported_at(context_.plan, b.time) || kneels_.governs(b.time)) return report;
   if (joints.size() == 1) {
     // §6.2: one support: "whether or not an adjustment is made depends on the time until the

@@ -95,13 +95,13 @@ void read_joint_turns(ProgressionContext& c) {
       Rational t = pi.start;
       for (const auto& i : sub.instructions) {
         if (*joint == JointName::center_hip && std::holds_alternative<messages::FacingSign>(i))
-          c.hip_twists.push_back({&i, t});  // the twist that faces the hips (hip_twist.cpp)
+          c.hip_twists.push_back({&i, t});  // the twist that faces the hips (hip_twist.hpp)
         if (const auto* r = std::get_if<messages::RevolutionSign>(&i)) {
           if (*joint == JointName::center_hip) {
-            c.hip_twists.push_back({&i, t});  // §4.2.1 (hip_twist.cpp)
+            c.hip_twists.push_back({&i, t});  // §4.2.1 (hip_twist.hpp)
           } else if (const auto sw = step_swing_at(c.plan, *joint, t)) {
             // A revolution of a foot in a step's swing turns the foot as it swings to its
-            // planned landing (steps.cpp; chosen: about the vertical through the ankle,
+            // planned landing (steps.hpp; chosen: about the vertical through the ankle,
             // `current`, `stance` and `absolute` all read as current; what is left of it at the
             // landing is not done).
             const double sense = r->amount.sign == messages::RevolutionSense::clockwise ? -1 : 1;
@@ -111,7 +111,7 @@ void read_joint_turns(ProgressionContext& c) {
                      to_double(std::min(Rational(1), (*sw - t) / r->duration))});
           } else if (lifted_at(c.plan, *joint, t)) {
             // A revolution of a lifted foot turns the foot (a leg gesture): passed on to its
-            // processor; only a supporting foot pivots the body (turns.cpp).
+            // processor; only a supporting foot pivots the body (turns.hpp).
             c.passed_on.push_back({pi.agent, i, {*joint, t, i}});
           } else {
             c.pivots.push_back({r, t, *joint});
@@ -124,7 +124,7 @@ void read_joint_turns(ProgressionContext& c) {
 }
 
 // The whole body's instructions: every substream (a turn beside a shape path is written as a
-// second one: turns.cpp).
+// second one: turns.hpp).
 std::vector<TimedInstruction> whole_body_of(const messages::ProgressionStream& stream) {
   std::vector<TimedInstruction> out;
   for (const auto& pi : stream.instructions) {
@@ -160,14 +160,15 @@ Figure measure_figure(actors::BodyPort& port, const ProgressionOptions& options)
   return f;
 }
 
-ProgressionContext::ProgressionContext(const messages::ProgressionStream& s, ProgressionOptions o)
+ProgressionContext::ProgressionContext(const messages::ProgressionStream& s,
+                                       const ProgressionOptions& o)
     : stream(s), options(o), kneels(kneel_signs(s)) {
   // The plan starts when the feet stop standing by the position shapes (shape_positions.hpp).
   plan = plan_progression(without_kneels(without_lifted_turns(stream, options.preparation), kneels),
                           {kAnkles[0], kAnkles[1]}, standing_until(stream), options.preparation);
   passed_on = progression::passed_on(stream, {kAnkles[0], kAnkles[1]});
   // §6.1 "introduce revolution signs to the support joints": not for a turn that a step takes
-  // (turns.cpp): the processor pivots the supporting foot and turns the landing itself.
+  // (turns.hpp): the processor pivots the supporting foot and turns the landing itself.
   std::erase_if(passed_on, [&](const PassedOn& p) {
     if (!std::holds_alternative<messages::WholeBody>(p.agent) ||
         !std::holds_alternative<messages::RevolutionSign>(p.original))

@@ -29,7 +29,7 @@ struct Figure {
 Figure measure_figure(actors::BodyPort& port, const ProgressionOptions& options);
 
 /// §6.1 a revolution of a support joint whose foot supports at its start: the body pivots
-/// about that foot (turns.cpp).
+/// about that foot (turns.hpp).
 struct Pivot {
   const messages::RevolutionSign* sign = nullptr;
   Rational start{0};
@@ -37,14 +37,14 @@ struct Pivot {
 };
 
 /// §4.2.1 the twist of the hips between the supports: a revolution or a facing sign of the
-/// agent center hip (hip_twist.cpp).
+/// agent center hip (hip_twist.hpp).
 struct HipTwist {
   const messages::Instruction* sign = nullptr;  ///< a RevolutionSign or a FacingSign
   Rational start{0};
 };
 
 /// A revolution of a foot during its step's swing: the foot turns about the vertical through
-/// its ankle by `amount` (radians, counterclockwise) over [start, end) (steps.cpp).
+/// its ankle by `amount` (radians, counterclockwise) over [start, end) (steps.hpp).
 struct SwingTurn {
   body::JointName joint = body::JointName::left_ankle;
   Rational start{0}, end{0};
@@ -55,7 +55,7 @@ struct SwingTurn {
 /// filled at the first message, `now` at every message.
 struct ProgressionContext {
   /// Reads `stream` (which must outlive the context).
-  ProgressionContext(const messages::ProgressionStream& stream, ProgressionOptions options);
+  ProgressionContext(const messages::ProgressionStream& stream, const ProgressionOptions& options);
 
   const messages::ProgressionStream& stream;
   ProgressionOptions options;

@@ -39,7 +39,7 @@ HipTwists::HipTwists(const ProgressionContext& context, const Stance& stance, co
                      const SupportLevels& levels)
     : context_(context), stance_(stance), steps_(steps), levels_(levels) {}
 
-std::vector<const Foot*> HipTwists::supports() const {
+std::vector<const Foot*> HipTwists::supporting() const {
   std::vector<const Foot*> out;
   for (const auto& [ankle, f] : stance_.feet()) {
     if (f.planted && !steps_.swinging().count(ankle)) out.push_back(&f);
@@ -49,7 +49,7 @@ std::vector<const Foot*> HipTwists::supports() const {
 
 std::optional<std::pair<double, std::optional<body::LimitHit>>> HipTwists::twist_by(
     double a, const Vec3& centre, actors::BodyPort& port) {
-  const std::vector<const Foot*> supports = this->supports();
+  const std::vector<const Foot*> supports = supporting();
   const JointName root = port.rooting().root();
   // The hip line (and the body above and below it) turns rigidly about the vertical through
   // `centre`: ROTATE of the root keeping the stance, then the MOVE that puts `centre` back.
@@ -159,7 +159,7 @@ void HipTwists::twist(const Rational& t, const Rational& interval, actors::BodyP
     // About the vertical through the centre hip when two feet support; through the supporting
     // ankle when one does ("the normal twist calculations can be performed on the supporting
     // foot"); a body in the air twists about its centre hip.
-    const std::vector<const Foot*> supports = this->supports();
+    const std::vector<const Foot*> supports = supporting();
     const Vec3 centre = supports.size() == 1
                             ? (supports[0]->rise > 0 ? raised_ankle(*supports[0], supports[0]->rise)
                                                      : supports[0]->spot)

@@ -36,7 +36,7 @@ class HipTwists {
   // The twist's whole amount (radians about +Z) as the body is when it begins.
   double amount_of(const HipTwist& h, actors::BodyPort& port) const;
   // The planted feet not in a swing.
-  std::vector<const Foot*> supports() const;
+  std::vector<const Foot*> supporting() const;
   // Turns the hips by `a` about the vertical through `centre` and re-places the supporting legs;
   // nullopt when they all reach their feet, else (undone again) the residual and the limit met.
   std::optional<std::pair<double, std::optional<body::LimitHit>>> twist_by(double a,

@@ -36,11 +36,10 @@ void Jumps::land_due(const Rational& t) {
 
 Ballistic Jumps::ballistic(const Rational& t1) const {
   const double tau = std::max(0.0, context_.seconds(t1 - flight_->lift));
-  const double flight = context_.seconds(flight_->land - flight_->lift);
-  const double done = flight > 0 ? std::min(tau, flight) / flight : 1.0;
-  const double z =
-      flight_->z0 + (flight_->z1 - flight_->z0) * done +
-      0.5 * context_.options.gravity * std::min(tau, flight) * std::max(0.0, flight - tau);
+  const double span = context_.seconds(flight_->land - flight_->lift);
+  const double done = span > 0 ? std::min(tau, span) / span : 1.0;
+  const double z = flight_->z0 + (flight_->z1 - flight_->z0) * done +
+                   0.5 * context_.options.gravity * std::min(tau, span) * std::max(0.0, span - tau);
   return {flight_->c + done * flight_->travel, z, done};
 }
 

@@ -212,7 +212,7 @@ void Kneels::pose(const KneelState& k, double s, bool rising, actors::BodyPort& 
 bool Kneels::kneel(const Rational& t, const Rational& t1, actors::BodyPort& port,
                    std::vector<messages::GeneratedContact>& contacts) {
   using Action = messages::GeneratedContact::Action;
-  bool governs = false;
+  bool moving = false;
   // Every kneel due begins before any moves the body (both knees at once).
   for (auto& k : kneels_) {
     if (k.begun || k.sign.start > t) continue;
@@ -232,7 +232,7 @@ bool Kneels::kneel(const Rational& t, const Rational& t1, actors::BodyPort& port
   }
   for (auto& k : kneels_) {
     if (k.done || !k.begun) continue;
-    governs = true;
+    moving = true;
     if (t < k.sign.end) {
       const double u =
           std::clamp(to_double((t1 - k.sign.start) / (k.sign.end - k.sign.start)), 0.0, 1.0);
@@ -259,7 +259,7 @@ bool Kneels::kneel(const Rational& t, const Rational& t1, actors::BodyPort& port
       }
     }
   }
-  return governs;
+  return moving;
 }
 
 }  // namespace labansim::progression

@@ -131,7 +131,7 @@ bool PositionShapes::assume(const Rational& t, const Rational& t1, actors::BodyP
       return false;
     }
   }
-  Foot& moving = stance_.feet().at(ps.moving);
+  const Foot& moving = stance_.feet().at(ps.moving);
   Foot& staying = stance_.feet().at(ps.staying);
   const int phase = t < ps.times.lift ? 0 : t < ps.times.land ? 1 : 2;
   if (phase != ps.phase) begin_phase(ps, phase, port, events);

@@ -1,8 +1,5 @@
 #include "progression/progression_processor.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "actors/message_body_port.hpp"
 
 namespace labansim::progression {
@@ -93,7 +90,7 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
     times.push_back(h.start + messages::duration_of(*h.sign));
   for (const auto& c : context_.plan.contacts) times.push_back(c.at);
   for (const auto& s : context_.plan.swings) times.push_back(s.swing_end);
-  positions_.times(times);  // §6.1 shapes of the position kind (shape_positions.cpp)
+  positions_.times(times);  // §6.1 shapes of the position kind
   for (const auto& t : times) {
     if (t > b.time && (!report.shortest_delay || t - b.time < *report.shortest_delay))
       report.shortest_delay = t - b.time;
@@ -120,39 +117,27 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   const Rational t = p.time;
   const Rational t1 = p.time + p.interval;
   free_feet(port);
+  // What begins or ends at t: the shape paths laid, the position shapes read, the turns the
+  // feet's processors made kept, the landings, the active support sign.
   paths_.lay(t, port);
-  positions_.check(t, report.events);  // §6.1 position shapes (shape_positions.cpp)
+  positions_.check(t, report.events);
   pass_on_.adopt_turns(t, port);
-  // Landings and lift-offs due now.
   if (steps_.land_due(t)) support_.stop_steering();
   jumps_.land_due(t);
-  // The active support sign (the latest begun), interpreted when it begins.
   support_.update(t, port);
-  // §6: in advance, the swings the active sign implies and the instructions passed on.
+  // §6: in advance, the swings the active sign implies and the instructions passed on; then
+  // the swings that lift now.
   dispatch_.dispatch_due(t, port, report.dispatches, registers_.interpreted);
   pass_on_.due(t1, report.dispatches, registers_.interpreted);
   for (const std::size_t i : dispatch_.begin_due(t)) begin_swing(context_.plan.swings[i], port);
+  // The body's orientation and level over the cycle.
   turns_.turn(t, p.interval, port);
   turns_.pivot(t, p.interval, port);
   hip_twists_.twist(t, p.interval, port, report.events);
   paths_.follow(t, t1, port, support_.active());
   levels_.update(t, t1);
   std::vector<messages::GeneratedContact> kneel_contacts;
-  if (kneels_.kneel(t, t1, port, kneel_contacts)) {
-    // A kneel (kneel.cpp) moves the body this cycle.
-  } else if (jumps_.flying(t)) {
-    const Ballistic b = jumps_.ballistic(t1);
-    support_.settle(t1, b.centre, JointName::center_hip, b.hip, port);
-    jumps_.fly_feet(b.done, port);
-  } else if (support_.active()) {
-    support_.move_along(t1, port);
-    turns_.pivot_under_path(t1, port);  // a turn taken by a step under a shape path (turns.cpp)
-  } else if (positions_.assume(t, t1, port, report.events,
-                               !jumps_.flight() && !support_.active())) {
-    // §6.1 a whole-body shape of the position kind moved the body (shape_positions.cpp).
-  } else if (!steps_.swinging().empty()) {
-    steps_.place_feet(t1, port);
-  }
+  move_body(t, t1, port, report.events, kneel_contacts);
   hold_feet(port);
   report.contacts = due_contacts(t);
   const std::vector<messages::GeneratedContact> position = positions_.take_contacts();
@@ -162,6 +147,28 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   for (auto& e : report.events) e.id = next_id_++;
   context_.now = t1;
   return report;
+}
+
+void ProgressionProcessor::move_body(const Rational& t, const Rational& t1, actors::BodyPort& port,
+                                     std::vector<messages::InstructionEvent>& events,
+                                     std::vector<messages::GeneratedContact>& kneel_contacts) {
+  // One movement governs the cycle, the first of: a kneel, a flight, the active support sign
+  // (and the supporting foot's pivot under a shape path), a position shape; else the swings
+  // this processor moves are moved with the planted legs.
+  if (kneels_.kneel(t, t1, port, kneel_contacts)) return;
+  if (jumps_.flying(t)) {
+    const Ballistic b = jumps_.ballistic(t1);
+    support_.settle(t1, b.centre, JointName::center_hip, b.hip, port);
+    jumps_.fly_feet(b.done, port);
+    return;
+  }
+  if (support_.active()) {
+    support_.move_along(t1, port);
+    turns_.pivot_under_path(t1, port);
+    return;
+  }
+  if (positions_.assume(t, t1, port, events, !jumps_.flight() && !support_.active())) return;
+  if (!steps_.swinging().empty()) steps_.place_feet(t1, port);
 }
 
 void ProgressionProcessor::free_feet(actors::BodyPort& port) {
@@ -184,17 +191,13 @@ void ProgressionProcessor::hold_feet(actors::BodyPort& port) {
 }
 
 void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
-  Foot& f = stance_.feet()[s.joint];
-  f.planted = false;
-  f.crossed = false;
-  f.rise = 0;  // the swing starts from the foot's pose as it is
-  f.rise_from = 0;
+  stance_.lift(s.joint);
   if (s.kind == Between::jump) {
     jumps_.take_off(s, port);
     return;
   }
-  // The swing itself was dispatched in advance to the leg's processors with its planned
-  // landing (swing_dispatch.cpp); the foot is theirs until it lands.
+  // The swing was planned in advance (swing_dispatch.hpp): dispatched to the leg's processors,
+  // whose foot it is until it lands, or moved by this processor (steps.hpp).
   const std::size_t i = static_cast<std::size_t>(&s - context_.plan.swings.data());
   if (const SwingState* sw = dispatch_.planned(i)) steps_.begin(s.joint, *sw, port);
 }

@@ -11,11 +11,15 @@
 //                                        generated contact times, so both fall on cycles)
 //   Progress         -> ProgressReport   step 3: the support movements of the cycle
 // A ProgressReport also carries the instructions dispatched to joint processors (§6; the
-// monitor passes them on): swings, passed-on facings, introduced revolutions (swing_dispatch).
+// monitor passes them on): swings, passed-on facings, introduced revolutions.
 //   Balance          -> BalanceReport    step 5: §6.2
-#include <map>
+//
+// The processor is the actor and the router: each step it calls its collaborators in a fixed
+// order (progress()). Each owns its state and gets the stream as read (ProgressionContext) and
+// the collaborators it needs by reference, made in the order below (docs/progression.md,
+// "The processor's parts").
+#include <cstdint>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "actors/body_port.hpp"
@@ -51,6 +55,9 @@ class ProgressionProcessor {
  public:
   /// The stream must outlive the processor.
   ProgressionProcessor(const messages::ProgressionStream& stream, ProgressionOptions options = {});
+  /// Its collaborators hold references to each other: it is neither copied nor moved.
+  ProgressionProcessor(const ProgressionProcessor&) = delete;
+  ProgressionProcessor& operator=(const ProgressionProcessor&) = delete;
 
   messages::ActorId id() const { return messages::kProgression; }
   messages::NetworkMessage handle(const messages::NetworkMessage& in, actors::BodyPort& port);
@@ -63,7 +70,32 @@ class ProgressionProcessor {
   double step_length() const { return context_.figure.step_length; }
 
  private:
-  // The stream as read, and the figure as measured (context.hpp).
+  messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
+  messages::CycleReport begin_cycle(const messages::BeginCycle& b);
+  messages::ProgressReport progress(const messages::Progress& p, actors::BodyPort& port);
+  messages::BalanceReport balance(const messages::Balance& b, actors::BodyPort& port);
+
+  // The figure and its feet, measured at the first message (progression_start.cpp).
+  void measure(actors::BodyPort& port);
+  // The stance at the start: soft knees, and §2.4's "in the midst of the walk" for a step that
+  // begins at `time` (its heel contact into `contacts`).
+  void soften_knees(actors::BodyPort& port);
+  void stand_in_the_midst(const Rational& time, actors::BodyPort& port,
+                          std::vector<messages::GeneratedContact>& contacts);
+  // The cycle's movement of the body: the first of a kneel, a flight, the active support sign,
+  // a position shape, the swings the processor moves.
+  void move_body(const Rational& t, const Rational& t1, actors::BodyPort& port,
+                 std::vector<messages::InstructionEvent>& events,
+                 std::vector<messages::GeneratedContact>& kneel_contacts);
+  // The plan's swing `s` lifts: a jump takes off, a step's planned swing begins.
+  void begin_swing(const Swing& s, actors::BodyPort& port);
+  // §6.1 the generated contacts due to the monitor by t (issued in advance).
+  std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
+  // §3.2 the feet's forbidden registers: freed before the processor moves, held after.
+  void free_feet(actors::BodyPort& port);
+  void hold_feet(actors::BodyPort& port);
+
+  // The stream as read, the figure as measured, the processor's time (context.hpp).
   ProgressionContext context_;
   // The feet (stance.hpp) and the support level (support_levels.hpp).
   Stance stance_{context_};
@@ -81,29 +113,21 @@ class ProgressionProcessor {
   // The whole-body turns and pivots (turns.hpp) and the twist of the hips (hip_twist.hpp).
   Turns turns_{context_, stance_, steps_, dispatch_, support_, paths_, jumps_, pass_on_};
   HipTwists hip_twists_{context_, stance_, steps_, levels_};
-  // The shapes of the position kind (position_shapes.hpp).
+  // The shapes of the position kind (position_shapes.hpp) and kneeling (kneels.hpp).
   PositionShapes positions_{context_, stance_, steps_, levels_};
-  // Kneeling (kneels.hpp).
   Kneels kneels_{context_, stance_};
-  // What this processor last set in each foot joint's forbidden register (handle()).
-  actors::ForbiddenSent forbidden_sent_;
 
-  messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
-  messages::CycleReport begin_cycle(const messages::BeginCycle& b);
-  messages::ProgressReport progress(const messages::Progress& p, actors::BodyPort& port);
-  messages::BalanceReport balance(const messages::Balance& b, actors::BodyPort& port);
-
-  void measure(actors::BodyPort& port);
-  void begin_swing(const Swing& s, actors::BodyPort& port);
-  std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
-  void free_feet(actors::BodyPort& port);
-  void hold_feet(actors::BodyPort& port);
+  // §6 the progression registers: what the processor dispatched, with the originals.
   ProgressionRegisters registers_;
+  // §6 one set of program counters per instruction of the stream, opened at its start.
   std::vector<std::unique_ptr<actors::ProgramCounters>> counters_;
   std::vector<messages::Stream> actions_;
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
-  std::vector<bool> issued_;  // generated contacts already issued
+  std::vector<bool> issued_;  // generated contacts already issued (parallel to the plan's)
+  // What this processor last set in each foot joint's forbidden register (handle()).
+  actors::ForbiddenSent forbidden_sent_;
+  // The next id of an event the processor reports.
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 

@@ -1,6 +1,5 @@
-// §6.1 shape descriptions as paths of the centre of gravity: laying the path on the floor, the
-// midpoint rule of Figure 6.1 for each step under it, and the facing that follows the path
-// (docs/progression.md, "Shape paths").
+// §6.1 shape descriptions as paths of the centre of gravity: laying the path on the floor and
+// the midpoint rule of Figure 6.1 (docs/progression.md, "Shape paths").
 #include "progression/shape_paths.hpp"
 
 #include <algorithm>

@@ -3,7 +3,7 @@
 // center of gravity": a whole-body shape description of the progression stream laid on the
 // floor, and the steps that follow it by the midpoint rule of Figure 6.1 ("require the midpoint
 // of the path of the center of gravity during a step to lie on the global shape path").
-// Plain data and free functions; the processor's side is in shape_paths.cpp.
+// Plain data and free functions; the processor's side is PathFollowing (path_following.hpp).
 #include <optional>
 #include <vector>
 
@@ -23,7 +23,7 @@ struct LaidPath {
   std::vector<Vec3> samples;  ///< points of the curve in the room, z = 0
   std::vector<double> arc;    ///< arc length at each sample (metres), on the floor
   /// The path's z at each sample, from its first point's (metres): §6.1 "the path is defined in
-  /// three dimensions"; the centre of gravity's rise along the path (shape_paths.cpp).
+  /// three dimensions"; the centre of gravity's rise along the path (PathFollowing).
   std::vector<double> heights;
 
   double length() const { return arc.empty() ? 0.0 : arc.back(); }

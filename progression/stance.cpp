@@ -85,6 +85,14 @@ void Stance::measure(actors::BodyPort& port) {
   }
 }
 
+void Stance::lift(JointName ankle) {
+  Foot& f = feet_[ankle];
+  f.planted = false;
+  f.crossed = false;
+  f.rise = 0;
+  f.rise_from = 0;
+}
+
 Stance::HeelLift& Stance::heel_lift_of(JointName ankle) {
   HeelLift& memory = heel_lifts_[ankle];
   if (memory.cycle != context_.now) {

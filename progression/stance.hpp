@@ -57,6 +57,9 @@ class Stance {
   std::map<body::JointName, Foot>& feet() { return feet_; }
   const std::map<body::JointName, Foot>& feet() const { return feet_; }
 
+  /// The foot of `ankle` leaves the floor: not planted, not crossed, its heel's lift by its
+  /// sign gone (a swing starts from the foot's pose as it is).
+  void lift(body::JointName ankle);
   /// Places every planted leg on its foot (a foot crossed behind on its ball pivots on it); a
   /// foot in the air forgets its heel lift and its failed pivot.
   void place_planted_feet(actors::BodyPort& port);

@@ -49,8 +49,8 @@ bool Steps::land_due(const Rational& t) {
       ++it;
       continue;
     }
-    Foot& f = stance_.feet()[it->first];
     if (it->second.lands) {
+      Foot& f = stance_.feet()[it->first];
       f.planted = true;
       f.spot = it->second.p1;
       f.frame = body::rotation_about(Vec3(0, 0, 1), it->second.yaw) * it->second.f1;
