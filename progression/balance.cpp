@@ -31,13 +31,13 @@ messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b
   }
   // Chosen: while a support sign is active its own path governs (the walk's double support
   // passes outside the polygon for a moment, as walking does).
-  // Chosen: a kneel's own path governs too, from its start until its rise has ended (kneel.cpp).
-  if (supported_at(b.time) || kneel_governs(b.time)) return report;
+  // Chosen: a kneel's own path governs too, from its start until its rise has ended (kneels.hpp).
+  if (supported_at(context_.plan, b.time) || kneels_.governs(b.time)) return report;
   if (joints.size() == 1) {
     // §6.2: one support: "whether or not an adjustment is made depends on the time until the
     // next support instruction".
-    const auto next = next_support_start(b.time);
-    if (next && seconds(*next - b.time) <= options_.balance_horizon) return report;
+    const auto next = next_support_start(context_.plan, b.time);
+    if (next && context_.seconds(*next - b.time) <= context_.options.balance_horizon) return report;
   }
   const auto hull = convex_hull(points);
   const Vec3 cog = port.position(JointName::center_of_gravity);
@@ -47,14 +47,14 @@ messages::BalanceReport ProgressionProcessor::balance(const messages::Balance& b
   // the body is simply displaced horizontally": the body above the supports moves, the
   // supporting legs turn about their planted ankles.
   const Vec3 target = nearest_inside(hull, cog, 0.01);
-  adopt_turns(b.time, port);  // what the feet's processors turned this cycle stays turned
+  pass_on_.adopt_turns(b.time, port);  // what the feet's processors turned this cycle stays turned
   free_feet(port);
   for (int round = 0; round < kSettleRounds; ++round) {
     const Vec3 now = port.position(JointName::center_of_gravity);
     const Vec3 d = flat(target - now);
     if (glm::length(d) < 1e-9) break;
     port.move(JointName::center_of_gravity, now + d, JointName::center_of_gravity);
-    place_feet(b.time, port);
+    steps_.place_feet(b.time, port);
   }
   hold_feet(port);
   report.adjusted = true;

@@ -11,11 +11,15 @@
 //                                        generated contact times, so both fall on cycles)
 //   Progress         -> ProgressReport   step 3: the support movements of the cycle
 // A ProgressReport also carries the instructions dispatched to joint processors (§6; the
-// monitor passes them on): swings, passed-on facings, introduced revolutions (swing_dispatch).
+// monitor passes them on): swings, passed-on facings, introduced revolutions.
 //   Balance          -> BalanceReport    step 5: §6.2
-#include <map>
+//
+// The processor is the actor and the router: each step it calls its collaborators in a fixed
+// order (progress()). Each owns its state and gets the stream as read (ProgressionContext) and
+// the collaborators it needs by reference, made in the order below (docs/progression.md,
+// "The processor's parts").
+#include <cstdint>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "actors/body_port.hpp"
@@ -23,336 +27,107 @@
 #include "actors/program_counters.hpp"
 #include "actors/router.hpp"
 #include "messages/program.hpp"
+#include "progression/context.hpp"
 #include "progression/dispatch.hpp"
+#include "progression/hip_twist.hpp"
+#include "progression/jumps.hpp"
 #include "progression/kneel.hpp"
+#include "progression/kneels.hpp"
+#include "progression/options.hpp"
+#include "progression/pass_on.hpp"
+#include "progression/path_following.hpp"
+#include "progression/position_shapes.hpp"
 #include "progression/registers.hpp"
 #include "progression/shape_paths.hpp"
 #include "progression/shape_positions.hpp"
+#include "progression/side_steps.hpp"
+#include "progression/stance.hpp"
+#include "progression/steps.hpp"
 #include "progression/support_geometry.hpp"
+#include "progression/support_levels.hpp"
+#include "progression/support_sign.hpp"
+#include "progression/swing_dispatch.hpp"
+#include "progression/turns.hpp"
 
 namespace labansim::progression {
-
-/// The processor's defaults where the paper gives no number (docs/progression.md).
-struct ProgressionOptions {
-  /// Seconds per time unit (ballistic flight and the balance horizon are in seconds).
-  Rational seconds_per_unit{1};
-  /// §6.1 assumption 2: the preparation phase, a fraction of the previous direction sign.
-  Rational preparation{1, 2};
-  /// Step length as a fraction of leg length (hip joint height); a slow walk (docs).
-  double step_fraction = 0.45;
-  /// A side step's displacement of the centre of gravity as a fraction of leg length (chosen;
-  /// docs/progression.md, "Side steps").
-  double side_fraction = 0.15;
-  /// Distance hip to ankle of a supporting leg as a fraction of thigh + shank.
-  double support_reach = 0.995;
-  /// Largest distance hip to ankle of a rear foot before its heel lifts, same fraction.
-  double rear_reach = 0.999;
-  /// Swing foot clearance at mid-swing, fraction of leg length.
-  double clearance = 0.05;
-  /// §6.2: one support needs balance when no support sign is active and none begins within
-  /// this many seconds.
-  double balance_horizon = 0.5;
-  double gravity = 9.81;
-  /// A support sign at low level (bent legs): hip to ankle as a fraction of thigh + shank
-  /// (chosen, limited by the ankle's 20° dorsiflexion; docs/progression.md).
-  double low_reach = 0.94;
-  /// A support sign at high level (on the balls of the feet): the heel's lift about the toe
-  /// sphere, radians (chosen; docs/progression.md).
-  double high_rise = 0.5;
-  /// The score's convention, for the direction of a whole-body facing sign.
-  messages::CoordinateConvention convention = messages::CoordinateConvention::cube;
-};
 
 class ProgressionProcessor {
  public:
   /// The stream must outlive the processor.
   ProgressionProcessor(const messages::ProgressionStream& stream, ProgressionOptions options = {});
+  /// Its collaborators hold references to each other: it is neither copied nor moved.
+  ProgressionProcessor(const ProgressionProcessor&) = delete;
+  ProgressionProcessor& operator=(const ProgressionProcessor&) = delete;
 
   messages::ActorId id() const { return messages::kProgression; }
   messages::NetworkMessage handle(const messages::NetworkMessage& in, actors::BodyPort& port);
   void run(actors::Router& router);
 
-  const Plan& plan() const { return plan_; }
+  const Plan& plan() const { return context_.plan; }
   const ProgressionRegisters& registers() const { return registers_; }
   bool dormant() const;
   /// Step length of a sign with no bend or stretch, once the figure is known (metres).
-  double step_length() const { return step_length_; }
+  double step_length() const { return context_.figure.step_length; }
 
  private:
-  // What this processor last set in each foot joint's forbidden register (handle()).
-  actors::ForbiddenSent forbidden_sent_;
-  struct Foot {
-    Leg leg;
-    bool planted = true;
-    Vec3 spot{0.0};        // ankle position while planted
-    Mat3 frame{1.0};       // foot frame while planted
-    Mat3 flat_local{1.0};  // the flat foot's frame in the stance
-    double lateral = 0;    // its offset from the centre of gravity along the stance's left
-    Vec3 toe{0.0};         // the toe sphere's centre from the ankle, in the flat foot's frame
-    double rise = 0;       // the heel's lift by the level of its support sign (radians)
-    double rise_from = 0;  // that lift when its latest support sign began
-    std::optional<std::size_t> level_sign;  // its latest support sign begun (plan index)
-    bool crossed = false;       // planted by a cross step, across the other foot (side_steps.cpp)
-    bool pivot_failed = false;  // pivot_on_ball found no turn: not searched again until it lifts
-  };
-  struct Active {  // the interpretation of the active support sign
-    std::size_t sign = 0;
-    Rational start{0}, end{0};
-    body::JointName joint = body::JointName::left_ankle;
-    Vec3 c0{0.0}, c1{0.0}, pivot{0.0}, along{1, 0, 0};
-    double s0 = 0, s1 = 0, theta0 = 0, theta1 = 0, z_offset = 0;
-  };
-  struct SwingState {  // a foot in the air on its way from p0 to p1
-    Rational lift{0}, end{0};
-    Vec3 p0{0.0}, p1{0.0};
-    Mat3 f0{1.0}, f1{1.0};
-    bool lands = true;
-    double rise = 0;         // the heel's lift it lands with: a landing at high level (radians)
-    bool dispatched = true;  // to the leg's processors; else moved by place_feet
-    bool side = false;       // its landing sign steps to the side (side_steps.cpp)
-    bool cross = false;      // a cross step: forward (backward) first, across later
-    bool uncross = false;    // from the other foot's side back to its own: across first
-    Vec3 forward{1, 0, 0};   // the stance's forward when it was planned (horizontal)
-    double yaw = 0;          // the turn a revolution of the swinging foot has given it so far
-  };
-  // A revolution of a foot during its step's swing (swing_dispatch.cpp): the foot turns about
-  // the vertical through its ankle by `amount` (radians, counterclockwise) over [start, end).
-  struct SwingTurn {
-    body::JointName joint = body::JointName::left_ankle;
-    Rational start{0}, end{0};
-    double amount = 0;
-  };
-  std::vector<SwingTurn> swing_turns_;
-  // The turn the revolutions of `joint`'s foot during a swing have reached at t.
-  double swing_turn_at(body::JointName joint, const Rational& t) const;
-  struct Flight {
-    Rational lift{0}, land{0};
-    Vec3 c{0.0};
-    double z0 = 0;
-    Vec3 travel{0.0};  // a travelling jump's horizontal displacement (jumps.cpp)
-    // A landing at high level (jumps.cpp): the hip's height at the landing, and each foot from
-    // its pose at the take-off to its raised pose at the landing.
-    double z1 = 0;
-    Vec3 hip0{0.0};
-    struct Landing {
-      Vec3 p0{0.0}, p1{0.0};
-      Mat3 f0{1.0}, f1{1.0};
-      double rise = 0;
-    };
-    std::map<body::JointName, Landing> feet{};
-  };
-
   messages::ProgressReport start(const messages::ProgressionStart& s, actors::BodyPort& port);
   messages::CycleReport begin_cycle(const messages::BeginCycle& b);
   messages::ProgressReport progress(const messages::Progress& p, actors::BodyPort& port);
   messages::BalanceReport balance(const messages::Balance& b, actors::BodyPort& port);
 
+  // The figure and its feet, measured at the first message (progression_start.cpp).
   void measure(actors::BodyPort& port);
-  Vec3 displacement_of(const messages::DirectionSign& d, actors::BodyPort& port) const;
-  // Where a stepping foot lands from the centre of gravity's place at the onset, for a step of
-  // displacement `delta` read in `stance`; under a path, from its step's midpoint (side_steps).
-  // `cross`: a cross step (crosses(), never under a path).
-  Vec3 landing_offset(const Foot& f, const Vec3& delta, const Mat3& stance,
-                      bool cross = false) const;
-  Vec3 path_landing(const PathStep& ps, const Vec3& offset) const;
-  bool steps_aside(const Vec3& delta, const Mat3& stance) const;
-  // A step toward the other foot's side with a forward or backward part crosses (side_steps).
-  bool crosses(const Foot& f, const Vec3& delta, const Mat3& stance) const;
-  Vec3 swing_path(const SwingState& sw, const Vec3& p1, double u) const;
-  // Whether a foot stands at the other foot's side (after a cross step: side_steps.cpp).
-  bool on_other_side(body::JointName joint, const Mat3& stance) const;
-  void keep_clear(body::JointName joint, const Vec3& delta, SwingState& sw) const;
-  // The least heel lift (radians) that lets a leg whose hip is at `hip` reach the foot `f`.
-  double reaching_rise(const Foot& f, const Vec3& hip) const;
-  double toe_radius_ = 0;  // the toe sphere's radius (measure())
-  // The lowest of the heights the hip of `hip_joint` may have, moved by `d`, for each leg to
-  // reach its foot across (while stepping to the side; side_steps.cpp).
-  double reach_across(const Rational& t, body::JointName hip_joint, const Vec3& d,
-                      actors::BodyPort& port) const;
-  const messages::DirectionSign* sign_at(std::size_t k) const;
-  void begin_sign(std::size_t k, actors::BodyPort& port);
+  // The stance at the start: soft knees, and §2.4's "in the midst of the walk" for a step that
+  // begins at `time` (its heel contact into `contacts`).
+  void soften_knees(actors::BodyPort& port);
+  void stand_in_the_midst(const Rational& time, actors::BodyPort& port,
+                          std::vector<messages::GeneratedContact>& contacts);
+  // The cycle's movement of the body: the first of a kneel, a flight, the active support sign,
+  // a position shape, the swings the processor moves.
+  void move_body(const Rational& t, const Rational& t1, actors::BodyPort& port,
+                 std::vector<messages::InstructionEvent>& events,
+                 std::vector<messages::GeneratedContact>& kneel_contacts);
+  // The plan's swing `s` lifts: a jump takes off, a step's planned swing begins.
   void begin_swing(const Swing& s, actors::BodyPort& port);
-  void settle(const Rational& t, const Vec3& c, body::JointName hip, double z_offset,
-              actors::BodyPort& port);
+  // §6.1 the generated contacts due to the monitor by t (issued in advance).
   std::vector<messages::GeneratedContact> due_contacts(const Rational& t);
-  void place_feet(const Rational& t, actors::BodyPort& port);
-  // Places one planted leg on its foot (rolling a rear foot onto its toes when it must); false
-  // when it could not be placed (support_movements.cpp).
-  bool place_planted_foot(actors::BodyPort& port, const Foot& f);
-  // A foot crossed behind pivots on its ball when its leg cannot reach it (support_movements).
-  void pivot_on_ball(actors::BodyPort& port, Foot& f);
-  // Whether `spot` is behind every other planted foot along `forward` (a cross behind).
-  bool behind_the_others(body::JointName ankle, const Vec3& spot, const Vec3& forward) const;
-  void turn(const Rational& t, const Rational& interval, actors::BodyPort& port);
-  double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port) const;
-  void pivot(const Rational& t, const Rational& interval, actors::BodyPort& port);
-  // §6.1 a whole-body turn "unless a simultaneous step is called for": how long within [a, b)
-  // and [from, to) some foot is in a step's swing (turns.cpp); a turn that overlaps a step is
-  // taken by it: done while a foot swings, about the supporting foot.
-  Rational stepping_during(const Rational& a, const Rational& b, const Rational& from,
-                           const Rational& to) const;
-  bool turn_taken_by_step(const Rational& lift, const Rational& end) const;
-  // A turn that overlaps a jump's flight is done in the air (turns.cpp): how long within
-  // [a, b) and [from, to) the body flies; the turn of one cycle in the air.
-  Rational flying_during(const Rational& a, const Rational& b, const Rational& from,
-                         const Rational& to) const;
-  void turn_in_air(double delta, actors::BodyPort& port);
-  // Whether the foot of `ankle` is in the air at t by the plan (a swing lifted and not landed).
-  bool lifted_at(body::JointName ankle, const Rational& t) const;
-  void turn_on_support(const Rational& t, double delta, actors::BodyPort& port);
-  // A turn taken by a step under a shape path: added to the path's facing (turns.cpp).
-  void turn_on_path(double delta);
-  // Turns the landings of the swings the processor moves by q about the vertical through centre.
-  void turn_landings(const Vec3& centre, const Mat3& q);
-  // Its supporting foot's pivot, once the body has moved this cycle (turns.cpp).
-  void pivot_under_path(const Rational& t, actors::BodyPort& port);
-  double path_pivot_ = 0;  // the part of that turn the supporting foot has still to pivot
+  // §3.2 the feet's forbidden registers: freed before the processor moves, held after.
   void free_feet(actors::BodyPort& port);
   void hold_feet(actors::BodyPort& port);
-  // §6 dispatching to the joint processors (progression/swing_dispatch.cpp).
-  void pass_on_due(const Rational& t1, std::vector<messages::Dispatch>& out);
-  void dispatch_swings(const Rational& t, actors::BodyPort& port,
-                       std::vector<messages::Dispatch>& out);
-  void dispatch_swing(std::size_t swing, actors::BodyPort& port,
-                      std::vector<messages::Dispatch>& out);
-  void adopt_turns(const Rational& t, actors::BodyPort& port);
-  bool turned_by_processor(body::JointName ankle, const Rational& t) const;
-  bool supported_at(const Rational& t) const;
-  std::optional<Rational> next_support_start(const Rational& t) const;
-  double seconds(const Rational& r) const;
 
-  const messages::ProgressionStream& stream_;
-  ProgressionOptions options_;
-  Plan plan_;
+  // The stream as read, the figure as measured, the processor's time (context.hpp).
+  ProgressionContext context_;
+  // The feet (stance.hpp) and the support level (support_levels.hpp).
+  Stance stance_{context_};
+  SupportLevels levels_{context_, stance_};
+  // The jump in the air (jumps.hpp) and the swings in the air (steps.hpp).
+  Jumps jumps_{context_, stance_};
+  Steps steps_{context_, stance_, jumps_};
+  // The shape paths (path_following.hpp) and the active support sign (support_sign.hpp).
+  PathFollowing paths_{context_, stance_, levels_};
+  SupportSign support_{context_, stance_, steps_, levels_, paths_};
+  // The instructions passed on (pass_on.hpp) and the swings planned in advance
+  // (swing_dispatch.hpp).
+  PassOn pass_on_{context_, stance_};
+  SwingDispatch dispatch_{context_, stance_, support_, paths_};
+  // The whole-body turns and pivots (turns.hpp) and the twist of the hips (hip_twist.hpp).
+  Turns turns_{context_, stance_, steps_, dispatch_, support_, paths_, jumps_, pass_on_};
+  HipTwists hip_twists_{context_, stance_, steps_, levels_};
+  // The shapes of the position kind (position_shapes.hpp) and kneeling (kneels.hpp).
+  PositionShapes positions_{context_, stance_, steps_, levels_};
+  Kneels kneels_{context_, stance_};
+
+  // §6 the progression registers: what the processor dispatched, with the originals.
   ProgressionRegisters registers_;
+  // §6 one set of program counters per instruction of the stream, opened at its start.
   std::vector<std::unique_ptr<actors::ProgramCounters>> counters_;
   std::vector<messages::Stream> actions_;
   std::vector<Rational> starts_;
   std::vector<bool> opened_;
-  std::vector<std::pair<const messages::Instruction*, Rational>> whole_body_;  // with start
-  std::map<body::JointName, Foot> feet_;
-  std::vector<const messages::DirectionSign*> signs_;  // parallel to plan_.signs
-  std::optional<Active> active_;
-  std::optional<Flight> flight_;
-  std::map<body::JointName, SwingState> swinging_;
-  std::vector<bool> swing_begun_;
-  std::vector<bool> issued_;            // generated contacts already issued
-  std::optional<std::size_t> turning_;  // index into whole_body_
-  double turn_angle_ = 0;
-  struct Pivot {  // §6.1 a revolution of a support joint
-    const messages::RevolutionSign* sign = nullptr;
-    Rational start{0};
-    body::JointName joint = body::JointName::right_ankle;
-  };
-  std::vector<Pivot> pivots_;
-  // §4.2.1 the twist of the hips between the supports: a revolution or a facing sign of the
-  // agent center hip (progression/hip_twist.cpp).
-  struct HipTwist {
-    const messages::Instruction* sign = nullptr;  // a RevolutionSign or a FacingSign
-    Rational start{0};
-  };
-  std::vector<HipTwist> hip_twists_;
-  std::optional<std::size_t> twisting_;  // index into hip_twists_
-  double twist_amount_ = 0;              // the sign's whole twist (radians, about +Z)
-  double twist_done_ = 0;                // how much of it is done
-  bool twist_reported_ = false;          // its limit reported
-  void twist_hips(const Rational& t, const Rational& interval, actors::BodyPort& port,
-                  std::vector<messages::InstructionEvent>& events);
-  // Turns the hips by `a` about the vertical through `centre` and re-places the supporting legs;
-  // nullopt when they all reach their feet, else the residual and the limit met.
-  std::optional<std::pair<double, std::optional<body::LimitHit>>> twist_by(double a,
-                                                                           const Vec3& centre,
-                                                                           actors::BodyPort& port);
-  // §6.1 instructions passed on to the support joints' processors, and whether sent yet.
-  std::vector<PassedOn> passed_on_;
-  std::vector<bool> passed_;
-  // The swings dispatched (by index into plan_.swings), with their planned landings.
-  std::map<std::size_t, SwingState> planned_;
-  // While a dispatched swing is in the air on its way to a landing, the pelvis is drawn from where
-  // the centre of gravity's path puts it toward that path offset as when the swing was dispatched,
-  // reaching it at the landing, so that the hip is then where the ankle processor's
-  // instruction was computed for (docs/progression.md, "Dispatching").
-  struct Steer {
-    Vec3 offset{0.0};
-    Rational from{0}, until{0};
-  };
-  std::optional<Steer> steer_;
-  std::optional<std::size_t> pivoting_;  // index into pivots_
-  Vec3 pivot_centre_{0.0};
-  // The heel lift (radians about the toe sphere) that a crossed foot's placement took in the
-  // cycle `cycle` and in the one before: the next lift continues from it (support_movements.cpp).
-  struct HeelLift {
-    Rational cycle{-1}, before_cycle{-1};
-    double now = -1, before = -1;
-    bool failed = false, failed_before = false;  // no lift placed the leg
-  };
-  std::map<body::JointName, HeelLift> heel_lifts_;
-  Rational now_{0};
-  bool measured_ = false;
-  double step_length_ = 0;
-  double reach_ = 0;
-  double leg_length_ = 0;
-  // §6.1 shape descriptions as paths of the centre of gravity (shape_paths.cpp).
-  void lay_shapes(const Rational& t, actors::BodyPort& port);
-  const PathStep* path_step(std::size_t sign) const;
-  void follow_path(const Rational& t, const Rational& t1, actors::BodyPort& port);
-  std::vector<LaidPath> paths_;
-  std::vector<std::optional<PathStep>> path_steps_;  // parallel to plan_.signs
-  std::vector<bool> laid_;                           // parallel to whole_body_
-  double path_rise_ = 0;  // the centre of gravity's rise by the path's z (held after it)
-  double path_turn_ = 0;  // the turns taken by steps under a path, added to its facing
-  // That rise at `w` of the step `ps` (0 at its start, 1 at its end), within the legs' reach.
-  double path_rise_at(const PathStep& ps, double w) const;
-  double high_lift() const;  // how far the ankles rise at high level (support_levels.cpp)
-  // The level of a support sign: low bends the legs, high lifts the heels (support_levels.cpp).
-  void update_levels(const Rational& t, const Rational& t1);
-  // The heel's lift at t1 of a foot whose next swing is a jump landing at high level.
-  double take_off_rise(body::JointName ankle, std::size_t present, const Rational& t1) const;
-  double support_radius() const;
-  Vec3 raised_ankle(const Foot& f, double rise) const;
-  Mat3 raised_frame(const Foot& f, double rise) const;
-  double level_reach_ = 0;  // the body's support level now: hip to ankle / (thigh + shank)
-  double level_from_ = 0;   // that when the latest support sign began
-  std::optional<std::size_t> level_sign_;
-  // Travelling jumps (jumps.cpp).
-  Vec3 jump_travel(const Rational& land, actors::BodyPort& port) const;
-  bool lands_from_jump(std::size_t sign) const;
-  void plan_landing(actors::BodyPort& port);
-  void fly_feet(double done, actors::BodyPort& port);
-  // §6.1 whole-body shapes of the position kind: the supports' places (shape_positions.cpp).
-  // Each cycle inside one: true when it moved the body (then nothing else does).
-  bool assume_position(const Rational& t, const Rational& t1, actors::BodyPort& port,
-                       std::vector<messages::InstructionEvent>& events);
-  void begin_position(PositionShape& ps, actors::BodyPort& port);
-  // Each position shape begun by t: what cannot be assumed is reported (once, at its start).
-  void check_positions(const Rational& t, std::vector<messages::InstructionEvent>& events);
-  void position_times(std::vector<Rational>& times) const;     // its phases fall on cycles
-  std::map<std::size_t, PositionShape> positions_;             // by index into whole_body_
-  std::vector<messages::GeneratedContact> position_contacts_;  // due to the monitor
-  // Kneeling: a knee's sign brings it to the floor, its ankle's next sign rises (kneel.cpp).
-  struct KneelState {
-    KneelSign sign;
-    bool begun = false, rising = false, done = false;
-    std::optional<body::JointName> other;  // the other ankle while its foot supports
-    Vec3 fwd{1, 0, 0}, centre0{0.0}, a0{0.0}, a1{0.0}, hip_rest{0.0}, centre_from_other{0.0};
-    Mat3 f0{1.0}, f1{1.0};
-    bool both = false;  // with the other knee at once: pivoting on the toes
-    Vec3 left{0, 1, 0}, knee0{0.0}, toe{0.0}, thigh_dir0{0, 0, 1}, hip_from_centre{0.0};
-    Mat3 thigh_turn{1.0};
-    // Where the rise sets the foot down: its spot, or below it, flat, when it was lifted.
-    bool lifted = false;
-    Vec3 a_end{0.0};
-    Mat3 f_end{1.0};
-    Vec3 shift{0.0};  // the hips' sideways shift at the bottom (one knee)
-    double psi = 0, thigh = 0, shank = 0, lambda0 = 0, lambda1 = 0, beta0 = 0, beta1 = 0;
-  };
-  std::vector<KneelState> kneels_;
-  bool kneel(const Rational& t, const Rational& t1, actors::BodyPort& port,
-             std::vector<messages::GeneratedContact>& contacts);
-  bool kneel_governs(const Rational& t) const;
-  void begin_kneel(KneelState& k, actors::BodyPort& port);
-  Vec3 kneel_hip(const KneelState& k, double s) const;
-  void kneel_pose(const KneelState& k, double s, bool rising, actors::BodyPort& port);
+  std::vector<bool> issued_;  // generated contacts already issued (parallel to the plan's)
+  // What this processor last set in each foot joint's forbidden register (handle()).
+  actors::ForbiddenSent forbidden_sent_;
+  // The next id of an event the processor reports.
   std::uint32_t next_id_ = (static_cast<std::uint32_t>(messages::kProgression) << 24) + 1;
 };
 

@@ -1,12 +1,12 @@
-// §6.1 changes of the whole body's orientation: a revolution or a facing sign of the whole body
-// (a turn about the vertical through the centre of gravity, the feet swivelling on their contact
-// centres), and a revolution of a support joint (a pivot about that foot's contact centre).
+#include "progression/turns.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "actors/body_geometry.hpp"
 #include "actors/direction_vector.hpp"
-#include "progression/progression_processor.hpp"
+#include "progression/horizontal.hpp"
 
 namespace labansim::progression {
 
@@ -18,8 +18,6 @@ namespace {
 
 const Rational kZero(0);
 
-Vec3 flat(const Vec3& v) { return {v.x, v.y, 0.0}; }
-
 // The angle about +Z (counterclockwise positive) of a revolution quantity.
 double signed_amount(const messages::RevolutionQuantity& q) {
   const double sense = q.sign == messages::RevolutionSense::clockwise ? -1 : 1;
@@ -28,8 +26,8 @@ double signed_amount(const messages::RevolutionQuantity& q) {
 
 }  // namespace
 
-double ProgressionProcessor::turn_angle_of(const messages::Instruction& i,
-                                           actors::BodyPort& port) const {
+double turn_angle_of(const messages::Instruction& i, actors::BodyPort& port,
+                     messages::CoordinateConvention convention) {
   const Mat3 stance = port.cross(body::SegmentName::whole_body);
   if (const auto* rev = std::get_if<messages::RevolutionSign>(&i)) {
     double angle = signed_amount(rev->amount);
@@ -46,47 +44,58 @@ double ProgressionProcessor::turn_angle_of(const messages::Instruction& i,
   // vertical that brings the area's outward direction (§2.2.1 surface, as the joint processors
   // read it) over the direction, read in the stance (chosen; a placement modifier is not read).
   const actors::SurfacePoint sp = actors::surface_point(port, facing->area);
-  const auto r = actors::resolve_direction(facing->direction, options_.convention,
-                                           glm::transpose(stance) * sp.normal);
+  const auto r =
+      actors::resolve_direction(facing->direction, convention, glm::transpose(stance) * sp.normal);
   if (!r.unit) return 0;
   const Vec3 from = flat(sp.normal), to = flat(stance * *r.unit);
   if (glm::length(from) < 1e-9 || glm::length(to) < 1e-9) return 0;  // vertical: no turn
   return std::atan2(glm::cross(from, to).z, glm::dot(from, to));
 }
 
-void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
-                                actors::BodyPort& port) {
-  for (std::size_t i = 0; i < whole_body_.size(); ++i) {
-    const messages::Instruction& in = *whole_body_[i].first;
+Turns::Turns(const ProgressionContext& context, Stance& stance, Steps& steps,
+             SwingDispatch& dispatch, SupportSign& support, PathFollowing& paths, Jumps& jumps,
+             const PassOn& pass_on)
+    : context_(context),
+      stance_(stance),
+      steps_(steps),
+      dispatch_(dispatch),
+      support_(support),
+      paths_(paths),
+      jumps_(jumps),
+      pass_on_(pass_on) {}
+
+void Turns::turn(const Rational& t, const Rational& interval, actors::BodyPort& port) {
+  for (std::size_t i = 0; i < context_.whole_body.size(); ++i) {
+    const messages::Instruction& in = *context_.whole_body[i].first;
     const bool turns = std::holds_alternative<messages::RevolutionSign>(in) ||
                        std::holds_alternative<messages::FacingSign>(in);
-    const Rational start = whole_body_[i].second;
+    const Rational start = context_.whole_body[i].second;
     const Rational d = messages::duration_of(in);
     if (!turns || t < start || t >= start + d || d <= kZero) continue;
     if (turning_ != i) {
       turning_ = i;
-      turn_angle_ = turn_angle_of(in, port);  // the whole turn, fixed when the sign begins
+      turn_angle_ = turn_angle_of(in, port, context_.options.convention);  // fixed at its start
     }
     // A turn during a jump's flight is done in the air: the whole body turns about the
     // vertical through its centre of gravity while no foot is on the floor, by the sign's
     // amount times the cycle's time in the air over the sign's (chosen; docs/progression.md,
     // "Turns in the air").
-    const Rational flying = flying_during(start, start + d, start, start + d);
+    const Rational flying = flying_during(context_.plan, start, start + d, start, start + d);
     if (flying > kZero) {
-      const Rational now = flying_during(t, t + interval, start, start + d);
-      if (now > kZero) turn_in_air(turn_angle_ * to_double(now / flying), port);
+      const Rational now = flying_during(context_.plan, t, t + interval, start, start + d);
+      if (now > kZero) jumps_.turn_in_air(turn_angle_ * to_double(now / flying), port);
       return;
     }
     // §6.1 "These foot movements will appear as swivels (with friction) unless a simultaneous
     // step is called for": a turn that overlaps a step is taken by the step, while a foot is in
     // the air, about the supporting foot (chosen; docs/progression.md, "Turns during a step").
-    const Rational stepping = stepping_during(start, start + d, start, start + d);
+    const Rational stepping = stepping_during(context_.plan, start, start + d, start, start + d);
     if (stepping > kZero) {
-      const Rational now = stepping_during(t, t + interval, start, start + d);
+      const Rational now = stepping_during(context_.plan, t, t + interval, start, start + d);
       if (now > kZero) {
         const double part = turn_angle_ * to_double(now / stepping);
         // Under a shape path the turn adds to the path's facing (turn_on_path; chosen).
-        if (active_ && path_step(active_->sign)) {
+        if (support_.active() && paths_.step(support_.active()->sign)) {
           turn_on_path(part);
         } else {
           turn_on_support(t, part, port);
@@ -94,134 +103,49 @@ void ProgressionProcessor::turn(const Rational& t, const Rational& interval,
       }
       return;
     }
-    const double delta = turn_angle_ * to_double(interval / d);
-    // §6.1: the feet swivel (with friction) about their contact centres unless they step.
-    std::map<JointName, Vec3> centres;
-    for (auto& [a, f] : feet_) {
-      if (f.planted) centres[a] = contact_centre(port, f.leg.foot);
-    }
-    port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
-    const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-    for (auto& [a, cc] : centres) {
-      // A foot given the revolution too (§6.1: the revolution signs introduced to the support
-      // joints) is turned by its own processor (swing_dispatch.cpp): it keeps its spot here.
-      if (turned_by_processor(a, t)) continue;
-      Foot& f = feet_[a];
-      f.spot = cc + q * (f.spot - cc);
-      f.frame = body::orthonormalized(q * f.frame);
-    }
-    // The swivelled feet stand a little apart from under the hips: the body sinks (the knees
-    // bend) as far as the legs need to reach them flat (chosen).
-    double drop = 0;
-    const double r = options_.support_reach * reach_;
-    for (auto& [a, cc] : centres) {
-      const Foot& f = feet_[a];
-      const Vec3 dv = port.position(f.leg.hip) - f.spot;
-      const double h2 = glm::dot(flat(dv), flat(dv));
-      if (glm::length(dv) > r && h2 < r * r) drop = std::max(drop, dv.z - std::sqrt(r * r - h2));
-    }
-    if (drop > 0) {
-      const Vec3 cog = port.position(JointName::center_of_gravity);
-      port.move(JointName::center_of_gravity, cog - Vec3(0, 0, drop), JointName::center_of_gravity);
-    }
-    place_feet(t, port);
+    swivel(t, turn_angle_ * to_double(interval / d), port);
     return;
   }
 }
 
-Rational ProgressionProcessor::stepping_during(const Rational& a, const Rational& b,
-                                               const Rational& from, const Rational& to) const {
-  // The measure of the times in [a, b) ∩ [from, to) at which a step's swing is in the air (the
-  // swings of steps, not of jumps: one foot stays on the floor). Exact: between consecutive
-  // break points a swing covers all or nothing.
-  const Rational lo = std::max(a, from), hi = std::min(b, to);
-  if (hi <= lo) return kZero;
-  std::vector<Rational> cuts = {lo, hi};
-  for (const auto& s : plan_.swings) {
-    if (s.kind == Between::jump) continue;
-    for (const Rational& c : {s.lift, s.swing_end}) {
-      if (lo < c && c < hi) cuts.push_back(c);
-    }
+void Turns::swivel(const Rational& t, double delta, actors::BodyPort& port) {
+  // §6.1: the feet swivel (with friction) about their contact centres unless they step.
+  std::map<JointName, Vec3> centres;
+  for (auto& [a, f] : stance_.feet()) {
+    if (f.planted) centres[a] = contact_centre(port, f.leg.foot);
   }
-  std::sort(cuts.begin(), cuts.end());
-  Rational sum(0);
-  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
-    const Rational mid = (cuts[i] + cuts[i + 1]) / Rational(2);
-    const bool air = std::any_of(plan_.swings.begin(), plan_.swings.end(), [&](const Swing& s) {
-      return s.kind != Between::jump && s.lift <= mid && mid < s.swing_end;
-    });
-    if (air) sum += cuts[i + 1] - cuts[i];
-  }
-  return sum;
-}
-
-Rational ProgressionProcessor::flying_during(const Rational& a, const Rational& b,
-                                             const Rational& from, const Rational& to) const {
-  // The measure of [a, b) ∩ [from, to) ∩ the jumps' flights [lift, land), exact (the flights
-  // of one jump share their times; distinct jumps do not overlap).
-  const Rational lo = std::max(a, from), hi = std::min(b, to);
-  Rational sum(0);
-  std::vector<std::pair<Rational, Rational>> seen;
-  for (const auto& s : plan_.swings) {
-    if (s.kind != Between::jump || !s.land) continue;
-    const std::pair<Rational, Rational> f{s.lift, *s.land};
-    if (std::find(seen.begin(), seen.end(), f) != seen.end()) continue;
-    seen.push_back(f);
-    const Rational l = std::max(lo, f.first), h = std::min(hi, f.second);
-    if (l < h) sum += h - l;
-  }
-  return sum;
-}
-
-bool ProgressionProcessor::lifted_at(JointName ankle, const Rational& t) const {
-  for (const auto& s : plan_.swings) {
-    if (s.joint == ankle && s.lift <= t && (!s.land || t < *s.land)) return true;
-  }
-  return false;
-}
-
-void ProgressionProcessor::turn_in_air(double delta, actors::BodyPort& port) {
-  // The body turns rigidly about the vertical through its centre of gravity (the legs keep
-  // their pose); where the feet will land turns with it about the flight's path, and so does
-  // a high landing's planned pose (jumps.cpp). The jump's travel, read in the stance at the
-  // take-off, is kept (chosen).
-  if (!flight_) return;
-  Flight& fl = *flight_;
   port.rotate(JointName::center_of_gravity, Vec3(0, 0, 1), delta, JointName::center_of_gravity);
   const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-  const auto round = [&](const Vec3& v, const Vec3& c) {
-    const Vec3 cc(c.x, c.y, v.z);
-    return cc + q * (v - cc);
-  };
-  for (auto& [a, f] : feet_) {
-    f.spot = round(f.spot, fl.c);
+  for (auto& [a, cc] : centres) {
+    // A foot given the revolution too (§6.1: the revolution signs introduced to the support
+    // joints) is turned by its own processor (pass_on.hpp): it keeps its spot here.
+    if (pass_on_.turns_foot(a, t)) continue;
+    Foot& f = stance_.feet()[a];
+    f.spot = cc + q * (f.spot - cc);
     f.frame = body::orthonormalized(q * f.frame);
   }
-  fl.hip0 = round(fl.hip0, fl.c);
-  for (auto& [a, l] : fl.feet) {
-    l.p0 = round(l.p0, fl.c);
-    l.f0 = body::orthonormalized(q * l.f0);
-    l.p1 = round(l.p1, fl.c + fl.travel);
-    l.f1 = body::orthonormalized(q * l.f1);
+  // The swivelled feet stand a little apart from under the hips: the body sinks (the knees
+  // bend) as far as the legs need to reach them flat (chosen).
+  double drop = 0;
+  const double r = context_.options.support_reach * context_.figure.reach;
+  for (auto& [a, cc] : centres) {
+    const Foot& f = stance_.feet()[a];
+    const Vec3 dv = port.position(f.leg.hip) - f.spot;
+    const double h2 = glm::dot(flat(dv), flat(dv));
+    if (glm::length(dv) > r && h2 < r * r) drop = std::max(drop, dv.z - std::sqrt(r * r - h2));
   }
+  if (drop > 0) {
+    const Vec3 cog = port.position(JointName::center_of_gravity);
+    port.move(JointName::center_of_gravity, cog - Vec3(0, 0, drop), JointName::center_of_gravity);
+  }
+  steps_.place_feet(t, port);
 }
 
-bool ProgressionProcessor::turn_taken_by_step(const Rational& lift, const Rational& end) const {
-  for (const auto& [in, start] : whole_body_) {
-    const bool turns = std::holds_alternative<messages::RevolutionSign>(*in) ||
-                       std::holds_alternative<messages::FacingSign>(*in);
-    const Rational to = start + messages::duration_of(*in);
-    if (turns && stepping_during(lift, end, start, to) > kZero) return true;
-  }
-  return false;
-}
-
-void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
-                                           actors::BodyPort& port) {
+void Turns::turn_on_support(const Rational& t, double delta, actors::BodyPort& port) {
   // The supporting foot: the planted one (one foot is in the air).
   Foot* support = nullptr;
-  for (auto& [a, f] : feet_) {
-    if (f.planted && !swinging_.count(a)) support = &f;
+  for (auto& [a, f] : stance_.feet()) {
+    if (f.planted && !steps_.swinging().count(a)) support = &f;
   }
   if (!support) return;
   // The body turns rigidly about the vertical through the supporting foot's contact centre (a
@@ -240,45 +164,31 @@ void ProgressionProcessor::turn_on_support(const Rational& t, double delta,
   support->spot = round(support->spot);
   support->frame = body::orthonormalized(q * support->frame);
   turn_landings(cc, q);
-  if (active_) {
-    Active& a = *active_;
-    a.c0 = flat(round(a.c0));
-    a.c1 = flat(round(a.c1));
-    a.pivot = round(a.pivot);
-    a.along = q * a.along;
-  }
-  place_feet(t, port);
+  support_.turn_path(cc, q);
+  steps_.place_feet(t, port);
 }
 
-void ProgressionProcessor::turn_landings(const Vec3& centre, const Mat3& q) {
+void Turns::turn_landings(const Vec3& centre, const Mat3& q) {
   // The landings of the swings the processor moves (begun, and planned not yet begun).
-  auto round = [&](const Vec3& v) { return centre + q * (v - centre); };
-  for (auto& [a, sw] : swinging_) {
-    sw.p1 = round(sw.p1);
-    sw.f1 = body::orthonormalized(q * sw.f1);
-  }
-  for (auto& [i, sw] : planned_) {
-    if (i < swing_begun_.size() && swing_begun_[i]) continue;
-    sw.p1 = round(sw.p1);
-    sw.f1 = body::orthonormalized(q * sw.f1);
-  }
+  steps_.turn_landings(centre, q);
+  dispatch_.turn_landings(centre, q);
 }
 
-void ProgressionProcessor::turn_on_path(double delta) {
+void Turns::turn_on_path(double delta) {
   // Chosen (the paper is silent; docs/progression.md, "Turns during a step"): a turn taken by a
   // step under a shape path adds to the path's facing. The centre of gravity keeps to the path
-  // (the steps' c0 and c1 stay); follow_path turns the body to the path's facing plus the turns
-  // so taken (path_turn_); the supporting foot pivots once the body has moved (pivot_under_path),
+  // (the steps' c0 and c1 stay); PathFollowing::follow turns the body to the path's facing plus
+  // the turns so taken; the supporting foot pivots once the body has moved (pivot_under_path),
   // and the landings of the swings the processor moves turn about the centre of gravity's place
   // at their landing.
-  if (!active_) return;
-  path_turn_ += delta;
+  if (!support_.active()) return;
+  paths_.add_turn(delta);
   path_pivot_ += delta;
   const Mat3 q = body::rotation_about(Vec3(0, 0, 1), delta);
-  turn_landings(flat(active_->c1), q);
+  turn_landings(flat(support_.active()->c1), q);
 }
 
-void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort& port) {
+void Turns::pivot_under_path(const Rational& t, actors::BodyPort& port) {
   // The supporting foot turns by the cycle's part of the turn about the vertical through the
   // centre of its spheres on the floor as it stands once the body has moved this cycle (the
   // sole's centre when flat, the ball when a rear foot has rolled onto its toes: chosen, so that
@@ -287,8 +197,8 @@ void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort&
   const double delta = path_pivot_;
   path_pivot_ = 0;
   Foot* support = nullptr;
-  for (auto& [a, f] : feet_) {
-    if (f.planted && !swinging_.count(a)) support = &f;
+  for (auto& [a, f] : stance_.feet()) {
+    if (f.planted && !steps_.swinging().count(a)) support = &f;
   }
   if (!support) return;
   const auto& surface = port.segment(support->leg.foot).surface;
@@ -312,17 +222,16 @@ void ProgressionProcessor::pivot_under_path(const Rational& t, actors::BodyPort&
   auto round = [&](const Vec3& v) { return cc + q * (v - cc); };
   support->spot = round(support->spot);
   support->frame = body::orthonormalized(q * support->frame);
-  if (active_) active_->pivot = round(active_->pivot);
-  place_feet(t, port);
+  support_.turn_pivot(cc, q);
+  steps_.place_feet(t, port);
 }
 
-void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
-                                 actors::BodyPort& port) {
-  for (std::size_t i = 0; i < pivots_.size(); ++i) {
-    const Pivot& pv = pivots_[i];
+void Turns::pivot(const Rational& t, const Rational& interval, actors::BodyPort& port) {
+  for (std::size_t i = 0; i < context_.pivots.size(); ++i) {
+    const Pivot& pv = context_.pivots[i];
     const Rational d = pv.sign->duration;
-    const auto foot = feet_.find(pv.joint);
-    if (t < pv.start || t >= pv.start + d || d <= kZero || foot == feet_.end()) continue;
+    const auto foot = stance_.feet().find(pv.joint);
+    if (t < pv.start || t >= pv.start + d || d <= kZero || foot == stance_.feet().end()) continue;
     if (!foot->second.planted) continue;  // §6.1: only a supporting joint pivots the body
     if (pivoting_ != i) {
       pivoting_ = i;
@@ -346,7 +255,7 @@ void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
     // While the other foot is in a step's swing, the pivot is the step's: the body turns about
     // the supporting foot as a turn the step takes does, the path and the landing turning with
     // it (turn_on_support; chosen).
-    if (!swinging_.empty()) {
+    if (!steps_.swinging().empty()) {
       turn_on_support(t, delta, port);
       return;
     }
@@ -357,7 +266,7 @@ void ProgressionProcessor::pivot(const Rational& t, const Rational& interval,
     const Vec3 shift = (p - cog) - q * (p - cog);
     port.move(JointName::center_of_gravity, port.position(JointName::center_of_gravity) + shift,
               JointName::center_of_gravity);
-    for (auto& [a, f] : feet_) {
+    for (auto& [a, f] : stance_.feet()) {
       f.spot = p + q * (f.spot - p);
       f.frame = body::orthonormalized(q * f.frame);
     }
