@@ -42,9 +42,4 @@ class InstructionEngine {
                                                     body::JointName processor, BodyPort& port) = 0;
 };
 
-/// "direction 1", "revolution 1/2", ...: an instruction's kind and duration for the report.
-std::string describe(const messages::Instruction& instruction);
-/// "direction", "revolution", "facing", "shape" or "null".
-std::string kind_of(const messages::Instruction& instruction);
-
 }  // namespace labansim::actors

@@ -15,24 +15,6 @@ const messages::Rational kZero(0);
 
 namespace {
 
-}  // namespace
-
-std::string kind_of(const messages::Instruction& i) {
-  return std::visit(
-      Overloaded{[](const messages::DirectionSign&) { return std::string("direction"); },
-                 [](const messages::RevolutionSign&) { return std::string("revolution"); },
-                 [](const messages::FacingSign&) { return std::string("facing"); },
-                 [](const messages::ShapeDescription&) { return std::string("shape"); },
-                 [](const messages::NullInstruction&) { return std::string("null"); }},
-      i);
-}
-
-std::string describe(const messages::Instruction& i) {
-  return kind_of(i) + " " + messages::to_string(messages::duration_of(i));
-}
-
-namespace {
-
 // §5.2.1: "a direction instruction is generated" for a contact: it only carries the contact
 // block (the movement of the virtual contact point is the contact step).
 class GeneratedContactState final : public ExecutionState {
@@ -49,7 +31,7 @@ class GeneratedContactState final : public ExecutionState {
 };
 
 std::string describe_active(const messages::Instruction* i, const messages::Rational& d) {
-  return i != nullptr ? describe(*i)
+  return i != nullptr ? messages::summary(*i)
                       : "direction " + messages::to_string(d) + " (generated for a contact)";
 }
 
@@ -61,7 +43,8 @@ messages::ActivePair JointProcessor::pair_of(const Active& a) const {
           a.state->fixed_end(),
           a.state->augmented_scope_joint(),
           static_cast<std::uint8_t>(a.state->local_order()),
-          a.instruction != nullptr ? kind_of(*a.instruction) : std::string("direction"),
+          a.instruction != nullptr ? std::string(messages::kind_name(*a.instruction))
+                                   : std::string("direction"),
           a.query_cross,
           a.query_joint};
 }
@@ -89,7 +72,7 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
       report.events.push_back({messages::InstructionEvent::Kind::finished,
                                a.id,
                                joint_,
-                               describe(*a.instruction),
+                               messages::summary(*a.instruction),
                                "",
                                {},
                                0});
@@ -152,7 +135,7 @@ void JointProcessor::fetch(ProgramCounters& counters, bool dispatched, BodyPort&
     report.events.push_back({messages::InstructionEvent::Kind::started,
                              a.id,
                              joint_,
-                             describe(*i),
+                             messages::summary(*i),
                              dispatched ? "dispatched by the progression processor" : "",
                              {},
                              0});

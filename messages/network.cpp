@@ -145,13 +145,9 @@ std::string payload_json(const NetworkMessage& m) {
                    ",\"shift\":" + vec(r.shift) + "}";
           },
           [](const Dispatch& d) {
-            static constexpr std::string_view kinds[] = {"direction", "revolution", "facing",
-                                                         "shape", "null"};
             return "{\"processor\":" + q(body::name(d.processor)) +
-                   ",\"start\":" + q(to_string(d.start)) + ",\"instruction\":" +
-                   q(std::string(kinds[d.instruction.index()]) + " " +
-                     to_string(duration_of(d.instruction))) +
-                   "}";
+                   ",\"start\":" + q(to_string(d.start)) +
+                   ",\"instruction\":" + q(summary(d.instruction)) + "}";
           },
           [](const DispatchAck& a) {
             return "{\"in_time\":" + std::string(a.in_time ? "true" : "false") + "}";

@@ -6,6 +6,17 @@ Rational duration_of(const Instruction& instruction) {
   return std::visit([](const auto& i) { return i.duration; }, instruction);
 }
 
+std::string_view kind_name(const Instruction& instruction) {
+  static constexpr std::string_view kKinds[] = {"direction", "revolution", "facing", "shape",
+                                                "null"};
+  static_assert(std::size(kKinds) == std::variant_size_v<Instruction>);
+  return kKinds[instruction.index()];
+}
+
+std::string summary(const Instruction& instruction) {
+  return std::string(kind_name(instruction)) + " " + to_string(duration_of(instruction));
+}
+
 std::optional<Rational> total_duration(const Substream& substream) {
   Rational total{0};
   for (const auto& i : substream.instructions) {

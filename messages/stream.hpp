@@ -2,6 +2,8 @@
 // §4.1 instruction streams of a joint processor and §6 the progression stream, with their
 // durations computed exactly.
 #include <optional>
+#include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -58,6 +60,12 @@ struct ProgressionStream {
 
 /// The duration field of any instruction.
 Rational duration_of(const Instruction& instruction);
+/// The instruction's kind as the record and the report name it: "direction", "revolution",
+/// "facing", "shape" or "null".
+std::string_view kind_name(const Instruction& instruction);
+/// "<kind> <duration>" ("direction 1", "revolution 1/2"): the instruction as the report and the
+/// record summarise it.
+std::string summary(const Instruction& instruction);
 /// The sum of a substream's durations; nullopt on overflow.
 std::optional<Rational> total_duration(const Substream& substream);
 /// A concurrency's duration: that of its first substream (0 when empty); nullopt on overflow.

@@ -15,7 +15,7 @@ bool supports_or_kneels(body::JointName j) {
          j == JointName::right_knee;
 }
 
-std::string_view kind_of(const m::Instruction& i) {
+std::string_view kind_phrase(const m::Instruction& i) {
   if (std::holds_alternative<m::DirectionSign>(i)) return "a direction sign";
   if (std::holds_alternative<m::RevolutionSign>(i)) return "a revolution sign";
   if (std::holds_alternative<m::FacingSign>(i)) return "a facing sign";
@@ -56,12 +56,12 @@ void Validator::progression_agents(const m::ProgressionStream& p, const std::str
           report(ip, "the center hip in the progression block twists the hips",
                  "a revolution or a facing sign (docs/progression.md, \"The twist of the hips "
                  "between fixed feet\")",
-                 std::string(kind_of(in)));
+                 std::string(kind_phrase(in)));
         } else {
           report(ip, "the whole body in the progression block has no direction sign",
                  "a shape description (its path), a revolution or a facing sign; a step is a "
                  "direction sign of an ankle",
-                 std::string(kind_of(in)));
+                 std::string(kind_phrase(in)));
         }
       }
     }

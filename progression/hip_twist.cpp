@@ -22,12 +22,6 @@ const Vec3 kUp(0, 0, 1);
 // halving, this many times (a part of 2^-10 of the cycle's twist is left undone at worst).
 constexpr int kHalvings = 10;
 
-std::string to_string(const Rational& r) {
-  return r.denominator() == 1
-             ? std::to_string(r.numerator())
-             : std::to_string(r.numerator()) + "/" + std::to_string(r.denominator());
-}
-
 double pelvis_yaw(actors::BodyPort& port) {
   const Mat3 p = port.cross(body::SegmentName::pelvis);
   return std::atan2(p[0].y, p[0].x);
@@ -182,7 +176,7 @@ void HipTwists::twist(const Rational& t, const Rational& interval, actors::BodyP
       events.push_back(
           {messages::InstructionEvent::Kind::limit, 0, JointName::center_hip,
            (std::holds_alternative<messages::FacingSign>(*h.sign) ? "facing " : "revolution ") +
-               to_string(d),
+               messages::to_string(d),
            "the twist of the hips between the supports: " + what, hit, std::abs(amount_ - done_)});
     }
     return;

@@ -23,12 +23,6 @@ constexpr int kHipSteps = 40;
 // A landing farther than this from its place is reported (metres).
 constexpr double kLandingTolerance = 1e-3;
 
-std::string duration_text(const Rational& d) {
-  return d.denominator() == 1
-             ? std::to_string(d.numerator())
-             : std::to_string(d.numerator()) + "/" + std::to_string(d.denominator());
-}
-
 std::string millimetres(double metres) {
   const long tenths = std::lround(metres * 1e4);
   return (tenths < 0 ? "-" : "") + std::to_string(std::labs(tenths) / 10) + "." +
@@ -104,7 +98,7 @@ void PositionShapes::check(const Rational& t, std::vector<messages::InstructionE
     if (!why.empty()) {
       ps.refused = true;
       events.push_back({messages::InstructionEvent::Kind::limit, 0, JointName::center_of_gravity,
-                        "shape " + duration_text(shape->duration),
+                        "shape " + messages::to_string(shape->duration),
                         "the position of the supports is not assumed: " + why, std::nullopt, 0});
     }
   }
@@ -125,7 +119,7 @@ bool PositionShapes::assume(const Rational& t, const Rational& t1, actors::BodyP
     if (!ps.refusal.empty()) {
       ps.refused = true;
       events.push_back({messages::InstructionEvent::Kind::limit, 0, JointName::center_of_gravity,
-                        "shape " + duration_text(shape.duration),
+                        "shape " + messages::to_string(shape.duration),
                         "the position of the supports is not assumed: " + ps.refusal, std::nullopt,
                         0});
       return false;
@@ -204,7 +198,7 @@ void PositionShapes::begin_phase(PositionShape& ps, int phase, actors::BodyPort&
     ps.reported = true;
     const auto& shape = std::get<messages::ShapeDescription>(*context_.whole_body[ps.index].first);
     events.push_back({messages::InstructionEvent::Kind::limit, 0, ps.moving,
-                      "shape " + duration_text(shape.duration),
+                      "shape " + messages::to_string(shape.duration),
                       "the position of the supports: the foot landed short of its place",
                       std::nullopt, glm::length(moving.spot - ps.target)});
   }

@@ -14,15 +14,6 @@ const Rational kZero(0);
 // §3.2 the directions a held foot joint may not move in.
 const std::vector<Vec3> kHeld = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, -1}};
 
-std::string text_of(const messages::Instruction& i) {
-  const Rational d = messages::duration_of(i);
-  const std::string dur =
-      d.denominator() == 1 ? std::to_string(d.numerator())
-                           : std::to_string(d.numerator()) + "/" + std::to_string(d.denominator());
-  const char* kinds[] = {"direction", "revolution", "facing", "shape", "null"};
-  return std::string(kinds[i.index()]) + " " + dur;
-}
-
 JointName agent_joint(const messages::Agent& a) {
   const auto* j = std::get_if<JointName>(&a);
   return j ? *j : JointName::center_of_gravity;
@@ -75,8 +66,13 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
     }
     const JointName agent = agent_joint(context_.stream.instructions[i].agent);
     for (const messages::Instruction* in : c.fetch()) {
-      report.events.push_back(
-          {messages::InstructionEvent::Kind::started, next_id_++, agent, text_of(*in), "", {}, 0});
+      report.events.push_back({messages::InstructionEvent::Kind::started,
+                               next_id_++,
+                               agent,
+                               messages::summary(*in),
+                               "",
+                               {},
+                               0});
     }
   }
   // The next time the processor needs a cycle boundary: an instruction's start or end, a

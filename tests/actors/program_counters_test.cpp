@@ -30,7 +30,7 @@ TEST(ProgramCounters, Figure29StartsEveryInstructionAtItsExactTime) {
   std::vector<std::pair<Rational, std::string>> starts;
   Rational t(0);
   for (int guard = 0; guard < 100 && !pc.dormant(); ++guard) {
-    for (const auto* i : pc.fetch()) starts.emplace_back(t, describe(*i));
+    for (const auto* i : pc.fetch()) starts.emplace_back(t, messages::summary(*i));
     const auto d = pc.shortest_delay();
     if (!d) break;
     pc.advance(*d);
