@@ -76,20 +76,14 @@ SurfacePoint surface_point(BodyPort& port, const messages::Surface& surface) {
     out.point = port.position(path.front());
     return out;
   }
-  const double total = chain_length(port, path);
-  const double target = boost::rational_cast<double>(surface.displacement) * total;
-  double s = 0;
-  std::size_t k = 1;
-  for (; k + 1 < path.size(); ++k) {
-    const double l = port.segment(segment_of(path[k - 1], path[k])).distance;
-    if (s + l > target) break;
-    s += l;
-  }
-  const SegmentName seg = segment_of(path[k - 1], path[k]);
-  const double l = port.segment(seg).distance;
-  const double t = l > 0 ? std::clamp((target - s) / l, 0.0, 1.0) : 0.0;
-  const Vec3 a = port.position(path[k - 1]), b = port.position(path[k]);
-  out.point = a + t * (b - a);
+  std::vector<double> lengths;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    lengths.push_back(port.segment(segment_of(path[i - 1], path[i])).distance);
+  const body::PlaceAlong place =
+      body::place_along(lengths, boost::rational_cast<double>(surface.displacement));
+  const SegmentName seg = segment_of(path[place.k], path[place.k + 1]);
+  const Vec3 a = port.position(path[place.k]), b = port.position(path[place.k + 1]);
+  out.point = a + place.t * (b - a);
   out.segment = seg;
   const auto ends = body::anatomical_ends(seg);
   out.along = glm::length(out.point - port.position(ends.proximal));
@@ -97,16 +91,13 @@ SurfacePoint surface_point(BodyPort& port, const messages::Surface& surface) {
   Vec3 axis = port.position(path.back()) - port.position(path.front());
   axis = glm::length(axis) > 1e-9 ? glm::normalize(axis) : segment_axis(port, seg);
   const body::Mat3 cross = port.cross(seg);
-  Vec3 zero = cross * port.segment(seg).local_directions.forward;
-  zero -= glm::dot(zero, axis) * axis;
-  zero = glm::length(zero) > 1e-9 ? glm::normalize(zero) : body::any_perpendicular(axis);
+  const Vec3 forward = port.segment(seg).local_directions.forward;
   const bool right = body::side_of(surface.body_part.proximal) == body::Side::right ||
                      body::side_of(surface.body_part.distal) == body::Side::right;
   const bool left = body::side_of(surface.body_part.proximal) == body::Side::left ||
                     body::side_of(surface.body_part.distal) == body::Side::left;
-  const double sense = right && !left ? -1.0 : 1.0;
-  const double angle = sense * 2 * body::kPi * boost::rational_cast<double>(surface.point);
-  out.normal = body::rotation_about(axis, angle) * zero;
+  out.normal = body::surface_normal(axis, cross, forward,
+                                    boost::rational_cast<double>(surface.point), right && !left);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "actors/body_port.hpp"
+#include "body/surface_geometry.hpp"
 #include "messages/direction_description.hpp"
 
 namespace labansim::actors {
@@ -28,24 +29,14 @@ double max_flexion(const body::Segment& segment);
 /// the start (exact for two segments: the law of cosines at the middle joint).
 double min_reach(BodyPort& port, const std::vector<body::JointName>& path);
 
-/// A §2.2.1 surface made concrete: "a point along that body part as a fraction of the total
-/// distance from the proximal joint to the distal joint" and "a direction to proceed from the
-/// bone to the skin ... as a fraction of full rotation from a zero position".
-struct SurfacePoint {
-  /// The point on the bone (the straight line of the containing segment), room coordinates.
-  body::Vec3 point{0.0};
-  /// The unit direction from bone to skin, room coordinates.
-  body::Vec3 normal{1, 0, 0};
-  /// The segment containing the point (the one along the body path at that arc length).
-  body::SegmentName segment = body::SegmentName::room;
-  /// Distance of `point` from the segment's anatomical proximal joint.
-  double along = 0;
-};
+/// A §2.2.1 surface made concrete (body/surface_geometry.hpp).
+using SurfacePoint = body::SurfacePoint;
 
-/// Our choices (docs/execution.md): the zero direction is the containing segment's conventional
-/// front (§3.1 local directions, forward), made perpendicular to the body part's axis; the turn
-/// is about the axis from proximal to distal joint, mirrored for the right side so that a
-/// quarter turn is medial on both sides (the palm of a hanging hand is point 1/4).
+/// The §2.2.1 surface `surface` as the port shows the body now: the point at its displacement
+/// along the body path from the part's proximal to its distal joint (body::place_along over
+/// the path's segment lengths) and the direction from bone to skin at its turn
+/// (body::surface_normal; the axis is the part's, from its proximal to its distal joint, or the
+/// containing segment's when they coincide), mirrored for a part on the right side only.
 SurfacePoint surface_point(BodyPort& port, const messages::Surface& surface);
 
 /// §4.2.1: elbows, wrists, knees and ankles are hinge connections whose "universal joint"

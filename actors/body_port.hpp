@@ -2,12 +2,15 @@
 // What a joint processor may ask of the monitor (§2.1: "all information exchanged among
 // processors is transferred through a common monitor"): queries of the body data base and the
 // §3.3 primitives. In the network every call is a typed message to the monitor actor and a
-// reply (actors/message_body_port); `DirectBodyPort` calls a data base directly, for tests and
-// for the direct-call baseline of the benchmarks.
+// reply (actors/message_body_port); `DirectBodyPort` calls a data base directly, for tests,
+// for the direct-call baseline of the benchmarks, and for searches that try primitives on a
+// private copy of the data base (a snapshot) before they send the monitor what they keep.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "body/primitives.hpp"
 #include "body/reference.hpp"
@@ -63,9 +66,23 @@ class BodyPort {
   virtual messages::ContactPoint contact_point(const messages::ContactQuery& q) = 0;
   /// §3.2: sets a joint's forbidden register (unit room directions; empty: free).
   virtual void forbid(body::JointName joint, std::vector<body::Vec3> directions) = 0;
+  /// A copy of the whole data base as it is now, which nobody changes: a search tries its
+  /// primitives on copies of it (DirectBodyPort) and changes nothing here.
+  virtual std::shared_ptr<const body::BodyDataBase> snapshot() = 0;
+  /// The primitives `steps` (no sequence among them), applied here in order, each as its own
+  /// call would apply it (every limit checked), in one exchange; their results, in order.
+  virtual std::vector<body::PrimitiveResult> apply(std::vector<messages::Mutation> steps) = 0;
 };
 
-/// A BodyPort that calls a data base directly.
+/// What `m` does to `db` (the monitor's part of a Mutation, §3.3): the primitive applied, or
+/// the forbidden register set, or a sequence's steps applied in order; the reply's `result`
+/// (for a sequence: every step's limits and refusals in order, the largest residual, completed
+/// when all were) and `results` (a sequence's, one per step). The reply's root is not set.
+void apply_mutation(body::BodyDataBase& db, const messages::Mutation& m,
+                    messages::MutationReply& reply);
+
+/// A BodyPort that calls a data base directly. With a `journal`, every change it makes (the
+/// primitives and forbid) is also appended to it as the Mutation that would send it.
 class DirectBodyPort final : public BodyPort {
  public:
   explicit DirectBodyPort(body::BodyDataBase& db) : db_(db) {}
@@ -84,24 +101,18 @@ class DirectBodyPort final : public BodyPort {
     return db_.point_on(s, local);
   }
   body::PrimitiveResult move(body::JointName joint, const body::Vec3& target,
-                             body::JointName fixed_end) override {
-    return body::move(db_, joint, target, fixed_end);
-  }
+                             body::JointName fixed_end) override;
   body::PrimitiveResult rotate(body::JointName joint, const body::Vec3& axis, double angle,
-                               body::JointName fixed_end) override {
-    return body::rotate(db_, joint, axis, angle, fixed_end);
-  }
+                               body::JointName fixed_end) override;
   body::PrimitiveResult twist(body::JointName joint, double amount,
-                              body::JointName fixed_end) override {
-    return body::twist(db_, joint, amount, fixed_end);
-  }
+                              body::JointName fixed_end) override;
   body::PrimitiveResult bend(body::JointName joint, body::JointName distal_joint, double fraction,
-                             std::optional<body::Vec3> toward) override {
-    return body::bend(db_, joint, distal_joint, fraction, toward);
+                             std::optional<body::Vec3> toward) override;
+  void forbid(body::JointName joint, std::vector<body::Vec3> directions) override;
+  std::shared_ptr<const body::BodyDataBase> snapshot() override {
+    return std::make_shared<const body::BodyDataBase>(db_);
   }
-  void forbid(body::JointName joint, std::vector<body::Vec3> directions) override {
-    db_.set_forbidden(joint, std::move(directions));
-  }
+  std::vector<body::PrimitiveResult> apply(std::vector<messages::Mutation> steps) override;
 
   /// No monitor here: the answer comes from `contacts` (a test sets it); without it the other
   /// point is taken to be the asking point itself (distance 0).
@@ -111,6 +122,8 @@ class DirectBodyPort final : public BodyPort {
 
   body::BodyDataBase& data_base() { return db_; }
   std::function<messages::ContactPoint(const messages::ContactQuery&)> contacts;
+  /// Where the changes made are written down (nullptr: nowhere).
+  std::vector<messages::Mutation>* journal = nullptr;
 
  private:
   body::BodyDataBase& db_;

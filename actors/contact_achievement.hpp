@@ -6,7 +6,7 @@
 #include <cstdint>
 
 #include "actors/body_port.hpp"
-#include "actors/contact_achievement_slide.hpp"
+#include "actors/contact_chain.hpp"
 #include "actors/execution.hpp"
 #include "messages/contact_block.hpp"
 #include "messages/network.hpp"
@@ -66,11 +66,6 @@ body::Vec3 contact_point(BodyPort& port, const messages::VirtualContact& contact
 /// the direction only when the block aligns: docs/contacts.md, "Sliding and fixed places").
 bool free_on_sphere(const messages::VirtualContact& contact);
 
-/// The point (room) of `sphere` (its centre in the cross `cross` with origin `origin`) nearest
-/// `toward`: the centre pushed out by the radius toward it (the centre itself when it is there).
-body::Vec3 sphere_point_toward(const body::Sphere& sphere, const body::Vec3& origin,
-                               const body::Mat3& cross, const body::Vec3& toward);
-
 /// A body place that slides over its segment's surface after the contact time: sliding with a
 /// contact direction (the monitor sends the location as sliding only then, or when the place is
 /// free on its sphere, which has no direction: docs/contacts.md, "Sliding active places").
@@ -99,7 +94,11 @@ struct ContactCycle {
 
 /// §5.2.2 steps 1-5 and the move, for one attached block: approach until the contact time
 /// (influence from steps 2-4; 1 on the last cycle for the processor moving last), then
-/// §5.2.3 maintenance (influence 1 for the last mover, 1/2 for the first).
+/// §5.2.3 maintenance (influence 1 for the last mover, 1/2 for the first). Before step 1 the
+/// §5.2.1 facing turns by the cycle's fraction (facing_fraction); with all of it due, face and
+/// move alternate up to kFacingRounds times, then a touch or support that a limit still cuts
+/// short tries both together (face_with_point); a sliding place's point is found on its
+/// segment's surface again and moved onto the other place up to kSlideMoves times.
 /// With `apply` false the displacement is computed and reported, not applied. `fixed_end` is
 /// the direction instruction's (the facing's twists), `chain` the chains that move the point
 /// (contact_chain).

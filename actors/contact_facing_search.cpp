@@ -109,11 +109,13 @@ double twist_after(BodyPort& port, const Chain::Link& link, const Mat3& referenc
   return body::twist_from_base(seg.twist_base, glm::transpose(reference) * f, seg.twist_reference);
 }
 
-}  // namespace
-
-std::optional<FacingTurn> nearest_admissible_facing(BodyPort& port, SegmentName area_segment,
-                                                    const Vec3& area_local, JointName twist_from,
-                                                    const Vec3& goal) {
+// The facing chain from `twist_from` down to `area_segment`, every frame asked of the port
+// once (each query is a message): the links are the segments from twist_from down to the area
+// segment's proximal joint whose twist leaves that joint in place. nullopt when the segment
+// has no reference to turn in, the area direction is nil, or twist_from is not toward the root
+// from the segment.
+std::optional<Chain> facing_chain(BodyPort& port, SegmentName area_segment, const Vec3& area_local,
+                                  JointName twist_from, const Vec3& goal) {
   Chain c;
   c.area = port.segment(area_segment);
   const body::Segment& seg = c.area;
@@ -161,9 +163,17 @@ std::optional<FacingTurn> nearest_admissible_facing(BodyPort& port, SegmentName 
     if (ls.name == seg.reference) c.reference_link = static_cast<int>(c.links.size());
     c.links.push_back(l);
   }
-  // The area's present direction in the search's parameters (the turn that does nothing).
+  return c;
+}
+
+// The search's point: the links' twists, then the area's azimuth phi and swing fraction f.
+using Point = std::vector<double>;
+
+// The area's present direction in the search's parameters (phi, f): the turn that does
+// nothing.
+std::pair<double, double> present_direction(const Chain& c) {
   const Mat3 rel = glm::transpose(c.area_reference) * c.area_frame;
-  const body::StopFunction& stop = seg.stop;
+  const body::StopFunction& stop = c.area.stop;
   const Vec3 v = rel[2];
   const double px = glm::dot(v, stop.x), py = glm::dot(v, stop.y);
   const double phi_now = std::atan2(py, px);
@@ -175,16 +185,13 @@ std::optional<FacingTurn> nearest_admissible_facing(BodyPort& port, SegmentName 
     const double limit = stop.limit_toward(std::cos(phi_now) * stop.x + std::sin(phi_now) * stop.y);
     f_now = limit > 0 ? swing / limit : 0.0;
   }
-  f_now = std::clamp(f_now, 0.0, 1.0);
+  return {phi_now, std::clamp(f_now, 0.0, 1.0)};
+}
 
+// The grid: each twist at 9 points of its range and 0; the direction at 36 azimuths and 6
+// swings (the rest once). Improves `best` (at `best_x`) where a grid point costs less.
+void grid_search(const Chain& c, Trial& best, Point& best_x) {
   const std::size_t n = c.links.size();
-  std::vector<double> best_x(n + 2, 0.0);
-  best_x[n] = phi_now, best_x[n + 1] = f_now;
-  Trial best = evaluate(c, std::vector<double>(n, 0.0), phi_now, f_now);
-  // The turn that does nothing: the angle as it stands, no motion.
-  const double stay = body::angle_between(c.area_frame * c.local, c.goal);
-  // The grid: each twist at 9 points of its range and 0; the direction at 36 azimuths and 6
-  // swings (the rest once).
   std::vector<std::vector<double>> values(n);
   for (std::size_t i = 0; i < n; ++i) {
     values[i].push_back(0.0);
@@ -216,7 +223,11 @@ std::optional<FacingTurn> nearest_admissible_facing(BodyPort& port, SegmentName 
       }
     }
   }
-  // Coordinate descent from the grid's best, halving the steps when no step improves.
+}
+
+// Coordinate descent from `best` (at `best_x`), halving the steps when no step improves.
+void coordinate_descent(const Chain& c, Trial& best, Point& best_x) {
+  const std::size_t n = c.links.size();
   std::vector<double> step(n + 2);
   for (std::size_t i = 0; i < n; ++i) step[i] = (c.links[i].hi - c.links[i].lo) / 8.0;
   step[n] = 2 * body::kPi / 48.0, step[n + 1] = 0.125;
@@ -245,6 +256,25 @@ std::optional<FacingTurn> nearest_admissible_facing(BodyPort& port, SegmentName 
     }
     if (!any) break;
   }
+}
+
+}  // namespace
+
+std::optional<FacingTurn> nearest_admissible_facing(BodyPort& port, SegmentName area_segment,
+                                                    const Vec3& area_local, JointName twist_from,
+                                                    const Vec3& goal) {
+  const std::optional<Chain> chain = facing_chain(port, area_segment, area_local, twist_from, goal);
+  if (!chain) return std::nullopt;
+  const Chain& c = *chain;
+  const auto [phi_now, f_now] = present_direction(c);
+  const std::size_t n = c.links.size();
+  Point best_x(n + 2, 0.0);
+  best_x[n] = phi_now, best_x[n + 1] = f_now;
+  Trial best = evaluate(c, std::vector<double>(n, 0.0), phi_now, f_now);
+  // The turn that does nothing: the angle as it stands, no motion.
+  const double stay = body::angle_between(c.area_frame * c.local, c.goal);
+  grid_search(c, best, best_x);
+  coordinate_descent(c, best, best_x);
   FacingTurn out;
   if (!(best.left < stay)) {
     out.area_frame = c.area_frame, out.left = stay;
@@ -268,31 +298,6 @@ void apply_facing_turn(BodyPort& port, SegmentName area_segment, const FacingTur
   const double angle =
       body::axis_angle(turn.area_frame * glm::transpose(port.cross(area_segment)), axis);
   if (angle > 1e-12) report.add(port.rotate(moved, axis, fraction * angle, pivot));
-}
-
-ChainPose save_chain(BodyPort& port, JointName from, SegmentName segment) {
-  ChainPose out;
-  const body::Rooting& rooting = port.rooting();
-  std::vector<SegmentName> down{segment};
-  for (JointName j = port.segment(segment).proximal; j != from;) {
-    const auto s = rooting.proximal_segment(j);
-    const auto p = rooting.parent(j);
-    if (!s || !p) return {};
-    down.push_back(*s);
-    j = *p;
-  }
-  for (auto it = down.rbegin(); it != down.rend(); ++it)
-    out.crosses.emplace_back(*it, port.cross(*it));
-  return out;
-}
-
-void restore_chain(BodyPort& port, const ChainPose& saved, StepReport& report) {
-  for (const auto& [segment, frame] : saved.crosses) {
-    Vec3 axis;
-    const double angle = body::axis_angle(frame * glm::transpose(port.cross(segment)), axis);
-    const body::Segment& seg = port.segment(segment);
-    if (angle > 1e-15) report.add(port.rotate(seg.distal, axis, angle, seg.proximal));
-  }
 }
 
 }  // namespace labansim::actors

@@ -48,16 +48,4 @@ std::optional<FacingTurn> nearest_admissible_facing(BodyPort& port, body::Segmen
 void apply_facing_turn(BodyPort& port, body::SegmentName area_segment, const FacingTurn& turn,
                        double fraction, StepReport& report);
 
-/// The room crosses of the segments from the joint `from` down to `segment` (top first), kept
-/// so that a trial of the facing and the MOVE together can be taken back (docs/contacts.md,
-/// "Facing beyond the limits"). Empty when `from` is not proximal to the segment.
-struct ChainPose {
-  std::vector<std::pair<body::SegmentName, body::Mat3>> crosses;
-};
-ChainPose save_chain(BodyPort& port, body::JointName from, body::SegmentName segment);
-
-/// Puts the saved segments back, top first, each by one ROTATE about its proximal joint (the
-/// data base still checks every limit; the saved pose was admissible).
-void restore_chain(BodyPort& port, const ChainPose& saved, StepReport& report);
-
 }  // namespace labansim::actors

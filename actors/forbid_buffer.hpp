@@ -59,6 +59,15 @@ class ForbidBuffer final : public BodyPort {
     return inner_.bend(joint, distal_joint, fraction, toward);
   }
 
+  std::shared_ptr<const body::BodyDataBase> snapshot() override {
+    flush();  // the copy holds the registers asked for
+    return inner_.snapshot();
+  }
+  std::vector<body::PrimitiveResult> apply(std::vector<messages::Mutation> steps) override {
+    flush();
+    return inner_.apply(std::move(steps));
+  }
+
   body::Vec3 position(body::JointName j) override { return inner_.position(j); }
   body::Mat3 cross(body::SegmentName s) override { return inner_.cross(s); }
   std::optional<body::Frame> resolve(const body::Reference& r) override {

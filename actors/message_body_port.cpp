@@ -147,4 +147,19 @@ void MessageBodyPort::forbid(body::JointName joint, std::vector<body::Vec3> dire
   mutate(m);
 }
 
+std::shared_ptr<const body::BodyDataBase> MessageBodyPort::snapshot() {
+  messages::Query q;
+  q.kind = messages::Query::Kind::snapshot;
+  return query(q).snapshot;
+}
+
+std::vector<body::PrimitiveResult> MessageBodyPort::apply(std::vector<messages::Mutation> steps) {
+  messages::Mutation m;
+  m.kind = messages::Mutation::Kind::sequence;
+  m.steps = std::move(steps);
+  auto& reply = std::get<messages::MutationReply>(ask(std::move(m)));
+  note_root(reply.root);
+  return std::move(reply.results);
+}
+
 }  // namespace labansim::actors

@@ -50,6 +50,8 @@ class MessageBodyPort final : public BodyPort {
                              std::optional<body::Vec3> toward) override;
   messages::ContactPoint contact_point(const messages::ContactQuery& q) override;
   void forbid(body::JointName joint, std::vector<body::Vec3> directions) override;
+  std::shared_ptr<const body::BodyDataBase> snapshot() override;
+  std::vector<body::PrimitiveResult> apply(std::vector<messages::Mutation> steps) override;
 
  private:
   /// Sends `m` and waits for the reply (valid until the next call).

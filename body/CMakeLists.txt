@@ -11,12 +11,16 @@ add_library(labansim_body
   geometry.cpp
   json_locator.cpp
   linkage.cpp
+  linkage_candidate.cpp
+  linkage_swivel.cpp
   long_chain.cpp
   one_segment.cpp
   primitives.cpp
   reference.cpp
   skeleton.cpp
+  standard_figure.cpp
   stop_function.cpp
+  surface_geometry.cpp
   surface_points.cpp
   two_segment.cpp
 )

@@ -56,11 +56,11 @@ SegmentSpec with_features(SegmentSpec s, std::size_t sphere, std::vector<Feature
   return s;
 }
 
-std::array<SegmentSpec, kBodySegmentCount> make_left_and_centre() {
-  std::array<SegmentSpec, kBodySegmentCount> t{};
-  auto at = [&](S s) -> SegmentSpec& { return t[static_cast<std::size_t>(index(s))]; };
-  const double y = kShoulderY, h = kHipY;
+using SpecTable = std::array<SegmentSpec, kBodySegmentCount>;
 
+// The trunk: pelvis, abdomen, thorax.
+void add_trunk(SpecTable& t) {
+  auto at = [&](S s) -> SegmentSpec& { return t[static_cast<std::size_t>(index(s))]; };
   // Trunk. Masses/centroids: Dempster via Winter (pelvis 0.142 @0.105 from L4-L5, abdomen
   // 0.139 @0.44 from T12-L1, thorax 0.216 @0.82 from C7-T1), converted to our direction
   // (proximal = nearer center_hip). Spine range: AAOS thoracolumbar flexion 80, extension 25,
@@ -95,6 +95,11 @@ std::array<SegmentSpec, kBodySegmentCount> make_left_and_centre() {
       at(S::thorax).surface.push_back({{0, side * 0.045, z}, 0.055, {}});
   }
   at(S::thorax) = with_features(at(S::thorax), 0, {{"chest", {1, 0, 0}}, {"back", {-1, 0, 0}}});
+}
+
+// The cervical spine and the skull.
+void add_head_and_neck(SpecTable& t) {
+  auto at = [&](S s) -> SegmentSpec& { return t[static_cast<std::size_t>(index(s))]; };
   // Head and neck: Dempster's 0.081 split (chosen) 0.011 neck, 0.070 skull. Cervical range
   // AAOS flexion 45, extension 45, lateral 45, rotation 60, split over two joints (chosen).
   at(S::cervical) = {0.011,
@@ -119,7 +124,11 @@ std::array<SegmentSpec, kBodySegmentCount> make_left_and_centre() {
                                 {"back_of_head", {-1, 0, 0}},
                                 {"left_ear", {0, 1, 0}},
                                 {"right_ear", {0, -1, 0}}});
+}
 
+// The left shoulder girdle: sternal link and collarbone.
+void add_shoulder_girdle(SpecTable& t) {
+  auto at = [&](S s) -> SegmentSpec& { return t[static_cast<std::size_t>(index(s))]; };
   // Shoulder girdle: part of the thorax's mass in Dempster's table (mass 0 here).
   at(S::left_sternal_link) = {
       0, 0.5, {StopKind::rigid, {}, 0, 0}, column(0, kClavicleY / 2, {{0.818, 0.010}})};
@@ -133,6 +142,12 @@ std::array<SegmentSpec, kBodySegmentCount> make_left_and_centre() {
   }
   at(S::left_collarbone) =
       with_features(at(S::left_collarbone), 2, {{"top_of_shoulder", {0, 0, 1}}});
+}
+
+// The left arm: upper arm, forearm, hand.
+void add_arm(SpecTable& t) {
+  auto at = [&](S s) -> SegmentSpec& { return t[static_cast<std::size_t>(index(s))]; };
+  const double y = kShoulderY;
 
   // Arm: Dempster upper arm 0.028 @0.436, forearm 0.016 @0.430, hand 0.006 @0.506 of the
   // wrist-knuckle length (knuckles at 0.79 of the hand: 0.40 of wrist->finger tip, chosen).
@@ -169,6 +184,12 @@ std::array<SegmentSpec, kBodySegmentCount> make_left_and_centre() {
       with_features(at(S::left_hand), 1, {{"palm", {0, -1, 0}}, {"back_of_hand", {0, 1, 0}}});
   at(S::left_hand) = with_features(at(S::left_hand), 0, {{"thumb", {1, 0, 0}}});
   at(S::left_hand) = with_features(at(S::left_hand), 2, {{"fingertips", {0, 0, -1}}});
+}
+
+// The left leg: pelvic link, thigh, shank, foot.
+void add_leg(SpecTable& t) {
+  auto at = [&](S s) -> SegmentSpec& { return t[static_cast<std::size_t>(index(s))]; };
+  const double h = kHipY;
 
   // Leg: Dempster thigh 0.100 @0.433, leg 0.0465 @0.433, foot 0.0145 @0.50 of
   // malleolus-metatarsal head (0.40 of ankle->toe tip, chosen). AAOS: hip flexion 120,
@@ -208,6 +229,16 @@ std::array<SegmentSpec, kBodySegmentCount> make_left_and_centre() {
       {{0.095, h, 0.011}, 0.011, {{"ball_of_foot", {0, 0, -1}}}},
       {{kToeX - 0.009, h, 0.009}, 0.009, {{"toes", {1, 0, 0}}}},
   };
+}
+
+// The table of the left and centre segments (the right ones are mirrored from it).
+SpecTable make_left_and_centre() {
+  SpecTable t{};
+  add_trunk(t);
+  add_head_and_neck(t);
+  add_shoulder_girdle(t);
+  add_arm(t);
+  add_leg(t);
   return t;
 }
 

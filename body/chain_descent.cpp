@@ -1,5 +1,5 @@
-// The limit-respecting descent that every MOVE falls back on (moved from linkage.cpp so that
-// linkages of any length use it, docs/body.md "MOVE").
+// The limit-respecting descent that every MOVE falls back on, for linkages of any length
+// (docs/body.md "MOVE").
 #include <bitset>
 #include <cmath>
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/joint.hpp"
+#include "body/limit_hit.hpp"
 #include "body/one_segment_plan.hpp"
 #include "body/segment.hpp"
 #include "body/skeleton.hpp"
@@ -24,24 +25,6 @@ struct BodyOverrides;  // body_file.hpp
 struct Pose {
   std::array<Mat3, kBodySegmentCount> frames;
   Vec3 root_position;
-};
-
-/// Why a primitive stopped short.
-enum class LimitKind {
-  stop,       // the stop function of a segment
-  twist,      // a twist limit
-  forbidden,  // a joint's forbidden direction
-  reach,      // the target is out of the linkage's reach
-};
-
-/// One limit met by a primitive.
-struct LimitHit {
-  LimitKind kind = LimitKind::stop;
-  /// The segment whose stop or twist limit was met (reach: the linkage's last segment).
-  SegmentName segment = SegmentName::room;
-  /// The joint involved (forbidden: the joint; others: the segment's distal joint).
-  JointName joint = JointName::center_hip;
-  bool operator==(const LimitHit&) const = default;
 };
 
 /// find_collisions' results per segment pair (collision.cpp), valid for the centres of the
@@ -182,8 +165,8 @@ class BodyDataBase {
   void set_stance(const Mat3& stance) { stance_ = stance; }
 
  private:
-  // What standard(overrides) returns, built from the tables (standard() keeps the default
-  // figure's once built: it is the same every time).
+  // What standard(overrides) returns, built from the tables (standard_figure.cpp; standard()
+  // keeps the default figure's once built: it is the same every time).
   static BodyDataBase built(const BodyOverrides& overrides);
 
   BodyDataBase() = default;
@@ -228,6 +211,9 @@ class BodyDataBase {
   std::array<OneSegmentPlan, kBodyJointCount> one_plans_{};
 };
 
+/// The cross that counts as untwisted when a segment whose rest relation is `rest_relation`
+/// points along the unit `t` (reference cross): the rest cross swung minimally from rest to t.
+Mat3 untwisted_at(const Mat3& rest_relation, const Vec3& t);
 /// Twist of a segment's relation: the rotation about the segment's own Z that remains of
 /// `relation` (its cross in the reference cross) after the minimal swing from the rest cross,
 /// the swing measured from `twist_reference` (unit, reference cross).

@@ -94,7 +94,8 @@ PrimitiveResult move_long(BodyDataBase& db, JointName joint, const Vec3& target,
   const Chain ch = make_chain(db, joints);
   const std::size_t base = ch.segs.size() - 3;
   const JointName base_joint = ch.joints[base];
-  // §3.3: the three-segment linkage alone; what it reaches is the result of the former MOVE.
+  // §3.3: the three-segment linkage alone; what it reaches is the result (§4.1.1: "omitted
+  // joints are assumed to be unaltered").
   PrimitiveResult three = move(db, joint, target, base_joint);
   if (three.completed || three.refused) return three;
   // §4.1.1: "whatever bending is necessary" of the intermediate joints: they carry the base

@@ -17,8 +17,8 @@ constexpr std::size_t at(SegmentName s) { return static_cast<std::size_t>(index(
 constexpr double kTolerance = 1e-9;       // BodyDataBase::check's
 constexpr double kReachTolerance = 1e-6;  // linkage.cpp's
 
-// chain_candidate (linkage.cpp) for one segment moves the subtree of `joint` as one group;
-// Candidate::changed then finds the relations between a moved segment and an unmoved one.
+// chain_candidate (linkage_candidate.cpp) for one segment moves the subtree of `joint` as one
+// group; Candidate::changed then finds the relations between a moved segment and an unmoved one.
 bool decide(const BodyDataBase& db, JointName joint, OneSegmentPlan& p) {
   const Rooting& r = db.rooting();
   const auto parent = r.parent(joint);
@@ -78,7 +78,7 @@ bool move_one_in_place(BodyDataBase& db, JointName joint, const Vec3& target, Jo
   const auto& frames = db.pose().frames;
   const Segment& g = db.segment(plan->segment);
   const double length = g.distance;
-  // linkage.cpp's reach_point and chain_candidate, operation for operation.
+  // reach_point (linkage.cpp) and chain_candidate (linkage_candidate.cpp), operation for operation.
   const Vec3 a = db.position(fixed_end);
   const Vec3 d = target - a;
   const double dist = glm::length(d);

@@ -9,25 +9,11 @@
 // stopped them instead of clamping silently. Points and axes are in room coordinates;
 // reference.hpp converts from any other system of reference.
 #include <optional>
-#include <string>
-#include <vector>
 
 #include "body/data_base.hpp"
+#include "body/primitive_result.hpp"
 
 namespace labansim::body {
-
-/// What a primitive did.
-struct PrimitiveResult {
-  /// True when the primitive did all that was asked (within 1e-6 m or 1e-9 rad).
-  bool completed = true;
-  /// The limits that stopped it (empty when completed), in the order met.
-  std::vector<LimitHit> limits;
-  /// What was not done: metres from the MOVE target, radians of ROTATE/TWIST, fraction of BEND.
-  double residual = 0;
-  /// Set when the request itself is malformed (e.g. the fixed end is not proximal to the
-  /// joint); nothing moved.
-  std::optional<std::string> refused;
-};
 
 /// MOVE `joint` toward room point `target` keeping `fixed_end` in place; `fixed_end` must lie
 /// toward the root from `joint`. §3.3's linkages have one to three segments; over a longer

@@ -2,10 +2,10 @@
 // both segments in their anatomical direction, the first one's reference not moving, nothing
 // else hanging from the middle joint, no forbidden direction beyond the fixed end, the target
 // within reach, and the swivel nearest the current middle joint admissible. It computes what
-// the general path (linkage.cpp, chain_candidate) computes for that swivel, without building a
-// candidate pose; when any condition fails the general path runs. What depends only on the
-// rooting, the segments and the forbidden directions is decided once per moved joint
-// (TwoSegmentPlan, two_segment_plan.hpp).
+// the general path (linkage.cpp, chain_candidate in linkage_candidate.cpp) computes for that
+// swivel, without building a candidate pose; when any condition fails the general path runs. What
+// depends only on the rooting, the segments and the forbidden directions is decided once per moved
+// joint (TwoSegmentPlan, two_segment_plan.hpp).
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -63,7 +63,7 @@ bool qualifies(const BodyDataBase& db, JointName joint, TwoSegmentPlan& p) {
   }
   p.hinge = g2.stop.kind == StopKind::hinge;
   if (p.hinge) {
-    // What hinge_frame (linkage.cpp) builds its frames from.
+    // What hinge_frame (linkage_candidate.cpp) builds its frames from.
     const Vec3 e3(0, 0, 1), e1 = g2.stop.hinge_axis(), e2 = glm::cross(e3, e1);
     p.hinge_axis = e1;
     p.hinge_cross_t = glm::transpose(Mat3(e1, e2, e3));
@@ -173,7 +173,7 @@ bool move_two_in_place(BodyDataBase& db, JointName joint, const Vec3& target, Jo
   BodyDataBase::Relation r1{v1, g1.twist.current};
   Mat3 f1;
   if (hinged) {
-    // The hinge sets the first segment's spin (hinge_frame in linkage.cpp): its axis is
+    // The hinge sets the first segment's spin (hinge_frame in linkage_candidate.cpp): its axis is
     // perpendicular to both segments. Then its twist must be within limits.
     const Vec3 axis = glm::cross(e1, u);
     f1 = Mat3(axis, glm::cross(z1, axis), z1) * plan.hinge_cross_t;

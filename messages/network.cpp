@@ -70,14 +70,16 @@ std::string payload_json(const NetworkMessage& m) {
                                                      "rooting",
                                                      "relation",
                                                      "resolve_with_position",
-                                                     "point"};
+                                                     "point",
+                                                     "snapshot"};
             return "{\"kind\":" + q(k[static_cast<int>(x.kind)]) +
                    ",\"joint\":" + q(body::name(x.joint)) +
                    ",\"segment\":" + q(body::name(x.segment)) + "}";
           },
           [](const QueryReply& r) { return "{\"vector\":" + vec(r.vector) + "}"; },
           [](const Mutation& x) {
-            static constexpr std::string_view k[] = {"MOVE", "ROTATE", "TWIST", "BEND", "FORBID"};
+            static constexpr std::string_view k[] = {"MOVE", "ROTATE", "TWIST",
+                                                     "BEND", "FORBID", "SEQUENCE"};
             return "{\"primitive\":" + q(k[static_cast<int>(x.kind)]) +
                    ",\"joint\":" + q(body::name(x.joint)) + ",\"other\":" + q(body::name(x.other)) +
                    ",\"vector\":" + vec(x.vector) + ",\"amount\":" + num(x.amount) + "}";

@@ -1,7 +1,7 @@
 #pragma once
 // The messages of the processor network (§2.1, §2.3): every exchange between a joint
 // processor and the monitor is one of these, routed through one recording point
-// (actors/router.hpp). Plain data.
+// (actors/router.hpp). Plain data; the body data base itself is only pointed to (a snapshot).
 #include <boost/container/small_vector.hpp>
 #include <cstdint>
 #include <memory>
@@ -10,12 +10,20 @@
 #include <variant>
 #include <vector>
 
-#include "body/primitives.hpp"
-#include "body/reference.hpp"
+#include "body/geometry.hpp"
+#include "body/limit_hit.hpp"
+#include "body/primitive_result.hpp"
+#include "body/reference_types.hpp"
+#include "body/skeleton.hpp"
 #include "messages/contact_block.hpp"
 #include "messages/instructions.hpp"
 #include "messages/rational.hpp"
 #include "messages/support.hpp"
+
+namespace labansim::body {
+class BodyDataBase;
+struct Segment;
+}  // namespace labansim::body
 
 namespace labansim::messages {
 
@@ -216,7 +224,8 @@ struct Query {
     rooting,
     relation,
     resolve_with_position,  // `reference` resolved and `joint`'s position: one step's queries
-    point
+    point,
+    snapshot  // a read-only copy of the whole data base (QueryReply::snapshot)
   } kind = Kind::position;
   body::JointName joint = body::JointName::center_hip;
   body::SegmentName segment = body::SegmentName::room;
@@ -231,6 +240,10 @@ struct QueryReply {
   std::optional<body::Frame> frame;
   /// A copy of the segment (shared, so that the reply stays small to move).
   std::shared_ptr<const body::Segment> segment;
+  /// snapshot: a copy of the data base as it is when the query is answered, which nobody
+  /// changes (the processors share the address space: a pointer, as `segment` is). A search
+  /// tries primitives on copies of its own and sends what it keeps as one Mutation (sequence).
+  std::shared_ptr<const body::BodyDataBase> snapshot;
   /// The current root, in every reply (the processor keeps it while its conversation lasts).
   body::JointName root = body::JointName::center_hip;
   double twist = 0;
@@ -239,16 +252,22 @@ struct QueryReply {
 /// Processor -> monitor: one §3.3 primitive, applied by the monitor in its schedule.
 struct Mutation {
   /// forbid: §3.2, sets the joint's forbidden register to `directions` (supports, balance).
-  enum class Kind : std::uint8_t { move, rotate, twist, bend, forbid } kind = Kind::move;
+  /// sequence: the primitives `steps`, applied in order, each as it would be on its own (every
+  /// limit checked), answered by one MutationReply.
+  enum class Kind : std::uint8_t { move, rotate, twist, bend, forbid, sequence } kind = Kind::move;
   body::JointName joint = body::JointName::center_hip;
   body::JointName other = body::JointName::center_hip;  // fixed end, or BEND's distal joint
   body::Vec3 vector{0.0};                               // MOVE target / ROTATE axis
   double amount = 0;                                    // angle, twist or bend fraction
   std::optional<body::Vec3> toward;                     // BEND direction
   std::vector<body::Vec3> directions;                   // forbid: unit room directions
+  std::vector<Mutation> steps;                          // sequence: the primitives, in order
 };
 struct MutationReply {
+  /// The primitive's result (sequence: the default, all done).
   body::PrimitiveResult result;
+  /// sequence: each step's result, in order.
+  std::vector<body::PrimitiveResult> results;
   /// The current root, as in QueryReply.
   body::JointName root = body::JointName::center_hip;
 };

@@ -48,9 +48,9 @@ Vec3 ContactProcessor::point_of(Monitor& m, const State& s, int place, const Vec
   }
   const auto [origin, cross] = frame_of(m, b, moment);
   if (place == 1 && active_slides(s) && now_ > s.c.block.at) {
-    return actors::slide_on_spheres(m.data_base().segment(b.which).surface, origin, cross,
-                                    origin + cross * v.point,
-                                    [&](const Vec3& p) { return point_of(m, s, 2, p, moment); });
+    return body::slide_on_spheres(m.data_base().segment(b.which).surface, origin, cross,
+                                  origin + cross * v.point,
+                                  [&](const Vec3& p) { return point_of(m, s, 2, p, moment); });
   }
   if (free_on_sphere(s, place)) {
     // The sphere's point nearest the object (§5.2; for the floor, its lowest point).
@@ -61,7 +61,7 @@ Vec3 ContactProcessor::point_of(Monitor& m, const State& s, int place, const Vec
     const Vec3 toward = s.held && w.location == VirtualContact::Location::fixed
                             ? *s.held
                             : closest_point(object, centre).point;
-    return actors::sphere_point_toward(sphere, origin, cross, toward);
+    return body::sphere_point_toward(sphere, origin, cross, toward);
   }
   if (s.part && b.using_sphere && b.figure == figure_) {
     // A support part: the lowest point of its sphere (docs/contacts.md).

@@ -149,7 +149,7 @@ class ContactProcessor {
   static bool slides(const State& s);
   /// §5.2 `location = sliding` for an active body place: place 1 of a touch (it faces) whose
   /// place 2 is an object, after the contact time: the point of its segment's surface nearest
-  /// the object, by the delegate's rounds (actors::slide_on_spheres; docs/contacts.md).
+  /// the object, by the delegate's rounds (body::slide_on_spheres; docs/contacts.md).
   static bool active_slides(const State& s);
   /// §5.2 "a sliding location will allow a contact to occur anywhere on the sphere": a sliding
   /// body place with a sphere, in a block that does not align its directions, whose other place

@@ -10,10 +10,10 @@
 
 #include <boost/fiber/barrier.hpp>
 
-#include "actors/contact_achievement_slide.hpp"
 #include "body/geometry.hpp"
 #include "body/segment.hpp"
 #include "body/skeleton.hpp"
+#include "body/surface_geometry.hpp"
 #include "messages/program.hpp"
 
 namespace labansim::monitor {
@@ -31,12 +31,12 @@ struct AuxiliaryObject {
 };
 
 /// The closest point of an object's surface to `p`, and the outward normal there.
-using actors::SurfaceHit;
+using body::SurfaceHit;
 SurfaceHit closest_point(const AuxiliaryObject& object, const body::Vec3& p);
 
-/// §5.2 a sliding body place: actors/contact_achievement_slide.hpp (the delegate of a sliding
-/// active place finds its point too).
-using actors::closest_point_on_spheres;
+/// §5.2 a sliding body place: body/surface_geometry.hpp (the delegate of a sliding active
+/// place finds its point too).
+using body::closest_point_on_spheres;
 
 /// The objects of a score: the floor first, then the score's objects in written order.
 std::vector<AuxiliaryObject> objects_of(const messages::Program& program);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "actors/body_port.hpp"
 #include "monitor/contact_processor.hpp"
 
 namespace labansim::monitor {
@@ -33,7 +34,6 @@ Monitor::Monitor(std::string figure, body::BodyDataBase db, std::vector<body::Jo
 
 void Monitor::answer(const NetworkMessage& request, actors::Envelope& reply) {
   using Q = messages::Query::Kind;
-  using M = messages::Mutation::Kind;
   if (const auto* q = std::get_if<messages::Query>(&request)) {
     // The reply is built in the letter that carries it (a fresh QueryReply each time).
     messages::QueryReply& r = reply.message.emplace<messages::QueryReply>();
@@ -65,30 +65,18 @@ void Monitor::answer(const NetworkMessage& request, actors::Envelope& reply) {
       case Q::point:
         r.vector = db_.point_on(q->segment, q->local);
         break;
+      case Q::snapshot:
+        r.snapshot = std::make_shared<const body::BodyDataBase>(db_);
+        break;
     }
     r.root = db_.rooting().root();
     return;
   }
   const auto& m = std::get<messages::Mutation>(request);
   messages::MutationReply& r = reply.message.emplace<messages::MutationReply>();
-  // §3.3: the monitor applies the primitives, one at a time, in its schedule.
-  switch (m.kind) {
-    case M::move:
-      r.result = body::move(db_, m.joint, m.vector, m.other);
-      break;
-    case M::rotate:
-      r.result = body::rotate(db_, m.joint, m.vector, m.amount, m.other);
-      break;
-    case M::twist:
-      r.result = body::twist(db_, m.joint, m.amount, m.other);
-      break;
-    case M::bend:
-      r.result = body::bend(db_, m.joint, m.other, m.amount, m.toward);
-      break;
-    case M::forbid:
-      db_.set_forbidden(m.joint, m.directions);
-      break;
-  }
+  // §3.3: the monitor applies the primitives, one at a time, in its schedule (a sequence's
+  // in its order).
+  actors::apply_mutation(db_, m, r);
   r.root = db_.rooting().root();
 }
 

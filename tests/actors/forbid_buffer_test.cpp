@@ -49,6 +49,10 @@ class CountingPort final : public BodyPort {
     ++forbids;
     direct_.forbid(j, std::move(directions));
   }
+  std::shared_ptr<const body::BodyDataBase> snapshot() override { return direct_.snapshot(); }
+  std::vector<body::PrimitiveResult> apply(std::vector<messages::Mutation> steps) override {
+    return direct_.apply(std::move(steps));
+  }
 
  private:
   DirectBodyPort direct_;

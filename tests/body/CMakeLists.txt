@@ -12,4 +12,5 @@ labansim_add_test(body_tests
     one_segment_test.cpp
     long_chain_test.cpp
     admissible_test.cpp
+    surface_geometry_test.cpp
   LIBS labansim_body)

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "actors/contact_achievement.hpp"
-#include "actors/contact_achievement_slide.hpp"
+#include "body/surface_geometry.hpp"
 #include "tests/monitor/contact_run.hpp"
 
 namespace labansim::monitor {
@@ -131,9 +131,8 @@ TEST(ContactFacing, SlidingPalmFollowsTheRailAndAFixedOneStaysPut) {
   };
   auto slid = [&](const PoseRecord& p) {
     if (p.time <= Rational(1)) return place_point(p, place);
-    return actors::slide_on_spheres(spheres, contact_test::origin(p, which),
-                                    contact_test::cross(p, which), place_point(p, place),
-                                    rail_point);
+    return body::slide_on_spheres(spheres, contact_test::origin(p, which),
+                                  contact_test::cross(p, which), place_point(p, place), rail_point);
   };
   for (const auto& p : slide.result.figures.front().poses) {
     if (p.time < Rational(1) || p.time > end) continue;

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "actors/contact_achievement_slide.hpp"
+#include "body/surface_geometry.hpp"
 #include "tests/monitor/contact_run.hpp"
 
 namespace labansim::monitor {
@@ -67,8 +67,7 @@ Slide measure(const Outcome& r) {
     const Vec3 origin = contact_test::origin(p, which);
     const auto& cross = contact_test::cross(p, which);
     // The hand's point nearest the rail, found here with the rail's own closest point.
-    const Vec3 q =
-        actors::slide_on_spheres(spheres, origin, cross, place_point(p, palm), rail_point);
+    const Vec3 q = body::slide_on_spheres(spheres, origin, cross, place_point(p, palm), rail_point);
     m.worst = std::max(m.worst, std::abs(to_rail(q)));
     // How far a sphere of the hand dips into the rail (sampled between consecutive spheres,
     // as the surface joins them).

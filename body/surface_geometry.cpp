@@ -1,32 +1,13 @@
-#include "actors/contact_achievement_slide.hpp"
+#include "body/surface_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
-#include "actors/execution.hpp"
+namespace labansim::body {
 
-namespace labansim::actors {
-
-using body::Vec3;
-
-ContactChain contact_chain(const body::Rooting& rooting, body::JointName fixed_end,
-                           body::JointName augmented_scope_joint, body::JointName joint) {
-  const body::JointName near = move_fixed_end(rooting, fixed_end, joint);
-  // Toward the root from the joint: the whole augmented scope may carry the displacement.
-  for (std::optional<body::JointName> p = rooting.parent(joint); p; p = rooting.parent(*p))
-    if (*p == augmented_scope_joint) return {near, augmented_scope_joint};
-  return {near, near};
-}
-
-ContactChain contact_chain(const body::Rooting& rooting, const ExecutionState& pair,
-                           body::JointName joint) {
-  return contact_chain(rooting, pair.fixed_end(), pair.augmented_scope_joint(), joint);
-}
-
-std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<body::Sphere>& spheres,
-                                                   const Vec3& origin, const body::Mat3& cross,
+std::optional<SurfaceHit> closest_point_on_spheres(const std::vector<Sphere>& spheres,
+                                                   const Vec3& origin, const Mat3& cross,
                                                    const Vec3& p) {
   if (spheres.empty()) return std::nullopt;
   auto centre = [&](std::size_t k) { return origin + cross * spheres[k].origin; };
@@ -75,9 +56,8 @@ struct SlideEnd {
   double gap = std::numeric_limits<double>::infinity();
 };
 
-SlideEnd alternate(const std::vector<body::Sphere>& spheres, const Vec3& origin,
-                   const body::Mat3& cross, const Vec3& start,
-                   const std::function<Vec3(const Vec3&)>& other) {
+SlideEnd alternate(const std::vector<Sphere>& spheres, const Vec3& origin, const Mat3& cross,
+                   const Vec3& start, const std::function<Vec3(const Vec3&)>& other) {
   SlideEnd end{start};
   std::optional<SurfaceHit> last;
   for (int k = 0; k < kSlideRounds; ++k) {
@@ -97,9 +77,8 @@ SlideEnd alternate(const std::vector<body::Sphere>& spheres, const Vec3& origin,
 
 }  // namespace
 
-Vec3 slide_on_spheres(const std::vector<body::Sphere>& spheres, const Vec3& origin,
-                      const body::Mat3& cross, const Vec3& start,
-                      const std::function<Vec3(const Vec3&)>& other) {
+Vec3 slide_on_spheres(const std::vector<Sphere>& spheres, const Vec3& origin, const Mat3& cross,
+                      const Vec3& start, const std::function<Vec3(const Vec3&)>& other) {
   // §5.2 "a sliding location will allow a contact to occur anywhere": alternating nearest
   // points (our choice: the paper says nothing of how the sliding point is found).
   const SlideEnd local = alternate(spheres, origin, cross, start, other);
@@ -127,4 +106,37 @@ Vec3 slide_on_spheres(const std::vector<body::Sphere>& spheres, const Vec3& orig
   return sampled.gap < local.gap ? sampled.point : local.point;
 }
 
-}  // namespace labansim::actors
+Vec3 sphere_point_toward(const Sphere& sphere, const Vec3& origin, const Mat3& cross,
+                         const Vec3& toward) {
+  const Vec3 centre = origin + cross * sphere.origin;
+  const Vec3 d = toward - centre;
+  const double length = glm::length(d);
+  if (length < 1e-12) return centre;
+  return centre + d * (sphere.radius / length);
+}
+
+PlaceAlong place_along(std::span<const double> lengths, double fraction) {
+  double total = 0;
+  for (const double l : lengths) total += l;
+  const double target = fraction * total;
+  double s = 0;
+  std::size_t k = 0;
+  for (; k + 1 < lengths.size(); ++k) {
+    if (s + lengths[k] > target) break;
+    s += lengths[k];
+  }
+  const double l = lengths[k];
+  return {k, l > 0 ? std::clamp((target - s) / l, 0.0, 1.0) : 0.0};
+}
+
+Vec3 surface_normal(const Vec3& axis, const Mat3& cross, const Vec3& forward, double turn,
+                    bool right) {
+  Vec3 zero = cross * forward;
+  zero -= glm::dot(zero, axis) * axis;
+  zero = glm::length(zero) > 1e-9 ? glm::normalize(zero) : any_perpendicular(axis);
+  const double sense = right ? -1.0 : 1.0;
+  const double angle = sense * 2 * kPi * turn;
+  return rotation_about(axis, angle) * zero;
+}
+
+}  // namespace labansim::body
