@@ -14,58 +14,49 @@ using body::Vec3;
 
 namespace {
 
-// The room crosses of the segments from the joint `from` down to `segment` (top first), kept
-// so that a trial can be taken back. Empty when `from` is not proximal to the segment.
-struct ChainPose {
-  std::vector<std::pair<body::SegmentName, body::Mat3>> crosses;
+// What a trial's rounds had done after one round.
+struct Round {
+  double angle = 0;                     // left between the contact direction and the goal (radians)
+  double off = 0;                       // the point's distance from its target (m)
+  std::size_t steps = 0;                // the primitives applied so far (the trial's journal)
+  std::optional<body::LimitHit> limit;  // the last limit the facing met so far
+  StepReport report;                    // what those primitives reported
 };
 
-ChainPose save_chain(BodyPort& port, body::JointName from, body::SegmentName segment) {
-  ChainPose out;
-  const body::Rooting& rooting = port.rooting();
-  std::vector<body::SegmentName> down{segment};
-  for (body::JointName j = port.segment(segment).proximal; j != from;) {
-    const auto s = rooting.proximal_segment(j);
-    const auto p = rooting.parent(j);
-    if (!s || !p) return {};
-    down.push_back(*s);
-    j = *p;
-  }
-  for (auto it = down.rbegin(); it != down.rend(); ++it)
-    out.crosses.emplace_back(*it, port.cross(*it));
-  return out;
-}
-
-// Puts the saved segments back, top first, each by one ROTATE about its proximal joint (the
-// data base still checks every limit; the saved pose was admissible).
-void restore_chain(BodyPort& port, const ChainPose& saved, StepReport& report) {
-  for (const auto& [segment, frame] : saved.crosses) {
-    Vec3 axis;
-    const double angle = body::axis_angle(frame * glm::transpose(port.cross(segment)), axis);
-    const body::Segment& seg = port.segment(segment);
-    if (angle > 1e-15) report.add(port.rotate(seg.distal, axis, angle, seg.proximal));
-  }
-}
-
-// `rounds` rounds of the facing with the search (the first by `fraction`), each followed by the
-// MOVE of the point to `target`; `each` sees the angle left and the point's distance from its
-// target after each round. Returns the last limit the facing met.
-template <typename Each>
-std::optional<body::LimitHit> trial_rounds(BodyPort& port, body::JointName joint,
-                                           body::JointName fixed_end, const ContactChain& chain,
-                                           const messages::VirtualContact& own, const Vec3& goal,
-                                           const Vec3& target, double fraction, int rounds,
-                                           StepReport& report, Each each) {
+// One trial on a private copy of `snapshot`: kTrialRounds rounds of the facing with the search
+// (the first by `fraction`), each followed by the MOVE of the point to `target`; the
+// primitives written to `journal`.
+std::vector<Round> trial(const body::BodyDataBase& snapshot, body::JointName joint,
+                         body::JointName fixed_end, const ContactChain& chain,
+                         const messages::VirtualContact& own, const Vec3& goal, const Vec3& target,
+                         double fraction, std::vector<messages::Mutation>& journal) {
+  body::BodyDataBase db = snapshot;
+  DirectBodyPort copy(db);
+  copy.journal = &journal;
+  StepReport report;
   std::optional<body::LimitHit> limit;
-  for (int k = 0; k < rounds; ++k) {
+  std::vector<Round> rounds;
+  for (int k = 0; k < kTrialRounds; ++k) {
     const std::size_t before = report.limits.size();
-    face_contact(port, own, fixed_end, goal, k == 0 ? fraction : 1.0, true, true, report);
+    face_contact(copy, own, fixed_end, goal, k == 0 ? fraction : 1.0, true, true, report);
     if (report.limits.size() > before) limit = report.limits.back();
-    move_contact_point(port, joint, chain, own, target, report);
-    each(k, body::angle_between(*contact_direction(port, own), goal),
-         glm::length(contact_point(port, own) - target));
+    move_contact_point(copy, joint, chain, own, target, report);
+    rounds.push_back({body::angle_between(*contact_direction(copy, own), goal),
+                      glm::length(contact_point(copy, own) - target), journal.size(), limit,
+                      report});
   }
-  return limit;
+  return rounds;
+}
+
+// `from`'s primitives folded into `into`, as adding each of their results in turn would.
+void fold(StepReport& into, const StepReport& from) {
+  into.primitives += from.primitives;
+  into.completed = into.completed && from.completed;
+  into.limits.insert(into.limits.end(), from.limits.begin(), from.limits.end());
+  into.refusals.insert(into.refusals.end(), from.refusals.begin(), from.refusals.end());
+  into.residual = std::max(into.residual, from.residual);
+  into.transmitted_to.insert(into.transmitted_to.end(), from.transmitted_to.begin(),
+                             from.transmitted_to.end());
 }
 
 }  // namespace
@@ -77,28 +68,28 @@ void face_with_point(BodyPort& port, body::JointName joint, body::JointName fixe
   const auto* b = std::get_if<messages::VirtualContact::BodySource>(&own.source);
   const auto direction = contact_direction(port, own);
   if (b == nullptr || !direction) return;
-  const ChainPose saved = save_chain(port, chain.whole, b->which);
-  if (saved.crosses.empty()) return;
+  if (!port.rooting().in_subtree(port.segment(b->which).proximal, chain.whole)) return;
   const double left = body::angle_between(*direction, goal);
   const double allowed = std::max(glm::length(contact_point(port, own) - target), kPointHeld);
   double best_left = left - kTrialGain;
-  int best_f = -1, best_k = -1;
-  StepReport scratch;
-  for (int f = 0; f < static_cast<int>(std::size(kTrialFractions)); ++f) {
-    if (f > 0) restore_chain(port, saved, scratch);
-    trial_rounds(port, joint, fixed_end, chain, own, goal, target, kTrialFractions[f], kTrialRounds,
-                 scratch, [&](int k, double angle, double off) {
-                   if (off <= allowed && angle < best_left)
-                     best_left = angle, best_f = f, best_k = k;
-                 });
+  std::optional<Round> best;
+  std::vector<messages::Mutation> best_steps;
+  const std::shared_ptr<const body::BodyDataBase> snapshot = port.snapshot();
+  for (const double fraction : kTrialFractions) {
+    std::vector<messages::Mutation> journal;
+    for (Round& r :
+         trial(*snapshot, joint, fixed_end, chain, own, goal, target, fraction, journal)) {
+      if (!(r.off <= allowed && r.angle < best_left)) continue;
+      best_left = r.angle;
+      best_steps.assign(journal.begin(), journal.begin() + static_cast<std::ptrdiff_t>(r.steps));
+      best = std::move(r);
+    }
   }
-  restore_chain(port, saved, scratch);
-  if (best_f < 0) return;
-  const auto limit =
-      trial_rounds(port, joint, fixed_end, chain, own, goal, target, kTrialFractions[best_f],
-                   best_k + 1, report, [](int, double, double) {});
-  out.facing_left = body::angle_between(*contact_direction(port, own), goal);
-  out.facing_limit = limit;
+  if (!best) return;
+  port.apply(std::move(best_steps));
+  fold(report, best->report);
+  out.facing_left = best->angle;
+  out.facing_limit = best->limit;
 }
 
 }  // namespace labansim::actors
