@@ -133,7 +133,7 @@ std::string payload_json(const NetworkMessage& m) {
                    ",\"part\":" + q(parts[static_cast<int>(g.part)]) + ",\"at\":" + q(rat(g.at)) +
                    "}";
             }
-            // The dispatches only when there are some (older records stay as they were).
+            // The dispatches only when there are some.
             const std::string d = r.dispatches.empty()
                                       ? std::string()
                                       : ",\"dispatches\":" + std::to_string(r.dispatches.size());

@@ -270,7 +270,7 @@ TEST(ContactWeight, SharesByTheLeverRule) {
 // Two direction signs of the right wrist start together (a concurrency) before the contact:
 // §5.2.1's tie rule gives the block to the one whose augmented scope joint (the shoulder) lies
 // furthest from the hand, not to the last written (the elbow's, which the rule "latest
-// starting" alone used to pick).
+// starting" alone would pick).
 TEST(ContactDelegate, TieRuleAmongOneProcessorsSigns) {
   const Outcome r = run(R"(
 object "rail" bar from (0.5, -1.2, 1.25) to (0.5, 1.2, 1.25) radius 0.02
