@@ -76,8 +76,9 @@ class BodyPort {
 
 /// What `m` does to `db` (the monitor's part of a Mutation, §3.3): the primitive applied, or
 /// the forbidden register set, or a sequence's steps applied in order; the reply's `result`
-/// (for a sequence: every step's limits and refusals in order, the largest residual, completed
-/// when all were) and `results` (a sequence's, one per step). The reply's root is not set.
+/// (for a sequence: every step's limits in order, the largest residual, the first refusal,
+/// completed when all were) and `results` (a sequence's, one per step). The reply's root is
+/// not set.
 void apply_mutation(body::BodyDataBase& db, const messages::Mutation& m,
                     messages::MutationReply& reply);
 
