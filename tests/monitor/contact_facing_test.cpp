@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "actors/contact_achievement.hpp"
-#include "actors/contact_achievement_slide.hpp"
+#include "body/surface_geometry.hpp"
 #include "tests/monitor/contact_run.hpp"
 
 namespace labansim::monitor {
@@ -132,9 +132,8 @@ TEST(ContactFacing, SlidingPalmFollowsTheRailAndAFixedOneStaysPut) {
   };
   auto slid = [&](const PoseRecord& p) {
     if (p.time <= Rational(1)) return place_point(p, place);
-    return actors::slide_on_spheres(spheres, contact_test::origin(p, which),
-                                    contact_test::cross(p, which), place_point(p, place),
-                                    rail_point);
+    return body::slide_on_spheres(spheres, contact_test::origin(p, which),
+                                  contact_test::cross(p, which), place_point(p, place), rail_point);
   };
   for (const auto& p : slide.result.figures.front().poses) {
     if (p.time < Rational(1) || p.time > end) continue;
@@ -272,7 +271,7 @@ TEST(ContactWeight, SharesByTheLeverRule) {
 // Two direction signs of the right wrist start together (a concurrency) before the contact:
 // §5.2.1's tie rule gives the block to the one whose augmented scope joint (the shoulder) lies
 // furthest from the hand, not to the last written (the elbow's, which the rule "latest
-// starting" alone used to pick).
+// starting" alone would pick).
 TEST(ContactDelegate, TieRuleAmongOneProcessorsSigns) {
   const Outcome r = run(R"(
 object "rail" bar from (0.5, -1.2, 1.25) to (0.5, 1.2, 1.25) radius 0.02
