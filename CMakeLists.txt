@@ -1,6 +1,7 @@
 # labansim: movement notation simulator after Badler, O'Rourke, Smoliar, Weber (1978).
 # One library target per top-level folder; dependencies run one way:
 #   support <- body <- messages <- actors <- monitor, progression <- app, exporters
+#   messages <- notation <- frontends (readers of other notations) <- app
 cmake_minimum_required(VERSION 3.25)
 project(labansim VERSION 0.1.0 LANGUAGES CXX)
 
@@ -51,7 +52,7 @@ function(labansim_folder_library name)
 endfunction()
 
 # The architecture, bottom to top. A folder joins the build when it has a CMakeLists.txt.
-foreach(part support body messages notation actors monitor progression exporters app)
+foreach(part support body messages notation frontends actors monitor progression exporters app)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST LABANSIM_SKIP_PARTS)
     add_subdirectory(${part})
   endif()

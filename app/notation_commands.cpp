@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "frontends/read_program.hpp"
 #include "notation/parser.hpp"
 #include "notation/printer.hpp"
 #include "notation/score.hpp"
@@ -69,6 +71,7 @@ bool replace_file(const std::string& path, const std::string& text, std::string&
 
 struct CheckOptions {
   std::vector<std::string> files;
+  double bpm = 0;  // 0: LINTEL's (LED scores)
 };
 
 struct FmtOptions {
@@ -84,10 +87,14 @@ int run_check(const CheckOptions& o) {
       std::cerr << file << ": error: cannot read the file (" << std::strerror(errno) << ")\n";
       return 2;
     }
-    auto program = notation::read_score(text, file);
+    frontends::ReadOptions read_options;
+    if (o.bpm > 0) read_options.bpm = messages::make_rational(std::llround(o.bpm * 1000), 1000);
+    auto program = frontends::read_program(file, text, read_options);
     if (!program) {
       std::cerr << program.error().render(text);
       rc = 1;
+    } else {
+      std::cerr << frontends::render_warnings(program.value().warnings, text);
     }
   }
   return rc;
@@ -138,7 +145,11 @@ void register_notation_commands(CLI::App& app, int& exit_code) {
       "check",
       "Parse and validate scores; silent with exit 0 when all are valid, else the "
       "errors on stderr and exit 1");
-  check->add_option("FILE", check_options->files, "score files")->required();
+  check->add_option("FILE", check_options->files,
+                    "score files (scores, gesture .json, LED .lbn)")->required();
+  check->add_option("--bpm", check_options->bpm,
+                    "LED scores: beats per minute (default LINTEL's, 124)")
+      ->check(CLI::Range(1.0, 10000.0));
   check->callback([check_options, &exit_code] { exit_code = run_check(*check_options); });
 
   auto fmt_options = std::make_shared<FmtOptions>();

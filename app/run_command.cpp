@@ -17,9 +17,9 @@
 #include "exporters/frames.hpp"
 #include "exporters/report.hpp"
 #include "exporters/trace.hpp"
+#include "frontends/read_program.hpp"
 #include "monitor/priority.hpp"
 #include "monitor/simulation.hpp"
-#include "notation/score.hpp"
 
 namespace labansim::app {
 namespace {
@@ -37,6 +37,7 @@ struct RunOptions {
   std::string easing = "identity";
   std::string shape_paths = "linear";
   std::string progress = "auto";
+  double bpm = 0;  // 0: LINTEL's (LED scores)
 };
 
 double seconds_of(const Rational& t, const Rational& per_unit) {
@@ -286,11 +287,15 @@ int run(const RunOptions& o) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();
-  auto program = notation::read_score(text, o.score);
-  if (!program) {
-    std::cerr << program.error().render(text);
+  frontends::ReadOptions read_options;
+  if (o.bpm > 0) read_options.bpm = messages::make_rational(std::llround(o.bpm * 1000), 1000);
+  auto reading = frontends::read_program(o.score, text, read_options);
+  if (!reading) {
+    std::cerr << reading.error().render(text);
     return 1;
   }
+  std::cerr << frontends::render_warnings(reading.value().warnings, text);
+  Result<messages::Program> program(std::move(reading).value().program);
   auto policy = monitor::make_policy(o.policy);
   actors::ExecutionOptions exec;
   exec.easing = o.easing == "smoothstep"     ? actors::Easing::smoothstep
@@ -356,7 +361,10 @@ void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd =
       app.add_subcommand("run", "Simulate a score and write frames, BVH, report and trace");
-  cmd->add_option("score", o->score, "The score file")->required();
+  cmd->add_option("score", o->score, "The score file (a score, a gesture .json, an LED .lbn)")
+      ->required();
+  cmd->add_option("--bpm", o->bpm, "LED scores: beats per minute (default LINTEL's, 124)")
+      ->check(CLI::Range(1.0, 10000.0));
   cmd->add_option("--rate", o->rate, "Output frames per second (default: the score's, else 25)")
       ->check(CLI::Range(0.001, 10000.0));
   cmd->add_option("--out", o->out, "Output folder (default out/)");
