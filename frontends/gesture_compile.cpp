@@ -24,6 +24,36 @@ messages::DirectionSign direction_sign(const Rational& duration, const Vec3& v, 
   return s;
 }
 
+/// The cross of a segment (from `proximal` to `distal`): origin `distal`, up along the
+/// segment, forward its front (its surface's point 0).
+messages::PlacementModifier segment_cross(JointName proximal, JointName distal) {
+  messages::PlacementModifier p;
+  p.origin = messages::InternalOrigin{distal};
+  p.orientation.low_high = messages::BodyOrientation{proximal, distal};
+  p.orientation.backward_forward = messages::PerpendicularOrientation{
+      messages::Surface{{proximal, distal}, Rational(1, 2), Rational(0)}};
+  return p;
+}
+
+/// The forearm's direction sign in the upper arm's own cross (origin the elbow, up toward the
+/// shoulder, forward the upper arm's front, which is the elbow's flexion direction): the
+/// elbow's flexion, so that every cycle's target lies in the hinge's plane however the upper
+/// arm moves and twists meanwhile; at the sign's end the forearm has the room direction of
+/// the plan (docs/frontends.md "Gestures").
+messages::DirectionSign forearm_sign(const Rational& duration, double flexion, bool left) {
+  const JointName shoulder = left ? JointName::left_shoulder : JointName::right_shoulder;
+  const JointName elbow = left ? JointName::left_elbow : JointName::right_elbow;
+  messages::DirectionSign s =
+      direction_sign(duration, Vec3(std::sin(flexion), 0, -std::cos(flexion)), elbow);
+  messages::PlacementModifier p;
+  p.origin = messages::InternalOrigin{elbow};
+  p.orientation.low_high = messages::BodyOrientation{elbow, shoulder};
+  p.orientation.backward_forward = messages::PerpendicularOrientation{
+      messages::Surface{{shoulder, elbow}, Rational(1, 2), Rational(0)}};
+  s.modifiers.placement = p;
+  return s;
+}
+
 /// A stream of direction signs with, beside them, the twists of the same segment (from the
 /// joint `proximal` to `joint`): the twist that each keyframe needs minus the twists already
 /// written, to 1/1000 degree, so that rounding does not add up.
@@ -31,8 +61,11 @@ class TwistedStream {
  public:
   TwistedStream(JointName joint, JointName proximal) : joint_(joint), proximal_(proximal) {}
 
-  void add(const Rational& duration, const Vec3& direction, double twist) {
-    directions_.instructions.push_back(direction_sign(duration, direction, proximal_));
+  void add(const Rational& duration, const Vec3& direction, double twist,
+           const std::optional<messages::PlacementModifier>& cross = std::nullopt) {
+    auto sign = direction_sign(duration, direction, proximal_);
+    sign.modifiers.placement = cross;
+    directions_.instructions.push_back(std::move(sign));
     const auto goal = static_cast<std::int64_t>(
         std::llround(twist / (2 * body::kPi) * static_cast<double>(kTurnDenominator)));
     const std::int64_t change = goal - written_;
@@ -42,8 +75,13 @@ class TwistedStream {
     }
     any_twist_ = true;
     written_ = goal;
+    // The twist takes the second half of the interval: a twist's sense is the segment's
+    // direction when it begins (actors/execution.cpp), and from the middle of the segment's
+    // path on it stays within 90 degrees of it (the path turns at most 180 degrees).
+    const Rational first_half = duration / 2;
+    twists_.instructions.push_back(messages::NullInstruction{first_half});
     messages::RevolutionSign r;
-    r.duration = duration;
+    r.duration = duration - first_half;
     r.proximal_joint = proximal_;
     r.axis = messages::Segment{proximal_, joint_};
     // Counterclockwise about the segment from the proximal joint: a positive twist (docs/body.md
@@ -135,10 +173,13 @@ messages::Program compile_gesture(const Gesture& gesture, const std::vector<Keyf
     const std::string pointer = "/" + pointer_token(gesture.name) + "/" + pointer_token(k.key);
     right_upper.add(d, p.arms[0].upper, p.arms[0].twist);
     left_upper.add(d, p.arms[1].upper, p.arms[1].twist);
-    right_forearm.instructions.push_back(direction_sign(d, p.arms[0].forearm, JointName::right_elbow));
-    left_forearm.instructions.push_back(direction_sign(d, p.arms[1].forearm, JointName::left_elbow));
+    right_forearm.instructions.push_back(forearm_sign(d, p.arms[0].flexion, false));
+    left_forearm.instructions.push_back(forearm_sign(d, p.arms[1].flexion, true));
     neck.add(d, p.head.neck, p.head.neck_twist);
-    head.add(d, p.head.head, p.head.head_twist);
+    // The head's direction in the neck's own cross: each cycle's target keeps the head's
+    // relation to the neck between the two admissible ones, however the neck moves.
+    head.add(d, p.head.head_in_neck, p.head.head_twist,
+             segment_cross(JointName::center_shoulder, JointName::neck));
     const std::array<std::pair<std::size_t, const std::vector<std::string>*>, 3> limits = {{
         {static_cast<std::size_t>(SuiteLimb::right_elbow), &p.arms[0].limits},
         {static_cast<std::size_t>(SuiteLimb::left_elbow), &p.arms[1].limits},

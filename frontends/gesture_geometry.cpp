@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstdio>
 
 namespace labansim::frontends {
@@ -10,6 +11,12 @@ namespace {
 using body::SegmentName;
 
 constexpr double kDegree = body::kPi / 180;
+/// The plan stays this far (radians) inside every limit: a pose on a limit may be judged just
+/// outside by the body's primitives (tolerance 1e-9), whose search for the nearest admissible
+/// pose does not keep the segments' twists.
+constexpr double kInside = 1e-4;
+/// A goal this little (radians) beyond a limit is not reported as limited.
+constexpr double kSlack = 1e-3;
 
 double degrees(double radians) { return radians / kDegree; }
 
@@ -23,45 +30,39 @@ std::string fixed(double v) {
 Mat3 about_up(double a) { return body::rotation_about(Vec3(0, 0, 1), a); }
 Mat3 about_left(double a) { return body::rotation_about(Vec3(0, 1, 0), a); }
 
-/// The twist within [negative, positive] nearest to `wanted` modulo a turn, and whether one
-/// of its values lies inside.
+/// `v` (a ball joint's direction) brought kInside within the stop function; `beyond`: how far
+/// it was moved.
+Vec3 within_stop(const body::StopFunction& stop, const Vec3& v, double& beyond) {
+  beyond = 0;
+  if (stop(v, -kInside)) return v;
+  const Vec3 edge = stop.nearest_admissible(v);
+  const double a = body::angle_between(stop.rest, edge);
+  const Vec3 axis = glm::cross(stop.rest, edge);
+  const Vec3 in = a <= kInside || glm::length(axis) < 1e-12
+                      ? stop.rest
+                      : body::rotation_about(glm::normalize(axis), a - kInside) * stop.rest;
+  beyond = body::angle_between(v, in);
+  return in;
+}
+
+/// The twist limits kInside narrower.
+std::pair<double, double> twist_range(const body::Twist& t) {
+  return {t.negative_limit + kInside, t.positive_limit - kInside};
+}
+
+/// The twist within the range nearest to `wanted` modulo a turn, and whether one of its values
+/// lies inside (then the one nearest `previous`).
 std::pair<double, bool> twist_within(double wanted, const body::Twist& t, double previous) {
+  const auto [lo, hi] = twist_range(t);
   double best = 0;
   bool found = false;
   for (int m = -2; m <= 2; ++m) {
     const double c = wanted + 2 * body::kPi * m;
-    if (c < t.negative_limit - 1e-12 || c > t.positive_limit + 1e-12) continue;
-    if (!found || std::abs(c - previous) < std::abs(best - previous)) best = c;
+    if (c < lo - kSlack || c > hi + kSlack) continue;
+    if (!found || std::abs(c - previous) < std::abs(best - previous)) best = std::clamp(c, lo, hi);
     found = true;
   }
   return {best, found};
-}
-
-/// The segment's relation (direction and twist) clamped to its stop function and twist limits;
-/// `limits` names what was not admitted.
-struct Clamped {
-  Vec3 direction;
-  double twist;
-};
-Clamped clamp_relation(const body::Segment& s, const Mat3& relation, std::string_view part,
-                       std::vector<std::string>& limits) {
-  Clamped c;
-  c.direction = glm::normalize(relation[2]);
-  c.twist = body::twist_of(s.rest_relation, relation, s.twist_reference);
-  if (!s.stop(c.direction)) {
-    const Vec3 near = s.stop.nearest_admissible(c.direction);
-    limits.push_back(std::string(part) + ": stop function (" +
-                     fixed(degrees(body::angle_between(c.direction, near))) + " deg beyond)");
-    c.direction = near;
-  }
-  const double lo = s.twist.negative_limit, hi = s.twist.positive_limit;
-  if (c.twist < lo - 1e-12 || c.twist > hi + 1e-12) {
-    const double clamped = std::clamp(c.twist, lo, hi);
-    limits.push_back(std::string(part) + ": twist limit (" +
-                     fixed(degrees(std::abs(c.twist - clamped))) + " deg beyond)");
-    c.twist = clamped;
-  }
-  return c;
 }
 
 }  // namespace
@@ -101,12 +102,11 @@ ArmPose GestureBody::arm(bool left, const Vec3& upper, const Vec3& forearm,
   const Arm& a = arms_[left ? 1 : 0];
   ArmPose p;
   // The upper arm's direction, in its reference (the collarbone's) cross.
-  Vec3 v = glm::normalize(glm::transpose(a.reference) * upper);
-  if (!a.upper.stop(v)) {
-    const Vec3 near = a.upper.stop.nearest_admissible(v);
-    p.limits.push_back("upper arm: the shoulder's stop function (" +
-                       fixed(degrees(body::angle_between(v, near))) + " deg beyond)");
-    v = near;
+  double beyond = 0;
+  Vec3 v = within_stop(a.upper.stop, glm::normalize(glm::transpose(a.reference) * upper), beyond);
+  if (beyond > kSlack) {
+    p.limits.push_back("upper arm: the shoulder's stop function (" + fixed(degrees(beyond)) +
+                       " deg beyond)");
   }
   p.upper = glm::normalize(a.reference * v);
   const body::Twist& limits = a.upper.twist;
@@ -114,7 +114,8 @@ ArmPose GestureBody::arm(bool left, const Vec3& upper, const Vec3& forearm,
   // upper arm's cross) toward the forearm's direction across the upper arm.
   const Vec3 f = glm::normalize(forearm);
   const Vec3 across = f - glm::dot(f, p.upper) * p.upper;
-  double twist = std::clamp(previous_twist, limits.negative_limit, limits.positive_limit);
+  const auto [lo, hi] = twist_range(limits);
+  double twist = std::clamp(previous_twist, lo, hi);
   if (glm::length(across) > 1e-9) {
     const Mat3 untwisted = upper_arm_frame(left, p.upper, 0.0);
     const Vec3 n0 = untwisted * a.forearm_stop.flexion_toward;
@@ -126,7 +127,7 @@ ArmPose GestureBody::arm(bool left, const Vec3& upper, const Vec3& forearm,
     } else {
       // Neither limit reaches: the one whose hinge plane comes nearer the forearm.
       double best_error = 10;
-      for (double limit : {limits.negative_limit, limits.positive_limit}) {
+      for (double limit : {lo, hi}) {
         const Vec3 n = body::rotation_about(p.upper, limit) * n0;
         const double error = std::abs(std::atan2(glm::dot(glm::cross(n, g), p.upper),
                                                   glm::dot(n, g)));
@@ -150,8 +151,8 @@ ArmPose GestureBody::arm(bool left, const Vec3& upper, const Vec3& forearm,
   if (flexion < 0) flexion = flexion < -body::kPi / 2 - a.forearm_stop.flexion_max / 2
                                  ? a.forearm_stop.flexion_max
                                  : 0.0;
-  flexion = std::clamp(flexion, 0.0, a.forearm_stop.flexion_max);
-  if (std::abs(flexion - wanted_flexion) > 1e-9) {
+  flexion = std::clamp(flexion, 0.0, a.forearm_stop.flexion_max - kInside);
+  if (std::abs(flexion - wanted_flexion) > kSlack) {
     p.limits.push_back("forearm: the elbow's stop function (flexion " +
                        fixed(degrees(wanted_flexion)) + " deg, admitted " +
                        fixed(degrees(flexion)) + ")");
@@ -159,31 +160,146 @@ ArmPose GestureBody::arm(bool left, const Vec3& upper, const Vec3& forearm,
     p.limits.push_back("forearm: outside the elbow's hinge plane");
   }
   p.forearm = glm::normalize(std::cos(flexion) * rest + std::sin(flexion) * toward);
+  p.flexion = flexion;
   return p;
 }
+
+namespace {
+
+/// The relations of the neck (in the thorax's cross) and the head (in the neck's): each a
+/// swing from rest, as a vector (angle times its unit azimuth) in the stop function's (x, y)
+/// axes, and a twist.
+struct HeadRelations {
+  std::array<double, 6> q{};  // neck swing x, y, twist; head swing x, y, twist
+};
+
+Vec3 swung(const body::StopFunction& stop, double sx, double sy) {
+  const double angle = std::hypot(sx, sy);
+  if (angle < 1e-15) return stop.rest;
+  return std::cos(angle) * stop.rest + std::sin(angle) * ((sx * stop.x + sy * stop.y) / angle);
+}
+
+std::array<double, 3> unswung(const body::StopFunction& stop, const Vec3& v, double twist) {
+  const double px = glm::dot(v, stop.x), py = glm::dot(v, stop.y);
+  const double side = std::hypot(px, py);
+  const double angle = std::atan2(side, glm::dot(v, stop.rest));
+  if (side < 1e-15) return {0, 0, twist};
+  return {angle * px / side, angle * py / side, twist};
+}
+
+}  // namespace
 
 HeadPose GestureBody::head(const Vec3& face) const {
   HeadPose p;
   const Vec3 v = glm::normalize(face);
+  // A first guess (our choice, docs/frontends.md): the neck bends by two thirds of the nod
+  // and turns by a third of the turn, the head by the rest, as their ranges share them
+  // (flexion and extension 30 and 15 degrees, rotation 20 and 40).
   const double horizontal = std::hypot(v.x, v.y);
   const double yaw = horizontal > 1e-9 ? std::atan2(v.y, v.x) : 0.0;
   const double pitch = std::atan2(-v.z, horizontal);  // down positive
-  // Our choice (docs/frontends.md): the neck takes a third of the turn and two thirds of the
-  // nod, the head the rest, as their ranges (rotation 20 and 40 deg, flexion and extension 30
-  // and 15 deg) are shared.
-  const Mat3 neck_goal = about_up(yaw / 3) * about_left(2 * pitch / 3) * cervical_rest_;
-  const Mat3 head_goal = about_up(yaw) * about_left(pitch) * skull_rest_;
-  const Clamped neck = clamp_relation(cervical_, glm::transpose(thorax_) * neck_goal, "neck",
-                                      p.limits);
-  const Mat3 neck_frame = db_.frame_for(cervical_.name, thorax_, neck.direction, neck.twist);
-  const Clamped head = clamp_relation(skull_, glm::transpose(neck_frame) * head_goal, "head",
-                                      p.limits);
-  const Mat3 head_frame = db_.frame_for(skull_.name, neck_frame, head.direction, head.twist);
-  p.neck = glm::normalize(neck_frame[2]);
-  p.neck_twist = neck.twist;
-  p.head = glm::normalize(head_frame[2]);
-  p.head_twist = head.twist;
-  p.face = glm::normalize(head_frame * skull_.local_directions.forward);
+  const Mat3 neck_guess = about_up(yaw / 3) * about_left(2 * pitch / 3) * cervical_rest_;
+  const Mat3 head_guess = about_up(yaw) * about_left(pitch) * skull_rest_;
+  const Mat3 neck_relation = glm::transpose(thorax_) * neck_guess;
+  const double neck_twist =
+      body::twist_of(cervical_.rest_relation, neck_relation, cervical_.twist_reference);
+  const Mat3 neck_frame0 =
+      db_.frame_for(cervical_.name, thorax_, glm::normalize(neck_relation[2]), neck_twist);
+  const Mat3 head_relation = glm::transpose(neck_frame0) * head_guess;
+  const double head_twist =
+      body::twist_of(skull_.rest_relation, head_relation, skull_.twist_reference);
+  HeadRelations r;
+  const auto n0 = unswung(cervical_.stop, glm::normalize(neck_relation[2]), neck_twist);
+  const auto h0 = unswung(skull_.stop, glm::normalize(head_relation[2]), head_twist);
+  r.q = {n0[0], n0[1], n0[2], h0[0], h0[1], h0[2]};
+
+  // The pose of relations `q` brought within the limits: the neck's and head's frames.
+  struct Frames {
+    Mat3 neck, head;
+    Vec3 neck_dir, head_dir;
+    double neck_twist, head_twist;
+    std::vector<std::string> limits;
+  };
+  const auto pose = [&](const std::array<double, 6>& q, bool name_limits) {
+    Frames f;
+    const auto within = [&](const body::Segment& s, double sx, double sy, double twist,
+                            std::string_view part, Vec3& dir, double& tw) {
+      double beyond = 0;
+      dir = within_stop(s.stop, swung(s.stop, sx, sy), beyond);
+      if (name_limits && beyond > kSlack) f.limits.push_back(std::string(part) + ": stop function");
+      const auto [lo, hi] = twist_range(s.twist);
+      tw = std::clamp(twist, lo, hi);
+      if (name_limits && std::abs(tw - twist) > kSlack) {
+        f.limits.push_back(std::string(part) + ": twist limit");
+      }
+    };
+    within(cervical_, q[0], q[1], q[2], "neck", f.neck_dir, f.neck_twist);
+    f.neck = db_.frame_for(cervical_.name, thorax_, f.neck_dir, f.neck_twist);
+    within(skull_, q[3], q[4], q[5], "head", f.head_dir, f.head_twist);
+    f.head = db_.frame_for(skull_.name, f.neck, f.head_dir, f.head_twist);
+    return f;
+  };
+  const auto look = [&](const std::array<double, 6>& q) {
+    return glm::normalize(pose(q, false).head * skull_.local_directions.forward);
+  };
+  // Levenberg-Marquardt on the face's direction over the six relations, each evaluation
+  // brought within the limits: the exact pose where one is admitted, else the nearest.
+  Vec3 e = look(r.q) - v;
+  double lambda = 1e-3;
+  for (int iteration = 0; iteration < 200 && glm::dot(e, e) > 1e-24; ++iteration) {
+    std::array<Vec3, 6> jac{};
+    for (int i = 0; i < 6; ++i) {
+      auto q = r.q;
+      q[static_cast<std::size_t>(i)] += 1e-7;
+      jac[static_cast<std::size_t>(i)] = (look(q) - v - e) / 1e-7;
+    }
+    // (J^T J + lambda I) d = -J^T e, by Gaussian elimination on the 6x6 system.
+    double a[6][7];
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) a[i][j] = glm::dot(jac[static_cast<std::size_t>(i)], jac[static_cast<std::size_t>(j)]);
+      a[i][i] += lambda * (1 + a[i][i]);
+      a[i][6] = -glm::dot(jac[static_cast<std::size_t>(i)], e);
+    }
+    for (int c = 0; c < 6; ++c) {
+      int pivot = c;
+      for (int i = c + 1; i < 6; ++i) {
+        if (std::abs(a[i][c]) > std::abs(a[pivot][c])) pivot = i;
+      }
+      for (int j = 0; j < 7; ++j) std::swap(a[c][j], a[pivot][j]);
+      if (std::abs(a[c][c]) < 1e-300) continue;
+      for (int i = 0; i < 6; ++i) {
+        if (i == c) continue;
+        const double m = a[i][c] / a[c][c];
+        for (int j = c; j < 7; ++j) a[i][j] -= m * a[c][j];
+      }
+    }
+    auto q = r.q;
+    for (int i = 0; i < 6; ++i) {
+      if (std::abs(a[i][i]) > 1e-300) q[static_cast<std::size_t>(i)] += a[i][6] / a[i][i];
+    }
+    const Vec3 next = look(q) - v;
+    if (glm::dot(next, next) < glm::dot(e, e)) {
+      r.q = q;
+      e = next;
+      lambda = std::max(lambda / 4, 1e-9);
+    } else {
+      lambda *= 8;
+      if (lambda > 1e9) break;
+    }
+  }
+  Frames f = pose(r.q, true);
+  p.face = glm::normalize(f.head * skull_.local_directions.forward);
+  const double short_by = degrees(body::angle_between(p.face, v));
+  if (short_by > degrees(kSlack)) {
+    p.limits.push_back("the neck's and the head's ranges turn the face to within " +
+                       fixed(short_by) + " deg");
+    for (auto& l : f.limits) p.limits.push_back(l);
+  }
+  p.neck = glm::normalize(f.neck[2]);
+  p.neck_twist = f.neck_twist;
+  p.head = glm::normalize(f.head[2]);
+  p.head_in_neck = glm::normalize(f.head_dir);
+  p.head_twist = f.head_twist;
   return p;
 }
 

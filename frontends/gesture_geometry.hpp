@@ -28,6 +28,9 @@ struct ArmPose {
   double twist = 0;
   /// The forearm's direction (elbow -> wrist), admissible.
   Vec3 forearm{0, 0, -1};
+  /// The elbow's flexion (radians from the straight arm toward the hinge's flexion direction,
+  /// which is the upper arm's front): the forearm's direction in the upper arm's own cross.
+  double flexion = 0;
   /// The limits that made the pose differ from the one asked (empty: exactly the goal).
   std::vector<std::string> limits;
 };
@@ -38,6 +41,8 @@ struct HeadPose {
   Vec3 neck{0, 0, 1};
   double neck_twist = 0;
   Vec3 head{0, 0, 1};
+  /// The head's direction in the neck's own cross (X its front, Z along it toward the head).
+  Vec3 head_in_neck{0, 0, 1};
   double head_twist = 0;
   Vec3 face{1, 0, 0};
   std::vector<std::string> limits;
