@@ -93,6 +93,13 @@ void Compiler::skip(int k, const std::string& reason) {
               " of staff " + std::to_string(s.staff + 1) + "): " + reason;
   warnings_.add(std::move(d));
   notes_[static_cast<std::size_t>(k)].used = true;
+  notes_[static_cast<std::size_t>(k)].listed = true;
+}
+
+std::vector<bool> Compiler::compiled() const {
+  std::vector<bool> out;
+  for (const auto& n : notes_) out.push_back(n.used && !n.listed);
+  return out;
 }
 
 void Compiler::note(int k, const std::string& what) {
@@ -264,7 +271,8 @@ void Compiler::compile_limb(Figure& f, int k, const messages::CoordinateTriple& 
   d.direction = t;
   const auto bend = bend_of(n.volume);
   if (bend && std::string_view(part) == "arm") {
-    // The inside of the elbow is covered (docs/language.md, radial modifiers).
+    // The inside of the elbow is covered: the upper arm's front, its surface's point 0, which is
+    // the elbow's flexion direction (docs/language.md, radial modifiers; docs/body.md).
     const bool left = s.column < 0;
     messages::ModifiedCoordinateTriple m;
     m.head = t;
@@ -272,7 +280,7 @@ void Compiler::compile_limb(Figure& f, int k, const messages::CoordinateTriple& 
         {messages::BendStretchKind::bend, *bend},
         messages::Surface{{sided(left, JointName::left_shoulder, JointName::right_shoulder),
                            sided(left, JointName::left_wrist, JointName::right_wrist)},
-                          Rational(1, 2), Rational(1, 2)}});
+                          Rational(1, 2), Rational(0)}});
     d.direction = m;
   }
   if (!f.streams[joint].add(start_of(s), d)) {
@@ -313,7 +321,10 @@ messages::Program Compiler::run() {
   find_presigns();
   for (int k : order_) {
     const LedSymbol& s = symbol(k);
-    if (s.menu == LedMenu::stav || s.menu == LedMenu::bars) continue;  // the staves and the time
+    if (s.menu == LedMenu::stav || s.menu == LedMenu::bars) {  // the staves and the time
+      notes_[static_cast<std::size_t>(k)].used = true;
+      continue;
+    }
     if (notes_[static_cast<std::size_t>(k)].used) continue;
     switch (s.menu) {
       case LedMenu::dirn: compile_direction(k); break;
@@ -324,8 +335,11 @@ messages::Program Compiler::run() {
     }
   }
   for (int k : score_.unused_staff_lines) {
-    notes_[static_cast<std::size_t>(k)].used = false;
     skip(k, "a staff line left over when the staff lines are taken in threes");
+  }
+  // Never silently dropped: whatever no rule took is listed.
+  for (int k : order_) {
+    if (!notes_[static_cast<std::size_t>(k)].used) skip(k, "no rule of the LED front end reads it");
   }
   messages::Program program;
   program.settings.seconds_per_time_unit = seconds_per_pixel_;

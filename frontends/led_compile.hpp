@@ -34,7 +34,8 @@ enum class Presign : std::uint8_t { none, head, chest, limb };
 
 /// The facts each symbol carries into compilation, found before it.
 struct SymbolNotes {
-  bool used = false;         // compiled (alone or as part of another sign)
+  bool used = false;         // compiled (alone or as part of another sign), or listed
+  bool listed = false;       // listed in a warning as not compiled
   int volume = 0;            // Dirn: the Volm item (1 relaxed .. 4 stretched) below it
   Presign presign = Presign::none;
   int presign_symbol = -1;   // Dirn/Rotn: the presign that governs it
@@ -46,6 +47,9 @@ class Compiler {
   Compiler(const LedScore& score, std::string_view file, const Rational& seconds_per_pixel,
            Diagnostics& warnings);
   messages::Program run();
+  /// After run(): for each symbol (file order), whether it was compiled (false: listed in a
+  /// warning with the reason). Every symbol is one or the other.
+  std::vector<bool> compiled() const;
 
   // --- shared by the parts ---
   struct Figure {

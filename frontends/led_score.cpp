@@ -150,8 +150,7 @@ bool needs_column(LedMenu m) {
     case LedMenu::volm:
     case LedMenu::limb:
     case LedMenu::area:
-    case LedMenu::ways:
-    case LedMenu::misc: return true;
+    case LedMenu::ways: return true;
     default: return false;
   }
 }

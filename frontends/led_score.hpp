@@ -69,7 +69,10 @@ struct LedScore {
 /// missing or malformed field); a score with no staff or no start is an error.
 Result<LedScore> parse_led(std::string_view text, std::string_view file);
 
-/// True for menus whose symbols must stand in a staff column (|column| < 8).
+/// True for menus whose symbols must stand in a staff column (|column| < 8): direction,
+/// turn, volume, area, limb and path signs. Bars, staff lines, keys (bar numbers), facing signs,
+/// pins and the miscellaneous signs (contact bows between staves) may stand anywhere, as LINTEL
+/// reads them.
 bool needs_column(LedMenu m);
 
 }  // namespace labansim::frontends

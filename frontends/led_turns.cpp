@@ -79,20 +79,19 @@ void Compiler::compile_turn(int k) {
                    "chest presign");
   }
   if (in_start(s)) return skip(k, "a turn in the starting position");
-  const int centre = score_.staves[static_cast<std::size_t>(s.staff)].centre;
-  const bool both = s.x < centre && s.x2() > centre;
   const bool left = s.column < 0;
-  // A pivot on the foot of its column; across both support columns, or while that foot has a
-  // sign of its own, the whole body turns (the feet swivel, docs/progression.md).
-  if (!both && progress(f, left ? JointName::left_ankle : JointName::right_ankle, start,
-                        r(left ? JointName::left_knee : JointName::right_knee))) {
+  // LINTEL's ldopivot: a pivot on the foot of the sign's column (a sign across both support
+  // columns has the column of its middle). While that foot has a sign of its own, the whole
+  // body turns instead (the feet swivel, docs/progression.md).
+  if (progress(f, left ? JointName::left_ankle : JointName::right_ankle, start,
+               r(left ? JointName::left_knee : JointName::right_knee))) {
     notes_[static_cast<std::size_t>(k)].used = true;
     return;
   }
   if (!progress(f, std::nullopt, start, r(JointName::center_hip))) {
     return skip(k, "it overlaps the previous turn of the whole body");
   }
-  if (!both) note(k, "the foot has a sign of its own meanwhile: compiled as a turn of the whole body");
+  note(k, "the foot has a sign of its own meanwhile: compiled as a turn of the whole body");
   notes_[static_cast<std::size_t>(k)].used = true;
 }
 

@@ -16,7 +16,7 @@
 #include "frontends/read_program.hpp"
 #include "monitor/simulation.hpp"
 
-namespace labansim::testing {
+namespace labansim::fe_testing {
 
 inline std::string file_text(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -97,4 +97,4 @@ inline const monitor::PoseRecord& pose_at(const monitor::FigureResult& f,
   throw std::runtime_error("no pose at " + std::to_string(messages::to_double(t)));
 }
 
-}  // namespace labansim::testing
+}  // namespace labansim::fe_testing

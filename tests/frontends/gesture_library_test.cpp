@@ -15,8 +15,8 @@
 namespace labansim::frontends {
 namespace {
 
-using testing::degrees_between;
-using testing::in_figure;
+using fe_testing::degrees_between;
+using fe_testing::in_figure;
 
 constexpr double kTolerance = 2.0;  // degrees
 
@@ -47,15 +47,15 @@ void append_row(const std::string& row) {
 class GestureLibrary : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GestureLibrary, ReachesEveryKeyframe) {
-  const auto path = testing::shared_gestures() / GetParam();
-  const std::string text = testing::file_text(path);
+  const auto path = fe_testing::shared_gestures() / GetParam();
+  const std::string text = fe_testing::file_text(path);
   auto reading = read_program(path.string(), text);
   ASSERT_TRUE(reading) << reading.error().render(text);
   Diagnostics w;
   auto gesture = read_gesture(text, path.string(), w);
   ASSERT_TRUE(gesture);
   const auto plans = plan_gesture(gesture.value(), GestureBody::standard());
-  const auto result = testing::simulate(reading.value().program, messages::Rational(1000));
+  const auto result = fe_testing::simulate(reading.value().program, messages::Rational(1000));
   ASSERT_EQ(result.figures.size(), 1u);
   const auto& fig = result.figures.front();
   const auto& standard = fig.standard.segment(body::SegmentName::skull);
@@ -64,16 +64,16 @@ TEST_P(GestureLibrary, ReachesEveryKeyframe) {
   int limited_limbs = 0;
   for (std::size_t k = 0; k < plans.size(); ++k) {
     const KeyframePlan& p = plans[k];
-    const auto& pose = testing::pose_at(fig, p.time);
+    const auto& pose = fe_testing::pose_at(fig, p.time);
     using J = body::JointName;
     const std::array<std::pair<J, J>, 2> shoulders_elbows = {{{J::right_shoulder, J::right_elbow},
                                                               {J::left_shoulder, J::left_elbow}}};
     const std::array<J, 2> wrists = {J::right_wrist, J::left_wrist};
     for (int side = 0; side < 2; ++side) {
       const auto [shoulder, elbow] = shoulders_elbows[static_cast<std::size_t>(side)];
-      const body::Vec3 u = in_figure(pose, testing::joint(pose, elbow) - testing::joint(pose, shoulder));
-      const body::Vec3 f = in_figure(pose, testing::joint(pose, wrists[static_cast<std::size_t>(side)]) -
-                                               testing::joint(pose, elbow));
+      const body::Vec3 u = in_figure(pose, fe_testing::joint(pose, elbow) - fe_testing::joint(pose, shoulder));
+      const body::Vec3 f = in_figure(pose, fe_testing::joint(pose, wrists[static_cast<std::size_t>(side)]) -
+                                               fe_testing::joint(pose, elbow));
       const ArmPose& arm = p.arms[static_cast<std::size_t>(side)];
       const std::size_t upper_goal = side == 0 ? 1 : 3;
       const double to_plan_u = degrees_between(u, arm.upper), to_plan_f = degrees_between(f, arm.forearm);
@@ -91,7 +91,7 @@ TEST_P(GestureLibrary, ReachesEveryKeyframe) {
         limited.add(std::max(to_plan_u, to_plan_f));
       }
     }
-    const body::Vec3 face = in_figure(pose, testing::cross(pose, body::SegmentName::skull) *
+    const body::Vec3 face = in_figure(pose, fe_testing::cross(pose, body::SegmentName::skull) *
                                                 standard.local_directions.forward);
     const double to_plan = degrees_between(face, p.head.face);
     EXPECT_LE(to_plan, kTolerance) << GetParam() << " keyframe " << k << " face";
@@ -116,16 +116,16 @@ TEST_P(GestureLibrary, ReachesEveryKeyframe) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shared, GestureLibrary,
-                         ::testing::ValuesIn(testing::files_in(testing::shared_gestures(), ".json")),
-                         [](const auto& info) { return testing::test_name(info.param); });
+                         ::testing::ValuesIn(fe_testing::files_in(fe_testing::shared_gestures(), ".json")),
+                         [](const auto& info) { return fe_testing::test_name(info.param); });
 GTEST_ALLOW_UNINSTANTIATED_PARAMETERIZED_TEST(GestureLibrary);
 
 TEST(GestureLibraryFolder, IsThere) {
-  if (testing::files_in(testing::shared_gestures(), ".json").empty()) {
-    GTEST_SKIP() << testing::shared_gestures().string()
+  if (fe_testing::files_in(fe_testing::shared_gestures(), ".json").empty()) {
+    GTEST_SKIP() << fe_testing::shared_gestures().string()
                  << " is absent: the gesture library tests do not run";
   }
-  EXPECT_EQ(testing::files_in(testing::shared_gestures(), ".json").size(), 63u);
+  EXPECT_EQ(fe_testing::files_in(fe_testing::shared_gestures(), ".json").size(), 63u);
 }
 
 }  // namespace
