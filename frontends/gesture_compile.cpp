@@ -59,7 +59,11 @@ messages::DirectionSign forearm_sign(const Rational& duration, double flexion, b
 /// written, to 1/1000 degree, so that rounding does not add up.
 class TwistedStream {
  public:
-  TwistedStream(JointName joint, JointName proximal) : joint_(joint), proximal_(proximal) {}
+  TwistedStream(JointName joint, JointName proximal, std::size_t keyframes)
+      : joint_(joint), proximal_(proximal) {
+    directions_.instructions.reserve(keyframes);
+    twists_.instructions.reserve(2 * keyframes);
+  }
 
   void add(const Rational& duration, const Vec3& direction, double twist,
            const std::optional<messages::PlacementModifier>& cross = std::nullopt) {
@@ -94,13 +98,16 @@ class TwistedStream {
     twists_.instructions.push_back(r);
   }
 
-  messages::JointStream stream() const {
+  messages::JointStream stream() && {
     messages::JointStream s;
     s.joint = joint_;
     if (any_twist_) {
-      s.stream.elements.push_back(messages::Concurrency{{directions_, twists_}});
+      messages::Concurrency c;
+      c.substreams.push_back(std::move(directions_));
+      c.substreams.push_back(std::move(twists_));
+      s.stream.elements.push_back(std::move(c));
     } else {
-      s.stream.elements.push_back(directions_);
+      s.stream.elements.push_back(std::move(directions_));
     }
     return s;
   }
@@ -134,7 +141,7 @@ std::vector<KeyframePlan> plan_gesture(const Gesture& gesture, const GestureBody
     p.arms[0] = body.arm(false, at(L::right_elbow), at(L::right_wrist), twists[0]);
     p.arms[1] = body.arm(true, at(L::left_elbow), at(L::left_wrist), twists[1]);
     twists = {p.arms[0].twist, p.arms[1].twist};
-    p.head = body.head(at(L::head));
+    p.head = body.head(k.signs[static_cast<std::size_t>(L::head)]);
     if (k.rotation) base = *k.rotation;
     p.base = base;
     plans.push_back(std::move(p));
@@ -160,11 +167,14 @@ messages::Program compile_gesture(const Gesture& gesture, const std::vector<Keyf
   messages::FigureProgram figure;
   figure.name = figure_name(gesture.name);
 
-  TwistedStream right_upper(JointName::right_elbow, JointName::right_shoulder);
-  TwistedStream left_upper(JointName::left_elbow, JointName::left_shoulder);
-  TwistedStream neck(JointName::neck, JointName::center_shoulder);
-  TwistedStream head(JointName::head, JointName::neck);
+  const std::size_t n = plans.size();
+  TwistedStream right_upper(JointName::right_elbow, JointName::right_shoulder, n);
+  TwistedStream left_upper(JointName::left_elbow, JointName::left_shoulder, n);
+  TwistedStream neck(JointName::neck, JointName::center_shoulder, n);
+  TwistedStream head(JointName::head, JointName::neck, n);
   messages::Substream right_forearm, left_forearm;
+  right_forearm.instructions.reserve(n);
+  left_forearm.instructions.reserve(n);
   Rational previous{0}, base{0};
   for (std::size_t i = 0; i < plans.size(); ++i) {
     const KeyframePlan& p = plans[i];
@@ -215,12 +225,18 @@ messages::Program compile_gesture(const Gesture& gesture, const std::vector<Keyf
     }
     previous = p.time;
   }
-  figure.streams.push_back(right_upper.stream());
-  figure.streams.push_back(messages::JointStream{JointName::right_wrist, {{right_forearm}}});
-  figure.streams.push_back(left_upper.stream());
-  figure.streams.push_back(messages::JointStream{JointName::left_wrist, {{left_forearm}}});
-  figure.streams.push_back(neck.stream());
-  figure.streams.push_back(head.stream());
+  const auto plain = [](JointName joint, messages::Substream&& sub) {
+    messages::JointStream s;
+    s.joint = joint;
+    s.stream.elements.push_back(std::move(sub));
+    return s;
+  };
+  figure.streams.push_back(std::move(right_upper).stream());
+  figure.streams.push_back(plain(JointName::right_wrist, std::move(right_forearm)));
+  figure.streams.push_back(std::move(left_upper).stream());
+  figure.streams.push_back(plain(JointName::left_wrist, std::move(left_forearm)));
+  figure.streams.push_back(std::move(neck).stream());
+  figure.streams.push_back(std::move(head).stream());
   program.figures.push_back(std::move(figure));
   return program;
 }

@@ -90,6 +90,16 @@ GestureBody::GestureBody(const body::BodyDataBase& db) : db_(db) {
   thorax_ = db.segment(cervical_.reference).frame;
   cervical_rest_ = cervical_.frame;
   skull_rest_ = skull_.frame;
+  for (int d = 0; d < 9; ++d) {
+    for (int l = 0; l < 3; ++l) {
+      const SuiteSign sign{static_cast<SuiteDirection>(d), static_cast<SuiteLevel>(l), 0};
+      heads_.push_back(head(suite_vector(suite_angles(sign))));
+    }
+  }
+}
+
+const HeadPose& GestureBody::head(const SuiteSign& sign) const {
+  return heads_[static_cast<std::size_t>(sign.direction) * 3 + static_cast<std::size_t>(sign.level)];
 }
 
 Mat3 GestureBody::upper_arm_frame(bool left, const Vec3& upper, double twist) const {

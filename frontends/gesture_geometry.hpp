@@ -60,6 +60,8 @@ class GestureBody {
   ArmPose arm(bool left, const Vec3& upper, const Vec3& forearm, double previous_twist) const;
   /// The pose for the head whose face should look along `face`.
   HeadPose head(const Vec3& face) const;
+  /// The pose for a suite's head sign (one of 27, computed when the body is made).
+  const HeadPose& head(const SuiteSign& sign) const;
 
   /// The upper arm's frame for a direction (admissible, stance cross) and twist.
   Mat3 upper_arm_frame(bool left, const Vec3& upper, double twist) const;
@@ -74,6 +76,8 @@ class GestureBody {
   Arm arms_[2];  // [0] right, [1] left
   body::Segment cervical_, skull_;
   Mat3 thorax_{1.0}, cervical_rest_{1.0}, skull_rest_{1.0};
+  /// head(sign) by direction * 3 + level.
+  std::vector<HeadPose> heads_;
 };
 
 }  // namespace labansim::frontends

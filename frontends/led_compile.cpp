@@ -68,6 +68,10 @@ Compiler::Compiler(const LedScore& score, std::string_view file, const Rational&
   std::iota(order_.begin(), order_.end(), 0);
   std::stable_sort(order_.begin(), order_.end(),
                    [&](int a, int b) { return symbol(a).y < symbol(b).y; });
+  for (int k : order_) {
+    order_y_.push_back(symbol(k).y);
+    if (symbol(k).menu != LedMenu::stav) tallest_ = std::max(tallest_, symbol(k).height);
+  }
   figures_.resize(score.staves.size());
   for (std::size_t i = 0; i < figures_.size(); ++i) {
     figures_[i].program.name = "staff_" + std::to_string(i + 1);
@@ -124,14 +128,25 @@ bool Compiler::progress(Figure& f, std::optional<JointName> agent, const Rationa
     p.agent = messages::WholeBody{};
   }
   p.start = start;
-  p.action.substreams.push_back(messages::Substream{{std::move(instruction)}});
+  messages::Substream one;
+  one.instructions.push_back(std::move(instruction));
+  p.action.substreams.push_back(std::move(one));
   f.program.progression.instructions.push_back(std::move(p));
   return true;
 }
 
+std::pair<std::size_t, std::size_t> Compiler::window(int y1, int y2) const {
+  const auto first = std::lower_bound(order_y_.begin(), order_y_.end(), y1 - tallest_);
+  const auto last = std::upper_bound(order_y_.begin(), order_y_.end(), y2);
+  return {static_cast<std::size_t>(first - order_y_.begin()),
+          static_cast<std::size_t>(last - order_y_.begin())};
+}
+
 std::vector<int> Compiler::overlapping(LedMenu menu, int x1, int x2, int y1, int y2) const {
   std::vector<int> out;
-  for (int k : order_) {
+  const auto [first, last] = window(y1, y2);
+  for (std::size_t i = first; i < last; ++i) {
+    const int k = order_[i];
     const LedSymbol& s = symbol(k);
     if (s.menu == menu && overlap(x1, x2, s.x, s.x2()) > 0 && overlap(y1, y2, s.y, s.y2()) > 0)
       out.push_back(k);
@@ -145,7 +160,9 @@ void Compiler::find_volumes() {
   for (int v : order_) {
     const LedSymbol& s = symbol(v);
     if (s.menu != LedMenu::volm || s.item < 1 || s.item > 4) continue;
-    for (int k : order_) {
+    const auto [first, last] = window(s.y, s.y2() + s.height);
+    for (std::size_t i = first; i < last; ++i) {
+      const int k = order_[i];
       const LedSymbol& d = symbol(k);
       if (d.menu != LedMenu::dirn || d.staff != s.staff || d.y < s.y) continue;
       const int a = d.column < 0 ? -d.column : d.column;
@@ -170,7 +187,9 @@ void Compiler::find_presigns() {
     if (s.menu == LedMenu::limb) kind = Presign::limb;
     if (s.menu == LedMenu::volm && s.item == 7) {
       // LINTEL's chest: a body hold sign with an area 9 sign in the same column.
-      for (int a : order_) {
+      const auto [first, last] = window(s.y - kLedStep, s.y2() + kLedStep);
+      for (std::size_t i = first; i < last; ++i) {
+        const int a = order_[i];
         const LedSymbol& q = symbol(a);
         if (q.menu == LedMenu::area && q.item == 9 && q.staff == s.staff && q.column == s.column &&
             !notes_[static_cast<std::size_t>(a)].used &&
@@ -183,7 +202,9 @@ void Compiler::find_presigns() {
       }
     }
     if (kind == Presign::none) continue;
-    for (int k : order_) {
+    const auto [first, last] = window(s.y, top + 2 * kLedStep);
+    for (std::size_t i = first; i < last; ++i) {
+      const int k = order_[i];
       const LedSymbol& g = symbol(k);
       if ((g.menu != LedMenu::dirn && g.menu != LedMenu::rotn) || g.staff != s.staff ||
           g.column != s.column || g.y < s.y || g.y > top + 2 * kLedStep)
@@ -346,7 +367,9 @@ messages::Program Compiler::run() {
   program.settings.convention = messages::CoordinateConvention::sphere;
   for (auto& f : figures_) {
     for (auto& [joint, builder] : f.streams) {
-      if (!builder.empty()) f.program.streams.push_back(messages::JointStream{joint, builder.stream()});
+      if (!builder.empty()) {
+        f.program.streams.push_back(messages::JointStream{joint, std::move(builder).stream()});
+      }
     }
     program.figures.push_back(std::move(f.program));
   }

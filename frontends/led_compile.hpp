@@ -22,7 +22,11 @@ class StreamBuilder {
   /// False (nothing added) when `start` is before the end of what the stream already holds.
   bool add(const Rational& start, messages::Instruction instruction);
   bool empty() const { return substream_.instructions.empty(); }
-  messages::Stream stream() const { return messages::Stream{{substream_}}; }
+  messages::Stream stream() && {
+    messages::Stream s;
+    s.elements.push_back(std::move(substream_));
+    return s;
+  }
 
  private:
   Rational end_{0};
@@ -74,6 +78,9 @@ class Compiler {
   bool progress(Figure& f, std::optional<JointName> agent, const Rational& start,
                 messages::Instruction instruction);
   std::vector<int> overlapping(LedMenu menu, int x1, int x2, int y1, int y2) const;
+  /// The symbols (indices into order_: [first, last)) whose extent along the page may meet
+  /// [y1, y2]: those starting by y2 and less than the tallest symbol's height before y1.
+  std::pair<std::size_t, std::size_t> window(int y1, int y2) const;
 
   const LedScore& score_;
   std::string file_;
@@ -81,6 +88,8 @@ class Compiler {
   Diagnostics& warnings_;
   std::vector<SymbolNotes> notes_;
   std::vector<int> order_;  // symbol indices by y, then line
+  std::vector<int> order_y_;  // their y, for window()
+  int tallest_ = 0;           // the largest height of a symbol that is not a staff line
   std::vector<Figure> figures_;
 
  private:

@@ -2,6 +2,8 @@
 // LINTEL's holds are made of (docs/frontends.md "LED scores", "Holds").
 #include "frontends/led_compile.hpp"
 
+#include <algorithm>
+
 namespace labansim::frontends::led {
 namespace {
 
@@ -50,7 +52,9 @@ void Compiler::compile_contacts() {
   };
   std::vector<Held> held;
   const auto end_place = [&](int x, const LedSymbol& bow) -> std::optional<Place> {
-    for (int k : order_) {
+    const auto [first, last] = window(bow.y, bow.y2() + kLedStep);
+    for (std::size_t i = first; i < last; ++i) {
+      const int k = order_[i];
       const LedSymbol& s = symbol(k);
       if (notes_[static_cast<std::size_t>(k)].used) continue;
       if (overlap(x - kLedStep / 2, x + kLedStep / 2, s.x, s.x2()) <= 0 ||
@@ -107,6 +111,8 @@ void Compiler::compile_contacts() {
         any = true;
       }
       if (any) notes_[static_cast<std::size_t>(k)].used = true;
+      held.erase(std::remove_if(held.begin(), held.end(), [](const Held& h) { return !h.open; }),
+                 held.end());
     }
   }
 }

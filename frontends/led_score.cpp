@@ -157,6 +157,7 @@ bool needs_column(LedMenu m) {
 
 Result<LedScore> parse_led(std::string_view text, std::string_view file) {
   LedScore score;
+  score.symbols.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   Diagnostics errors;
   int number = 0;
   for (std::size_t start = 0; start <= text.size();) {

@@ -208,6 +208,10 @@ void Validator::progression(const m::ProgressionStream& p, const std::string& pa
     m::Rational end;
   };
   std::vector<Interval> done;
+  // Per agent, the latest end and the earliest start of the instructions before: an
+  // instruction starting at or after the one, or ending by the other, overlaps none of them
+  // (the scan below, which names the first it overlaps, is needed only otherwise).
+  std::vector<std::pair<m::Agent, std::pair<m::Rational, m::Rational>>> bounds;
   for (std::size_t k = 0; k < p.instructions.size(); ++k) {
     const auto& pi = p.instructions[k];
     const std::string pp = path_index(path, "progression", k);
@@ -233,7 +237,18 @@ void Validator::progression(const m::ProgressionStream& p, const std::string& pa
              "a time whose numerator and denominator fit in 64 bits");
       continue;
     }
+    auto bound = std::find_if(bounds.begin(), bounds.end(),
+                              [&](const auto& b) { return b.first == pi.agent; });
+    const bool clear = bound == bounds.end() || m::compare(pi.start, bound->second.first) >= 0 ||
+                       m::compare(*end, bound->second.second) <= 0;
+    if (bound == bounds.end()) {
+      bounds.push_back({pi.agent, {*end, pi.start}});
+    } else {
+      if (m::compare(*end, bound->second.first) > 0) bound->second.first = *end;
+      if (m::compare(pi.start, bound->second.second) < 0) bound->second.second = pi.start;
+    }
     for (const auto& prev : done) {
+      if (clear) break;
       if (prev.agent != pi.agent) continue;
       if (m::compare(pi.start, prev.end) < 0 && m::compare(prev.start, *end) < 0) {
         const std::string who = std::holds_alternative<m::WholeBody>(pi.agent)
