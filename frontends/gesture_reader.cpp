@@ -44,8 +44,8 @@ std::string_view kind_name(JsonKind k) {
 }
 
 const JsonValue* member(const JsonValue& object, std::string_view key) {
-  for (const auto& [k, v] : object.members) {
-    if (k == key) return &v;
+  for (std::size_t i = 0; i < object.keys.size(); ++i) {
+    if (object.keys[i] == key) return &object.items[i];
   }
   return nullptr;
 }
@@ -67,27 +67,28 @@ class Reader {
       : text_(text), file_(file), lines_(text), warnings_(warnings) {}
 
   Result<Gesture> run(const JsonValue& root) {
-    if (root.kind != JsonKind::object || root.members.empty()) {
+    if (root.kind != JsonKind::object || root.items.empty()) {
       error(root.offset, "", "a gesture file is an object holding one gesture",
             "{\"name\": {\"Position0\": {...}, ...}}", std::string(kind_name(root.kind)));
       return failure(std::move(errors_));
     }
-    for (std::size_t i = 1; i < root.members.size(); ++i) {
-      warn(root.key_offsets[i], "/" + pointer_token(root.members[i].first),
+    for (std::size_t i = 1; i < root.keys.size(); ++i) {
+      warn(root.key_offsets[i], "/" + pointer_token(root.keys[i]),
            "not read: a gesture file holds one gesture, and the first is read");
     }
     Gesture g;
-    g.name = root.members.front().first;
-    const JsonValue& body = root.members.front().second;
+    g.name = root.keys.front();
+    const JsonValue& body = root.items.front();
     const std::string base = "/" + pointer_token(g.name);
-    if (body.kind != JsonKind::object || body.members.empty()) {
+    if (body.kind != JsonKind::object || body.items.empty()) {
       error(body.offset, base, "a gesture is an object of keyframes",
             "{\"Position0\": {...}, ...}", std::string(kind_name(body.kind)));
       return failure(std::move(errors_));
     }
     std::vector<RawKeyframe> raw;
-    for (std::size_t i = 0; i < body.members.size(); ++i) {
-      const auto& [key, value] = body.members[i];
+    for (std::size_t i = 0; i < body.keys.size(); ++i) {
+      const std::string& key = body.keys[i];
+      const JsonValue& value = body.items[i];
       raw.push_back(keyframe(key, value, base + "/" + pointer_token(key)));
     }
     if (!errors_.empty()) return failure(std::move(errors_));
@@ -216,8 +217,8 @@ class Reader {
       r.complete = false;
       return r;
     }
-    for (std::size_t i = 0; i < v.members.size(); ++i) {
-      const std::string& k = v.members[i].first;
+    for (std::size_t i = 0; i < v.keys.size(); ++i) {
+      const std::string& k = v.keys[i];
       bool known = false;
       for (auto f : kKnownFields) known = known || f == k;
       if (!known) {

@@ -60,7 +60,8 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
   bool key(string_t& k) override {
     JsonValue* o = stack_.back();
     o->key_offsets.push_back(string_start());
-    o->members.emplace_back(std::move(k), JsonValue{});
+    o->keys.push_back(std::move(k));
+    o->items.emplace_back();
     return true;
   }
   bool end_object() override {
@@ -112,7 +113,7 @@ class TreeBuilder : public nlohmann::json_sax<nlohmann::json> {
     } else if (stack_.back()->kind == JsonKind::array) {
       v = &stack_.back()->items.emplace_back();
     } else {
-      v = &stack_.back()->members.back().second;
+      v = &stack_.back()->items.back();
     }
     v->offset = offset;
     return v;

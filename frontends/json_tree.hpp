@@ -15,17 +15,17 @@ namespace labansim::frontends {
 
 enum class JsonKind : std::uint8_t { null, boolean, number, string, array, object };
 
-/// One JSON value. Members keep their written order (duplicates included).
+/// One JSON value. An object's members keep their written order (duplicates included).
 struct JsonValue {
   JsonKind kind = JsonKind::null;
   /// Byte offset of the value's first character in the text.
   std::size_t offset = 0;
   /// string: the decoded text; number: the number exactly as written; boolean: "true"/"false".
   std::string text;
-  /// array: the elements.
+  /// array: the elements; object: the members' values.
   std::vector<JsonValue> items;
-  /// object: (key, value) in written order; the key's offset is its opening quote.
-  std::vector<std::pair<std::string, JsonValue>> members;
+  /// object: the members' keys (parallel to `items`) and the offsets of their opening quotes.
+  std::vector<std::string> keys;
   std::vector<std::size_t> key_offsets;
 };
 

@@ -1,5 +1,5 @@
 # fuzz: libFuzzer targets (configure with clang and -DLABANSIM_FUZZ=ON; docs/language.md
-# "Fuzzing" has the command). The sources under test are compiled into the fuzzer itself so
+# "Fuzzing" and docs/frontends.md "Fuzzing" have the commands). The sources under test are compiled into the fuzzer itself so
 # that they carry the coverage instrumentation.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "LABANSIM_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
@@ -19,6 +19,8 @@ add_executable(score_fuzzer
   ${PROJECT_SOURCE_DIR}/notation/source_map.cpp
   ${PROJECT_SOURCE_DIR}/notation/validator.cpp
   ${PROJECT_SOURCE_DIR}/notation/validate_instructions.cpp
+  ${PROJECT_SOURCE_DIR}/notation/validate_kneel.cpp
+  ${PROJECT_SOURCE_DIR}/notation/validate_progression_agents.cpp
   ${PROJECT_SOURCE_DIR}/notation/score.cpp
   ${PROJECT_SOURCE_DIR}/notation/words.cpp
 )
@@ -28,3 +30,23 @@ target_compile_options(score_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,und
 target_link_options(score_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(score_fuzzer PRIVATE Boost::headers labansim_warnings)
 set_target_properties(score_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The front ends' readers (docs/frontends.md "Fuzzing"): every source they run, the body data
+# base's included (the gesture compiler reads its conventions).
+file(GLOB LABANSIM_FUZZ_READERS
+  ${PROJECT_SOURCE_DIR}/body/*.cpp
+  ${PROJECT_SOURCE_DIR}/messages/*.cpp
+  ${PROJECT_SOURCE_DIR}/notation/*.cpp
+  ${PROJECT_SOURCE_DIR}/frontends/*.cpp)
+foreach(reader gesture led)
+  add_executable(${reader}_fuzzer ${reader}_fuzzer.cpp ${PROJECT_SOURCE_DIR}/support/diagnostic.cpp
+    ${LABANSIM_FUZZ_READERS})
+  target_include_directories(${reader}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${reader}_fuzzer PRIVATE GLM_FORCE_XYZW_ONLY)
+  target_compile_options(${reader}_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(${reader}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${reader}_fuzzer PRIVATE Boost::headers glm::glm
+    nlohmann_json::nlohmann_json labansim_warnings)
+  set_target_properties(${reader}_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endforeach()

@@ -17,6 +17,7 @@ namespace {
 
 using fe_testing::degrees_between;
 using fe_testing::in_figure;
+using body::Vec3;
 
 constexpr double kTolerance = 2.0;  // degrees
 
@@ -60,7 +61,7 @@ TEST_P(GestureLibrary, ReachesEveryKeyframe) {
   const auto& fig = result.figures.front();
   const auto& standard = fig.standard.segment(body::SegmentName::skull);
 
-  Stat upper, forearm, head, limited;
+  Stat upper, forearm, head, limited, limited_to_suite, midway;
   int limited_limbs = 0;
   for (std::size_t k = 0; k < plans.size(); ++k) {
     const KeyframePlan& p = plans[k];
@@ -89,6 +90,30 @@ TEST_P(GestureLibrary, ReachesEveryKeyframe) {
       } else {
         ++limited_limbs;
         limited.add(std::max(to_plan_u, to_plan_f));
+        limited_to_suite.add(std::max(degrees_between(arm.upper, p.goals[upper_goal]),
+                                      degrees_between(arm.forearm, p.goals[upper_goal + 1])));
+      }
+    }
+    // Half way to the keyframe (a whole millisecond), the upper arms and forearms against the
+    // suite's interpolation, linear in its angles (measured, not asserted: docs/frontends.md).
+    const messages::Rational before = k == 0 ? messages::Rational(0) : plans[k - 1].time;
+    const messages::Rational mid = (before + p.time) / 2;
+    if (k > 0 && mid.denominator() == 1 && p.arms[0].limits.empty() && p.arms[1].limits.empty() &&
+        plans[k - 1].arms[0].limits.empty() && plans[k - 1].arms[1].limits.empty()) {
+      const auto& mp = fe_testing::pose_at(fig, mid);
+      for (int side = 0; side < 2; ++side) {
+        const auto [shoulder, elbow] = shoulders_elbows[static_cast<std::size_t>(side)];
+        const std::size_t g = side == 0 ? 1 : 3;
+        const auto& a = gesture.value().keyframes[k - 1].signs;
+        const auto& b = gesture.value().keyframes[k].signs;
+        const std::array<std::pair<J, J>, 2> segments = {{{shoulder, elbow}, {elbow, wrists[static_cast<std::size_t>(side)]}}};
+        for (std::size_t q = 0; q < 2; ++q) {
+          const SuiteAngles s0 = suite_angles(a[g + q]), s1 = suite_angles(b[g + q]);
+          const Vec3 suite = suite_vector({(s0.theta + s1.theta) / 2, (s0.phi + s1.phi) / 2});
+          midway.add(degrees_between(in_figure(mp, fe_testing::joint(mp, segments[q].second) -
+                                                        fe_testing::joint(mp, segments[q].first)),
+                                     suite));
+        }
       }
     }
     const body::Vec3 face = in_figure(pose, fe_testing::cross(pose, body::SegmentName::skull) *
@@ -112,7 +137,7 @@ TEST_P(GestureLibrary, ReachesEveryKeyframe) {
   EXPECT_EQ(reported, limited_limbs) << GetParam();
   append_row(GetParam() + "\t" + std::to_string(plans.size()) + "\t" + upper.text() + "\t" +
              forearm.text() + "\t" + head.text() + "\t" + std::to_string(limited_limbs) + "\t" +
-             limited.text() + "\n");
+             limited.text() + "\t" + limited_to_suite.text() + "\t" + midway.text() + "\n");
 }
 
 INSTANTIATE_TEST_SUITE_P(Shared, GestureLibrary,

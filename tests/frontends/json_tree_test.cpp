@@ -11,10 +11,10 @@ TEST(JsonTree, EveryValueKnowsWhereItStarts) {
   auto r = parse_json(text, "t.json");
   ASSERT_TRUE(r) << r.error().render(text);
   const JsonValue& root = r.value();
-  ASSERT_EQ(root.members.size(), 2u);
+  ASSERT_EQ(root.keys.size(), 2u);
   EXPECT_EQ(root.offset, 0u);
   EXPECT_EQ(root.key_offsets[0], text.find("\"a\""));
-  const JsonValue& a = root.members[0].second;
+  const JsonValue& a = root.items[0];
   EXPECT_EQ(a.offset, text.find('['));
   ASSERT_EQ(a.items.size(), 3u);
   EXPECT_EQ(a.items[0].offset, text.find('1'));
@@ -22,9 +22,9 @@ TEST(JsonTree, EveryValueKnowsWhereItStarts) {
   EXPECT_EQ(a.items[1].offset, text.find("-2.5e1"));
   EXPECT_EQ(a.items[2].text, "x\"y");
   EXPECT_EQ(a.items[2].offset, text.find("\"x"));
-  const JsonValue& b = root.members[1].second;
-  EXPECT_EQ(b.members[0].second.offset, text.find("true"));
-  EXPECT_EQ(b.members[1].second.offset, text.find("null"));
+  const JsonValue& b = root.items[1];
+  EXPECT_EQ(b.items[0].offset, text.find("true"));
+  EXPECT_EQ(b.items[1].offset, text.find("null"));
   const LineIndex lines(text);
   EXPECT_EQ(lines.position(text.find("null")), (SourcePosition{3, 25}));
 }
