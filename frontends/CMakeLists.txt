@@ -12,6 +12,7 @@ add_library(labansim_frontends
   gesture_compile.cpp
   led_score.cpp
   led_compile.cpp
+  led_presigns.cpp
   led_turns.cpp
   led_contacts.cpp
 )

@@ -120,6 +120,30 @@ class TwistedStream {
   bool any_twist_ = false;
 };
 
+/// The base's turn to `degrees` clockwise from the room's front (a whole-body revolution
+/// `from absolute`), starting at `start` for `duration`.
+messages::ProgressionInstruction base_turn(const Rational& start, const Rational& duration,
+                                           const Rational& degrees) {
+  messages::RevolutionSign r;
+  r.duration = duration;
+  r.proximal_joint = JointName::center_hip;
+  r.axis = messages::DirectionDescription{messages::CoordinateTriple{
+      messages::Horizontal::place, messages::Level::high, messages::Sagittal::place}};
+  const Rational turns = degrees / 360;
+  r.amount.sign = turns >= 0 ? messages::RevolutionSense::clockwise
+                             : messages::RevolutionSense::counterclockwise;
+  r.amount.magnitude = nearest_rational(std::abs(messages::to_double(turns)), kTurnDenominator);
+  r.amount.origin = messages::RevolutionOrigin::absolute;
+  r.kind = messages::RevolutionKind::rotate;
+  messages::ProgressionInstruction turn;
+  turn.agent = messages::WholeBody{};
+  turn.start = start;
+  messages::Substream one;
+  one.instructions.push_back(r);
+  turn.action.substreams.push_back(std::move(one));
+  return turn;
+}
+
 std::string joined(const std::vector<std::string>& parts) {
   std::string out;
   for (const auto& p : parts) out += (out.empty() ? "" : "; ") + p;
@@ -148,6 +172,28 @@ std::vector<KeyframePlan> plan_gesture(const Gesture& gesture, const GestureBody
   }
   return plans;
 }
+
+namespace {
+
+/// A warning at each limb of a keyframe whose pose the limits do not admit.
+template <class Warn>
+void warn_limits(const KeyframePlan& p, const Keyframe& k, const std::string& pointer,
+                 const Warn& warn) {
+  const std::array<std::pair<std::size_t, const std::vector<std::string>*>, 3> limits = {{
+      {static_cast<std::size_t>(SuiteLimb::right_elbow), &p.arms[0].limits},
+      {static_cast<std::size_t>(SuiteLimb::left_elbow), &p.arms[1].limits},
+      {static_cast<std::size_t>(SuiteLimb::head), &p.head.limits},
+  }};
+  for (const auto& [limb, list] : limits) {
+    if (list->empty()) continue;
+    const std::string part = limb == 0 ? "the head" : limb == 1 ? "the right arm" : "the left arm";
+    warn(k.signs[limb].offset, pointer + "/" + std::string(kLimbKeys[limb]),
+         "the body's limits do not admit " + part + "'s pose (" + joined(*list) +
+             "): the nearest admissible pose is taken");
+  }
+}
+
+}  // namespace
 
 messages::Program compile_gesture(const Gesture& gesture, const std::vector<KeyframePlan>& plans,
                                   std::string_view file, std::string_view text,
@@ -190,37 +236,9 @@ messages::Program compile_gesture(const Gesture& gesture, const std::vector<Keyf
     // relation to the neck between the two admissible ones, however the neck moves.
     head.add(d, p.head.head_in_neck, p.head.head_twist,
              segment_cross(JointName::center_shoulder, JointName::neck));
-    const std::array<std::pair<std::size_t, const std::vector<std::string>*>, 3> limits = {{
-        {static_cast<std::size_t>(SuiteLimb::right_elbow), &p.arms[0].limits},
-        {static_cast<std::size_t>(SuiteLimb::left_elbow), &p.arms[1].limits},
-        {static_cast<std::size_t>(SuiteLimb::head), &p.head.limits},
-    }};
-    for (const auto& [limb, list] : limits) {
-      if (list->empty()) continue;
-      const std::string part = limb == 0 ? "the head" : limb == 1 ? "the right arm" : "the left arm";
-      warn(k.signs[limb].offset, pointer + "/" + std::string(kLimbKeys[limb]),
-           "the body's limits do not admit " + part + "'s pose (" + joined(*list) +
-               "): the nearest admissible pose is taken");
-    }
+    warn_limits(p, k, pointer, warn);
     if (p.base != base) {
-      messages::RevolutionSign r;
-      r.duration = d;
-      r.proximal_joint = JointName::center_hip;
-      r.axis = messages::DirectionDescription{
-          messages::CoordinateTriple{messages::Horizontal::place, messages::Level::high,
-                                     messages::Sagittal::place}};
-      const Rational turns = p.base / 360;
-      r.amount.sign = turns >= 0 ? messages::RevolutionSense::clockwise
-                                 : messages::RevolutionSense::counterclockwise;
-      r.amount.magnitude =
-          nearest_rational(std::abs(messages::to_double(turns)), kTurnDenominator);
-      r.amount.origin = messages::RevolutionOrigin::absolute;
-      r.kind = messages::RevolutionKind::rotate;
-      messages::ProgressionInstruction turn;
-      turn.agent = messages::WholeBody{};
-      turn.start = previous;
-      turn.action.substreams.push_back(messages::Substream{{r}});
-      figure.progression.instructions.push_back(std::move(turn));
+      figure.progression.instructions.push_back(base_turn(previous, d, p.base));
       base = p.base;
     }
     previous = p.time;

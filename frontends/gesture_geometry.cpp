@@ -166,7 +166,7 @@ ArmPose GestureBody::arm(bool left, const Vec3& upper, const Vec3& forearm,
     p.limits.push_back("forearm: the elbow's stop function (flexion " +
                        fixed(degrees(wanted_flexion)) + " deg, admitted " +
                        fixed(degrees(flexion)) + ")");
-  } else if (out_of_plane > 1e-6 && p.limits.empty()) {
+  } else if (out_of_plane > kSlack && p.limits.empty()) {
     p.limits.push_back("forearm: outside the elbow's hinge plane");
   }
   p.forearm = glm::normalize(std::cos(flexion) * rest + std::sin(flexion) * toward);
@@ -176,13 +176,10 @@ ArmPose GestureBody::arm(bool left, const Vec3& upper, const Vec3& forearm,
 
 namespace {
 
-/// The relations of the neck (in the thorax's cross) and the head (in the neck's): each a
-/// swing from rest, as a vector (angle times its unit azimuth) in the stop function's (x, y)
-/// axes, and a twist.
-struct HeadRelations {
-  std::array<double, 6> q{};  // neck swing x, y, twist; head swing x, y, twist
-};
+using Relations = std::array<double, 6>;  // neck swing x, y, twist; head swing x, y, twist
 
+/// A swing from rest, as a vector (angle times its unit azimuth) in the stop function's (x, y)
+/// axes, as a direction in the reference cross; and back.
 Vec3 swung(const body::StopFunction& stop, double sx, double sy) {
   const double angle = std::hypot(sx, sy);
   if (angle < 1e-15) return stop.rest;
@@ -197,10 +194,79 @@ std::array<double, 3> unswung(const body::StopFunction& stop, const Vec3& v, dou
   return {angle * px / side, angle * py / side, twist};
 }
 
+/// Levenberg-Marquardt: the relations from `q` whose `look` comes nearest `v`.
+template <class Look>
+Relations nearest_look(Relations q, const Vec3& v, const Look& look) {
+  Vec3 e = look(q) - v;
+  double lambda = 1e-3;
+  for (int iteration = 0; iteration < 200 && glm::dot(e, e) > 1e-24; ++iteration) {
+    std::array<Vec3, 6> jac{};
+    for (std::size_t i = 0; i < 6; ++i) {
+      auto h = q;
+      h[i] += 1e-7;
+      jac[i] = (look(h) - v - e) / 1e-7;
+    }
+    // (J^T J + lambda diag) d = -J^T e, by Gauss-Jordan elimination with partial pivoting.
+    double a[6][7];
+    for (std::size_t i = 0; i < 6; ++i) {
+      for (std::size_t j = 0; j < 6; ++j) a[i][j] = glm::dot(jac[i], jac[j]);
+      a[i][i] += lambda * (1 + a[i][i]);
+      a[i][6] = -glm::dot(jac[i], e);
+    }
+    for (std::size_t c = 0; c < 6; ++c) {
+      std::size_t pivot = c;
+      for (std::size_t i = c + 1; i < 6; ++i) {
+        if (std::abs(a[i][c]) > std::abs(a[pivot][c])) pivot = i;
+      }
+      for (std::size_t j = 0; j < 7; ++j) std::swap(a[c][j], a[pivot][j]);
+      if (std::abs(a[c][c]) < 1e-300) continue;
+      for (std::size_t i = 0; i < 6; ++i) {
+        if (i == c) continue;
+        const double m = a[i][c] / a[c][c];
+        for (std::size_t j = c; j < 7; ++j) a[i][j] -= m * a[c][j];
+      }
+    }
+    auto next = q;
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (std::abs(a[i][i]) > 1e-300) next[i] += a[i][6] / a[i][i];
+    }
+    const Vec3 f = look(next) - v;
+    if (glm::dot(f, f) < glm::dot(e, e)) {
+      q = next;
+      e = f;
+      lambda = std::max(lambda / 4, 1e-9);
+    } else {
+      lambda *= 8;
+      if (lambda > 1e9) break;
+    }
+  }
+  return q;
+}
+
 }  // namespace
 
+GestureBody::HeadFrames GestureBody::head_frames(const std::array<double, 6>& q,
+                                                 bool name_limits) const {
+  HeadFrames f;
+  const auto within = [&](const body::Segment& s, double sx, double sy, double twist,
+                          std::string_view part, Vec3& dir, double& tw) {
+    double beyond = 0;
+    dir = within_stop(s.stop, swung(s.stop, sx, sy), beyond);
+    if (name_limits && beyond > kSlack) f.limits.push_back(std::string(part) + ": stop function");
+    const auto [lo, hi] = twist_range(s.twist);
+    tw = std::clamp(twist, lo, hi);
+    if (name_limits && std::abs(tw - twist) > kSlack) {
+      f.limits.push_back(std::string(part) + ": twist limit");
+    }
+  };
+  within(cervical_, q[0], q[1], q[2], "neck", f.neck_dir, f.neck_twist);
+  f.neck = db_.frame_for(cervical_.name, thorax_, f.neck_dir, f.neck_twist);
+  within(skull_, q[3], q[4], q[5], "head", f.head_dir, f.head_twist);
+  f.head = db_.frame_for(skull_.name, f.neck, f.head_dir, f.head_twist);
+  return f;
+}
+
 HeadPose GestureBody::head(const Vec3& face) const {
-  HeadPose p;
   const Vec3 v = glm::normalize(face);
   // A first guess (our choice, docs/frontends.md): the neck bends by two thirds of the nod
   // and turns by a third of the turn, the head by the rest, as their ranges share them
@@ -213,97 +279,28 @@ HeadPose GestureBody::head(const Vec3& face) const {
   const Mat3 neck_relation = glm::transpose(thorax_) * neck_guess;
   const double neck_twist =
       body::twist_of(cervical_.rest_relation, neck_relation, cervical_.twist_reference);
-  const Mat3 neck_frame0 =
+  const Mat3 neck_frame =
       db_.frame_for(cervical_.name, thorax_, glm::normalize(neck_relation[2]), neck_twist);
-  const Mat3 head_relation = glm::transpose(neck_frame0) * head_guess;
+  const Mat3 head_relation = glm::transpose(neck_frame) * head_guess;
   const double head_twist =
       body::twist_of(skull_.rest_relation, head_relation, skull_.twist_reference);
-  HeadRelations r;
   const auto n0 = unswung(cervical_.stop, glm::normalize(neck_relation[2]), neck_twist);
   const auto h0 = unswung(skull_.stop, glm::normalize(head_relation[2]), head_twist);
-  r.q = {n0[0], n0[1], n0[2], h0[0], h0[1], h0[2]};
-
-  // The pose of relations `q` brought within the limits: the neck's and head's frames.
-  struct Frames {
-    Mat3 neck, head;
-    Vec3 neck_dir, head_dir;
-    double neck_twist, head_twist;
-    std::vector<std::string> limits;
-  };
-  const auto pose = [&](const std::array<double, 6>& q, bool name_limits) {
-    Frames f;
-    const auto within = [&](const body::Segment& s, double sx, double sy, double twist,
-                            std::string_view part, Vec3& dir, double& tw) {
-      double beyond = 0;
-      dir = within_stop(s.stop, swung(s.stop, sx, sy), beyond);
-      if (name_limits && beyond > kSlack) f.limits.push_back(std::string(part) + ": stop function");
-      const auto [lo, hi] = twist_range(s.twist);
-      tw = std::clamp(twist, lo, hi);
-      if (name_limits && std::abs(tw - twist) > kSlack) {
-        f.limits.push_back(std::string(part) + ": twist limit");
-      }
-    };
-    within(cervical_, q[0], q[1], q[2], "neck", f.neck_dir, f.neck_twist);
-    f.neck = db_.frame_for(cervical_.name, thorax_, f.neck_dir, f.neck_twist);
-    within(skull_, q[3], q[4], q[5], "head", f.head_dir, f.head_twist);
-    f.head = db_.frame_for(skull_.name, f.neck, f.head_dir, f.head_twist);
-    return f;
-  };
-  const auto look = [&](const std::array<double, 6>& q) {
-    return glm::normalize(pose(q, false).head * skull_.local_directions.forward);
-  };
-  // Levenberg-Marquardt on the face's direction over the six relations, each evaluation
-  // brought within the limits: the exact pose where one is admitted, else the nearest.
-  Vec3 e = look(r.q) - v;
-  double lambda = 1e-3;
-  for (int iteration = 0; iteration < 200 && glm::dot(e, e) > 1e-24; ++iteration) {
-    std::array<Vec3, 6> jac{};
-    for (int i = 0; i < 6; ++i) {
-      auto q = r.q;
-      q[static_cast<std::size_t>(i)] += 1e-7;
-      jac[static_cast<std::size_t>(i)] = (look(q) - v - e) / 1e-7;
-    }
-    // (J^T J + lambda I) d = -J^T e, by Gaussian elimination on the 6x6 system.
-    double a[6][7];
-    for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < 6; ++j) a[i][j] = glm::dot(jac[static_cast<std::size_t>(i)], jac[static_cast<std::size_t>(j)]);
-      a[i][i] += lambda * (1 + a[i][i]);
-      a[i][6] = -glm::dot(jac[static_cast<std::size_t>(i)], e);
-    }
-    for (int c = 0; c < 6; ++c) {
-      int pivot = c;
-      for (int i = c + 1; i < 6; ++i) {
-        if (std::abs(a[i][c]) > std::abs(a[pivot][c])) pivot = i;
-      }
-      for (int j = 0; j < 7; ++j) std::swap(a[c][j], a[pivot][j]);
-      if (std::abs(a[c][c]) < 1e-300) continue;
-      for (int i = 0; i < 6; ++i) {
-        if (i == c) continue;
-        const double m = a[i][c] / a[c][c];
-        for (int j = c; j < 7; ++j) a[i][j] -= m * a[c][j];
-      }
-    }
-    auto q = r.q;
-    for (int i = 0; i < 6; ++i) {
-      if (std::abs(a[i][i]) > 1e-300) q[static_cast<std::size_t>(i)] += a[i][6] / a[i][i];
-    }
-    const Vec3 next = look(q) - v;
-    if (glm::dot(next, next) < glm::dot(e, e)) {
-      r.q = q;
-      e = next;
-      lambda = std::max(lambda / 4, 1e-9);
-    } else {
-      lambda *= 8;
-      if (lambda > 1e9) break;
-    }
-  }
-  Frames f = pose(r.q, true);
+  // Over the six relations, each evaluation brought within the limits: the exact pose where
+  // one is admitted, else the nearest.
+  const Relations q = nearest_look({n0[0], n0[1], n0[2], h0[0], h0[1], h0[2]}, v,
+                                   [&](const Relations& r) {
+                                     return glm::normalize(head_frames(r, false).head *
+                                                           skull_.local_directions.forward);
+                                   });
+  const HeadFrames f = head_frames(q, true);
+  HeadPose p;
   p.face = glm::normalize(f.head * skull_.local_directions.forward);
   const double short_by = degrees(body::angle_between(p.face, v));
   if (short_by > degrees(kSlack)) {
     p.limits.push_back("the neck's and the head's ranges turn the face to within " +
                        fixed(short_by) + " deg");
-    for (auto& l : f.limits) p.limits.push_back(l);
+    for (const auto& l : f.limits) p.limits.push_back(l);
   }
   p.neck = glm::normalize(f.neck[2]);
   p.neck_twist = f.neck_twist;

@@ -6,6 +6,7 @@
 // head's directions and twists that turn the face to the suite's head vector. Where the body's
 // limits do not admit the pose, the nearest admissible one and the limits met
 // (docs/frontends.md "Gestures").
+#include <array>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,16 @@ class GestureBody {
   Mat3 upper_arm_frame(bool left, const Vec3& upper, double twist) const;
 
  private:
+  /// The neck's and head's frames for six relations brought within the limits, and the
+  /// limits that brought them (named when `name_limits`).
+  struct HeadFrames {
+    Mat3 neck{1.0}, head{1.0};
+    Vec3 neck_dir{0, 0, 1}, head_dir{0, 0, 1};
+    double neck_twist = 0, head_twist = 0;
+    std::vector<std::string> limits;
+  };
+  HeadFrames head_frames(const std::array<double, 6>& q, bool name_limits) const;
+
   struct Arm {
     body::Segment upper;
     Mat3 reference{1.0};

@@ -171,7 +171,13 @@ Result<JsonValue> parse_json(std::string_view text, std::string_view file) {
     d.message = "the JSON nests deeper than " + std::to_string(kJsonMaxDepth) + " levels";
   } else {
     d.message = "malformed JSON: " + builder.reason_;
-    if (!builder.found_.empty() && builder.found_.size() <= 40) d.found = "'" + builder.found_ + "'";
+    if (!builder.found_.empty() && builder.found_.size() <= 40) {
+      std::string found = builder.found_;
+      for (char& c : found) {  // bytes that are not printable ASCII as '?'
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+      }
+      d.found = "'" + found + "'";
+    }
   }
   diags.add(std::move(d));
   return failure(std::move(diags));

@@ -1,7 +1,7 @@
 #pragma once
 // The LED compiler's inside, shared by led_compile.cpp (the driver, supports, gestures, arms,
-// head, chest), led_turns.cpp (turns, pins, facing) and led_contacts.cpp (contact bows and
-// releases). Not part of the front ends' interface.
+// head, chest), led_presigns.cpp (bent and stretched signs, presigns), led_turns.cpp (turns,
+// pins, facing) and led_contacts.cpp (contact bows and releases). Not part of the front ends' interface.
 #include <map>
 #include <optional>
 #include <string>
@@ -93,8 +93,10 @@ class Compiler {
   std::vector<Figure> figures_;
 
  private:
+  // led_presigns.cpp
   void find_volumes();
   void find_presigns();
+
   void compile_direction(int k);
   void compile_support(Figure& f, int k, const messages::CoordinateTriple& t);
   void compile_limb(Figure& f, int k, const messages::CoordinateTriple& t, JointName joint,

@@ -14,6 +14,14 @@ constexpr int kLargest = 1'000'000;
 
 bool blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
+std::string printable(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  }
+  return out;
+}
+
 class LineParser {
  public:
   LineParser(std::string_view line, int number, std::string_view file, Diagnostics& errors)
@@ -30,7 +38,7 @@ class LineParser {
     if (m == kMenus.size()) {
       error(word_at, "unknown symbol menu",
             "Stav, Bars, Keys, Dirn, Rotn, Area, Misc, Pins, Face, Limb, Volm or Ways",
-            "'" + std::string(word.substr(0, 24)) + "'");
+            "'" + printable(word.substr(0, 24)) + "'");
       return false;
     }
     out.menu = static_cast<LedMenu>(m);
@@ -71,10 +79,12 @@ class LineParser {
     while (i_ < s_.size() && blank(s_[i_])) ++i_;
   }
   bool at_end() const { return i_ >= s_.size() || s_[i_] == '#'; }
+  /// The text at the cursor for a diagnostic: up to 24 bytes, any byte that is not printable
+  /// ASCII shown as '?'.
   std::string token() const {
     std::size_t j = i_;
     while (j < s_.size() && !blank(s_[j]) && j - i_ < 24) ++j;
-    return std::string(s_.substr(i_, j - i_));
+    return printable(s_.substr(i_, j - i_));
   }
   bool integer(int& out, std::string_view field) {
     skip();
@@ -155,10 +165,11 @@ bool needs_column(LedMenu m) {
   }
 }
 
-Result<LedScore> parse_led(std::string_view text, std::string_view file) {
-  LedScore score;
+namespace {
+
+/// Every symbol line of `text` (comments and blank lines skipped); errors for the malformed.
+void read_lines(std::string_view text, std::string_view file, LedScore& score, Diagnostics& errors) {
   score.symbols.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
-  Diagnostics errors;
   int number = 0;
   for (std::size_t start = 0; start <= text.size();) {
     std::size_t end = text.find('\n', start);
@@ -175,59 +186,59 @@ Result<LedScore> parse_led(std::string_view text, std::string_view file) {
     if (end == text.size()) break;
     start = end + 1;
   }
-  if (!errors.empty()) return failure(std::move(errors));
+}
 
+/// LINTEL's lfindstaff: the staff lines by x, in threes. False when there is no staff.
+bool group_staves(LedScore& score) {
   std::vector<int> lines;
   for (std::size_t k = 0; k < score.symbols.size(); ++k) {
     if (score.symbols[k].menu == LedMenu::stav) lines.push_back(static_cast<int>(k));
   }
-  if (lines.size() < 3) {
-    return failure(whole_file_error(
-        file, "the score has no staff: a staff is three 'Stav' lines, and the score has " +
-                  std::to_string(lines.size())));
-  }
-  std::stable_sort(lines.begin(), lines.end(), [&](int a, int b) {
-    return score.symbols[static_cast<std::size_t>(a)].x < score.symbols[static_cast<std::size_t>(b)].x;
-  });
+  if (lines.size() < 3) return false;
+  const auto x = [&](int k) { return score.symbols[static_cast<std::size_t>(k)].x; };
+  std::stable_sort(lines.begin(), lines.end(), [&](int a, int b) { return x(a) < x(b); });
   std::size_t j = 0;
   for (; j + 3 <= lines.size(); j += 3) {
     LedStaff st;
     for (int q = 0; q < 3; ++q) st.lines[q] = lines[j + static_cast<std::size_t>(q)];
-    st.left = score.symbols[static_cast<std::size_t>(st.lines[0])].x;
-    st.centre = score.symbols[static_cast<std::size_t>(st.lines[1])].x;
-    st.right = score.symbols[static_cast<std::size_t>(st.lines[2])].x;
+    st.left = x(st.lines[0]);
+    st.centre = x(st.lines[1]);
+    st.right = x(st.lines[2]);
     score.staves.push_back(st);
   }
   for (; j < lines.size(); ++j) score.unused_staff_lines.push_back(lines[j]);
+  return true;
+}
 
+/// Each symbol's nearest staff and its column there; errors for those in no column.
+void place_symbols(std::string_view file, LedScore& score, Diagnostics& errors) {
   for (auto& s : score.symbols) {
     if (s.menu == LedMenu::stav) continue;
-    int best = 0;
+    std::size_t best = 0;
     for (std::size_t k = 1; k < score.staves.size(); ++k) {
-      if (std::abs(s.middle() - score.staves[k].centre) <
-          std::abs(s.middle() - score.staves[static_cast<std::size_t>(best)].centre))
-        best = static_cast<int>(k);
+      if (std::abs(s.middle() - score.staves[k].centre) < std::abs(s.middle() - score.staves[best].centre))
+        best = k;
     }
-    s.staff = best;
-    s.column = column_of(s.middle(), score.staves[static_cast<std::size_t>(best)].centre);
-  }
-  for (const auto& s : score.symbols) {
+    s.staff = static_cast<int>(best);
+    s.column = column_of(s.middle(), score.staves[best].centre);
     if (needs_column(s.menu) && (s.column <= -8 || s.column >= 8)) {
       Diagnostic d;
       d.file = std::string(file);
       d.position = SourcePosition{s.line, 1};
       d.message = "the symbol stands in no column of any staff (column " +
                   std::to_string(s.column) + " of the nearest staff, centred at x " +
-                  std::to_string(score.staves[static_cast<std::size_t>(s.staff)].centre) + ")";
+                  std::to_string(score.staves[best].centre) + ")";
       d.expected = "a column from -7 to 7 (12 pixels each from a staff's centre line)";
       d.found = "x " + std::to_string(s.x) + ", width " + std::to_string(s.width);
       errors.add(std::move(d));
     }
   }
-  if (!errors.empty()) return failure(std::move(errors));
+}
 
-  // LINTEL's lfindystart: the lowest double bar, else the lowest bar line, else the lowest
-  // support sign; the time origin 2 pixels below a bar (3 below a support sign).
+/// LINTEL's lfindystart: the lowest double bar, else the lowest bar line, else the lowest
+/// support sign; the time origin 2 pixels below a bar (3 below a support sign). False when
+/// there is none.
+bool find_start(LedScore& score) {
   const LedSymbol* double_bar = nullptr;
   const LedSymbol* bar = nullptr;
   const LedSymbol* support = nullptr;
@@ -245,6 +256,28 @@ Result<LedScore> parse_led(std::string_view text, std::string_view file) {
     score.double_bar_y = support->y;
     score.start_y = support->y - 3;
   } else {
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<LedScore> parse_led(std::string_view text, std::string_view file) {
+  LedScore score;
+  Diagnostics errors;
+  read_lines(text, file, score, errors);
+  if (!errors.empty()) return failure(std::move(errors));
+  if (!group_staves(score)) {
+    std::size_t lines = 0;
+    for (const auto& s : score.symbols) lines += s.menu == LedMenu::stav ? 1 : 0;
+    return failure(whole_file_error(
+        file, "the score has no staff: a staff is three 'Stav' lines, and the score has " +
+                  std::to_string(lines)));
+  }
+  place_symbols(file, score, errors);
+  if (!errors.empty()) return failure(std::move(errors));
+  if (!find_start(score)) {
     return failure(whole_file_error(
         file, "the score has no bar line and no support sign, so no start of the movement"));
   }
