@@ -260,7 +260,13 @@ void Compiler::compile_remaining(int k) {
     case LedMenu::volm:
       if (s.item >= 1 && s.item <= 4)
         return skip(k, "a relaxed, straight, bent or stretched sign modifies no arm direction sign just above it");
-      if (s.item == 7) return skip(k, "a hold sign is compiled only with an area 9 sign as the chest presign");
+      if (s.item == 7) {
+        // A hold sign alone: the part keeps its place, which it does with no instruction (a
+        // joint processor with none moves nothing, and no other moves it relative to its
+        // parent). With an area 9 sign it is the chest presign (led_presigns.cpp).
+        notes_[static_cast<std::size_t>(k)].used = true;
+        return;
+      }
       return skip(k, "space holds and coordinate signs are not compiled");
     case LedMenu::ways: return skip(k, "path signs are not compiled");
     default: return skip(k, "not a sign labansim compiles");

@@ -138,10 +138,11 @@ TEST(LedRead, EverySymbolIsCompiledOrListedWithItsReason) {
                            "Bars   2  30  145   1 170    3 B\n"
                            "Rotn   2 134  144   4  10   23 M\n"
                            "Misc   5 110  121   4  10   23 B\n"
-                           "Ways   1 180  150   3  10   10 B\n";
+                           "Ways   1 180  150   3  10   10 B\n"
+                           "Volm   7 170  170   1  10   10 B\n";  // a hold: compiled, no instruction
   Diagnostics w{1000};
   const auto compiled = compile_accounting(text, w);
-  ASSERT_EQ(compiled.size(), 14u);
+  ASSERT_EQ(compiled.size(), 15u);
   int listed = 0;
   for (bool c : compiled) listed += c ? 0 : 1;
   EXPECT_EQ(listed, 7);  // Keys, Misc 1, Dirn col 2, Area, Rotn (no pin), Misc 5, Ways
@@ -152,6 +153,7 @@ TEST(LedRead, EverySymbolIsCompiledOrListedWithItsReason) {
   }
   EXPECT_TRUE(compiled[7]);   // the support sign
   EXPECT_TRUE(compiled[10]);  // the bar line
+  EXPECT_TRUE(compiled[14]);  // the hold
 }
 
 TEST(LedRead, OurExamplesCompileEverySymbol) {
