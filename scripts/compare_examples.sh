@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every example score with a labansim binary and compares its frames, BVH and reports
+# Runs every example score (examples/*.score and the LED scores examples/led/*.lbn) with a labansim binary and compares its frames, BVH and reports
 # byte for byte with a reference run (traces are not compared: they change whenever messages
 # do). Used to show that a change gives the same outputs (docs/performance.md).
 #   scripts/compare_examples.sh --make BINARY REFDIR   # write the reference outputs
@@ -15,8 +15,9 @@ fi
 bin=$1 ref=$2 bad=0
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-for s in examples/*.score; do
-  n=$(basename "$s" .score)
+for s in examples/*.score examples/led/*.lbn; do
+  n=$(basename "$s"); n=${n%.*}
+  [[ $s == examples/led/* ]] && n=led_$n
   if [[ $make == 1 ]]; then
     "$bin" run "$s" --out "$ref/$n" --progress never >/dev/null 2>&1 || { echo "FAIL $n"; bad=1; }
     continue
