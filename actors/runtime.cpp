@@ -121,9 +121,21 @@ void run_fibers(const std::vector<std::function<void()>>& actors, int threads) {
   for (auto& t : pool) t.join();
 }
 
+namespace {
+
+std::size_t thread_count(std::size_t groups, int threads) {
+  return std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)),
+                               std::max<std::size_t>(groups, 1));
+}
+
+}  // namespace
+
+std::size_t thread_of_group(std::size_t group, std::size_t groups, int threads) {
+  return group % thread_count(groups, threads);
+}
+
 void run_fiber_groups(const std::vector<std::vector<std::function<void()>>>& groups, int threads) {
-  const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)),
-                                              std::max<std::size_t>(groups.size(), 1));
+  const std::size_t n = thread_count(groups.size(), threads);
   auto run_share = [&](std::size_t index) {
     use_workers_first();
     std::vector<boost::fibers::fiber> fibers;

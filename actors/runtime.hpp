@@ -17,6 +17,9 @@ namespace labansim::actors {
 /// (1 = the calling thread only). Returns when every fiber has returned.
 void run_fibers(const std::vector<std::function<void()>>& actors, int threads);
 
+/// The thread of group `group` of `groups` under run_fiber_groups(…, threads).
+std::size_t thread_of_group(std::size_t group, std::size_t groups, int threads);
+
 /// Runs every group's actors to completion, group g on thread g mod min(threads, groups)
 /// (1 = all on the calling thread). The fibers of one group never leave its thread.
 void run_fiber_groups(const std::vector<std::vector<std::function<void()>>>& groups, int threads);

@@ -1,6 +1,9 @@
 // `labansim run SCORE`: simulate a score with the processor network and write the frames,
 // BVH, report and trace (docs/cli.md, docs/outputs.md).
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,9 +19,11 @@
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
 #include "exporters/report.hpp"
+#include "exporters/spooled_file.hpp"
 #include "exporters/trace.hpp"
 #include "frontends/read_program.hpp"
 #include "monitor/priority.hpp"
+#include "network/figure_body.hpp"
 #include "network/simulation.hpp"
 #include "notation/score.hpp"
 
@@ -41,52 +46,29 @@ struct RunOptions {
   double bpm = 0;  // 0: LINTEL's (LED scores)
 };
 
-std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r) {
-  using K = messages::InstructionEvent::Kind;
-  std::vector<exporters::ReportEvent> out;
-  for (const auto& fig : r.figures) {
-    std::size_t pose = 0;
-    for (const auto& e : fig.events) {
-      // Collisions of the poses recorded up to this event's time come first.
-      for (; pose < fig.poses.size() && fig.poses[pose].time <= e.time; ++pose) {
-        for (const auto& c : fig.poses[pose].collisions) {
-          out.push_back({fig.poses[pose].time, fig.name, exporters::CollisionEvent{c}});
-        }
-      }
-      const std::string processor(body::name(e.event.processor));
-      switch (e.event.kind) {
-        case K::started:
-          out.push_back(
-              {e.time, fig.name,
-               exporters::InstructionStarted{processor, e.event.instruction, "", Rational(0)}});
-          break;
-        case K::finished:
-          out.push_back({e.time, fig.name,
-                         exporters::InstructionFinished{processor, e.event.instruction, "", true}});
-          break;
-        case K::limit:
-          if (e.event.limit) {
-            out.push_back({e.time, fig.name,
-                           exporters::limit_event_of(*e.event.limit, processor, e.event.instruction,
-                                                     e.event.residual)});
-            break;
-          }
-          [[fallthrough]];
-        case K::refused:
-          out.push_back({e.time, fig.name,
-                         exporters::NoteEvent{(e.event.kind == K::limit ? "limit: " : "refused: ") +
-                                              processor + " " + e.event.instruction + ": " +
-                                              e.event.detail}});
-          break;
-      }
-    }
-    for (; pose < fig.poses.size(); ++pose) {
-      for (const auto& c : fig.poses[pose].collisions) {
-        out.push_back({fig.poses[pose].time, fig.name, exporters::CollisionEvent{c}});
-      }
+/// The report's events of what the figures' networks report as the run goes, each with its
+/// place among the events of its time (exporters::EventOrder): per figure, its frames'
+/// collisions, then the monitor's events, then the §5.2 contact judgements, then the §6.1
+/// generated contacts, each in the order reported.
+class ReportEvents {
+ public:
+  explicit ReportEvents(std::vector<std::string> names)
+      : names_(std::move(names)), sequence_(names_.size()) {}
+
+  std::vector<exporters::OrderedEvent> collisions(std::size_t f, const messages::PoseRecord& p) {
+    std::vector<exporters::OrderedEvent> out;
+    for (const auto& c : p.collisions)
+      out.push_back({{p.time, names_[f], exporters::CollisionEvent{c}}, next(f, kCollision)});
+    return out;
+  }
+
+  std::vector<exporters::OrderedEvent> reported(std::size_t f, const network::FigureEvents& r) {
+    std::vector<exporters::OrderedEvent> out;
+    for (const auto& e : r.events) {
+      if (auto event = event_of(e, names_[f])) out.push_back({*event, next(f, kEvent)});
     }
     // §5.2: contacts made, maintained, broken and failed, with their distances.
-    for (const auto& c : fig.contacts) {
+    for (const auto& c : r.contacts) {
       exporters::ContactEvent ce;
       ce.point = c.place_1;
       ce.with = c.place_2;
@@ -95,10 +77,10 @@ std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r
       ce.distance = c.distance;
       ce.angle = c.angle;
       ce.limit = c.limit;
-      out.push_back({c.time, fig.name, ce});
+      out.push_back({{c.time, names_[f], ce}, next(f, kJudgement)});
     }
     // §6.1: the contacts the progression processor generated, made and broken.
-    for (const auto& c : fig.contact_notes) {
+    for (const auto& c : r.contact_notes) {
       static constexpr const char* kParts[] = {"heel", "sole", "toe"};
       exporters::ContactEvent ce;
       // A kneel's knee (progression/kneel.cpp) is named as the frames' supports name it.
@@ -108,13 +90,51 @@ std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r
                  (knee ? "knee" : kParts[static_cast<int>(c.part)]);
       ce.with = "floor";
       ce.made = c.action == messages::GeneratedContact::Action::make;
-      out.push_back({c.at, fig.name, ce});
+      out.push_back({{c.at, names_[f], ce}, next(f, kGenerated)});
     }
+    return out;
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const auto& a, const auto& b) { return a.time < b.time; });
-  return out;
-}
+
+ private:
+  enum Source { kCollision, kEvent, kJudgement, kGenerated, kSources };
+
+  static std::optional<exporters::ReportEvent> event_of(const monitor::TimedEvent& e,
+                                                        const std::string& figure) {
+    using K = messages::InstructionEvent::Kind;
+    const std::string processor(body::name(e.event.processor));
+    switch (e.event.kind) {
+      case K::started:
+        return exporters::ReportEvent{
+            e.time, figure,
+            exporters::InstructionStarted{processor, e.event.instruction, "", Rational(0)}};
+      case K::finished:
+        return exporters::ReportEvent{
+            e.time, figure,
+            exporters::InstructionFinished{processor, e.event.instruction, "", true}};
+      case K::limit:
+        if (e.event.limit) {
+          return exporters::ReportEvent{
+              e.time, figure,
+              exporters::limit_event_of(*e.event.limit, processor, e.event.instruction,
+                                        e.event.residual)};
+        }
+        [[fallthrough]];
+      case K::refused:
+        return exporters::ReportEvent{
+            e.time, figure,
+            exporters::NoteEvent{(e.event.kind == K::limit ? "limit: " : "refused: ") +
+                                 processor + " " + e.event.instruction + ": " + e.event.detail}};
+    }
+    return std::nullopt;
+  }
+
+  exporters::EventOrder next(std::size_t f, Source s) {
+    return {f, static_cast<int>(s), sequence_[f][static_cast<std::size_t>(s)]++};
+  }
+
+  std::vector<std::string> names_;
+  std::vector<std::array<std::uint64_t, kSources>> sequence_;
+};
 
 std::string actor_name(messages::ActorId id) {
   if (id == messages::kMonitor) return "monitor";
@@ -203,16 +223,17 @@ class Outputs {
     };
     frames = std::make_unique<exporters::AtomicFile>(path(o_.frames, stem + ".frames.jsonl"));
     for (const auto& fig : program.figures)
-      bvh.push_back(std::make_unique<exporters::AtomicFile>(
+      bvh.push_back(std::make_unique<exporters::SpooledFile>(
           exporters::bvh_path_for(path(o_.bvh, stem + ".bvh"), fig.name, program.figures.size())));
-    report = std::make_unique<exporters::AtomicFile>(path(o_.report, stem + ".report.txt"));
-    trace = std::make_unique<exporters::AtomicFile>(path(o_.trace, stem + ".trace.json"));
+    report = std::make_unique<exporters::SpooledFile>(path(o_.report, stem + ".report.txt"));
+    if (!o_.trace.empty()) trace = std::make_unique<exporters::AtomicFile>(fs::path(o_.trace));
     bool ok = true;
     for (exporters::AtomicFile* f : all()) {
       if (f->ok()) continue;
       std::cerr << f->commit().error().render();  // the reason it could not be opened
       ok = false;
     }
+    for (auto* spooled : spools()) ok = ok && spooled->ok();
     return ok;
   }
 
@@ -235,15 +256,23 @@ class Outputs {
     return true;
   }
 
-  std::unique_ptr<exporters::AtomicFile> frames, report, trace;
-  std::vector<std::unique_ptr<exporters::AtomicFile>> bvh;
+  std::unique_ptr<exporters::AtomicFile> frames, trace;
+  /// The outputs whose heads are written after the simulation (their bodies spooled meanwhile).
+  std::vector<std::unique_ptr<exporters::SpooledFile>> bvh;
+  std::unique_ptr<exporters::SpooledFile> report;
 
  private:
   std::vector<exporters::AtomicFile*> all() {
     std::vector<exporters::AtomicFile*> v{frames.get()};
+    for (auto& b : bvh) v.push_back(&b->file());
+    v.push_back(&report->file());
+    if (trace) v.push_back(trace.get());
+    return v;
+  }
+  std::vector<exporters::SpooledFile*> spools() {
+    std::vector<exporters::SpooledFile*> v;
     for (auto& b : bvh) v.push_back(b.get());
     v.push_back(report.get());
-    v.push_back(trace.get());
     return v;
   }
 
@@ -298,14 +327,40 @@ int run(const RunOptions& o) {
                                           : ProgressMode::automatic,
                   isatty(fileno(stderr)) != 0, messages::score_end(program.value()));
   options.progress = [&bar](const Rational& now) { bar.update(now); };
-  // The frames file is written as the simulation produces the frames.
+  // The frames file, the BVH motion lines and the report's tables are written as the
+  // simulation produces the frames; the frames are not kept.
   std::vector<std::string> names;
-  for (const auto& fig : program.value().figures) names.push_back(fig.name);
+  std::vector<exporters::BvhWriter> bvh;
   const Rational per_unit = program.value().settings.seconds_per_time_unit.value_or(Rational(1));
-  std::size_t frame_count = 0;
+  const Rational rate = options.frame_rate.value_or(
+      program.value().settings.frame_rate.value_or(Rational(25)));
+  for (const auto& fig : program.value().figures) {
+    names.push_back(fig.name);
+    auto standard = network::make_body(fig, dir);
+    if (!standard) {
+      std::cerr << standard.error().render();
+      return 2;
+    }
+    bvh.emplace_back(messages::pose_of(standard.value(), Rational(0)), messages::to_double(rate));
+  }
+  // The report's events are written as the frames come too (each frame's events when the
+  // next frame comes: an event of a frame's time may come from the cycle that begins then).
+  exporters::ReportWriter report;
+  ReportEvents report_events(names);
+  options.keep_poses = false;
+  options.record = outputs.trace != nullptr;
+  options.events = [&](std::span<network::FigureEvents> figures) {
+    for (std::size_t f = 0; f < figures.size(); ++f)
+      report.add_events(report_events.reported(f, figures[f]));
+  };
   options.frames = [&](std::span<const messages::PoseRecord* const> poses) {
-    exporters::write_frame(outputs.frames->stream(), exporters::frame_of(names, poses, per_unit));
-    ++frame_count;
+    const exporters::Frame frame = exporters::frame_of(names, poses, per_unit);
+    exporters::write_frame(outputs.frames->stream(), frame);
+    for (std::size_t f = 0; f < poses.size(); ++f) {
+      bvh[f].add(*poses[f], outputs.bvh[f]->spool());
+      report.add_events(report_events.collisions(f, *poses[f]));
+    }
+    report.add_frame(frame, outputs.report->spool());
   };
   auto result = network::simulate(
       program.value(), dir, options,
@@ -317,20 +372,41 @@ int run(const RunOptions& o) {
     return 2;
   }
   const auto& r = result.value();
-  const auto frames = exporters::frames_of(r.figures, r.seconds_per_unit);
-  const double fps = messages::to_double(r.frame_rate);
   if (outputs.bvh.size() != r.figures.size()) return 2;  // one network per figure of the score
-  for (std::size_t i = 0; i < r.figures.size(); ++i) {
-    const auto& fig = r.figures[i];
-    exporters::write_bvh(outputs.bvh[i]->stream(), messages::pose_of(fig.standard, Rational(0)),
-                         fig.poses, fps);
+  // What came after the last frame.
+  for (std::size_t f = 0; f < r.figures.size(); ++f) {
+    const auto& fig = r.figures[f];
+    report.add_events(
+        report_events.reported(f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes}));
   }
-  exporters::write_report(outputs.report->stream(), frames, events_of(r));
-  exporters::TraceOptions topt;
-  topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
-  exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
+  report.close(outputs.report->spool());
+  if (report.late_events() > 0) {
+    std::cerr << "labansim: internal error: " << report.late_events()
+              << " event(s) reported after their frame was written\n";
+    return 2;
+  }
+  bool read_back = true;
+  for (std::size_t i = 0; i < r.figures.size(); ++i) {
+    read_back = read_back && outputs.bvh[i]->finish([&](std::ostream& out, std::istream& spool) {
+      bvh[i].write_head(out, bvh[i].frame_count());
+      exporters::copy_stream(spool, out);
+    });
+  }
+  read_back = read_back && outputs.report->finish([&](std::ostream& out, std::istream& spool) {
+    report.write_head(out);
+    exporters::copy_stream(spool, out);
+  });
+  if (!read_back) {
+    std::cerr << o.out << ": error: cannot read back a spooled output\n";
+    return 2;
+  }
+  if (outputs.trace) {
+    exporters::TraceOptions topt;
+    topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
+    exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
+  }
   if (!outputs.commit()) return 2;
-  std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << frame_count
+  std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << report.frame_count()
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
   return 0;
 }
@@ -352,7 +428,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Frames file (JSON Lines; default OUT/<score>.frames.jsonl)");
   cmd->add_option("--bvh", o->bvh, "BVH file (default OUT/<score>.bvh; one per figure)");
   cmd->add_option("--report", o->report, "Report file (default OUT/<score>.report.txt)");
-  cmd->add_option("--trace", o->trace, "Chrome trace-event file (default OUT/<score>.trace.json)");
+  cmd->add_option("--trace", o->trace, "Chrome trace-event file (none unless given)");
   cmd->add_option("--threads", o->threads, "OS threads for the processor fibers")
       ->check(CLI::Range(1, 64));
   std::vector<std::string> names;

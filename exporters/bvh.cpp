@@ -166,46 +166,47 @@ BvhWriter::BvhWriter(const messages::PoseRecord& rest, double frame_rate)
     : nodes_(bvh_hierarchy(rest)),
       rest_crosses_(rest.crosses),
       frame_rate_(frame_rate),
-      previous_(nodes_.size(), Vec3(0.0)) {
+      previous_(nodes_.size(), Vec3(0.0)),
+      world_(nodes_.size(), Mat3(1.0)) {
   assert(frame_rate > 0);
+  line_.reserve(nodes_.size() * 36);
 }
 
-void BvhWriter::add(const messages::PoseRecord& pose) {
+void BvhWriter::add(const messages::PoseRecord& pose, std::ostream& motion) {
   // World rotation of each node relative to the rest pose, in room axes: the rotation of the
   // segment it carries, cross_now * transpose(cross_rest); a leaf keeps its parent's.
-  std::vector<Mat3> world(nodes_.size(), Mat3(1.0));
-  std::string line;
-  line.reserve(nodes_.size() * 36);
+  line_.clear();
   const Vec3 root = to_bvh_axes(pose.joints[at(JointName::center_hip)]) * kCentimetres;
-  line += vector_text(root);
+  line_ += vector_text(root);
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const BvhNode& n = nodes_[i];
-    const Mat3 parent = n.parent < 0 ? Mat3(1.0) : world[static_cast<std::size_t>(n.parent)];
-    world[i] = n.segment
-                   ? pose.crosses[at(*n.segment)] * glm::transpose(rest_crosses_[at(*n.segment)])
-                   : parent;
-    const Mat3 local = rotation_in_bvh_axes(glm::transpose(parent) * world[i]);
+    const Mat3 parent = n.parent < 0 ? Mat3(1.0) : world_[static_cast<std::size_t>(n.parent)];
+    world_[i] = n.segment
+                    ? pose.crosses[at(*n.segment)] * glm::transpose(rest_crosses_[at(*n.segment)])
+                    : parent;
+    const Mat3 local = rotation_in_bvh_axes(glm::transpose(parent) * world_[i]);
     previous_[i] = euler_zxy(local, previous_[i]);
-    line += ' ';
-    line += vector_text(Vec3(previous_[i].x, previous_[i].y, previous_[i].z) * kDegrees);
+    line_ += ' ';
+    line_ += vector_text(Vec3(previous_[i].x, previous_[i].y, previous_[i].z) * kDegrees);
   }
-  lines_.push_back(std::move(line));
+  line_ += '\n';
+  motion << line_;
+  ++frames_;
 }
 
-void BvhWriter::write(std::ostream& out) const {
+void BvhWriter::write_head(std::ostream& out, std::size_t frames) const {
   out << "HIERARCHY\n";
   write_node(out, nodes_, 0, 0);
   out << "MOTION\n";
-  out << "Frames: " << lines_.size() << '\n';
+  out << "Frames: " << frames << '\n';
   out << "Frame Time: " << number_text(1.0 / frame_rate_, 9) << '\n';
-  for (const std::string& l : lines_) out << l << '\n';
 }
 
 void write_bvh(std::ostream& out, const messages::PoseRecord& rest,
                std::span<const messages::PoseRecord> poses, double frame_rate) {
   BvhWriter writer(rest, frame_rate);
-  for (const messages::PoseRecord& p : poses) writer.add(p);
-  writer.write(out);
+  writer.write_head(out, poses.size());
+  for (const messages::PoseRecord& p : poses) writer.add(p, out);
 }
 
 Result<void> write_bvh_file(const std::filesystem::path& path, const messages::PoseRecord& rest,

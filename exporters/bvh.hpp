@@ -55,20 +55,20 @@ body::Vec3 to_bvh_axes(const body::Vec3& room);
 /// `previous` (each angle unwrapped by whole turns toward it).
 body::Vec3 euler_zxy(const body::Mat3& r, const body::Vec3& previous = body::Vec3(0.0));
 
-/// Collects one figure's frames and writes the file. Frames can be added as the simulation
-/// produces them; the header needs the frame count, so the file is written at the end.
+/// Writes one figure's motion lines as the simulation produces the frames, and the file's head
+/// (HIERARCHY, MOTION, Frames, Frame Time), which needs the frame count, when they are known.
 class BvhWriter {
  public:
   /// `rest`: the figure's standard position (messages::pose_of its BodyDataBase::standard()).
   /// `frame_rate`: output frames per second (Frame Time = 1 / rate).
   BvhWriter(const messages::PoseRecord& rest, double frame_rate);
 
-  /// Appends one frame of the figure (the pose, not the rest).
-  void add(const messages::PoseRecord& pose);
-  std::size_t frame_count() const { return lines_.size(); }
+  /// Writes the motion line of one frame of the figure (the pose, not the rest) to `motion`.
+  void add(const messages::PoseRecord& pose, std::ostream& motion);
+  std::size_t frame_count() const { return frames_; }
   const std::vector<BvhNode>& hierarchy() const { return nodes_; }
-  /// The whole file: HIERARCHY, MOTION, one line per frame.
-  void write(std::ostream& out) const;
+  /// The head of a file of `frames` motion lines: HIERARCHY, MOTION, Frames, Frame Time.
+  void write_head(std::ostream& out, std::size_t frames) const;
 
  private:
   std::vector<BvhNode> nodes_;
@@ -76,7 +76,9 @@ class BvhWriter {
   double frame_rate_;
   /// Per node the previous frame's Euler angles (radians), for continuous curves.
   std::vector<body::Vec3> previous_;
-  std::vector<std::string> lines_;
+  std::vector<body::Mat3> world_;  // per node, the frame's world rotation (scratch)
+  std::string line_;               // the frame's motion line (scratch)
+  std::size_t frames_ = 0;
 };
 
 /// One figure's file: its rest pose, then one motion line per record of `poses`.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <sstream>
 #include <vector>
 
 #include "exporters/number_format.hpp"
@@ -91,13 +92,16 @@ struct Describe {
   std::string operator()(const NoteEvent& e) const { return e.text; }
 };
 
-void write_positions(std::ostream& out, const Frame::Figure& f, int decimals) {
-  out << "  " << f.name << '\n';
+void write_positions(std::string& out, const Frame::Figure& f, int decimals) {
+  out += "  ";
+  out += f.name;
+  out += '\n';
   std::string header = "    joint";
   pad_right(header, kNameColumn + 4);
   header +=
       pad_left("x", kNumberColumn) + pad_left("y", kNumberColumn) + pad_left("z", kNumberColumn);
-  out << header << '\n';
+  out += header;
+  out += '\n';
   for (int i = 0; i < body::kJointCount; ++i) {
     std::string row = "    " + std::string(body::name(body::joint_at(i)));
     pad_right(row, kNameColumn + 4);
@@ -112,9 +116,10 @@ void write_positions(std::ostream& out, const Frame::Figure& f, int decimals) {
       n.append(static_cast<std::size_t>(decimals) - have, '0');
       row += pad_left(n, kNumberColumn);
     }
-    out << row << '\n';
+    out += row;
+    out += '\n';
   }
-  out << "    supports: " << joined(f.pose->supports) << '\n';
+  out += "    supports: " + joined(f.pose->supports) + '\n';
   // §5.2 the weight register of the support contacts bearing weight (docs/outputs.md).
   if (!f.pose->weights.empty()) {
     std::vector<std::string> borne;
@@ -123,9 +128,9 @@ void write_positions(std::ostream& out, const Frame::Figure& f, int decimals) {
       append_number(w, newtons, kWeightDecimals);  // 1 mN
       borne.push_back(w + " N");
     }
-    out << "    weights: " << joined(borne) << '\n';
+    out += "    weights: " + joined(borne) + '\n';
   }
-  out << "    contacts: " << joined(f.pose->contacts) << '\n';
+  out += "    contacts: " + joined(f.pose->contacts) + '\n';
 }
 
 }  // namespace
@@ -144,55 +149,89 @@ std::string event_line(const ReportEvent& e) {
   return s;
 }
 
+namespace {
+
+constexpr std::array<std::string_view, 6> kKinds = {"started",   "finished", "limit",
+                                                    "collision", "contact",  "note"};
+
+bool before(const OrderedEvent& a, const OrderedEvent& b) {
+  const int t = messages::compare(a.event.time, b.event.time);
+  if (t != 0) return t < 0;
+  if (a.order.figure != b.order.figure) return a.order.figure < b.order.figure;
+  if (a.order.source != b.order.source) return a.order.source < b.order.source;
+  return a.order.sequence < b.order.sequence;
+}
+
+}  // namespace
+
+void ReportWriter::add_events(std::vector<OrderedEvent> events) {
+  for (OrderedEvent& e : events) {
+    if (closed_ && messages::compare(e.event.time, *closed_) <= 0) ++late_;
+    pending_.push_back(std::move(e));
+  }
+}
+
+void ReportWriter::write_events(std::ostream& body, const messages::Rational* until) {
+  auto due = [&](const OrderedEvent& e) {
+    return until == nullptr || messages::compare(e.event.time, *until) <= 0;
+  };
+  const auto split = std::stable_partition(pending_.begin(), pending_.end(), due);
+  std::sort(pending_.begin(), split, before);
+  if (pending_.begin() != split) body << "  events:\n";
+  for (auto it = pending_.begin(); it != split; ++it) {
+    body << "    " << event_line(it->event) << '\n';
+    ++events_;
+    for (std::size_t k = 0; k < kKinds.size(); ++k) {
+      if (kind_name(it->event) == kKinds[k]) ++counts_[k];
+    }
+  }
+  pending_.erase(pending_.begin(), split);
+  if (until != nullptr) closed_ = *until;
+}
+
+void ReportWriter::add_frame(const Frame& frame, std::ostream& body) {
+  if (last_frame_) write_events(body, &*last_frame_);
+  body << "\nframe at " << number_text(frame.seconds, 6) << " s (time "
+       << messages::to_string(frame.time) << ")\n";
+  tables_.clear();
+  if (options_.positions) {
+    for (const Frame::Figure& ff : frame.figures) write_positions(tables_, ff, options_.decimals);
+  }
+  body << tables_;
+  last_frame_ = frame.time;
+  ++frames_;
+}
+
+void ReportWriter::close(std::ostream& body) {
+  if (last_frame_) write_events(body, &*last_frame_);
+  if (!pending_.empty()) {
+    body << "\nafter the last frame\n";
+    write_events(body, nullptr);
+  }
+  // Summary: how many of each kind, in the kinds' fixed order.
+  body << "\nsummary:";
+  for (std::size_t k = 0; k < kKinds.size(); ++k) {
+    body << (k == 0 ? " " : ", ") << kKinds[k] << ' ' << counts_[k];
+  }
+  body << '\n';
+}
+
+void ReportWriter::write_head(std::ostream& out) const {
+  out << "labansim report" << (options_.title.empty() ? "" : ": " + options_.title) << '\n';
+  out << frames_ << " frames, " << events_ << " events\n";
+}
+
 void write_report(std::ostream& out, std::span<const Frame> frames,
                   std::span<const ReportEvent> events, const ReportOptions& options) {
-  std::vector<const ReportEvent*> sorted;
-  sorted.reserve(events.size());
-  for (const ReportEvent& e : events) sorted.push_back(&e);
-  std::stable_sort(sorted.begin(), sorted.end(), [](const ReportEvent* a, const ReportEvent* b) {
-    return messages::compare(a->time, b->time) < 0;
-  });
-
-  out << "labansim report" << (options.title.empty() ? "" : ": " + options.title) << '\n';
-  out << frames.size() << " frames, " << events.size() << " events\n";
-  std::size_t next = 0;
-  auto write_events_until = [&](const messages::Rational* until) {
-    bool any = false;
-    while (next < sorted.size() &&
-           (until == nullptr || messages::compare(sorted[next]->time, *until) <= 0)) {
-      if (!any) out << "  events:\n";
-      any = true;
-      out << "    " << event_line(*sorted[next]) << '\n';
-      ++next;
-    }
-  };
-  for (const Frame& f : frames) {
-    out << "\nframe at " << number_text(f.seconds, 6) << " s (time " << messages::to_string(f.time)
-        << ")\n";
-    if (options.positions) {
-      for (const Frame::Figure& ff : f.figures) write_positions(out, ff, options.decimals);
-    }
-    write_events_until(&f.time);
-  }
-  if (next < sorted.size()) {
-    out << "\nafter the last frame\n";
-    write_events_until(nullptr);
-  }
-
-  // Summary: how many of each kind, in the kinds' fixed order.
-  constexpr std::array<std::string_view, 6> kKinds = {"started",   "finished", "limit",
-                                                      "collision", "contact",  "note"};
-  std::array<std::size_t, kKinds.size()> counts{};
-  for (const ReportEvent& e : events) {
-    for (std::size_t k = 0; k < kKinds.size(); ++k) {
-      if (kind_name(e) == kKinds[k]) ++counts[k];
-    }
-  }
-  out << "\nsummary:";
-  for (std::size_t k = 0; k < kKinds.size(); ++k) {
-    out << (k == 0 ? " " : ", ") << kKinds[k] << ' ' << counts[k];
-  }
-  out << '\n';
+  ReportWriter writer(options);
+  std::vector<OrderedEvent> ordered;
+  for (std::size_t i = 0; i < events.size(); ++i) ordered.push_back({events[i], {0, 0, i}});
+  writer.add_events(std::move(ordered));
+  std::ostringstream body;
+  for (const Frame& f : frames) writer.add_frame(f, body);
+  writer.close(body);
+  writer.write_head(out);
+  out << body.str();
 }
 
 }  // namespace labansim::exporters

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "messages/network.hpp"
@@ -115,6 +116,8 @@ class ContactProcessor {
   std::vector<std::pair<std::string, double>> weights() const;
 
   const std::vector<ContactRecord>& records() const { return records_; }
+  /// The records so far, moved out (see Monitor::take_events).
+  std::vector<ContactRecord> take_records() { return std::exchange(records_, {}); }
   /// The blocks' registers as they stand.
   std::vector<messages::ContactBlock> blocks() const;
 

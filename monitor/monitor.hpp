@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "actors/router.hpp"
@@ -129,6 +130,12 @@ class Monitor {
   /// Room for `frames` step 6 records, so that recording them never copies the earlier ones.
   void reserve_poses(std::size_t frames) { poses_.reserve(frames); }
   const std::vector<TimedEvent>& events() const { return events_; }
+  /// The events and the contact notes so far, moved out (a sink that writes them as the run
+  /// goes takes them at each frame, so that they are not kept).
+  std::vector<TimedEvent> take_events() { return std::exchange(events_, {}); }
+  std::vector<messages::GeneratedContact> take_contact_notes() {
+    return std::exchange(contact_notes_, {});
+  }
   std::uint64_t cycles() const { return cycle_; }
   const messages::Rational& time() const { return time_; }
 

@@ -79,6 +79,10 @@ std::vector<messages::ActorId> FigureNetwork::actor_ids() const {
   return ids;
 }
 
+FigureEvents FigureNetwork::take_events() {
+  return {monitor_->take_events(), contacts_->take_records(), monitor_->take_contact_notes()};
+}
+
 FigureResult FigureNetwork::take_result() {
   FigureResult r{name_, standard_, {}, {}, {}, {}, 0, {}, run_};
   r.poses = monitor_->take_poses();

@@ -20,6 +20,7 @@
 #include "monitor/monitor.hpp"
 #include "monitor/priority.hpp"
 #include "monitor/support_ledger.hpp"
+#include "network/frame_assembler.hpp"
 #include "progression/progression_processor.hpp"
 
 namespace labansim::network {
@@ -79,6 +80,10 @@ class FigureNetwork {
   /// Room for the poses of `frames` output frames.
   void reserve_frames(std::size_t frames) { monitor_->reserve_poses(frames); }
   /// Step 6's records go to `sink` as they are made; `keep`: the result keeps them too.
+  /// What the network reported since the last call (or its start), moved out: a run that
+  /// takes them at every frame keeps none (take_result then has only what came after the
+  /// last frame). Called from the network's own thread (its pose sink).
+  FigureEvents take_events();
   void set_pose_sink(std::function<void(const messages::PoseRecord&)> sink, bool keep) {
     monitor_->set_pose_sink(std::move(sink), keep);
   }

@@ -91,20 +91,28 @@ Result<SimulationResult> simulate(
   auto built = build_networks(program, score_dir, options, make_engine, std::move(policy));
   if (!built) return failure(built.error());
   ScoreNetworks& n = built.value();
-  SharedClock clock(n.figures.size(), n.setup.frame_step, options.progress);
+  std::vector<std::size_t> thread_of;
+  for (std::size_t f = 0; f < n.figures.size(); ++f)
+    thread_of.push_back(actors::thread_of_group(f, n.figures.size(), options.threads));
+  SharedClock clock(thread_of, n.setup.frame_step, options.progress);
   std::optional<FrameAssembler> assembler;
-  if (options.frames) assembler.emplace(n.figures.size(), options.frames);
+  if (options.frames) assembler.emplace(n.figures.size(), options.frames, options.events);
   for (std::size_t f = 0; f < n.figures.size(); ++f) {
     if (assembler) {
+      FigureNetwork* network = n.figures[f].get();
+      const bool events = static_cast<bool>(options.events);
       n.figures[f]->set_pose_sink(
-          [&assembler, f](const messages::PoseRecord& p) { assembler->add(f, p); },
+          [&assembler, f, network, events](const messages::PoseRecord& p) {
+            assembler->add(f, p, events ? network->take_events() : FigureEvents{});
+          },
           options.keep_poses);
     } else if (!options.keep_poses) {
       n.figures[f]->set_pose_sink({}, false);
     }
   }
   std::vector<std::vector<std::function<void()>>> groups;
-  for (auto& f : n.figures) groups.push_back(f->actors(clock, options.max_cycles));
+  for (std::size_t f = 0; f < n.figures.size(); ++f)
+    groups.push_back(n.figures[f]->actors(clock.clock_of(f), options.max_cycles));
   actors::run_fiber_groups(groups, options.threads);
 
   SimulationResult result;

@@ -35,6 +35,9 @@ struct SimulationOptions {
   /// Gets every output frame as soon as every figure has recorded it, in time order (the
   /// writers of outputs that stream); may be empty.
   FrameSink frames;
+  /// With `frames`: gets what every figure reported up to each frame just before that frame
+  /// (the results then keep only what came after the last frame); may be empty.
+  EventSink events;
   /// The figures' results keep their poses (FigureResult::poses); false with a `frames` sink
   /// keeps the run's memory from growing with its length.
   bool keep_poses = true;

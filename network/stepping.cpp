@@ -17,9 +17,9 @@ Result<std::unique_ptr<SteppingNetwork>> SteppingNetwork::make(
 SteppingNetwork::SteppingNetwork(ScoreNetworks networks, std::size_t figure)
     : networks_(std::move(networks)),
       network_(networks_.figures.at(figure).get()),
-      clock_(1, networks_.setup.frame_step, {}) {
+      clock_(std::vector<std::size_t>{0}, networks_.setup.frame_step, {}) {
   network_->router().set_gate(this);
-  auto bodies = network_->actors(clock_, SimulationOptions{}.max_cycles);
+  auto bodies = network_->actors(clock_.clock_of(0), SimulationOptions{}.max_cycles);
   ids_ = network_->actor_ids();
   done_.assign(bodies.size(), false);
   for (std::size_t i = 0; i < bodies.size(); ++i) {

@@ -1,6 +1,10 @@
 #include "progression/progression_processor.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include "actors/message_body_port.hpp"
+#include "progression/plan_queries.hpp"
 
 namespace labansim::progression {
 
@@ -28,26 +32,35 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
     actions_.push_back(messages::Stream{{pi.action}});
     starts_.push_back(pi.start);
   }
-  for (std::size_t i = 0; i < actions_.size(); ++i) {
+  for (std::size_t i = 0; i < actions_.size(); ++i)
     counters_.push_back(std::make_unique<actors::ProgramCounters>(actions_[i]));
-    opened_.push_back(false);
-  }
+  opening_ = DueCursor(starts_);
+  // §6.1 a generated contact is issued at the start of the last support sign that begins
+  // before it (plan_queries.hpp).
+  std::vector<Rational> issues;
+  for (const auto& c : context_.plan.contacts) issues.push_back(issue_time(context_.plan, c.at));
+  issuing_ = DueCursor(std::move(issues));
+  // The times the processor needs a cycle boundary at: an instruction's start or end, a
+  // generated contact, the end of a swing, the phases of a position shape (§6.1); the
+  // counters' delays come on top.
+  std::vector<Rational> times = starts_;
+  for (const auto& sg : context_.plan.signs) times.push_back(sg.end);
+  for (const auto& [i, t] : context_.whole_body) times.push_back(t + messages::duration_of(*i));
+  for (const auto& pv : context_.pivots) times.push_back(pv.start + pv.sign->duration);
+  for (const auto& h : context_.hip_twists)
+    times.push_back(h.start + messages::duration_of(*h.sign));
+  for (const auto& c : context_.plan.contacts) times.push_back(c.at);
+  for (const auto& sw : context_.plan.swings) times.push_back(sw.swing_end);
+  positions_.times(times);
+  boundaries_ = TimeSet(std::move(times));
 }
 
 std::vector<messages::GeneratedContact> ProgressionProcessor::due_contacts(const Rational& t) {
   // §6.1 "generates contact instructions for the monitor in advance": each at the start of
   // the last support sign that begins before it (so §2.4's two contacts for the right foot go
   // out at time 0, with the first instruction).
-  if (issued_.size() != context_.plan.contacts.size())
-    issued_.assign(context_.plan.contacts.size(), false);
   std::vector<messages::GeneratedContact> out;
-  for (std::size_t i = 0; i < context_.plan.contacts.size(); ++i) {
-    const auto& c = context_.plan.contacts[i];
-    if (!issued_[i] && issue_time(context_.plan, c.at) <= t) {
-      issued_[i] = true;
-      out.push_back(c);
-    }
-  }
+  for (const std::size_t i : issuing_.take(t)) out.push_back(context_.plan.contacts[i]);
   return out;
 }
 
@@ -55,15 +68,18 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
   messages::CycleReport report;
   context_.now = b.time;
   // §6: "each substream of a concurrency has an associated program counter with the same
-  // semantics as that of a joint processor".
-  for (std::size_t i = 0; i < counters_.size(); ++i) {
+  // semantics as that of a joint processor": the counters open at their instruction's start
+  // (not advanced in that cycle), the live ones advance; a dormant counter stays dormant.
+  const std::vector<std::size_t> opened = opening_.take(b.time);
+  std::vector<std::size_t> live;
+  live.reserve(live_.size() + opened.size());
+  for (const std::size_t i : live_) {
+    if (b.elapsed > kZero) counters_[i]->advance(b.elapsed);
+  }
+  std::merge(live_.begin(), live_.end(), opened.begin(), opened.end(), std::back_inserter(live));
+  live_.clear();
+  for (const std::size_t i : live) {
     auto& c = *counters_[i];
-    if (!opened_[i]) {
-      if (starts_[i] > b.time) continue;
-      opened_[i] = true;
-    } else if (b.elapsed > kZero && !c.dormant()) {
-      c.advance(b.elapsed);
-    }
     const JointName agent = agent_joint(context_.stream.instructions[i].agent);
     for (const messages::Instruction* in : c.fetch()) {
       report.events.push_back({messages::InstructionEvent::Kind::started,
@@ -74,37 +90,20 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
                                {},
                                0});
     }
+    if (!c.dormant()) live_.push_back(i);
   }
-  // The next time the processor needs a cycle boundary: an instruction's start or end, a
-  // counter's delay, a generated contact, the end of a swing.
-  std::vector<Rational> times;
-  for (const auto& s : starts_) times.push_back(s);
-  for (const auto& sg : context_.plan.signs) times.push_back(sg.end);
-  for (const auto& [i, t] : context_.whole_body) times.push_back(t + messages::duration_of(*i));
-  for (const auto& pv : context_.pivots) times.push_back(pv.start + pv.sign->duration);
-  for (const auto& h : context_.hip_twists)
-    times.push_back(h.start + messages::duration_of(*h.sign));
-  for (const auto& c : context_.plan.contacts) times.push_back(c.at);
-  for (const auto& s : context_.plan.swings) times.push_back(s.swing_end);
-  positions_.times(times);  // §6.1 shapes of the position kind
-  for (const auto& t : times) {
-    if (t > b.time && (!report.shortest_delay || t - b.time < *report.shortest_delay))
-      report.shortest_delay = t - b.time;
-  }
-  for (std::size_t i = 0; i < counters_.size(); ++i) {
-    const auto d = opened_[i] ? counters_[i]->shortest_delay() : std::nullopt;
+  // The next time the processor needs a cycle boundary (the constructor's times), and the
+  // counters' delays.
+  if (const auto next = boundaries_.after(b.time)) report.shortest_delay = *next - b.time;
+  for (const std::size_t i : live_) {
+    const auto d = counters_[i]->shortest_delay();
     if (d && (!report.shortest_delay || *d < *report.shortest_delay)) report.shortest_delay = d;
   }
   report.dormant = dormant();
   return report;
 }
 
-bool ProgressionProcessor::dormant() const {
-  for (std::size_t i = 0; i < counters_.size(); ++i) {
-    if (!opened_[i] || !counters_[i]->dormant()) return false;
-  }
-  return true;
-}
+bool ProgressionProcessor::dormant() const { return opening_.done() && live_.empty(); }
 
 messages::ProgressReport ProgressionProcessor::progress(const messages::Progress& p,
                                                         actors::BodyPort& port) {

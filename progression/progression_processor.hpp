@@ -46,6 +46,7 @@
 #include "progression/support_geometry.hpp"
 #include "progression/support_levels.hpp"
 #include "progression/support_sign.hpp"
+#include "progression/due_cursor.hpp"
 #include "progression/swing_dispatch.hpp"
 #include "progression/turns.hpp"
 
@@ -123,8 +124,10 @@ class ProgressionProcessor {
   std::vector<std::unique_ptr<actors::ProgramCounters>> counters_;
   std::vector<messages::Stream> actions_;
   std::vector<Rational> starts_;
-  std::vector<bool> opened_;
-  std::vector<bool> issued_;  // generated contacts already issued (parallel to the plan's)
+  DueCursor opening_;               // the counters by their instruction's start
+  std::vector<std::size_t> live_;   // the counters opened and not dormant, in index order
+  DueCursor issuing_;               // the plan's generated contacts by their issue time
+  TimeSet boundaries_;              // the fixed times the processor needs a cycle boundary at
   // What this processor last set in each foot joint's forbidden register (handle()).
   actors::ForbiddenSent forbidden_sent_;
   // The next id of an event the processor reports.

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "progression/dispatch.hpp"
+#include "progression/plan_queries.hpp"
 
 namespace labansim::progression {
 
@@ -15,28 +17,42 @@ SwingDispatch::SwingDispatch(const ProgressionContext& context, const Stance& st
       stance_(stance),
       support_(support),
       planner_(context, stance, support, paths),
-      begun_(context.plan.swings.size(), false) {}
+      begun_(context.plan.swings.size(), false) {
+  std::vector<Rational> issues, lifts;
+  for (const Swing& s : context.plan.swings) {
+    issues.push_back(issue_time(context.plan, s.lift));
+    lifts.push_back(s.lift);
+  }
+  issuing_ = DueCursor(std::move(issues));
+  lifting_ = DueCursor(std::move(lifts));
+}
 
 void SwingDispatch::dispatch_due(const Rational& t, actors::BodyPort& port,
                                  std::vector<messages::Dispatch>& out,
                                  std::vector<InterpretedInstruction>& interpreted) {
   // A swing is dispatched when the last support sign beginning before its lift-off begins (as
-  // its contacts are issued: §2.4's right foot at 0 for its lift-off at 1/2).
-  for (std::size_t i = 0; i < context_.plan.swings.size(); ++i) {
+  // its contacts are issued: §2.4's right foot at 0 for its lift-off at 1/2), once its foot
+  // stands in the stance (until then it waits); a jump's swing is never dispatched.
+  const std::vector<std::size_t> issued = issuing_.take(t);
+  std::vector<std::size_t> due;
+  due.reserve(waiting_.size() + issued.size());
+  std::merge(waiting_.begin(), waiting_.end(), issued.begin(), issued.end(),
+             std::back_inserter(due));
+  waiting_.clear();
+  for (const std::size_t i : due) {
     const Swing& s = context_.plan.swings[i];
-    if (s.kind == Between::jump || planned_.count(i) || !stance_.feet().count(s.joint)) continue;
-    if (issue_time(context_.plan, s.lift) <= t) dispatch(i, port, out, interpreted);
+    if (s.kind == Between::jump) continue;
+    if (!stance_.feet().count(s.joint)) {
+      waiting_.push_back(i);
+      continue;
+    }
+    dispatch(i, port, out, interpreted);
   }
 }
 
 std::vector<std::size_t> SwingDispatch::begin_due(const Rational& t) {
-  std::vector<std::size_t> due;
-  for (std::size_t i = 0; i < context_.plan.swings.size(); ++i) {
-    if (!begun_[i] && context_.plan.swings[i].lift <= t) {
-      begun_[i] = true;
-      due.push_back(i);
-    }
-  }
+  std::vector<std::size_t> due = lifting_.take(t);
+  for (const std::size_t i : due) begun_[i] = true;
   return due;
 }
 

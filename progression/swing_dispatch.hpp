@@ -12,6 +12,7 @@
 #include "actors/body_port.hpp"
 #include "messages/network.hpp"
 #include "progression/context.hpp"
+#include "progression/due_cursor.hpp"
 #include "progression/path_following.hpp"
 #include "progression/registers.hpp"
 #include "progression/stance.hpp"
@@ -56,6 +57,9 @@ class SwingDispatch {
   SwingPlanner planner_;
   std::map<std::size_t, SwingState> planned_;
   std::vector<bool> begun_;  // parallel to the plan's swings
+  DueCursor issuing_;        // the swings by the time they are planned (plan_queries.hpp)
+  DueCursor lifting_;        // the swings by their lift-off
+  std::vector<std::size_t> waiting_;  // issued, their foot not in the stance yet (index order)
 };
 
 }  // namespace labansim::progression

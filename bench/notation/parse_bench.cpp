@@ -25,20 +25,27 @@ const std::string& score_text() {
       if (e.path().extension() == ".score") files.push_back(e.path());
     }
     std::sort(files.begin(), files.end());
-    std::string body;
+    // Each file without its settings (a score gives each once: the copy's header does), its
+    // figures and objects renamed apart by file and copy, so that the whole reads as one
+    // valid score.
+    const std::regex settings(R"((^|\n)(convention|frame rate|seconds per time unit)[^\n]*)");
+    const std::regex figure(R"(\b(figure|person) ([A-Za-z_0-9]+))");
+    const std::regex object(R"(\bobject "([^"]*)")");
+    std::vector<std::string> bodies;
     for (const auto& f : files) {
       std::ifstream in(f);
       std::ostringstream ss;
       ss << in.rdbuf();
-      // Only the figures: score settings may be given once.
-      const std::string t = ss.str();
-      const auto first = t.find("\nfigure ");
-      if (first != std::string::npos) body += t.substr(first + 1);
+      bodies.push_back(std::regex_replace(ss.str(), settings, "$1"));
     }
-    std::string out;
-    const std::regex figure(R"((figure|person) ([A-Za-z_]+))");
+    std::string out = "seconds per time unit 1\nconvention cube\n";
     for (int k = 0; out.size() < 4'000'000; ++k) {
-      out += std::regex_replace(body, figure, "$1 $2_" + std::to_string(k));
+      for (std::size_t i = 0; i < bodies.size(); ++i) {
+        const std::string tag = "_" + std::to_string(i) + "_" + std::to_string(k);
+        const std::string renamed = std::regex_replace(bodies[i], figure, "$1 $2" + tag);
+        out += std::regex_replace(renamed, object, "object \"$1" + tag + "\"");
+        out += '\n';
+      }
     }
     return out;
   }();
@@ -70,7 +77,11 @@ void BM_ReadScore(benchmark::State& state) {
   const auto& text = score_text();
   for (auto _ : state) {
     auto program = labansim::notation::read_score(text, "bench.score");
-    if (!program) state.SkipWithError("the benchmark score is not valid");
+    if (!program) {
+      state.SkipWithError(("the benchmark score is not valid: " +
+                           program.error().render(text).substr(0, 300)).c_str());
+      return;
+    }
     benchmark::DoNotOptimize(program);
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));

@@ -4,6 +4,7 @@
 
 #include "tests/app/cli_support.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -41,7 +42,9 @@ TEST(RunCommand, AKneelsKneeIsNamedAsAKneeInTheReport) {
 
 TEST(RunCommand, TheWalkWritesEveryOutput) {
   const fs::path out = fresh_dir("walk");
-  ASSERT_EQ(run("run " + kWalk + " --out " + out.string()), 0);
+  ASSERT_EQ(run("run " + kWalk + " --out " + out.string() + " --trace " +
+                (out / "walk.trace.json").string()),
+            0);
   for (const char* f : {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json"}) {
     EXPECT_GT(fs::file_size(out / f), 100u) << f;
   }
@@ -65,13 +68,27 @@ TEST(RunCommand, TheWalkWritesEveryOutput) {
   }
 }
 
+TEST(RunCommand, NoTraceUnlessAskedAndTheOtherOutputsTheSame) {
+  const fs::path plain = fresh_dir("no_trace"), traced = fresh_dir("with_trace");
+  ASSERT_EQ(run("run " + kWalk + " --out " + plain.string()), 0);
+  ASSERT_EQ(run("run " + kWalk + " --out " + traced.string() + " --trace " +
+                (traced / "walk.trace.json").string()),
+            0);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(plain)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"walk.bvh", "walk.frames.jsonl", "walk.report.txt"}));
+  for (const auto& n : names) EXPECT_EQ(slurp(plain / n), slurp(traced / n)) << n;
+}
+
 TEST(RunCommand, ByteIdenticalForOneTwoAndFourThreadsAndReruns) {
   std::string golden[4];
   for (int rerun = 0; rerun < 2; ++rerun) {
     for (int threads : {1, 2, 4}) {
       const fs::path out = fresh_dir("threads" + std::to_string(threads));
       ASSERT_EQ(
-          run("run " + kWalk + " --threads " + std::to_string(threads) + " --out " + out.string()),
+          run("run " + kWalk + " --threads " + std::to_string(threads) + " --out " + out.string() +
+              " --trace " + (out / "walk.trace.json").string()),
           0);
       int k = 0;
       for (const char* f :
@@ -87,7 +104,9 @@ TEST(RunCommand, ByteIdenticalForOneTwoAndFourThreadsAndReruns) {
 
 TEST(RunCommand, TheTracesFlowsPairEverySendWithItsRecordedReceipt) {
   const fs::path out = fresh_dir("flows");
-  ASSERT_EQ(run("run " + kWalk + " --out " + out.string()), 0);
+  ASSERT_EQ(run("run " + kWalk + " --out " + out.string() + " --trace " +
+                (out / "walk.trace.json").string()),
+            0);
   const auto trace = nlohmann::json::parse(slurp(out / "walk.trace.json"));
   std::map<int, std::string> thread_name;         // tid -> actor
   std::map<std::uint64_t, std::string> sent_to;   // message -> receiver "figure/actor"
