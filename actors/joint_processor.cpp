@@ -98,6 +98,13 @@ messages::CycleReport JointProcessor::begin_cycle(const messages::BeginCycle& b,
     }
     fetch(*d.counters, true, port, report);
   }
+  // A dispatched substream whose counters are dormant and whose instruction has finished is
+  // done with: dropped, so that neither memory nor the cycle's work grows with the score.
+  std::erase_if(dispatched_, [&](const Dispatched& d) {
+    return d.opened && d.counters->dormant() &&
+           std::none_of(active_.begin(), active_.end(),
+                        [&](const Active& a) { return a.instruction == d.instruction; });
+  });
   for (Active& a : active_) {
     if (!a.state) continue;
     // What the next step asks first, for the monitor to answer with the Execute.
@@ -152,8 +159,9 @@ bool JointProcessor::dormant() const {
 
 messages::DispatchAck JointProcessor::accept(const messages::Dispatch& d) {
   // §4.1 `stream = sequence (substream, concurrency)`: the instruction is a substream of one.
-  Dispatched in{d.start, std::make_unique<messages::Stream>(), nullptr, false};
+  Dispatched in{d.start, std::make_unique<messages::Stream>(), nullptr, false, nullptr};
   in.stream->elements.push_back(messages::Substream{{d.instruction}});
+  in.instruction = &std::get<messages::Substream>(in.stream->elements.back()).instructions.back();
   in.counters = std::make_unique<ProgramCounters>(*in.stream);
   dispatched_.push_back(std::move(in));
   // Arrived after this cycle's fetch at its start: it starts at the next cycle.

@@ -66,6 +66,7 @@ class JointProcessor {
     std::unique_ptr<messages::Stream> stream;  // the counters refer to it
     std::unique_ptr<ProgramCounters> counters;
     bool opened = false;
+    const messages::Instruction* instruction = nullptr;  // its one instruction, in `stream`
   };
 
   messages::CycleReport begin_cycle(const messages::BeginCycle& b, BodyPort& port);

@@ -1,6 +1,7 @@
 // Parsing speed of the score language in bytes of score text per second. The input is every
-// file of examples/ repeated (figures renamed apart) to about 4 MB: comments, all instruction
-// kinds, placement modifiers, concurrencies, progression and contacts.
+// file of examples/ repeated to about 4 MB (figures and objects renamed apart per file and
+// copy): comments, all instruction kinds, placement modifiers, concurrencies, progression and
+// contacts.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -30,7 +31,7 @@ const std::string& score_text() {
     // valid score.
     const std::regex settings(R"((^|\n)(convention|frame rate|seconds per time unit)[^\n]*)");
     const std::regex figure(R"(\b(figure|person) ([A-Za-z_0-9]+))");
-    const std::regex object(R"(\bobject "([^"]*)")");
+    const std::regex object(R"re(\bobject "([^"]*)")re");
     std::vector<std::string> bodies;
     for (const auto& f : files) {
       std::ifstream in(f);
