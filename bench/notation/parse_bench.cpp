@@ -44,7 +44,12 @@ const std::string& score_text() {
       for (std::size_t i = 0; i < bodies.size(); ++i) {
         const std::string tag = "_" + std::to_string(i) + "_" + std::to_string(k);
         const std::string renamed = std::regex_replace(bodies[i], figure, "$1 $2" + tag);
-        out += std::regex_replace(renamed, object, "object \"$1" + tag + "\"");
+        std::string text = std::regex_replace(renamed, object, "object \"$1" + tag + "\"");
+        // The floor is the room's own, never declared.
+        const std::string floor = "object \"the floor" + tag + "\"";
+        for (auto at = text.find(floor); at != std::string::npos; at = text.find(floor, at))
+          text.replace(at, floor.size(), "object \"the floor\"");
+        out += text;
         out += '\n';
       }
     }

@@ -182,6 +182,29 @@ void scaling(benchmark::internal::Benchmark* b) {
   }
 }
 
+/// `labansim check` on a walk of about 4 MB (8,400 steps), as a whole process: bytes of score
+/// per second of wall time.
+void BM_CheckLargeScore(benchmark::State& state) {
+  const fs::path score = walk_score(8400, 1);
+  const fs::path log = work_dir() / "check.log";
+  const std::vector<std::string> args = {LABANSIM_BINARY, "check", score.string()};
+  double cpu = 0;
+  for (auto _ : state) {
+    const ChildRun r = run_child(args, log);
+    if (!WIFEXITED(r.status) || WEXITSTATUS(r.status) != 0) {
+      state.SkipWithError("labansim check failed (see its log)");
+      return;
+    }
+    state.SetIterationTime(r.wall);
+    cpu += r.cpu;
+  }
+  const double bytes = static_cast<double>(fs::file_size(score));
+  state.counters["cpu_s"] = cpu / static_cast<double>(state.iterations());
+  state.counters["MB_per_s"] =
+      benchmark::Counter(bytes / 1e6 * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
+}
+
 void extras(benchmark::internal::Benchmark* b) {
   for (int e = 0; e <= 2; ++e) b->Arg(e);
 }
@@ -205,6 +228,7 @@ BENCHMARK(BM_RunWalks)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
+BENCHMARK(BM_CheckLargeScore)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaling)
     ->ArgNames({"steps", "figures", "threads"})
     ->Apply(scaling)

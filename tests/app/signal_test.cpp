@@ -36,10 +36,11 @@ void expect_nothing_left(int sig, const std::string& name) {
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Wait (at most 60 s) until its four outputs' temporaries exist, then stop it.
-  for (int i = 0; i < 600 && count_files(dir / "out") < 4; ++i)
+  // Wait (at most 60 s) until its outputs' temporaries exist (the frames, and the BVH and the
+  // report with their spools), then stop it.
+  for (int i = 0; i < 600 && count_files(dir / "out") < 5; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(count_files(dir / "out"), 4u);
+  EXPECT_EQ(count_files(dir / "out"), 5u);
   ::kill(pid, sig);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
