@@ -1,16 +1,14 @@
 // `labansim convert FILE --to score`: the program a front end makes of a file (a gesture, an
 // LED score, a score), printed in the score language's canonical form, exactly what
 // `labansim fmt` prints of it (docs/frontends.md).
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/input_file.hpp"
+#include "app/run_checks.hpp"
 #include "frontends/read_program.hpp"
 #include "notation/printer.hpp"
 
@@ -21,18 +19,16 @@ struct ConvertOptions {
   std::string file;
   std::string to = "score";
   double bpm = 0;  // 0: LINTEL's (LED scores)
+  Limits limits;
 };
 
 int run_convert(const ConvertOptions& o) {
-  std::ifstream in(o.file, std::ios::binary);
-  if (!in) {
-    std::cerr << o.file << ": error: cannot read the file (" << std::strerror(errno) << ")\n";
-    return 2;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = std::move(ss).str();
+  int failed = 0;
+  const auto input = read_input_or_report(o.file, o.limits.input, std::cerr, failed);
+  if (!input) return failed;
+  const std::string& text = *input;
   frontends::ReadOptions options;
+  options.max_bytes = o.limits.input;
   if (o.bpm > 0) options.bpm = messages::make_rational(std::llround(o.bpm * 1000), 1000);
   auto reading = frontends::read_program(o.file, text, options);
   if (!reading) {
@@ -56,7 +52,9 @@ void register_convert_command(CLI::App& app, int& exit_code) {
   cmd->add_option("FILE", o->file, "the file to convert")->required();
   cmd->add_option("--to", o->to, "the output notation")->check(CLI::IsMember({"score"}));
   cmd->add_option("--bpm", o->bpm, "LED scores: beats per minute (default LINTEL's, 124)")
+      ->check(finite_number())
       ->check(CLI::Range(1.0, 10000.0));
+  add_input_limit(*cmd, o->limits);
   cmd->callback([o, &exit_code] { exit_code = run_convert(*o); });
 }
 

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/input_file.hpp"
+#include "app/run_checks.hpp"
 #include "frontends/read_program.hpp"
 #include "notation/parser.hpp"
 #include "notation/printer.hpp"
@@ -23,16 +25,6 @@
 
 namespace labansim::app {
 namespace {
-
-bool read_file(const std::string& path, std::string& out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return false;
-  out = std::move(ss).str();
-  return true;
-}
 
 /// Writes `text` to a temporary file next to `path`, then renames it over `path`, so that a
 /// reader sees either the old or the new file, never half of one.
@@ -72,40 +64,46 @@ bool replace_file(const std::string& path, const std::string& text, std::string&
 struct CheckOptions {
   std::vector<std::string> files;
   double bpm = 0;  // 0: LINTEL's (LED scores)
+  bool strict = false;
+  Limits limits;
 };
 
 struct FmtOptions {
   std::string file;
   bool in_place = false;
+  Limits limits;
 };
+
 
 int run_check(const CheckOptions& o) {
   int rc = 0;
   for (const auto& file : o.files) {
-    std::string text;
-    if (!read_file(file, text)) {
-      std::cerr << file << ": error: cannot read the file (" << std::strerror(errno) << ")\n";
-      return 2;
-    }
+    int failed = 0;
+    const auto input = read_input_or_report(file, o.limits.input, std::cerr, failed);
+    if (!input) return failed;
+    const std::string& text = *input;
     frontends::ReadOptions read_options;
     if (o.bpm > 0) read_options.bpm = messages::make_rational(std::llround(o.bpm * 1000), 1000);
+    read_options.max_bytes = o.limits.input;
     auto program = frontends::read_program(file, text, read_options);
     if (!program) {
       std::cerr << program.error().render(text);
       rc = 1;
-    } else {
-      std::cerr << frontends::render_warnings(program.value().warnings, text);
+      continue;
     }
+    auto& warnings = program.value().warnings;
+    if (program.value().program.figures.empty()) warnings.add(no_figure(file));  // a warning here (docs/cli.md)
+    std::cerr << frontends::render_warnings(warnings, text);
+    if (o.strict && !warnings.empty()) rc = 1;
   }
   return rc;
 }
 
 int run_fmt(const FmtOptions& o) {
-  std::string text;
-  if (!read_file(o.file, text)) {
-    std::cerr << o.file << ": error: cannot read the file (" << std::strerror(errno) << ")\n";
-    return 2;
-  }
+  int failed = 0;
+  const auto input = read_input_or_report(o.file, o.limits.input, std::cerr, failed);
+  if (!input) return failed;
+  const std::string& text = *input;
   auto program = notation::read_score(text, o.file);
   if (!program) {
     std::cerr << program.error().render(text);
@@ -149,7 +147,12 @@ void register_notation_commands(CLI::App& app, int& exit_code) {
                     "score files (scores, gesture .json, LED .lbn)")->required();
   check->add_option("--bpm", check_options->bpm,
                     "LED scores: beats per minute (default LINTEL's, 124)")
+      ->check(finite_number())
       ->check(CLI::Range(1.0, 10000.0));
+  check->add_flag("--strict", check_options->strict,
+                  "exit 1 when a file has a warning (a file with no figure, what a front end "
+                  "did not compile)");
+  add_input_limit(*check, check_options->limits);
   check->callback([check_options, &exit_code] { exit_code = run_check(*check_options); });
 
   auto fmt_options = std::make_shared<FmtOptions>();
@@ -157,6 +160,7 @@ void register_notation_commands(CLI::App& app, int& exit_code) {
   fmt->add_option("FILE", fmt_options->file, "score file")->required();
   fmt->add_flag("--in-place", fmt_options->in_place,
                 "rewrite FILE atomically instead of printing (refused if it has comments)");
+  add_input_limit(*fmt, fmt_options->limits);
   fmt->callback([fmt_options, &exit_code] { exit_code = run_fmt(*fmt_options); });
 }
 

@@ -10,12 +10,17 @@
 #include <unistd.h>
 
 #include "actors/register_engine.hpp"
+#include "app/budget.hpp"
 #include "app/commands.hpp"
+#include "app/fatal.hpp"
+#include "app/input_file.hpp"
 #include "app/progress_bar.hpp"
+#include "app/run_checks.hpp"
 #include "exporters/atomic_file.hpp"
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
 #include "exporters/report.hpp"
+#include "exporters/temporaries.hpp"
 #include "exporters/trace.hpp"
 #include "frontends/read_program.hpp"
 #include "monitor/priority.hpp"
@@ -39,6 +44,7 @@ struct RunOptions {
   std::string shape_paths = "linear";
   std::string progress = "auto";
   double bpm = 0;  // 0: LINTEL's (LED scores)
+  Limits limits;
 };
 
 std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r) {
@@ -181,32 +187,39 @@ class Outputs {
     report.reset();
     trace.reset();
     std::error_code ec;
-    if (!created_.empty() && fs::is_empty(created_, ec)) fs::remove(created_, ec);
+    for (const auto& dir : created_)
+      if (fs::is_empty(dir, ec)) fs::remove(dir, ec);
+    exporters::forget_created_folder();
   }
 
   /// Creates the output folder if needed and every temporary; false (with a message on stderr)
   /// when one cannot be made.
   bool open(const messages::Program& program) {
     const fs::path out(o_.out);
-    std::error_code ec;
-    if (!fs::exists(out, ec)) {
-      fs::create_directories(out, ec);
-      if (ec) {
-        std::cerr << o_.out << ": error: cannot create the output folder: " << ec.message() << "\n";
-        return false;
-      }
-      created_ = out;
-    }
     const std::string stem = fs::path(o_.score).stem().string();
     auto path = [&](const std::string& given, const std::string& name) {
       return given.empty() ? out / name : fs::path(given);
     };
-    frames = std::make_unique<exporters::AtomicFile>(path(o_.frames, stem + ".frames.jsonl"));
-    for (const auto& fig : program.figures)
-      bvh.push_back(std::make_unique<exporters::AtomicFile>(
-          exporters::bvh_path_for(path(o_.bvh, stem + ".bvh"), fig.name, program.figures.size())));
-    report = std::make_unique<exporters::AtomicFile>(path(o_.report, stem + ".report.txt"));
-    trace = std::make_unique<exporters::AtomicFile>(path(o_.trace, stem + ".trace.json"));
+    std::vector<fs::path> targets{path(o_.frames, stem + ".frames.jsonl")};
+    std::vector<std::string> options{"--frames"};
+    for (const auto& fig : program.figures) {
+      targets.push_back(
+          exporters::bvh_path_for(path(o_.bvh, stem + ".bvh"), fig.name, program.figures.size()));
+      options.push_back("--bvh");
+    }
+    targets.push_back(path(o_.report, stem + ".report.txt"));
+    targets.push_back(path(o_.trace, stem + ".trace.json"));
+    options.insert(options.end(), {"--report", "--trace"});
+    if (auto checked = check_output_paths(targets, options); !checked) {
+      std::cerr << checked.error().render();
+      return false;
+    }
+    if (!make_folders(targets)) return false;
+    frames = std::make_unique<exporters::AtomicFile>(targets.front());
+    for (std::size_t i = 0; i < program.figures.size(); ++i)
+      bvh.push_back(std::make_unique<exporters::AtomicFile>(targets[1 + i]));
+    report = std::make_unique<exporters::AtomicFile>(targets[targets.size() - 2]);
+    trace = std::make_unique<exporters::AtomicFile>(targets.back());
     bool ok = true;
     for (exporters::AtomicFile* f : all()) {
       if (f->ok()) continue;
@@ -232,6 +245,7 @@ class Outputs {
       }
     }
     committed_ = true;
+    exporters::forget_created_folder();
     return true;
   }
 
@@ -247,28 +261,69 @@ class Outputs {
     return v;
   }
 
+  /// Creates the output folder when it does not exist (remembering each folder made, for
+  /// removal on failure) and removes the stale temporaries beside every target.
+  bool make_folders(const std::vector<fs::path>& targets) {
+    const fs::path out(o_.out);
+    std::error_code ec;
+    if (!fs::exists(out, ec)) {
+      for (fs::path p = out; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+        created_.push_back(p);
+        if (p == p.parent_path()) break;
+      }
+      fs::create_directories(out, ec);
+      if (ec) {
+        created_.clear();
+        std::cerr << o_.out << ": error: cannot create the output folder: " << ec.message() << "\n";
+        return false;
+      }
+      exporters::register_created_folder(out, static_cast<int>(created_.size()));
+    }
+    for (const auto& t : targets) {
+      const fs::path dir = t.parent_path().empty() ? fs::path(".") : t.parent_path();
+      exporters::remove_stale_temporaries(dir);
+    }
+    return true;
+  }
+
   const RunOptions& o_;
-  fs::path created_;
+  std::vector<fs::path> created_;  // deepest first
   bool committed_ = false;
 };
 
-int run(const RunOptions& o) {
-  std::ifstream in(o.score, std::ios::binary);
-  if (!in) {
-    std::cerr << o.score << ": error: cannot read the score\n";
-    return 2;
+std::optional<Rational> rate_of(const RunOptions& o) {
+  if (o.rate <= 0) return std::nullopt;
+  return messages::make_rational(static_cast<__int128>(std::llround(o.rate * 1000)), 1000);
+}
+
+/// What is refused before anything is opened: a file with no figure, a run over its budget.
+Result<void> check_run(const messages::Program& program, const RunOptions& o) {
+  if (program.figures.empty()) {
+    Diagnostics d;
+    d.add(no_figure(o.score));
+    return failure(std::move(d));
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  return check_budget(program, o.score, rate_of(o), o.limits);
+}
+
+int run(const RunOptions& o) {
+  int failed = 0;
+  const auto input = read_input_or_report(o.score, o.limits.input, std::cerr, failed);
+  if (!input) return failed;
+  const std::string& text = *input;
   frontends::ReadOptions read_options;
   if (o.bpm > 0) read_options.bpm = messages::make_rational(std::llround(o.bpm * 1000), 1000);
+  read_options.max_bytes = o.limits.input;
   auto reading = frontends::read_program(o.score, text, read_options);
   if (!reading) {
     std::cerr << reading.error().render(text);
     return 1;
   }
   std::cerr << frontends::render_warnings(reading.value().warnings, text);
+  if (auto fits = check_run(reading.value().program, o); !fits) {
+    std::cerr << fits.error().render(text);
+    return 1;
+  }
   Result<messages::Program> program(std::move(reading).value().program);
   auto policy = monitor::make_policy(o.policy);
   actors::ExecutionOptions exec;
@@ -282,10 +337,7 @@ int run(const RunOptions& o) {
       o.shape_paths == "cubic" ? actors::ShapePaths::cubic : actors::ShapePaths::linear;
   network::SimulationOptions options;
   options.threads = o.threads;
-  if (o.rate > 0) {
-    auto rate = messages::make_rational(static_cast<__int128>(std::llround(o.rate * 1000)), 1000);
-    options.frame_rate = rate;
-  }
+  options.frame_rate = rate_of(o);
   // Every output is opened (as a temporary beside its target) before the simulation, so that
   // a path that cannot be written fails at once, and committed together after every one of
   // them was written: an error leaves no output file (docs/cli.md, "Output files").
@@ -344,8 +396,10 @@ void register_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("score", o->score, "The score file (a score, a gesture .json, an LED .lbn)")
       ->required();
   cmd->add_option("--bpm", o->bpm, "LED scores: beats per minute (default LINTEL's, 124)")
+      ->check(finite_number())
       ->check(CLI::Range(1.0, 10000.0));
   cmd->add_option("--rate", o->rate, "Output frames per second (default: the score's, else 25)")
+      ->check(finite_number())
       ->check(CLI::Range(0.001, 10000.0));
   cmd->add_option("--out", o->out, "Output folder (default out/)");
   cmd->add_option("--frames", o->frames,
@@ -367,7 +421,18 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Progress bar on stderr: auto (when stderr is a terminal and the run is long), "
                   "always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
-  cmd->callback([o, &exit_code] { exit_code = run(*o); });
+  add_run_limits(*cmd, o->limits);
+  install_fatal_handlers();
+  cmd->callback([o, &exit_code] {
+    try {
+      exit_code = run(*o);
+    } catch (...) {  // the outputs' destructors have removed their files on the way here
+      std::cerr << "labansim: error: "
+                << fatal_message(std::current_exception(), "while running " + o->score)
+                << "; no output written\n";
+      exit_code = kFatalExit;
+    }
+  });
 }
 
 }  // namespace labansim::app

@@ -21,6 +21,12 @@ bool is_word(std::string_view s) {
                      [&](char c) { return start(c) || (c >= '0' && c <= '9') || c == '-'; });
 }
 
+// The bounds of the score's settings (docs/language.md "Settings"): frames per second as
+// `run --rate` allows, and seconds per time unit.
+constexpr int kMaxFrameRate = 10'000;
+constexpr int kMaxSecondsPerUnit = 3'600;
+constexpr std::size_t kMaxFigureName = 256;
+
 }  // namespace
 
 std::string quoted_joint(body::JointName j) { return "'" + words::joint_words(j) + "'"; }
@@ -51,11 +57,29 @@ void Validator::program(const m::Program& p) {
   if (s.frame_rate && s.frame_rate->numerator() <= 0) {
     report("/frame_rate", "the frame rate must be positive", "a number > 0", print(*s.frame_rate));
   }
+  // Choice (docs/language.md "Settings"): the settings are bounded as the command line's
+  // options are (`run --rate`, `body --height`, `body --mass`); an hour per time unit at most.
+  if (s.seconds_per_time_unit && *s.seconds_per_time_unit > m::Rational(kMaxSecondsPerUnit)) {
+    report("/seconds_per_time_unit", "seconds per time unit is too large",
+           "at most " + std::to_string(kMaxSecondsPerUnit) + " seconds",
+           print(*s.seconds_per_time_unit));
+  }
+  if (s.frame_rate && s.frame_rate->numerator() > 0 &&
+      (*s.frame_rate < m::Rational(1, 1000) || *s.frame_rate > m::Rational(kMaxFrameRate))) {
+    report("/frame_rate", "the frame rate is out of range",
+           "1/1000 to " + std::to_string(kMaxFrameRate) + " frames per second, as --rate",
+           print(*s.frame_rate));
+  }
   for (std::size_t i = 0; i < p.figures.size(); ++i) {
     const auto& name = p.figures[i].name;
     const std::string path = path_index("", "figure", i);
     if (!is_word(name)) {
       report(path + "/name", "a figure name is a word", "letters, digits, _ and -", name);
+    } else if (name.size() > kMaxFigureName) {
+      // Choice (docs/language.md): every frame line and every message of the trace names it.
+      report(path + "/name", "the figure name is too long",
+             "at most " + std::to_string(kMaxFigureName) + " characters",
+             std::to_string(name.size()) + " characters");
     }
     if (std::find(figure_names_.begin(), figure_names_.end(), name) != figure_names_.end()) {
       report(path + "/name", "figure '" + name + "' is declared twice", "one figure per name");
@@ -117,9 +141,15 @@ void Validator::figure(const m::FigureProgram& f, const std::string& path) {
   if (f.height && f.height->numerator() <= 0) {
     report(path + "/height", "the height must be positive", "a number of metres > 0",
            print(*f.height));
+  } else if (f.height && (*f.height < m::Rational(3, 10) || *f.height > m::Rational(3))) {
+    report(path + "/height", "the height is out of range", "0.3 to 3 metres, as body --height",
+           print(*f.height));
   }
   if (f.mass && f.mass->numerator() <= 0) {
     report(path + "/mass", "the mass must be positive", "a number of kilograms > 0",
+           print(*f.mass));
+  } else if (f.mass && (*f.mass < m::Rational(1) || *f.mass > m::Rational(500))) {
+    report(path + "/mass", "the mass is out of range", "1 to 500 kilograms, as body --mass",
            print(*f.mass));
   }
   if (f.body_file) text_field(*f.body_file, path, "the body file name");

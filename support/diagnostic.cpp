@@ -44,6 +44,32 @@ std::string_view line_of(std::string_view text, int line) {
   return text.substr(start, end == std::string_view::npos ? text.size() - start : end - start);
 }
 
+bool continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+/// The part of a source line a diagnostic shows: the whole line when it has at most `width`
+/// bytes, else `width` bytes around the column, marked "..." where cut (never inside a UTF-8
+/// character); `caret` is the column's byte offset in `text` (docs/cli.md "Input files").
+struct Excerpt {
+  std::string text;
+  std::size_t caret = 0;
+};
+
+Excerpt excerpt_of(std::string_view line, int column, std::size_t width = 120) {
+  const std::size_t at = column > 0 ? static_cast<std::size_t>(column - 1) : 0;
+  if (line.size() <= width) return {std::string(line), at};
+  std::size_t start = at > width / 2 ? at - width / 2 : 0;
+  start = std::min(start, line.size() > width ? line.size() - width : 0);
+  std::size_t end = std::min(line.size(), start + width);
+  while (start > 0 && start < line.size() && continuation(line[start])) ++start;
+  while (end < line.size() && end > start && continuation(line[end])) --end;
+  Excerpt e;
+  if (start > 0) e.text = "...";
+  e.text += line.substr(start, end - start);
+  e.caret = at >= start ? e.text.size() - (end - start) + (at - start) : 0;
+  if (end < line.size()) e.text += "...";
+  return e;
+}
+
 }  // namespace
 
 std::string render(const Diagnostic& d, std::string_view source) {
@@ -62,11 +88,11 @@ std::string render(const Diagnostic& d, std::string_view source) {
   }
   out += '\n';
   if (!source.empty() && d.position.line > 0) {
-    const auto text = line_of(source, d.position.line);
-    out += "  " + std::string(text) + '\n';
+    const Excerpt shown = excerpt_of(line_of(source, d.position.line), d.position.column);
+    out += "  " + shown.text + '\n';
     std::string caret = "  ";
-    for (int c = 1; c < d.position.column && c <= static_cast<int>(text.size()); ++c) {
-      caret += text[static_cast<std::size_t>(c - 1)] == '\t' ? '\t' : ' ';
+    for (std::size_t c = 0; c < shown.caret && c < shown.text.size(); ++c) {
+      caret += shown.text[c] == '\t' ? '\t' : ' ';
     }
     out += caret + "^\n";
   }
