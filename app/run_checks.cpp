@@ -3,18 +3,20 @@
 #include <cmath>
 #include <system_error>
 
+#include "exporters/temporaries.hpp"
+
 namespace labansim::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-Result<void> path_error(const fs::path& path, std::string message) {
+Diagnostics path_error(const fs::path& path, std::string message) {
   Diagnostic d;
   d.file = path.string();
   d.message = std::move(message);
   Diagnostics all;
   all.add(std::move(d));
-  return failure(std::move(all));
+  return all;
 }
 
 /// The path as the file system will resolve it, as far as it exists.
@@ -76,17 +78,37 @@ Result<void> check_output_paths(const std::vector<fs::path>& targets,
   for (std::size_t i = 0; i < targets.size(); ++i) {
     std::error_code ec;
     if (fs::is_directory(targets[i], ec))
-      return path_error(targets[i], "is a directory, not a file (" + options[i] + ")");
+      return failure(path_error(targets[i], "is a directory, not a file (" + options[i] + ")"));
     const fs::path r = resolved(targets[i]);
     for (std::size_t j = 0; j < seen.size(); ++j) {
       std::error_code same_ec;
       if (seen[j] == r || fs::equivalent(targets[j], targets[i], same_ec))
-        return path_error(targets[i], "is the output of both " + options[j] + " and " + options[i] +
-                                          " (expected a different file for each)");
+        return failure(path_error(targets[i], "is the output of both " + options[j] + " and " +
+                                                  options[i] +
+                                                  " (expected a different file for each)"));
     }
     seen.push_back(r);
   }
   return boost::outcome_v2::success();
+}
+
+Result<std::vector<fs::path>> make_output_folder(const fs::path& out) {
+  std::vector<fs::path> created;
+  std::error_code ec;
+  if (fs::exists(out, ec)) return created;
+  for (fs::path p = out; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created.push_back(p);
+    if (p == p.parent_path()) break;
+  }
+  fs::create_directories(out, ec);
+  if (ec) return failure(path_error(out, "cannot create the output folder: " + ec.message()));
+  exporters::register_created_folder(out, static_cast<int>(created.size()));
+  return created;
+}
+
+void remove_stale_temporaries_beside(const std::vector<fs::path>& targets) {
+  for (const auto& t : targets)
+    exporters::remove_stale_temporaries(t.parent_path().empty() ? fs::path(".") : t.parent_path());
 }
 
 }  // namespace labansim::app

@@ -29,4 +29,12 @@ Diagnostic no_figure(const std::string& file);
 Result<void> check_output_paths(const std::vector<std::filesystem::path>& targets,
                                 const std::vector<std::string>& options);
 
+/// Creates the folder `out` (and its missing parents) when it does not exist; the folders made,
+/// deepest first, registered for removal on a fatal signal (exporters/temporaries.hpp). An
+/// error gives errno's reason.
+Result<std::vector<std::filesystem::path>> make_output_folder(const std::filesystem::path& out);
+
+/// Removes the temporaries of dead processes beside every target (docs/outputs.md).
+void remove_stale_temporaries_beside(const std::vector<std::filesystem::path>& targets);
+
 }  // namespace labansim::app

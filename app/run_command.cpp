@@ -261,28 +261,16 @@ class Outputs {
     return v;
   }
 
-  /// Creates the output folder when it does not exist (remembering each folder made, for
-  /// removal on failure) and removes the stale temporaries beside every target.
+  /// The output folder, made when missing (each folder made is remembered for removal on
+  /// failure), and no stale temporary beside any target.
   bool make_folders(const std::vector<fs::path>& targets) {
-    const fs::path out(o_.out);
-    std::error_code ec;
-    if (!fs::exists(out, ec)) {
-      for (fs::path p = out; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
-        created_.push_back(p);
-        if (p == p.parent_path()) break;
-      }
-      fs::create_directories(out, ec);
-      if (ec) {
-        created_.clear();
-        std::cerr << o_.out << ": error: cannot create the output folder: " << ec.message() << "\n";
-        return false;
-      }
-      exporters::register_created_folder(out, static_cast<int>(created_.size()));
+    auto made = make_output_folder(o_.out);
+    if (!made) {
+      std::cerr << made.error().render();
+      return false;
     }
-    for (const auto& t : targets) {
-      const fs::path dir = t.parent_path().empty() ? fs::path(".") : t.parent_path();
-      exporters::remove_stale_temporaries(dir);
-    }
+    created_ = std::move(made).value();
+    remove_stale_temporaries_beside(targets);
     return true;
   }
 
