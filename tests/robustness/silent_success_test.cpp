@@ -42,6 +42,32 @@ TEST_F(Silent, AWalkCutInsideItsHeaderCommentIsAnError) {
   }
 }
 
+TEST_F(Silent, EveryExampleCutInsideItsHeaderIsAnError) {
+  int cuts = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(LABANSIM_SOURCE_DIR) / "examples")) {
+    if (e.path().extension() != ".score") continue;
+    std::ifstream in(e.path());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    // The cut: half-way through what comes before the first figure or setting.
+    std::size_t header = 0;
+    while (header < text.size() && (text[header] == '#' || text[header] == '\n')) {
+      const auto nl = text.find('\n', header);
+      if (nl == std::string::npos) break;
+      header = nl + 1;
+    }
+    if (header < 2) continue;
+    write(dir / "cut.score", text.substr(0, header / 2));
+    const Outcome o = run({"run", (dir / "cut.score").string(), "--out", (dir / "out").string()});
+    EXPECT_EQ(o.exit_code, 1) << e.path() << "\n" << o.err;
+    EXPECT_NE(o.err.find("the file has no figure"), std::string::npos) << e.path() << "\n" << o.err;
+    ++cuts;
+  }
+  EXPECT_GE(cuts, 40);
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST_F(Silent, AFileWithNoFigureIsAWarningForCheck) {
   const auto s = score("# nothing but a comment\n");
   const Outcome plain =
