@@ -15,6 +15,7 @@
 #include "exporters/atomic_file.hpp"
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
+#include "exporters/gltf.hpp"
 #include "exporters/report.hpp"
 #include "exporters/trace.hpp"
 #include "frontends/read_program.hpp"
@@ -33,6 +34,7 @@ struct RunOptions {
   double rate = 0;  // 0: the score's
   std::string out = "out";
   std::string frames, bvh, report, trace;
+  std::string gltf;  // empty: none
   int threads = 1;
   std::string policy = "paper";
   std::string easing = "identity";
@@ -291,6 +293,11 @@ int run(const RunOptions& o) {
   // them was written: an error leaves no output file (docs/cli.md, "Output files").
   Outputs outputs(o);
   if (!outputs.open(program.value())) return 2;
+  std::optional<exporters::AtomicFile> gltf;
+  if (!o.gltf.empty() && !gltf.emplace(o.gltf).ok()) {
+    std::cerr << gltf->commit().error().render();
+    return 2;
+  }
   const std::string dir = fs::path(o.score).parent_path().string();
   ProgressBar bar(std::cerr,
                   o.progress == "always"  ? ProgressMode::always
@@ -329,7 +336,11 @@ int run(const RunOptions& o) {
   exporters::TraceOptions topt;
   topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
   exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
+  if (gltf) exporters::write_run_gltf(gltf->stream(), r.figures, r.seconds_per_unit, o.gltf);
   if (!outputs.commit()) return 2;
+  if (gltf) {
+    if (auto c = gltf->commit(); !c) return std::cerr << c.error().render(), 2;
+  }
   std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << frame_count
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
   return 0;
@@ -353,6 +364,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--bvh", o->bvh, "BVH file (default OUT/<score>.bvh; one per figure)");
   cmd->add_option("--report", o->report, "Report file (default OUT/<score>.report.txt)");
   cmd->add_option("--trace", o->trace, "Chrome trace-event file (default OUT/<score>.trace.json)");
+  cmd->add_option("--gltf", o->gltf, "glTF 2.0 file of the run (.glb binary, .gltf text; docs/outputs.md)");
   cmd->add_option("--threads", o->threads, "OS threads for the processor fibers")
       ->check(CLI::Range(1, 64));
   std::vector<std::string> names;

@@ -3,8 +3,12 @@
 # `apt-get update` runs only when something is missing, so a second run is quick.
 # Usage: scripts/setup.sh            (build dependencies)
 #        scripts/setup.sh --test     (also what the test suite needs: node, npm, and three.js
-#                                     for the BVH read-back test, into <build dir>/node)
+#                                     for the BVH read-back test, into <build dir>/node; chromium
+#                                     and the viewer tests' packages, into <build dir>/node-viewer)
+# Both install the viewer page's three.js (viewer/package.json) into viewer/node_modules, which
+# `labansim serve` serves.
 set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
 
 packages=(
   cmake g++ ninja-build pkg-config
@@ -12,9 +16,10 @@ packages=(
   libglm-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
+  nodejs npm
 )
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(nodejs npm)
+  packages+=(chromium)
 fi
 
 missing=()
@@ -50,4 +55,21 @@ if [[ "${1:-}" == "--test" ]]; then
     cp tests/exporters/package.json tests/exporters/package-lock.json "$node_dir/"
     npm ci --prefix "$node_dir" --no-audit --no-fund --loglevel=error
   fi
+fi
+
+# npm_ci DIR SOURCE: the packages of SOURCE/package.json (pinned by its lock file) into
+# DIR/node_modules, only when missing or the lock file changed.
+npm_ci() {
+  if [[ ! -d "$1/node_modules" ]] || ! cmp -s "$2/package-lock.json" "$1/node_modules/.labansim-lock"; then
+    echo "setup: installing the npm packages of $2 into $1" >&2
+    mkdir -p "$1"
+    [[ "$1" -ef "$2" ]] || cp "$2/package.json" "$2/package-lock.json" "$1/"
+    npm ci --prefix "$1" --no-audit --no-fund --loglevel=error
+    cp "$2/package-lock.json" "$1/node_modules/.labansim-lock"
+  fi
+}
+cd "$root"
+npm_ci viewer viewer
+if [[ "${1:-}" == "--test" ]]; then
+  npm_ci "${LABANSIM_BUILD_DIR:-build}/node-viewer" tests/viewer
 fi
