@@ -12,6 +12,7 @@
 #include "actors/register_engine.hpp"
 #include "app/commands.hpp"
 #include "app/progress_bar.hpp"
+#include "app/run_events.hpp"
 #include "exporters/atomic_file.hpp"
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
@@ -42,6 +43,8 @@ struct RunOptions {
   std::string progress = "auto";
   double bpm = 0;  // 0: LINTEL's (LED scores)
 };
+
+}  // namespace
 
 std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r) {
   using K = messages::InstructionEvent::Kind;
@@ -117,6 +120,8 @@ std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r
                    [](const auto& a, const auto& b) { return a.time < b.time; });
   return out;
 }
+
+namespace {
 
 std::string actor_name(messages::ActorId id) {
   if (id == messages::kMonitor) return "monitor";

@@ -14,7 +14,7 @@ function(labansim_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(part support body messages notation frontends actors monitor progression network exporters app robustness viewer)
+foreach(part support body messages notation frontends actors monitor progression network exporters app robustness viewer serve)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST LABANSIM_SKIP_PARTS)
     add_subdirectory(${part})
   endif()

@@ -7,3 +7,9 @@ if(TARGET labansim_exporters)
     LABANSIM_VIEWER_NODE_DIR="${PROJECT_BINARY_DIR}/node-viewer"
     LABANSIM_VIEWER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
+if(TARGET labansim_serve)
+  labansim_add_test(viewer_tests SOURCES browser_test.cpp LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(viewer_tests PRIVATE
+    LABANSIM_VIEWER_NODE_DIR="${PROJECT_BINARY_DIR}/node-viewer"
+    LABANSIM_VIEWER_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
