@@ -11,3 +11,7 @@ foreach(lib labansim_messages labansim_notation labansim_frontends labansim_acto
 endforeach()
 # `labansim serve` serves the viewer's files from the source tree unless --viewer says otherwise.
 target_compile_definitions(labansim PRIVATE LABANSIM_VIEWER_DIR="${PROJECT_SOURCE_DIR}/viewer")
+# `labansim render --png`: librsvg (Debian's librsvg2-dev) rasterises the SVG onto cairo.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
+target_link_libraries(labansim PRIVATE PkgConfig::RSVG)

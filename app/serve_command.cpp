@@ -4,6 +4,7 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -43,6 +44,9 @@ int serve_scores(ServeCommand& o) {
               << o.server.port << ": " << e.what() << "\n";
     return 2;
   }
+  if (!std::filesystem::exists(std::filesystem::path(o.viewer) / "node_modules" / "three"))
+    spdlog::warn("{}/node_modules/three is missing: the page cannot draw; run scripts/setup.sh",
+                 o.viewer);
   const auto at = server->endpoint();
   std::cout << "labansim serve: http://" << at.address().to_string() << ":" << at.port() << "/"
             << std::endl;

@@ -16,6 +16,7 @@ packages=(
   libglm-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
+  librsvg2-dev
   nodejs npm
 )
 if [[ "${1:-}" == "--test" ]]; then

@@ -105,13 +105,13 @@ Response respond(const Server::State& state, const Request& req) {
     if (req.method() != http::verb::post)
       return text_response(http::status::method_not_allowed, "POST a score", req.version(),
                            req.keep_alive());
-    return with_body(req, "application/json", check(req.body()).dump());
+    return with_body(req, "application/json", check(req.body()).dump(-1, ' ', false, Json::error_handler_t::replace));
   }
   if (!get)
     return text_response(http::status::method_not_allowed, "GET or HEAD", req.version(),
                          req.keep_alive());
   if (*path == "/api/scores")
-    return with_body(req, "application/json", Json{{"scores", list_scores(state)}}.dump());
+    return with_body(req, "application/json", Json{{"scores", list_scores(state)}}.dump(-1, ' ', false, Json::error_handler_t::replace));
   if (*path == "/api/score") {
     const auto score = query_parameter(std_view(req.target()), "path");
     if (!score) return text_response(http::status::bad_request, "path?", req.version(), false);

@@ -16,6 +16,9 @@ namespace {
 using Json = nlohmann::json;
 using messages::Rational;
 
+/// JSON text; bytes that are not UTF-8 (a score may hold any) become U+FFFD, never an error.
+std::string text_of(const Json& j) { return j.dump(-1, ' ', false, Json::error_handler_t::replace); }
+
 Json diagnostics_json(const Diagnostics& d) {
   Json out = Json::array();
   for (const auto& item : d.items()) {
@@ -74,8 +77,8 @@ Json timeline_of(const network::SimulationResult& r, std::size_t limit) {
 }  // namespace
 
 std::string error_message(const std::string& message, const std::string& diagnostics_json) {
-  return Json{{"type", "error"}, {"message", message}, {"diagnostics", Json::parse(diagnostics_json)}}
-      .dump();
+  return text_of(
+      Json{{"type", "error"}, {"message", message}, {"diagnostics", Json::parse(diagnostics_json)}});
 }
 
 void run_score(const std::string& name, const std::string& text, const std::string& dir,
@@ -87,7 +90,7 @@ void run_score(const std::string& name, const std::string& text, const std::stri
   }
   auto reading = frontends::read_program(name, text);
   if (!reading) {
-    sink.send(error_message(reading.error().render(text), diagnostics_json(reading.error()).dump()));
+    sink.send(error_message(reading.error().render(text), text_of(diagnostics_json(reading.error()))));
     return;
   }
   const messages::Program& program = reading.value().program;
@@ -107,9 +110,8 @@ void run_score(const std::string& name, const std::string& text, const std::stri
   options.max_cycles = limits.max_cycles;
   options.keep_poses = static_cast<bool>(sink.report);  // the report needs them
   // Sent before the networks are built, so that the client prepares while they are.
-  sink.send(Json{{"type", "start"}, {"score", name}, {"figures", names},
-                 {"segments", segments_json()}, {"end_s", end_s}}
-                .dump());
+  sink.send(text_of(Json{{"type", "start"}, {"score", name}, {"figures", names},
+                         {"segments", segments_json()}, {"end_s", end_s}}));
   std::size_t frames = 0;
   options.frames = [&](std::span<const messages::PoseRecord* const> poses) {
     if (sink.cancelled()) return;
@@ -124,7 +126,7 @@ void run_score(const std::string& name, const std::string& text, const std::stri
       std::shared_ptr<const monitor::PriorityPolicy>(monitor::make_policy("paper")));
   if (sink.cancelled()) return;
   if (!result) {
-    sink.send(error_message(result.error().render(), diagnostics_json(result.error()).dump()));
+    sink.send(error_message(result.error().render(), text_of(diagnostics_json(result.error()))));
     return;
   }
   const auto& r = result.value();
@@ -139,7 +141,7 @@ void run_score(const std::string& name, const std::string& text, const std::stri
            {"frame_rate", messages::to_double(r.frame_rate)},
            {"timeline", timeline_of(r, limits.max_timeline_messages)}};
   if (sink.report) end["report"] = sink.report(r);
-  sink.send(end.dump());
+  sink.send(text_of(end));
 }
 
 }  // namespace labansim::serve

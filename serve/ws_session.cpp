@@ -129,7 +129,12 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
       };
       sink.cancelled = [&] { return cancelled->load() || state->stopping.load(); };
       sink.report = state->options.report;
-      run_score(name, score, dir, state->options.run, sink);
+      try {
+        run_score(name, score, dir, state->options.run, sink);
+      } catch (const std::exception& e) {  // a bug, not bad input: that client's run ends
+        spdlog::error("run {}: {}", name, e.what());
+        sink.send(error_message(name + ": internal error: " + e.what()));
+      }
       asio::post(io, [weak] {
         if (auto s = weak.lock()) s->run_finished();
       });

@@ -216,6 +216,9 @@ TEST_F(Abuse, FailingAndLongScoresAnswerOnlyTheirClient) {
   ASSERT_TRUE(lasting.failed()) << lasting.error;
   EXPECT_NE(lasting.messages.back().at("message").get<std::string>().find("limit"), std::string::npos);
   EXPECT_TRUE(run(a, {{"path", "no/such.score"}}).failed());
+  // Characters the reader may cut in the middle when it quotes what it found.
+  const RunMessages accents = run(a, {{"name", "accents.score"}, {"text", "figure \u00e9\u00e9 {\n  \u00e9\n"}});
+  EXPECT_TRUE(accents.failed()) << accents.error;
   const RunMessages w = walk.get();
   EXPECT_TRUE(w.ended()) << w.error;
   EXPECT_EQ(w.frames.size(), 51u);

@@ -1,8 +1,8 @@
 // Issue #18, "Pictures": `labansim render SCORE --svg FILE` draws the contact sheet
 // (exporters/contact_sheet.hpp). Checked on the walk: the columns and their time labels, a
 // stick figure per view and column, the supports marked as the frames file says, the floor
-// and the scale (the head's height in the picture), the same bytes on a second run; a bad
-// score writes nothing.
+// and the scale (the head's height in the picture), the same bytes on a second run, the PNG
+// at the SVG's size; a bad score writes nothing.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -81,6 +81,19 @@ TEST(ContactSheet, TheWalk) {
   const double head_z = frames[0].at("joints").at("head").at(2).get<double>();
   const std::string head_y = exporters::number_text(floor_y - head_z * 110, 2);
   EXPECT_NE(svg.find("cy=\"" + head_y + "\""), std::string::npos) << head_y;
+  // --png: the same picture rasterised, at the SVG's size (1144 x 632.5 px, rounded up).
+  ASSERT_EQ(run_command(render + quoted(dir / "c.svg") + " --png 2>&1").status, 0);
+  const std::string png = read(dir / "c.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
+  auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  EXPECT_EQ(be32(16), 1144u);
+  EXPECT_EQ(be32(20), 633u);
+  EXPECT_EQ(read(dir / "c.svg"), svg);
   // A bad score: exit 1, no file.
   const fs::path bad = dir / "bad.score";
   std::ofstream(bad) << "figure {\n";
@@ -89,6 +102,11 @@ TEST(ContactSheet, TheWalk) {
                 .status,
             1);
   EXPECT_FALSE(fs::exists(dir / "bad.svg"));
+  EXPECT_EQ(run_command(std::string(LABANSIM_BINARY) + " render " + quoted(bad) + " --svg " +
+                        quoted(dir / "bad.svg") + " --png 2>&1")
+                .status,
+            1);
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
 }
 
 }  // namespace
