@@ -189,7 +189,7 @@ TEST_F(Abuse, ClientThatStopsReadingIsDropped) {
   ws.write(boost::asio::buffer(Json{{"name", "long.score"}, {"text", score}}.dump()));
   // Meanwhile others are served.
   expect_walk_served(a);
-  // The server drops it: reading now, the stream ends before the run's end.
+  // The server drops it, and says so in its log.
   bool dropped = false;
   for (int i = 0; i < 600 && !dropped; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
