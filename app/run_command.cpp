@@ -19,9 +19,11 @@
 #include "app/input_file.hpp"
 #include "app/progress_bar.hpp"
 #include "app/run_checks.hpp"
+#include "app/run_events.hpp"
 #include "exporters/atomic_file.hpp"
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
+#include "exporters/gltf.hpp"
 #include "exporters/report.hpp"
 #include "exporters/spooled_file.hpp"
 #include "exporters/temporaries.hpp"
@@ -43,6 +45,7 @@ struct RunOptions {
   double rate = 0;  // 0: the score's
   std::string out = "out";
   std::string frames, bvh, report, trace;
+  std::string gltf;  // empty: none
   int threads = 1;
   std::string policy = "paper";
   std::string easing = "identity";
@@ -50,96 +53,6 @@ struct RunOptions {
   std::string progress = "auto";
   double bpm = 0;  // 0: LINTEL's (LED scores)
   Limits limits;
-};
-
-/// The report's events of what the figures' networks report as the run goes, each with its
-/// place among the events of its time (exporters::EventOrder): per figure, its frames'
-/// collisions, then the monitor's events, then the §5.2 contact judgements, then the §6.1
-/// generated contacts, each in the order reported.
-class ReportEvents {
- public:
-  explicit ReportEvents(std::vector<std::string> names)
-      : names_(std::move(names)), sequence_(names_.size()) {}
-
-  std::vector<exporters::OrderedEvent> collisions(std::size_t f, const messages::PoseRecord& p) {
-    std::vector<exporters::OrderedEvent> out;
-    for (const auto& c : p.collisions)
-      out.push_back({{p.time, names_[f], exporters::CollisionEvent{c}}, next(f, kCollision)});
-    return out;
-  }
-
-  std::vector<exporters::OrderedEvent> reported(std::size_t f, const network::FigureEvents& r) {
-    std::vector<exporters::OrderedEvent> out;
-    for (const auto& e : r.events) {
-      if (auto event = event_of(e, names_[f])) out.push_back({*event, next(f, kEvent)});
-    }
-    // §5.2: contacts made, maintained, broken and failed, with their distances.
-    for (const auto& c : r.contacts) {
-      exporters::ContactEvent ce;
-      ce.point = c.place_1;
-      ce.with = c.place_2;
-      ce.made = c.status != monitor::ContactRecord::Status::failed;
-      ce.status = std::string(monitor::name(c.status));
-      ce.distance = c.distance;
-      ce.angle = c.angle;
-      ce.limit = c.limit;
-      out.push_back({{c.time, names_[f], ce}, next(f, kJudgement)});
-    }
-    // §6.1: the contacts the progression processor generated, made and broken.
-    for (const auto& c : r.contact_notes) {
-      static constexpr const char* kParts[] = {"heel", "sole", "toe"};
-      exporters::ContactEvent ce;
-      // A kneel's knee (progression/kneel.cpp) is named as the frames' supports name it.
-      const bool knee =
-          c.joint == body::JointName::left_knee || c.joint == body::JointName::right_knee;
-      ce.point = std::string(body::name(c.joint)) + ":" +
-                 (knee ? "knee" : kParts[static_cast<int>(c.part)]);
-      ce.with = "floor";
-      ce.made = c.action == messages::GeneratedContact::Action::make;
-      out.push_back({{c.at, names_[f], ce}, next(f, kGenerated)});
-    }
-    return out;
-  }
-
- private:
-  enum Source { kCollision, kEvent, kJudgement, kGenerated, kSources };
-
-  static std::optional<exporters::ReportEvent> event_of(const monitor::TimedEvent& e,
-                                                        const std::string& figure) {
-    using K = messages::InstructionEvent::Kind;
-    const std::string processor(body::name(e.event.processor));
-    switch (e.event.kind) {
-      case K::started:
-        return exporters::ReportEvent{
-            e.time, figure,
-            exporters::InstructionStarted{processor, e.event.instruction, "", Rational(0)}};
-      case K::finished:
-        return exporters::ReportEvent{
-            e.time, figure,
-            exporters::InstructionFinished{processor, e.event.instruction, "", true}};
-      case K::limit:
-        if (e.event.limit) {
-          return exporters::ReportEvent{
-              e.time, figure,
-              exporters::limit_event_of(*e.event.limit, processor, e.event.instruction,
-                                        e.event.residual)};
-        }
-        [[fallthrough]];
-      case K::refused:
-        return exporters::ReportEvent{
-            e.time, figure,
-            exporters::NoteEvent{(e.event.kind == K::limit ? "limit: " : "refused: ") +
-                                 processor + " " + e.event.instruction + ": " + e.event.detail}};
-    }
-    return std::nullopt;
-  }
-
-  exporters::EventOrder next(std::size_t f, Source s) {
-    return {f, static_cast<int>(s), sequence_[f][static_cast<std::size_t>(s)]++};
-  }
-
-  std::vector<std::string> names_;
-  std::vector<std::array<std::uint64_t, kSources>> sequence_;
 };
 
 std::string actor_name(messages::ActorId id) {
@@ -363,6 +276,11 @@ int run(const RunOptions& o) {
   // them was written: an error leaves no output file (docs/cli.md, "Output files").
   Outputs outputs(o);
   if (!outputs.open(program.value())) return 2;
+  std::optional<exporters::AtomicFile> gltf;
+  if (!o.gltf.empty() && !gltf.emplace(o.gltf).ok()) {
+    std::cerr << gltf->commit().error().render();
+    return 2;
+  }
   const std::string dir = fs::path(o.score).parent_path().string();
   ProgressBar bar(std::cerr,
                   o.progress == "always"  ? ProgressMode::always
@@ -390,7 +308,7 @@ int run(const RunOptions& o) {
   // next frame comes: an event of a frame's time may come from the cycle that begins then).
   exporters::ReportWriter report;
   ReportEvents report_events(names);
-  options.keep_poses = false;
+  options.keep_poses = gltf.has_value();  // glTF is written whole from the kept poses
   options.record = outputs.trace != nullptr;
   options.events = [&](std::span<network::FigureEvents> figures) {
     for (std::size_t f = 0; f < figures.size(); ++f)
@@ -448,7 +366,11 @@ int run(const RunOptions& o) {
     topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
     exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
   }
+  if (gltf) exporters::write_run_gltf(gltf->stream(), r.figures, r.seconds_per_unit, o.gltf);
   if (!outputs.commit()) return 2;
+  if (gltf) {
+    if (auto c = gltf->commit(); !c) return std::cerr << c.error().render(), 2;
+  }
   std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << report.frame_count()
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
   return 0;
@@ -474,6 +396,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--bvh", o->bvh, "BVH file (default OUT/<score>.bvh; one per figure)");
   cmd->add_option("--report", o->report, "Report file (default OUT/<score>.report.txt)");
   cmd->add_option("--trace", o->trace, "Chrome trace-event file (none unless given)");
+  cmd->add_option("--gltf", o->gltf, "glTF 2.0 file of the run (.glb binary, .gltf text; docs/outputs.md)");
   cmd->add_option("--threads", o->threads, "OS threads for the processor fibers")
       ->check(CLI::Range(1, 64));
   std::vector<std::string> names;

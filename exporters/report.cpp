@@ -154,6 +154,8 @@ namespace {
 constexpr std::array<std::string_view, 6> kKinds = {"started",   "finished", "limit",
                                                     "collision", "contact",  "note"};
 
+}  // namespace
+
 bool before(const OrderedEvent& a, const OrderedEvent& b) {
   const int t = messages::compare(a.event.time, b.event.time);
   if (t != 0) return t < 0;
@@ -161,8 +163,6 @@ bool before(const OrderedEvent& a, const OrderedEvent& b) {
   if (a.order.source != b.order.source) return a.order.source < b.order.source;
   return a.order.sequence < b.order.sequence;
 }
-
-}  // namespace
 
 void ReportWriter::add_events(std::vector<OrderedEvent> events) {
   for (OrderedEvent& e : events) {

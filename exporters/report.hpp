@@ -40,6 +40,8 @@ struct OrderedEvent {
   ReportEvent event;
   EventOrder order;
 };
+/// The report's order: by time, then by EventOrder.
+bool before(const OrderedEvent& a, const OrderedEvent& b);
 
 /// Writes the report's body as the simulation produces the frames and events, so that neither
 /// is kept: a frame's line and tables when the frame comes, its events (those of a time up to
