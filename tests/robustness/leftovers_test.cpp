@@ -45,7 +45,8 @@ TEST_F(Leftovers, ASignalRemovesTheFolderTheRunMade) {
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Its four temporaries exist once the simulation runs (at most 60 s).
+  // Its five temporaries (the frames; the BVH and the report with their spools) exist once the
+  // simulation runs (at most 60 s).
   auto count = [&] {
     std::error_code ec;
     std::size_t n = 0;
@@ -54,9 +55,9 @@ TEST_F(Leftovers, ASignalRemovesTheFolderTheRunMade) {
       ++n;
     return n;
   };
-  for (int i = 0; i < 600 && count() < 4; ++i)
+  for (int i = 0; i < 600 && count() < 5; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_EQ(count(), 4u);
+  ASSERT_EQ(count(), 5u);
   ::kill(pid, SIGTERM);
   int status = 0;
   ASSERT_EQ(::waitpid(pid, &status, 0), pid);
