@@ -30,6 +30,11 @@ bpy.ops.wm.read_factory_settings(use_empty=True)
 scene = bpy.context.scene
 points = {}  # joint name -> a function giving its world position now
 if kind == "gltf":
+    # Debian 12's Blender 3.4.1 glTF importer uses `numpy.bool`, which its numpy (1.24) no
+    # longer has; the alias it meant is the builtin bool (docs/outputs.md, "Blender").
+    import numpy
+    if not hasattr(numpy, "bool"):
+        numpy.bool = bool
     bpy.ops.import_scene.gltf(filepath=path)
     for obj in scene.objects:
         # The nodes' extras are the objects' custom properties.
