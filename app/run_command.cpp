@@ -239,6 +239,95 @@ Result<void> check_run(const messages::Program& program, const RunOptions& o) {
   return check_budget(program, o.score, rate_of(o), o.limits, !o.trace.empty());
 }
 
+/// The outputs written as the simulation produces the frames (the frames file, the BVH motion
+/// lines, the report's tables and events), so that the run keeps neither frames nor events;
+/// the BVH and report heads, which count what follows, are written by `finish`.
+class StreamedOutputs {
+ public:
+  StreamedOutputs(Outputs& outputs, const messages::Program& program,
+                  const std::optional<Rational>& frame_rate)
+      : outputs_(outputs),
+        program_(program),
+        per_unit_(program.settings.seconds_per_time_unit.value_or(Rational(1))),
+        rate_(frame_rate.value_or(program.settings.frame_rate.value_or(Rational(25)))) {
+    for (const auto& fig : program.figures) names_.push_back(fig.name);
+    report_events_.emplace(names_);
+  }
+
+  /// The BVH writers, on each figure's standard position; false (with a message) when a body
+  /// cannot be made.
+  bool open(const std::string& score_dir) {
+    for (const auto& fig : program_.figures) {
+      auto standard = network::make_body(fig, score_dir);
+      if (!standard) {
+        std::cerr << standard.error().render();
+        return false;
+      }
+      bvh_.emplace_back(messages::pose_of(standard.value(), Rational(0)),
+                        messages::to_double(rate_));
+    }
+    return true;
+  }
+
+  /// The sinks of `options`. A frame's events are written when the next frame comes (an event
+  /// of a frame's time may come from the cycle that begins then).
+  void attach(network::SimulationOptions& options) {
+    options.events = [this](std::span<network::FigureEvents> figures) {
+      for (std::size_t f = 0; f < figures.size(); ++f)
+        report_.add_events(report_events_->reported(f, figures[f]));
+    };
+    options.frames = [this](std::span<const messages::PoseRecord* const> poses) {
+      const exporters::Frame frame = exporters::frame_of(names_, poses, per_unit_);
+      exporters::write_frame(outputs_.frames->stream(), frame);
+      for (std::size_t f = 0; f < poses.size(); ++f) {
+        bvh_[f].add(*poses[f], outputs_.bvh[f]->spool());
+        report_.add_events(report_events_->collisions(f, *poses[f]));
+      }
+      report_.add_frame(frame, outputs_.report->spool());
+    };
+  }
+
+  /// What came after the last frame, the report's close, the heads; false (with a message)
+  /// when a spool cannot be read back or an event came after its frame was written.
+  bool finish(const network::SimulationResult& r, const std::string& out) {
+    for (std::size_t f = 0; f < r.figures.size(); ++f) {
+      const auto& fig = r.figures[f];
+      report_.add_events(report_events_->reported(
+          f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes}));
+    }
+    report_.close(outputs_.report->spool());
+    if (report_.late_events() > 0) {
+      std::cerr << "labansim: internal error: " << report_.late_events()
+                << " event(s) reported after their frame was written\n";
+      return false;
+    }
+    bool read_back = true;
+    for (std::size_t i = 0; i < bvh_.size(); ++i) {
+      read_back = read_back && outputs_.bvh[i]->finish([&](std::ostream& o, std::istream& spool) {
+        bvh_[i].write_head(o, bvh_[i].frame_count());
+        exporters::copy_stream(spool, o);
+      });
+    }
+    read_back = read_back && outputs_.report->finish([&](std::ostream& o, std::istream& spool) {
+      report_.write_head(o);
+      exporters::copy_stream(spool, o);
+    });
+    if (!read_back) std::cerr << out << ": error: cannot read back a spooled output\n";
+    return read_back;
+  }
+
+  std::size_t frame_count() const { return report_.frame_count(); }
+
+ private:
+  Outputs& outputs_;
+  const messages::Program& program_;
+  Rational per_unit_, rate_;
+  std::vector<std::string> names_;
+  std::vector<exporters::BvhWriter> bvh_;
+  exporters::ReportWriter report_;
+  std::optional<ReportEvents> report_events_;
+};
+
 int run(const RunOptions& o) {
   int failed = 0;
   const auto input = read_input_or_report(o.score, o.limits.input, std::cerr, failed);
@@ -288,41 +377,11 @@ int run(const RunOptions& o) {
                                           : ProgressMode::automatic,
                   isatty(fileno(stderr)) != 0, messages::score_end(program.value()));
   options.progress = [&bar](const Rational& now) { bar.update(now); };
-  // The frames file, the BVH motion lines and the report's tables are written as the
-  // simulation produces the frames; the frames are not kept.
-  std::vector<std::string> names;
-  std::vector<exporters::BvhWriter> bvh;
-  const Rational per_unit = program.value().settings.seconds_per_time_unit.value_or(Rational(1));
-  const Rational rate = options.frame_rate.value_or(
-      program.value().settings.frame_rate.value_or(Rational(25)));
-  for (const auto& fig : program.value().figures) {
-    names.push_back(fig.name);
-    auto standard = network::make_body(fig, dir);
-    if (!standard) {
-      std::cerr << standard.error().render();
-      return 2;
-    }
-    bvh.emplace_back(messages::pose_of(standard.value(), Rational(0)), messages::to_double(rate));
-  }
-  // The report's events are written as the frames come too (each frame's events when the
-  // next frame comes: an event of a frame's time may come from the cycle that begins then).
-  exporters::ReportWriter report;
-  ReportEvents report_events(names);
+  StreamedOutputs streamed(outputs, program.value(), options.frame_rate);
+  if (!streamed.open(dir)) return 2;
+  streamed.attach(options);
   options.keep_poses = gltf.has_value();  // glTF is written whole from the kept poses
   options.record = outputs.trace != nullptr;
-  options.events = [&](std::span<network::FigureEvents> figures) {
-    for (std::size_t f = 0; f < figures.size(); ++f)
-      report.add_events(report_events.reported(f, figures[f]));
-  };
-  options.frames = [&](std::span<const messages::PoseRecord* const> poses) {
-    const exporters::Frame frame = exporters::frame_of(names, poses, per_unit);
-    exporters::write_frame(outputs.frames->stream(), frame);
-    for (std::size_t f = 0; f < poses.size(); ++f) {
-      bvh[f].add(*poses[f], outputs.bvh[f]->spool());
-      report.add_events(report_events.collisions(f, *poses[f]));
-    }
-    report.add_frame(frame, outputs.report->spool());
-  };
   auto result = network::simulate(
       program.value(), dir, options,
       [&] { return std::make_shared<actors::RegisterEngine>(interp, exec); },
@@ -334,33 +393,7 @@ int run(const RunOptions& o) {
   }
   const auto& r = result.value();
   if (outputs.bvh.size() != r.figures.size()) return 2;  // one network per figure of the score
-  // What came after the last frame.
-  for (std::size_t f = 0; f < r.figures.size(); ++f) {
-    const auto& fig = r.figures[f];
-    report.add_events(
-        report_events.reported(f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes}));
-  }
-  report.close(outputs.report->spool());
-  if (report.late_events() > 0) {
-    std::cerr << "labansim: internal error: " << report.late_events()
-              << " event(s) reported after their frame was written\n";
-    return 2;
-  }
-  bool read_back = true;
-  for (std::size_t i = 0; i < r.figures.size(); ++i) {
-    read_back = read_back && outputs.bvh[i]->finish([&](std::ostream& out, std::istream& spool) {
-      bvh[i].write_head(out, bvh[i].frame_count());
-      exporters::copy_stream(spool, out);
-    });
-  }
-  read_back = read_back && outputs.report->finish([&](std::ostream& out, std::istream& spool) {
-    report.write_head(out);
-    exporters::copy_stream(spool, out);
-  });
-  if (!read_back) {
-    std::cerr << o.out << ": error: cannot read back a spooled output\n";
-    return 2;
-  }
+  if (!streamed.finish(r, o.out)) return 2;
   if (outputs.trace) {
     exporters::TraceOptions topt;
     topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
@@ -371,7 +404,7 @@ int run(const RunOptions& o) {
   if (gltf) {
     if (auto c = gltf->commit(); !c) return std::cerr << c.error().render(), 2;
   }
-  std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << report.frame_count()
+  std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << streamed.frame_count()
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
   return 0;
 }
