@@ -4,5 +4,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
-# The paper's §2.4 walk (Figure 2.10): frames, BVH, report and trace into out/.
+# The paper's §2.4 walk (Figure 2.10): frames, BVH and report into out/ (add --trace FILE for
+# the Chrome trace of its messages).
 build/labansim run examples/walk.score --out out "$@"
