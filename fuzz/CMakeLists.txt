@@ -21,8 +21,13 @@ target_compile_options(labansim_fuzz_objects PRIVATE ${LABANSIM_FUZZ_FLAGS}
   -fsanitize=fuzzer-no-link)
 target_link_libraries(labansim_fuzz_objects PUBLIC Boost::headers glm::glm
   nlohmann_json::nlohmann_json labansim_warnings)
+# The score's target, and the readers' from one source (the file name picks the reader).
+add_executable(score_fuzzer score_fuzzer.cpp)  # the objects come with the link below
+add_executable(gesture_fuzzer reader_fuzzer.cpp)
+target_compile_definitions(gesture_fuzzer PRIVATE LABANSIM_FUZZ_FILE="fuzz.json")
+add_executable(led_fuzzer reader_fuzzer.cpp)
+target_compile_definitions(led_fuzzer PRIVATE LABANSIM_FUZZ_FILE="fuzz.lbn")
 foreach(target score gesture led)
-  add_executable(${target}_fuzzer ${target}_fuzzer.cpp)  # the objects come with the link below
   target_include_directories(${target}_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${target}_fuzzer PRIVATE ${LABANSIM_FUZZ_FLAGS} -fsanitize=fuzzer)
   target_link_options(${target}_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -1,4 +1,6 @@
-// libFuzzer target for the led reader (docs/frontends.md "Fuzzing"): any bytes must read or
+// libFuzzer target for a reader of other notations (docs/frontends.md "Fuzzing"), built once per
+// reader: LABANSIM_FUZZ_FILE is the file name the bytes are read as (its extension picks the
+// reader: gesture_fuzzer "fuzz.json", led_fuzzer "fuzz.lbn"). Any bytes must read or
 // fail with diagnostics that have a position, never crash; a program that reads must pass the
 // validator and round-trip through the canonical printer (the score it prints reads back as
 // the same program, and printing it again gives the same text).
@@ -17,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   namespace f = labansim::frontends;
   namespace n = labansim::notation;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  auto r = f::read_program("fuzz.lbn", text);
+  auto r = f::read_program(LABANSIM_FUZZ_FILE, text);
   if (!r) {
     // Every error of the input has its position; the validator's complaints about a compiled
     // program (an error of the front end itself) have none.
