@@ -303,15 +303,12 @@ class StreamedOutputs {
     }
     bool read_back = true;
     for (std::size_t i = 0; i < bvh_.size(); ++i) {
-      read_back = read_back && outputs_.bvh[i]->finish([&](std::ostream& o, std::istream& spool) {
+      read_back = read_back && outputs_.bvh[i]->finish([&](std::ostream& o) {
         bvh_[i].write_head(o, bvh_[i].frame_count());
-        exporters::copy_stream(spool, o);
       });
     }
-    read_back = read_back && outputs_.report->finish([&](std::ostream& o, std::istream& spool) {
-      report_.write_head(o);
-      exporters::copy_stream(spool, o);
-    });
+    read_back =
+        read_back && outputs_.report->finish([&](std::ostream& o) { report_.write_head(o); });
     if (!read_back) std::cerr << out << ": error: cannot read back a spooled output\n";
     return read_back;
   }

@@ -7,7 +7,6 @@
 // one written whole at the end.
 #include <filesystem>
 #include <functional>
-#include <istream>
 #include <ostream>
 
 #include "exporters/atomic_file.hpp"
@@ -25,16 +24,13 @@ class SpooledFile {
   /// The output file (its head is written by `finish`, before the spool's bytes).
   AtomicFile& file() { return file_; }
 
-  /// Writes the head through `head(out, spool)`, which reads the spool's bytes (from its start)
-  /// and copies them where they belong; false when the spool cannot be read back.
-  bool finish(const std::function<void(std::ostream& out, std::istream& spool)>& head);
+  /// Writes the head through `head(out)`, then the spool's bytes after it; false when the
+  /// spool cannot be read back.
+  bool finish(const std::function<void(std::ostream& out)>& head);
 
  private:
   AtomicFile file_;
   AtomicFile spool_;
 };
-
-/// Copies what is left of `in` to `out` (nothing when `in` is at its end: `out` stays good).
-void copy_stream(std::istream& in, std::ostream& out);
 
 }  // namespace labansim::exporters
