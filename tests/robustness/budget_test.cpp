@@ -10,18 +10,7 @@
 namespace labansim::hostile {
 namespace {
 
-struct Budget : ::testing::Test {
-  fs::path dir = fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::string score(const std::string& text, const std::string& name = "case.score") {
-    write(dir / name, text);
-    return (dir / name).string();
-  }
-  std::vector<std::string> run_args(const std::string& file, std::vector<std::string> more = {}) {
-    std::vector<std::string> a{"run", file, "--out", (dir / "out").string()};
-    a.insert(a.end(), more.begin(), more.end());
-    return a;
-  }
-};
+struct Budget : CaseFolder {};
 
 TEST_F(Budget, ALongDirectionIsOverTheFrameLimit) {
   const auto s =

@@ -143,4 +143,18 @@ inline Outcome expect_refused(const fs::path& dir, const std::vector<std::string
   return o;
 }
 
+/// A test's own folder (named after the test): its score files and `labansim run` into `out/`.
+struct CaseFolder : ::testing::Test {
+  fs::path dir = fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::string score(const std::string& text, const std::string& name = "case.score") {
+    write(dir / name, text);
+    return (dir / name).string();
+  }
+  std::vector<std::string> run_args(const std::string& file, std::vector<std::string> more = {}) {
+    std::vector<std::string> a{"run", file, "--out", (dir / "out").string()};
+    a.insert(a.end(), more.begin(), more.end());
+    return a;
+  }
+};
+
 }  // namespace labansim::hostile

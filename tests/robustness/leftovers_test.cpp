@@ -10,13 +10,7 @@
 namespace labansim::hostile {
 namespace {
 
-struct Leftovers : ::testing::Test {
-  fs::path dir = fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::string score(const std::string& text) {
-    write(dir / "case.score", text);
-    return (dir / "case.score").string();
-  }
-};
+struct Leftovers : CaseFolder {};
 
 TEST_F(Leftovers, RunningOutOfMemoryRemovesEveryTemporaryAndTheFolder) {
   // 1000 figures need about 1.3 GB for their networks; with 512 MB of address space an

@@ -8,16 +8,7 @@
 namespace labansim::hostile {
 namespace {
 
-struct Messages : ::testing::Test {
-  fs::path dir = fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::string score(const std::string& text, const std::string& name = "case.score") {
-    write(dir / name, text);
-    return (dir / name).string();
-  }
-  std::vector<std::string> run_args(const std::string& file) {
-    return {"run", file, "--out", (dir / "out").string()};
-  }
-};
+struct Messages : CaseFolder {};
 
 TEST_F(Messages, AMissingFileGivesTheReason) {
   const std::string missing = (dir / "nosuch.score").string();

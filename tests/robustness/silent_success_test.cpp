@@ -9,16 +9,7 @@
 namespace labansim::hostile {
 namespace {
 
-struct Silent : ::testing::Test {
-  fs::path dir = fresh_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::string score(const std::string& text, const std::string& name = "case.score") {
-    write(dir / name, text);
-    return (dir / name).string();
-  }
-  std::vector<std::string> run_args(const std::string& file) {
-    return {"run", file, "--out", (dir / "out").string()};
-  }
-};
+struct Silent : CaseFolder {};
 
 TEST_F(Silent, AFileWithNoFigureIsAnErrorForRun) {
   for (const std::string& text :
