@@ -2,8 +2,10 @@
 
 #include <cctype>
 
+#include "frontends/gesture_compile.hpp"
 #include "frontends/json_tree.hpp"
 #include "frontends/numbers.hpp"
+#include "notation/validator.hpp"
 
 namespace labansim::frontends {
 namespace {
@@ -80,6 +82,12 @@ class Reader {
     g.name = root.keys.front();
     const JsonValue& body = root.items.front();
     const std::string base = "/" + pointer_token(g.name);
+    if (const std::size_t n = figure_name(g.name).size(); n > notation::kMaxFigureName) {
+      error(root.key_offsets.front(), base, "the gesture's name is too long for a figure name",
+            "at most " + std::to_string(notation::kMaxFigureName) + " characters",
+            std::to_string(n) + " characters");
+      return failure(std::move(errors_));
+    }
     if (body.kind != JsonKind::object || body.items.empty()) {
       error(body.offset, base, "a gesture is an object of keyframes",
             "{\"Position0\": {...}, ...}", std::string(kind_name(body.kind)));

@@ -25,7 +25,6 @@ bool is_word(std::string_view s) {
 // `run --rate` allows, and seconds per time unit.
 constexpr int kMaxFrameRate = 10'000;
 constexpr int kMaxSecondsPerUnit = 3'600;
-constexpr std::size_t kMaxFigureName = 256;
 
 }  // namespace
 

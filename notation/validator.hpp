@@ -12,6 +12,11 @@
 
 namespace labansim::notation {
 
+/// The longest figure name a program may have (docs/language.md "Validation"): every frame
+/// line and every message of the trace names the figure. Front ends that make names from
+/// their input check it where the name is read.
+inline constexpr std::size_t kMaxFigureName = 256;
+
 struct ValidateOptions {
   /// The file name for diagnostics.
   std::string_view file;

@@ -130,5 +130,20 @@ TEST(GestureReader, AFileTooLargeIsRefusedAtTheLimit) {
   EXPECT_EQ(r.error().front().position, (SourcePosition{1, static_cast<int>(kMaxFileBytes) + 1}));
 }
 
+TEST(GestureReader, ANameTooLongForAFigureIsAnErrorAtTheName) {
+  // The name becomes the figure's (figure_name), which the validator bounds: 256 characters
+  // read, 257 refused at the name's key, not left to the validator (which has no position).
+  std::string text = gesture({keyframe("Position0", "1")});
+  const std::string at_limit = text.replace(text.find("\"g\""), 3, "\"" + std::string(256, 'g') + "\"");
+  EXPECT_TRUE(read_program("g.json", at_limit)) << "a 256-character name is a figure name";
+  std::string over = at_limit;
+  over.insert(over.find('g'), "g");
+  auto r = read_program("g.json", over);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().front().message.find("too long for a figure name"), std::string::npos)
+      << r.error().render(over);
+  EXPECT_EQ(r.error().front().position, (SourcePosition{2, 3}));
+}
+
 }  // namespace
 }  // namespace labansim::frontends
