@@ -185,6 +185,11 @@ void ContactProcessor::attach(Monitor& m, State& s, int place, const Rational& t
 void ContactProcessor::step(Monitor& m, const Rational& time) {
   now_ = time;
   for (const auto& p : m.pairs()) started_.emplace(p.id, time);
+  // A pair no longer listed has ended: its start is not asked again (ids are not reused).
+  std::erase_if(started_, [&](const auto& kv) {
+    return std::none_of(m.pairs().begin(), m.pairs().end(),
+                        [&](const auto& p) { return p.id == kv.first; });
+  });
   for (State& s : states_) {
     s.moved_1 = s.moved_2 = false;
     s.facing_left = {};

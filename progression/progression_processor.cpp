@@ -111,6 +111,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   messages::ProgressReport report;
   const Rational t = p.time;
   const Rational t1 = p.time + p.interval;
+  forget_finished(registers_, t);
   free_feet(port);
   // What begins or ends at t: the shape paths laid, the position shapes read, the turns the
   // feet's processors made kept, the landings, the active support sign.

@@ -134,7 +134,6 @@ Plan plan_progression(const messages::ProgressionStream& stream,
   plan.signs = sign_intervals(stream);
   for (body::JointName j : joints) {
     for (const SupportJoint& r : register_sequence(stream, j, start)) {
-      plan.registers.push_back(r);
       const Rational end = r.begin + duration_of(r.present);
       if (r.between == Between::ground) continue;
       Swing s;
@@ -177,6 +176,15 @@ Plan plan_progression(const messages::ProgressionStream& stream,
     return a.action == Action::release && b.action == Action::make;
   });
   return plan;
+}
+
+void forget_finished(ProgressionRegisters& r, const Rational& t) {
+  std::erase_if(r.interpreted, [&](const InterpretedInstruction& in) {
+    if (in.start + messages::duration_of(in.original) > t) return false;
+    return std::none_of(in.dispatched.begin(), in.dispatched.end(), [&](const messages::Dispatch& d) {
+      return d.start + messages::duration_of(d.instruction) > t;
+    });
+  });
 }
 
 }  // namespace labansim::progression

@@ -53,11 +53,17 @@ struct InterpretedInstruction {
 
 /// §6 `progression registers = (supports: sequence support joint; interpreted: joint
 /// registers)`. `interpreted` holds every instruction that dispatched something, in the order
-/// of the dispatches.
+/// of the dispatches, while the original or one of its dispatched instructions has not ended
+/// (forget_finished): a run's memory does not grow with its length (docs/progression.md,
+/// "Dispatching").
 struct ProgressionRegisters {
   std::vector<SupportJoint> supports;
   std::vector<InterpretedInstruction> interpreted;
 };
+
+/// Drops from `r.interpreted` every instruction whose original and dispatched instructions all
+/// end by `t`.
+void forget_finished(ProgressionRegisters& r, const Rational& t);
 
 /// The direction signs of the stream whose agent is a joint, in start order.
 std::vector<SignInterval> sign_intervals(const messages::ProgressionStream& stream);
@@ -85,11 +91,11 @@ struct Swing {
   Rational swing_end{0};
 };
 
-/// The processor's look-ahead over the whole stream: registers, swings, and the generated
-/// contacts (sorted by time, then joint, releases first).
+/// The processor's look-ahead over the whole stream: the signs, the swings and the generated
+/// contacts (sorted by time, then joint, releases first) that the support joints' registers
+/// imply (the registers themselves are not kept: nothing reads them once planned).
 struct Plan {
   std::vector<SignInterval> signs;
-  std::vector<SupportJoint> registers;
   std::vector<Swing> swings;
   std::vector<messages::GeneratedContact> contacts;
 };
