@@ -123,7 +123,7 @@ std::optional<body::Reference> cross_from_placement(const messages::PlacementMod
   return r;
 }
 
-std::optional<body::Reference> cross_for(const std::optional<messages::PlacementModifier>& p,
+std::optional<body::Reference> cross_for(const messages::OptionalBox<messages::PlacementModifier>& p,
                                          ProcessorCross& current, body::JointName fixed_end,
                                          BodyPort& port, messages::CoordinateConvention convention,
                                          std::string* why) {

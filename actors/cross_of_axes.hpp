@@ -66,7 +66,7 @@ std::optional<body::Reference> cross_from_placement(
 
 /// The cross an instruction uses: its placement modifier's, else the processor's current one
 /// (its default following `fixed_end`). Updates `current` to what the processor keeps.
-std::optional<body::Reference> cross_for(const std::optional<messages::PlacementModifier>& p,
+std::optional<body::Reference> cross_for(const messages::OptionalBox<messages::PlacementModifier>& p,
                                          ProcessorCross& current, body::JointName fixed_end,
                                          BodyPort& port, messages::CoordinateConvention convention,
                                          std::string* why = nullptr);

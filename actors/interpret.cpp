@@ -20,7 +20,7 @@ Interpretation refuse(std::string why) {
 }
 
 /// The environment common to every kind; nullopt (and `why`) when the cross is degenerate.
-std::optional<Environment> environment(const std::optional<messages::PlacementModifier>& p,
+std::optional<Environment> environment(const messages::OptionalBox<messages::PlacementModifier>& p,
                                        JointName joint, JointName fixed_end, ProcessorCross& cross,
                                        BodyPort& port, const InterpretOptions& o, std::string& why,
                                        body::Frame& frame) {

@@ -66,7 +66,7 @@ class TwistedStream {
   }
 
   void add(const Rational& duration, const Vec3& direction, double twist,
-           const std::optional<messages::PlacementModifier>& cross = std::nullopt) {
+           const messages::OptionalBox<messages::PlacementModifier>& cross = std::nullopt) {
     auto sign = direction_sign(duration, direction, proximal_);
     sign.modifiers.placement = cross;
     directions_.instructions.push_back(std::move(sign));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "messages/direction_description.hpp"
+#include "messages/optional_box.hpp"
 #include "messages/placement_modifier.hpp"
 
 namespace labansim::messages {
@@ -71,7 +72,7 @@ struct IntermediateJoints {
 /// modifier, sequence deviation description, sequence inclusion, sequence intermediate
 /// joints)`. An absent member and an empty sequence are the same thing here.
 struct DirectionModifiers {
-  std::optional<PlacementModifier> placement;
+  OptionalBox<PlacementModifier> placement;
   std::vector<DeviationDescription> deviations;
   std::vector<Inclusion> inclusions;
   std::vector<IntermediateJoints> intermediate_joints;
@@ -119,7 +120,7 @@ struct RevolutionSign {
   RevolutionAxis axis;
   RevolutionQuantity amount;
   RevolutionKind kind = RevolutionKind::rotate;
-  std::optional<PlacementModifier> modifier;
+  OptionalBox<PlacementModifier> modifier;
 
   bool operator==(const RevolutionSign&) const = default;
 };
@@ -130,7 +131,7 @@ struct FacingSign {
   Rational duration{1};
   Surface area;
   DirectionDescription direction;
-  std::optional<PlacementModifier> modifier;
+  OptionalBox<PlacementModifier> modifier;
 
   bool operator==(const FacingSign&) const = default;
 };
@@ -151,7 +152,7 @@ struct ShapeDescription {
   JointName proximal_joint = JointName::center_hip;
   std::vector<Vector> path;
   DescriptionKind kind = DescriptionKind::position;
-  std::optional<PlacementModifier> modifier;
+  OptionalBox<PlacementModifier> modifier;
 
   bool operator==(const ShapeDescription&) const = default;
 };

@@ -192,7 +192,7 @@ class Printer {
 
   void print_instruction(const m::NullInstruction& n) { line("null " + print(n.duration)); }
 
-  void optional_placement(const std::optional<m::PlacementModifier>& p) {
+  void optional_placement(const m::OptionalBox<m::PlacementModifier>& p) {
     if (!p) return;
     ++depth_;
     placement(*p);
