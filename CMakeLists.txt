@@ -3,6 +3,7 @@
 #   support <- body <- messages <- actors <- monitor, progression <- network <- serve <- app
 #                      messages <- notation <- frontends (readers of other notations) <- app
 #                                                                  exporters <- serve, app
+#                                                      exporters, monitor <- study <- app
 cmake_minimum_required(VERSION 3.25)
 project(labansim VERSION 0.1.0 LANGUAGES CXX)
 
@@ -53,7 +54,7 @@ function(labansim_folder_library name)
 endfunction()
 
 # The architecture, bottom to top. A folder joins the build when it has a CMakeLists.txt.
-foreach(part support body messages notation frontends actors monitor progression network exporters serve app)
+foreach(part support body messages notation frontends actors monitor progression network exporters study serve app)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${part}/CMakeLists.txt AND NOT part IN_LIST LABANSIM_SKIP_PARTS)
     add_subdirectory(${part})
   endif()

@@ -12,5 +12,6 @@ void register_run_command(CLI::App& app, int& exit_code);
 void register_convert_command(CLI::App& app, int& exit_code);
 void register_serve_command(CLI::App& app, int& exit_code);
 void register_render_command(CLI::App& app, int& exit_code);
+void register_study_command(CLI::App& app, int& exit_code);
 
 }  // namespace labansim::app

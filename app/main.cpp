@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   labansim::app::register_convert_command(app, exit_code);
   labansim::app::register_serve_command(app, exit_code);
   labansim::app::register_render_command(app, exit_code);
+  labansim::app::register_study_command(app, exit_code);
   std::vector<char*> args(argv, argv + argc);
   static char default_job[] = "body";
   if (argc == 1) args.push_back(default_job);

@@ -33,6 +33,7 @@
 #include "network/figure_body.hpp"
 #include "network/simulation.hpp"
 #include "notation/score.hpp"
+#include "study/metrics.hpp"
 
 namespace labansim::app {
 namespace {
@@ -46,8 +47,10 @@ struct RunOptions {
   std::string out = "out";
   std::string frames, bvh, report, trace;
   std::string gltf;  // empty: none
+  std::string metrics;  // empty: none
   int threads = 1;
   std::string policy = "paper";
+  std::uint64_t seed = 1;  // `random`'s
   std::string easing = "identity";
   std::string shape_paths = "linear";
   std::string progress = "auto";
@@ -239,17 +242,25 @@ Result<void> check_run(const messages::Program& program, const RunOptions& o) {
   return check_budget(program, o.score, rate_of(o), o.limits, !o.trace.empty());
 }
 
+/// The report's options: the defaults, and the policy for its head.
+exporters::ReportOptions report_options(const std::string& policy) {
+  exporters::ReportOptions options;
+  options.policy = policy;
+  return options;
+}
+
 /// The outputs written as the simulation produces the frames (the frames file, the BVH motion
 /// lines, the report's tables and events), so that the run keeps neither frames nor events;
 /// the BVH and report heads, which count what follows, are written by `finish`.
 class StreamedOutputs {
  public:
   StreamedOutputs(Outputs& outputs, const messages::Program& program,
-                  const std::optional<Rational>& frame_rate)
+                  const std::optional<Rational>& frame_rate, const std::string& policy)
       : outputs_(outputs),
         program_(program),
         per_unit_(program.settings.seconds_per_time_unit.value_or(Rational(1))),
-        rate_(frame_rate.value_or(program.settings.frame_rate.value_or(Rational(25)))) {
+        rate_(frame_rate.value_or(program.settings.frame_rate.value_or(Rational(25)))),
+        report_(report_options(policy)) {
     for (const auto& fig : program.figures) names_.push_back(fig.name);
     report_events_.emplace(names_);
   }
@@ -273,15 +284,15 @@ class StreamedOutputs {
   /// of a frame's time may come from the cycle that begins then).
   void attach(network::SimulationOptions& options) {
     options.events = [this](std::span<network::FigureEvents> figures) {
-      for (std::size_t f = 0; f < figures.size(); ++f)
-        report_.add_events(report_events_->reported(f, figures[f]));
+      for (std::size_t f = 0; f < figures.size(); ++f) add_events(report_events_->reported(f, figures[f]));
     };
     options.frames = [this](std::span<const messages::PoseRecord* const> poses) {
       const exporters::Frame frame = exporters::frame_of(names_, poses, per_unit_);
       exporters::write_frame(outputs_.frames->stream(), frame);
+      if (metrics_) metrics_->add_frame(frame);
       for (std::size_t f = 0; f < poses.size(); ++f) {
         bvh_[f].add(*poses[f], outputs_.bvh[f]->spool());
-        report_.add_events(report_events_->collisions(f, *poses[f]));
+        add_events(report_events_->collisions(f, *poses[f]));
       }
       report_.add_frame(frame, outputs_.report->spool());
     };
@@ -292,9 +303,10 @@ class StreamedOutputs {
   bool finish(const network::SimulationResult& r, const std::string& out) {
     for (std::size_t f = 0; f < r.figures.size(); ++f) {
       const auto& fig = r.figures[f];
-      report_.add_events(report_events_->reported(
+      add_events(report_events_->reported(
           f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes}));
     }
+    if (metrics_) metrics_->set_cycles(r.cycles);
     report_.close(outputs_.report->spool());
     if (report_.late_events() > 0) {
       std::cerr << "labansim: internal error: " << report_.late_events()
@@ -314,8 +326,15 @@ class StreamedOutputs {
   }
 
   std::size_t frame_count() const { return report_.frame_count(); }
+  /// Collects the run's metrics too (`--metrics`).
+  void collect(study::MetricsCollector* metrics) { metrics_ = metrics; }
 
  private:
+  void add_events(std::vector<exporters::OrderedEvent> events) {
+    if (metrics_) metrics_->add_events(events);
+    report_.add_events(std::move(events));
+  }
+
   Outputs& outputs_;
   const messages::Program& program_;
   Rational per_unit_, rate_;
@@ -323,6 +342,7 @@ class StreamedOutputs {
   std::vector<exporters::BvhWriter> bvh_;
   exporters::ReportWriter report_;
   std::optional<ReportEvents> report_events_;
+  study::MetricsCollector* metrics_ = nullptr;
 };
 
 int run(const RunOptions& o) {
@@ -344,7 +364,9 @@ int run(const RunOptions& o) {
     return 1;
   }
   Result<messages::Program> program(std::move(reading).value().program);
-  auto policy = monitor::make_policy(o.policy);
+  auto policy = monitor::make_policy(o.policy, monitor::PolicyParameters{o.seed});
+  const std::string policy_label = monitor::policy_label(*policy);
+  const std::string policy_parameters = policy->parameters();
   actors::ExecutionOptions exec;
   exec.easing = o.easing == "smoothstep"     ? actors::Easing::smoothstep
                 : o.easing == "smootherstep" ? actors::Easing::smootherstep
@@ -367,6 +389,11 @@ int run(const RunOptions& o) {
     std::cerr << gltf->commit().error().render();
     return 2;
   }
+  std::optional<exporters::AtomicFile> metrics_file;
+  if (!o.metrics.empty() && !metrics_file.emplace(o.metrics).ok()) {
+    std::cerr << metrics_file->commit().error().render();
+    return 2;
+  }
   const std::string dir = fs::path(o.score).parent_path().string();
   ProgressBar bar(std::cerr,
                   o.progress == "always"  ? ProgressMode::always
@@ -374,9 +401,11 @@ int run(const RunOptions& o) {
                                           : ProgressMode::automatic,
                   isatty(fileno(stderr)) != 0, messages::score_end(program.value()));
   options.progress = [&bar](const Rational& now) { bar.update(now); };
-  StreamedOutputs streamed(outputs, program.value(), options.frame_rate);
+  StreamedOutputs streamed(outputs, program.value(), options.frame_rate, policy_label);
   if (!streamed.open(dir)) return 2;
   streamed.attach(options);
+  study::MetricsCollector metrics;
+  if (metrics_file) streamed.collect(&metrics);
   options.keep_poses = gltf.has_value();  // glTF is written whole from the kept poses
   options.record = outputs.trace != nullptr;
   auto result = network::simulate(
@@ -394,12 +423,19 @@ int run(const RunOptions& o) {
   if (outputs.trace) {
     exporters::TraceOptions topt;
     topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
+    topt.policy = policy_label;
     exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
   }
   if (gltf) exporters::write_run_gltf(gltf->stream(), r.figures, r.seconds_per_unit, o.gltf);
   if (!outputs.commit()) return 2;
   if (gltf) {
     if (auto c = gltf->commit(); !c) return std::cerr << c.error().render(), 2;
+  }
+  if (metrics_file) {
+    const auto list = metrics.metrics();
+    metrics_file->stream() << study::metrics_json(
+        {{"score", o.score}, {"policy", o.policy}, {"parameters", policy_parameters}}, list);
+    if (auto c = metrics_file->commit(); !c) return std::cerr << c.error().render(), 2;
   }
   std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << streamed.frame_count()
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
@@ -427,11 +463,14 @@ void register_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--report", o->report, "Report file (default OUT/<score>.report.txt)");
   cmd->add_option("--trace", o->trace, "Chrome trace-event file (none unless given)");
   cmd->add_option("--gltf", o->gltf, "glTF 2.0 file of the run (.glb binary, .gltf text; docs/outputs.md)");
+  cmd->add_option("--metrics", o->metrics, "Metrics of the run as JSON (none unless given; docs/metrics.md)");
   cmd->add_option("--threads", o->threads, "OS threads for the processor fibers")
       ->check(CLI::Range(1, 64));
   std::vector<std::string> names;
   for (auto n : monitor::policy_names()) names.emplace_back(n);
-  cmd->add_option("--policy", o->policy, "Priority policy (§5.1)")->check(CLI::IsMember(names));
+  cmd->add_option("--policy", o->policy, "Priority policy (§5.1; docs/priorities.md)")
+      ->check(CLI::IsMember(names));
+  cmd->add_option("--seed", o->seed, "Seed of the `random` policy (default 1)");
   cmd->add_option("--easing", o->easing, "§4.2 easing F")
       ->check(CLI::IsMember({"identity", "smoothstep", "smootherstep"}));
   cmd->add_option("--shape-paths", o->shape_paths,

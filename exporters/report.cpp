@@ -218,6 +218,7 @@ void ReportWriter::close(std::ostream& body) {
 
 void ReportWriter::write_head(std::ostream& out) const {
   out << "labansim report" << (options_.title.empty() ? "" : ": " + options_.title) << '\n';
+  if (!options_.policy.empty()) out << "policy: " << options_.policy << '\n';
   out << frames_ << " frames, " << events_ << " events\n";
 }
 

@@ -24,6 +24,9 @@ struct ReportOptions {
   bool positions = true;
   /// The score's name for the title line (may be empty).
   std::string title;
+  /// The priority policy and its parameters (`monitor::policy_label`), written as the head's
+  /// "policy: ..." line (none when empty).
+  std::string policy;
 };
 
 /// One event as one line (no newline): "1/25  dancer  limit      right_elbow: ...".
@@ -59,7 +62,8 @@ class ReportWriter {
   void add_frame(const Frame& frame, std::ostream& body);
   /// The last frame's events, those after it, the summary.
   void close(std::ostream& body);
-  /// "labansim report[: title]" and the counts of frames and events.
+  /// "labansim report[: title]", "policy: <label>" (when given) and the counts of frames and
+  /// events.
   void write_head(std::ostream& out) const;
   std::size_t frame_count() const { return frames_; }
   /// Events that came after the frame they belong to was closed (none in a sound run).

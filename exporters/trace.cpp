@@ -115,6 +115,7 @@ void write_trace(std::ostream& out, std::span<const MessageRecord> records,
   other["time_axis"] =
       "1 simulation time unit = " + number_text(options.microseconds_per_time_unit, 3) +
       " us; records of one time spread evenly up to the next";
+  if (!options.policy.empty()) other["policy"] = options.policy;
   out << "{\"displayTimeUnit\":\"ms\",\"otherData\":" << other.dump() << ",\"traceEvents\":[";
   bool first = true;
   for (std::size_t p = 0; p < tracks.processes().size(); ++p) {

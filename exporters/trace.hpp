@@ -21,6 +21,9 @@ namespace labansim::exporters {
 struct TraceOptions {
   /// Microseconds of the trace's axis per simulation time unit.
   double microseconds_per_time_unit = 1e6;
+  /// The priority policy and its parameters (`monitor::policy_label`), as `otherData.policy`
+  /// (left out when empty).
+  std::string policy;
 };
 
 /// `records` in routing order (sequence increasing, time not decreasing). A flow is drawn for

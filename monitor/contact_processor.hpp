@@ -102,6 +102,9 @@ class ContactProcessor {
   /// §5.1 heuristic 2: the joints nearest the passive body contact points of the blocks in
   /// force, in joint order, each once.
   std::vector<body::JointName> passive_points() const;
+  /// §5.2.1 the delegates of this figure's places in the blocks in force or about to be (from
+  /// their direction sign's start, as `passive_points`), in joint order, each once.
+  std::vector<body::JointName> delegated_processors() const;
   /// The contacts in force now, "place - place", for the frames.
   std::vector<std::string> active_contacts() const;
 

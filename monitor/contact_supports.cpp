@@ -85,6 +85,18 @@ std::vector<body::JointName> ContactProcessor::passive_points() const {
   return {out.begin(), out.end()};
 }
 
+std::vector<body::JointName> ContactProcessor::delegated_processors() const {
+  std::set<body::JointName> out;
+  for (const State& s : states_) {
+    const auto& b = s.c.block;
+    if (s.finished) continue;
+    if (now_ < (s.c.sign_1 ? s.c.sign_1->start : b.at - lead_)) continue;
+    if (s.mine_1 && b.delegate_1) out.insert(*b.delegate_1);
+    if (s.mine_2 && b.delegate_2) out.insert(*b.delegate_2);
+  }
+  return {out.begin(), out.end()};
+}
+
 std::vector<std::string> ContactProcessor::active_contacts() const {
   std::vector<std::string> out;
   for (const State& s : states_) {

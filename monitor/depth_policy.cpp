@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cassert>
-#include <map>
 
 namespace labansim::monitor {
 
@@ -19,16 +18,13 @@ std::string_view DepthPolicy::summary() const {
 ExecutionOrder DepthPolicy::order(std::span<const ScopedInstruction> pairs,
                                   const PriorityContext& context) const {
   assert(validate(pairs).empty());
-  std::map<int, std::vector<std::size_t>> by_processor;  // enum index -> pair indices
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    by_processor[body::index(pairs[i].processor)].push_back(i);
-  }
+  const auto by_processor = pairs_by_processor(pairs);
   std::vector<const std::vector<std::size_t>*> groups;
-  for (const auto& [processor, members] : by_processor) groups.push_back(&members);
+  for (const auto& members : by_processor) groups.push_back(&members);
   const auto depth = [&](const std::vector<std::size_t>* g) {
     return context.rooting.depth(pairs[g->front()].processor);
   };
-  // Stable over the enum-ordered map: equal depths keep joint enum order in both directions.
+  // Stable over the enum-ordered groups: equal depths keep joint enum order in both directions.
   std::stable_sort(groups.begin(), groups.end(), [&](const auto* a, const auto* b) {
     return direction_ == proximal_first ? depth(a) < depth(b) : depth(a) > depth(b);
   });

@@ -4,8 +4,12 @@
 #include <array>
 #include <set>
 
+#include "monitor/contacts_first_policy.hpp"
 #include "monitor/depth_policy.hpp"
+#include "monitor/narrowest_scope_policy.hpp"
 #include "monitor/paper_policy.hpp"
+#include "monitor/random_policy.hpp"
+#include "monitor/round_robin_policy.hpp"
 
 namespace labansim::monitor {
 
@@ -13,7 +17,36 @@ namespace {
 
 bool body_joint(JointName j) { return body::index(j) < body::kBodyJointCount; }
 
-constexpr std::array<std::string_view, 3> kPolicyNames{"paper", "proximal-first", "distal-first"};
+using PolicyPtr = std::unique_ptr<PriorityPolicy>;
+
+// The registry: one line per policy, the default first. A new policy is a class in a file of
+// its own and one line here (docs/priorities.md, "Plugging in a policy").
+struct Registration {
+  std::string_view name;
+  PolicyPtr (*make)(const PolicyParameters&);
+};
+// A policy made from its constructor's constant arguments, ignoring the parameters.
+template <class P, auto... Arguments>
+PolicyPtr plain(const PolicyParameters&) {
+  return std::make_unique<P>(Arguments...);
+}
+PolicyPtr seeded_random(const PolicyParameters& p) { return std::make_unique<RandomPolicy>(p.seed); }
+
+constexpr std::array<Registration, 7> kPolicies{{
+    {"paper", plain<PaperPolicy>},
+    {"proximal-first", plain<DepthPolicy, DepthPolicy::proximal_first>},
+    {"distal-first", plain<DepthPolicy, DepthPolicy::distal_first>},
+    {"narrowest-scope-first", plain<NarrowestScopePolicy>},
+    {"contacts-first", plain<ContactsFirstPolicy>},
+    {"round-robin", plain<RoundRobinPolicy>},
+    {"random", seeded_random},
+}};
+
+constexpr std::array<std::string_view, kPolicies.size()> kPolicyNames = [] {
+  std::array<std::string_view, kPolicies.size()> names{};
+  for (std::size_t i = 0; i < kPolicies.size(); ++i) names[i] = kPolicies[i].name;
+  return names;
+}();
 
 }  // namespace
 
@@ -76,11 +109,25 @@ ExecutionGroup make_group(std::span<const ScopedInstruction> pairs,
   return g;
 }
 
-std::unique_ptr<PriorityPolicy> make_policy(std::string_view name) {
-  if (name == kPolicyNames[0]) return std::make_unique<PaperPolicy>();
-  if (name == kPolicyNames[1]) return std::make_unique<DepthPolicy>(DepthPolicy::proximal_first);
-  if (name == kPolicyNames[2]) return std::make_unique<DepthPolicy>(DepthPolicy::distal_first);
+std::vector<std::vector<std::size_t>> pairs_by_processor(std::span<const ScopedInstruction> pairs) {
+  std::array<std::vector<std::size_t>, body::kJointCount> by_joint;
+  for (std::size_t i = 0; i < pairs.size(); ++i) by_joint[body::index(pairs[i].processor)].push_back(i);
+  std::vector<std::vector<std::size_t>> groups;
+  for (auto& members : by_joint)
+    if (!members.empty()) groups.push_back(std::move(members));
+  return groups;
+}
+
+std::unique_ptr<PriorityPolicy> make_policy(std::string_view name,
+                                            const PolicyParameters& parameters) {
+  for (const Registration& r : kPolicies)
+    if (r.name == name) return r.make(parameters);
   return nullptr;
+}
+
+std::string policy_label(const PriorityPolicy& policy) {
+  const std::string parameters = policy.parameters();
+  return std::string(policy.name()) + (parameters.empty() ? "" : " " + parameters);
 }
 
 std::span<const std::string_view> policy_names() { return kPolicyNames; }

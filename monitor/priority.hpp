@@ -52,6 +52,11 @@ struct PriorityContext {
   JointSet supporting_joints;
   /// §5.1 heuristic 2 (§5.2.1): passive contact points, each given as the joint nearest it.
   JointSet passive_contact_points;
+  /// §5.2.1: the joint processors delegated by a contact block in force (`contacts-first`).
+  JointSet delegated_processors;
+  /// How many orders this figure's monitor asked for before this one (0, 1, ...): the cycle
+  /// count of the policies whose order changes from cycle to cycle (`round-robin`, `random`).
+  std::uint64_t cycle = 0;
 };
 
 /// The plain scope (from the fixed end) and the augmented scope tree of a pair.
@@ -64,6 +69,8 @@ enum class Standing : std::uint8_t {
   isolated_maximal,     // §5.1: maximal and isolated, "receives the lowest priority"
   contained,            // §5.1: inside the augmented scope of the maximal group before it
   by_depth,             // an alternative policy: placed by the processor's depth
+  by_scope,             // `narrowest-scope-first`: placed by the width of its scope tree
+  by_turn,              // `round-robin`, `random`: placed by the cycle's turn
 };
 
 /// Pairs of equal priority: one joint processor, executed together by it (§2.3 step 4).
@@ -88,6 +95,10 @@ struct ExecutionOrder {
 ExecutionGroup make_group(std::span<const ScopedInstruction> pairs,
                           std::span<const std::size_t> members, Standing standing);
 
+/// The pairs' indices grouped by processor, the groups in joint enum order, each group's
+/// indices in input order: the units of the policies that give a processor one priority.
+std::vector<std::vector<std::size_t>> pairs_by_processor(std::span<const ScopedInstruction> pairs);
+
 /// The ids of an order, group after group: the sequence the processors run in.
 std::vector<int> flatten(const ExecutionOrder& order);
 
@@ -96,7 +107,8 @@ std::vector<int> flatten(const ExecutionOrder& order);
 /// local_order in 1..7). Policies assert this.
 std::vector<std::string> validate(std::span<const ScopedInstruction> pairs);
 
-/// A priority policy: a pure, deterministic function of its inputs.
+/// A priority policy: a pure, deterministic function of its inputs (the context's `cycle`
+/// included) and of its parameters.
 class PriorityPolicy {
  public:
   virtual ~PriorityPolicy() = default;
@@ -107,11 +119,26 @@ class PriorityPolicy {
   /// The execution order of the cycle's pairs; every id appears exactly once.
   virtual ExecutionOrder order(std::span<const ScopedInstruction> pairs,
                                const PriorityContext& context) const = 0;
+  /// True when the order depends on `PriorityContext::cycle`: the scheduler then asks every
+  /// cycle instead of keeping the last order while the pairs stay the same.
+  virtual bool varies_by_cycle() const { return false; }
+  /// The parameters that select this instance, "key=value" joined by ",", for the outputs'
+  /// headers ("" when it has none; `random`: "seed=N").
+  virtual std::string parameters() const { return ""; }
 };
 
-/// The policy called `name` ("paper", "proximal-first", "distal-first"); nullptr if unknown.
-std::unique_ptr<PriorityPolicy> make_policy(std::string_view name);
-/// Every name make_policy accepts, the default ("paper") first.
+/// What a policy may be made with (`--seed`). Policies that take no parameter ignore it.
+struct PolicyParameters {
+  /// `random`: the seed of its generator.
+  std::uint64_t seed = 1;
+};
+
+/// The policy called `name` (one of `policy_names()`); nullptr if unknown.
+std::unique_ptr<PriorityPolicy> make_policy(std::string_view name,
+                                            const PolicyParameters& parameters = {});
+/// Every name make_policy accepts, the default ("paper") first, in registration order.
 std::span<const std::string_view> policy_names();
+/// "paper" or, with parameters, "random seed=7": how the outputs' headers name a policy.
+std::string policy_label(const PriorityPolicy& policy);
 
 }  // namespace labansim::monitor

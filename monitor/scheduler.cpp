@@ -38,6 +38,8 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
     /// The order's groups, each as positions in the pairs it was made for.
     std::vector<std::vector<Entry>> order;
     bool valid = false;
+    /// Orders asked of this scheduler so far.
+    std::uint64_t calls = 0;
   };
   // One cache per scheduler; each figure's monitor gets its own scheduler (a copy of this
   // closure shares the cache pointer, so the simulation makes one scheduler per figure).
@@ -46,10 +48,13 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
                                    const body::BodyDataBase& db) {
     const body::JointName root = db.rooting().root();
     const ContactContext now = contacts ? contacts(db) : ContactContext{};
+    const std::uint64_t cycle = cache->calls++;
     std::vector<messages::PairIds> out;
-    if (cache->valid && cache->root == root && cache->pairs.size() == pairs.size() &&
+    if (cache->valid && !policy->varies_by_cycle() && cache->root == root &&
+        cache->pairs.size() == pairs.size() &&
         cache->contacts.supporting_joints == now.supporting_joints &&
-        cache->contacts.passive_contact_points == now.passive_contact_points) {
+        cache->contacts.passive_contact_points == now.passive_contact_points &&
+        cache->contacts.delegated_processors == now.delegated_processors) {
       bool same = true;
       for (std::size_t i = 0; i < pairs.size() && same; ++i)
         same = shape_of(pairs[i]) == cache->pairs[i];
@@ -76,7 +81,8 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
       s.local_order = p.local_order;
       scoped.push_back(s);
     }
-    const PriorityContext context{db.rooting(), now.supporting_joints, now.passive_contact_points};
+    const PriorityContext context{db.rooting(), now.supporting_joints, now.passive_contact_points,
+                                  now.delegated_processors, cycle};
     const ExecutionOrder order = policy->order(scoped, context);
     cache->order.clear();
     for (const auto& g : order.groups) {

@@ -23,6 +23,7 @@ std::function<monitor::ContactContext(const body::BodyDataBase&)> contact_contex
     for (const auto& s : cp->supports()) c.supporting_joints.set(body::index(s.joint));
     for (auto j : ledger->supporting_joints(db)) c.supporting_joints.set(body::index(j));
     for (auto j : cp->passive_points()) c.passive_contact_points.set(body::index(j));
+    for (auto j : cp->delegated_processors()) c.delegated_processors.set(body::index(j));
     return c;
   };
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages labansim needs, and only those that are missing.
 # `apt-get update` runs only when something is missing, so a second run is quick.
-# Usage: scripts/setup.sh            (build dependencies)
+# Usage: scripts/setup.sh            (build dependencies, and matplotlib for tools/study_plots.py)
 #        scripts/setup.sh --test     (also what the test suite needs: node, npm, and three.js
 #                                     for the BVH read-back test, into <build dir>/node; chromium
 #                                     and the viewer tests' packages, into <build dir>/node-viewer)
@@ -18,9 +18,11 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   librsvg2-dev
   nodejs npm
+  python3-matplotlib
 )
 if [[ "${1:-}" == "--test" ]]; then
-  packages+=(chromium)
+  # parallel: the study test runs `study --emit-jobs` through GNU parallel (docs/study.md).
+  packages+=(chromium parallel)
 fi
 
 missing=()

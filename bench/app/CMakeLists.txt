@@ -4,3 +4,10 @@ target_link_libraries(run_memory_bench PRIVATE benchmark::benchmark labansim_war
 target_compile_definitions(run_memory_bench PRIVATE LABANSIM_BINARY="$<TARGET_FILE:labansim>")
 set_target_properties(run_memory_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_dependencies(run_memory_bench labansim)
+# Issue 17: the wall time of a 14-score x 7-policy study (docs/performance.md "A study").
+add_executable(study_bench study_bench.cpp)
+target_link_libraries(study_bench PRIVATE benchmark::benchmark labansim_warnings)
+target_compile_definitions(study_bench PRIVATE LABANSIM_BINARY="$<TARGET_FILE:labansim>"
+                                               LABANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(study_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_dependencies(study_bench labansim)

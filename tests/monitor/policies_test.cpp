@@ -17,10 +17,14 @@ using V = std::vector<int>;
 
 TEST(Policies, NamesRoundTripThroughTheFactory) {
   const auto names = policy_names();
-  ASSERT_EQ(names.size(), 3u);
+  ASSERT_EQ(names.size(), 7u);
   EXPECT_EQ(names[0], "paper");  // the default
   EXPECT_EQ(names[1], "proximal-first");
   EXPECT_EQ(names[2], "distal-first");
+  EXPECT_EQ(names[3], "narrowest-scope-first");
+  EXPECT_EQ(names[4], "contacts-first");
+  EXPECT_EQ(names[5], "round-robin");
+  EXPECT_EQ(names[6], "random");
   for (auto n : names) {
     const auto policy = make_policy(n);
     ASSERT_NE(policy, nullptr) << n;

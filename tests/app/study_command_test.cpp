@@ -1,0 +1,139 @@
+// `labansim study` and `labansim run --metrics` as a user runs them (docs/study.md): the same
+// tables for --jobs 1 and 2 and through --emit-jobs, GNU parallel and --merge; bad input; the
+// plots made from the CSV.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/app/cli_support.hpp"
+
+namespace labansim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = LABANSIM_SOURCE_DIR;
+const std::string kScores = kSource + "/examples/conflicts/case2_elbow_then_wrist.score " +
+                            kSource + "/examples/conflicts/case5_elbow_and_forearm.score";
+const std::string kPolicies = " --policy paper,distal-first,round-robin,random --seeds 1..2";
+
+std::string study(const fs::path& out, const std::string& extra) {
+  return "study " + kScores + kPolicies + " --out " + out.string() + " --progress never " + extra;
+}
+
+TEST(StudyCommand, JobsOneAndTwoGiveTheSameTables) {
+  const auto one = fresh_dir("study_jobs1"), two = fresh_dir("study_jobs2");
+  ASSERT_EQ(run_labansim(study(one, "--jobs 1")), 0);
+  ASSERT_EQ(run_labansim(study(two, "--jobs 2")), 0);
+  const std::string csv = slurp(one / "study.csv");
+  EXPECT_EQ(csv, slurp(two / "study.csv"));
+  EXPECT_EQ(slurp(one / "study.md"), slurp(two / "study.md"));
+  // 2 scores x (3 policies + 2 seeds of random) runs, 15 metrics and the pose difference each.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5 * 16);
+  EXPECT_EQ(csv.rfind("score,policy,seed,metric,value,where,when\n", 0), 0u);
+  EXPECT_NE(csv.find(",random,2,pose_difference_from_paper_m,"), std::string::npos);
+  const std::string md = slurp(one / "study.md");
+  EXPECT_NE(md.find("| metric | paper | distal-first | round-robin | random (mean of 2 seeds) |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("Largest pose difference: "), std::string::npos) << md;
+}
+
+TEST(StudyCommand, EmittedJobsRunByGnuParallelThenMergedGiveTheSameTables) {
+  if (std::system("command -v parallel >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "GNU parallel is not installed (scripts/setup.sh --test installs it)";
+  const auto local = fresh_dir("study_local"), spread = fresh_dir("study_spread");
+  ASSERT_EQ(run_labansim(study(local, "")), 0);
+  const fs::path jobs = spread / "jobs.txt";
+  fs::create_directories(spread);
+  ASSERT_EQ(run_labansim(study(spread, "--emit-jobs " + jobs.string())), 0);
+  EXPECT_FALSE(fs::exists(spread / "study.csv"));
+  const std::string lines = slurp(jobs);
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 10);
+  ASSERT_EQ(std::system(("parallel --will-cite -j 2 < " + jobs.string() + " >/dev/null 2>&1").c_str()), 0);
+  ASSERT_EQ(run_labansim("study --merge " + spread.string()), 0);
+  EXPECT_EQ(slurp(local / "study.csv"), slurp(spread / "study.csv"));
+  EXPECT_EQ(slurp(local / "study.md"), slurp(spread / "study.md"));
+}
+
+TEST(StudyCommand, BadInputIsRefusedWithoutATable) {
+  const auto out = fresh_dir("study_bad");
+  const std::string base = "study " + kScores + " --out " + out.string() + " --progress never";
+  const std::string err = (out.parent_path() / (out.filename().string() + ".err")).string();
+  EXPECT_EQ(run_labansim(base + " --policy paper,fastest"), 2);
+  EXPECT_EQ(std::system((std::string(LABANSIM_BINARY) + " " + base + " --policy fastest 2> " + err).c_str()) != 0, true);
+  const std::string message = slurp(err);
+  EXPECT_NE(message.find("unknown policy \"fastest\""), std::string::npos) << message;
+  EXPECT_NE(message.find("paper, proximal-first, distal-first, narrowest-scope-first"), std::string::npos);
+  EXPECT_EQ(run_labansim(base + " --seeds 3..1"), 2);
+  EXPECT_EQ(run_labansim(base + " --seeds x"), 2);
+  EXPECT_FALSE(fs::exists(out / "study.csv"));
+  EXPECT_EQ(run_labansim("study " + kScores + " --out /proc/labansim_study --progress never"), 2);
+  fs::remove(err);
+}
+
+TEST(StudyCommand, AScoreThatFailsIsNamedAndTheOthersAreGathered) {
+  const auto out = fresh_dir("study_failing");
+  fs::create_directories(out);
+  const fs::path broken = out / "broken.score";
+  { std::ofstream(broken) << "figure mover {\n  stream right wrist {\n    direction two\n"; }
+  const std::string cmd = std::string(LABANSIM_BINARY) + " study " + broken.string() + " " +
+                          kSource + "/examples/conflicts/case5_elbow_and_forearm.score" +
+                          " --policy paper,distal-first --out " + (out / "s").string() +
+                          " --progress never 2> " + (out / "err").string();
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string err = slurp(out / "err");
+  EXPECT_NE(err.find("broken.score under paper failed"), std::string::npos) << err;
+  EXPECT_NE(slurp(out / "s" / "runs" / "broken" / "paper.log").find("broken.score:3:"), std::string::npos);
+  const std::string csv = slurp(out / "s" / "study.csv");
+  EXPECT_NE(csv.find("case5_elbow_and_forearm.score,distal-first"), std::string::npos);
+  EXPECT_EQ(csv.find("broken.score"), std::string::npos);
+  EXPECT_NE(slurp(out / "s" / "study.md").find("## Failed runs"), std::string::npos);
+}
+
+TEST(RunMetrics, TheWalksMetricsNameTheRunAndCountItsFrames) {
+  const auto out = fresh_dir("run_metrics");
+  ASSERT_EQ(run_labansim("run " + kSource + "/examples/walk.score --out " + out.string() +
+                         " --metrics " + (out / "m.json").string() + " --progress never"),
+            0);
+  const auto j = nlohmann::json::parse(slurp(out / "m.json"));
+  EXPECT_EQ(j["policy"], "paper");
+  EXPECT_EQ(j["parameters"], "");
+  std::map<std::string, double> m;
+  for (const auto& x : j["metrics"]) m[x["name"]] = std::stod(x["value"].get<std::string>());
+  EXPECT_EQ(m.size(), 15u);
+  EXPECT_EQ(m["frames_count"], 51);  // 2 s at 25 frames per second, both ends
+  EXPECT_EQ(m["instructions_finished_count"], 6);  // two per wrist, two steps
+  EXPECT_EQ(m["contacts_failed_count"], 0);
+  EXPECT_GT(m["cycles_count"], 50);
+  EXPECT_GT(m["peak_angular_acceleration_rad_s2"], 0);
+  EXPECT_NE(slurp(out / "walk.report.txt").find("labansim report\npolicy: paper\n"), std::string::npos);
+}
+
+TEST(StudyPlots, MadeAsPngAndSvgFromTheCsv) {
+  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-matplotlib is not installed (scripts/setup.sh installs it)";
+  const auto out = fresh_dir("study_plots");
+  ASSERT_EQ(run_labansim(study(out, "--jobs 2")), 0);
+  // A table of our own making: the plots must show what it says, not what the runs did.
+  std::string csv = slurp(out / "study.csv");
+  for (std::size_t at; (at = csv.find("case5_elbow_and_forearm")) != std::string::npos;)
+    csv.replace(at, 23, "renamed_in_the_csv_only");
+  std::ofstream(out / "study.csv", std::ios::binary) << csv;
+  ASSERT_EQ(std::system(("python3 " + kSource + "/tools/study_plots.py " + out.string()).c_str()), 0);
+  for (const char* name : {"pose_difference", "metrics_renamed_in_the_csv_only", "metrics_case2_elbow_then_wrist"}) {
+    for (const char* ext : {".png", ".svg"}) {
+      const fs::path p = out / "plots" / (std::string(name) + ext);
+      ASSERT_TRUE(fs::exists(p)) << p;
+      EXPECT_GT(fs::file_size(p), 1000u) << p;
+    }
+  }
+  EXPECT_NE(slurp(out / "plots" / "pose_difference.svg").find("renamed_in_the_csv_only"), std::string::npos);
+  EXPECT_EQ(slurp(out / "plots" / "pose_difference.png").substr(1, 3), "PNG");
+}
+
+}  // namespace
+}  // namespace labansim::test

@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""Plots of a study (docs/study.md) from its tidy table, STUDY_DIR/study.csv alone.
+
+    tools/study_plots.py STUDY_DIR [--first paper --second distal-first]
+
+Writes into STUDY_DIR/plots/, each as PNG and SVG:
+  pose_difference.{png,svg}   per score, each policy's largest pose difference from `paper`
+                              (metres; pose_difference_from_paper_m), grouped bars
+  metrics_<score>.{png,svg}   per score, one panel per metric whose value differs between
+                              policies, a bar per policy (policies with seeds: mean over seeds)
+The SVGs carry no date and fixed ids (svg.hashsalt), so that a rerun gives the same files.
+Needs python3-matplotlib (scripts/setup.sh).
+"""
+import csv
+import os
+import sys
+from collections import OrderedDict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+plt.rcParams["svg.hashsalt"] = "labansim-study"
+plt.rcParams["font.size"] = 9
+plt.rcParams["svg.fonttype"] = "none"  # text stays text: readable, and searchable by the test
+
+
+def read(path):
+    """{score: {policy: {metric: [values over seeds]}}}, in the CSV's order."""
+    table = OrderedDict()
+    with open(path, newline="") as f:
+        rows = csv.DictReader(f)
+        expected = ["score", "policy", "seed", "metric", "value", "where", "when"]
+        if rows.fieldnames != expected:
+            sys.exit(f"{path}:1:1: error: not a study table\n  expected the header {','.join(expected)}")
+        for row in rows:
+            by_policy = table.setdefault(row["score"], OrderedDict())
+            by_metric = by_policy.setdefault(row["policy"], OrderedDict())
+            by_metric.setdefault(row["metric"], []).append(float(row["value"]))
+    return table
+
+
+def mean(values):
+    return sum(values) / len(values)
+
+
+def save(fig, out, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), metadata={"Date": None} if ext == "svg" else None,
+                    dpi=110)
+    plt.close(fig)
+
+
+def short(score):
+    return os.path.splitext(os.path.basename(score))[0]
+
+
+def pose_difference(table, out):
+    scores = list(table)
+    policies = [p for p in next(iter(table.values())) if p != "paper"]
+    fig, ax = plt.subplots(figsize=(max(6, 0.55 * len(scores) + 2), 4.2))
+    width = 0.8 / max(1, len(policies))
+    for k, policy in enumerate(policies):
+        values = [mean(table[s].get(policy, {}).get("pose_difference_from_paper_m", [0])) * 100 for s in scores]
+        ax.bar([i + k * width for i in range(len(scores))], values, width, label=policy)
+    ax.set_xticks([i + 0.4 - width / 2 for i in range(len(scores))])
+    ax.set_xticklabels([short(s) for s in scores], rotation=60, ha="right")
+    ax.set_ylabel("largest pose difference from paper (cm)")
+    ax.set_title("How far each policy's figure ends up from the paper's, per score")
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    save(fig, out, "pose_difference")
+
+
+def metric_bars(score, by_policy, out):
+    policies = list(by_policy)
+    metrics = [m for m in next(iter(by_policy.values()))
+               if len({round(mean(by_policy[p].get(m, [0])), 9) for p in policies}) > 1]
+    if not metrics:
+        metrics = ["cycles_count"]
+    cols = min(3, len(metrics))
+    rows = (len(metrics) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(3.6 * cols, 2.6 * rows), squeeze=False)
+    for n, metric in enumerate(metrics):
+        ax = axes[n // cols][n % cols]
+        ax.bar(range(len(policies)), [mean(by_policy[p].get(metric, [0])) for p in policies],
+               color=[f"C{i}" for i in range(len(policies))])
+        ax.set_title(metric, fontsize=8)
+        ax.set_xticks(range(len(policies)))
+        ax.set_xticklabels(policies, rotation=45, ha="right", fontsize=7)
+    for n in range(len(metrics), rows * cols):
+        axes[n // cols][n % cols].axis("off")
+    fig.suptitle(short(score))
+    fig.tight_layout()
+    save(fig, out, "metrics_" + short(score))
+
+
+def main(argv):
+    if len(argv) != 2:
+        sys.exit("usage: tools/study_plots.py STUDY_DIR")
+    table = read(os.path.join(argv[1], "study.csv"))
+    if not table:
+        sys.exit(f"{argv[1]}/study.csv: error: no runs in the table")
+    out = os.path.join(argv[1], "plots")
+    os.makedirs(out, exist_ok=True)
+    pose_difference(table, out)
+    for score, by_policy in table.items():
+        metric_bars(score, by_policy, out)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
