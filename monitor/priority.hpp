@@ -46,6 +46,14 @@ inline constexpr int direction_position = 7;
 
 /// What the priorities depend on besides the pairs.
 struct PriorityContext {
+  PriorityContext(const Rooting& rooting_, JointSet supporting = {}, JointSet passive = {},
+                  JointSet delegated = {}, std::uint64_t cycle_ = 0)
+      : rooting(rooting_),
+        supporting_joints(supporting),
+        passive_contact_points(passive),
+        delegated_processors(delegated),
+        cycle(cycle_) {}
+
   /// The body tree's current rooting (§3: any joint may be the root).
   const Rooting& rooting;
   /// §5.1 heuristic 1: joints that carry weight this cycle.

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Plots of a study (docs/study.md) from its tidy table, STUDY_DIR/study.csv alone.
 
     tools/study_plots.py STUDY_DIR [--first paper --second distal-first]
@@ -9,7 +9,8 @@ Writes into STUDY_DIR/plots/, each as PNG and SVG:
   metrics_<score>.{png,svg}   per score, one panel per metric whose value differs between
                               policies, a bar per policy (policies with seeds: mean over seeds)
 The SVGs carry no date and fixed ids (svg.hashsalt), so that a rerun gives the same files.
-Needs python3-matplotlib (scripts/setup.sh).
+Needs python3-matplotlib (scripts/setup.sh), hence /usr/bin/python3: Debian's interpreter, which a
+PATH python3 (pyenv, a venv) may not be.
 """
 import csv
 import os
@@ -41,6 +42,15 @@ def read(path):
     return table
 
 
+# One colour per policy in every plot, in the registry's order (docs/priorities.md).
+POLICIES = ["paper", "proximal-first", "distal-first", "narrowest-scope-first", "contacts-first",
+            "round-robin", "random"]
+
+
+def colour(policy):
+    return f"C{POLICIES.index(policy) if policy in POLICIES else len(POLICIES)}"
+
+
 def mean(values):
     return sum(values) / len(values)
 
@@ -59,14 +69,15 @@ def short(score):
 def pose_difference(table, out):
     scores = list(table)
     policies = [p for p in next(iter(table.values())) if p != "paper"]
-    fig, ax = plt.subplots(figsize=(max(6, 0.55 * len(scores) + 2), 4.2))
+    fig, ax = plt.subplots(figsize=(max(6, 0.55 * len(scores) + 2), 6))
     width = 0.8 / max(1, len(policies))
     for k, policy in enumerate(policies):
         values = [mean(table[s].get(policy, {}).get("pose_difference_from_paper_m", [0])) * 100 for s in scores]
-        ax.bar([i + k * width for i in range(len(scores))], values, width, label=policy)
+        ax.bar([i + k * width for i in range(len(scores))], values, width, label=policy,
+               color=colour(policy))
     ax.set_xticks([i + 0.4 - width / 2 for i in range(len(scores))])
     ax.set_xticklabels([short(s) for s in scores], rotation=60, ha="right")
-    ax.set_ylabel("largest pose difference from paper (cm)")
+    ax.set_ylabel("pose difference from paper (cm)")
     ax.set_title("How far each policy's figure ends up from the paper's, per score")
     ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
@@ -85,7 +96,7 @@ def metric_bars(score, by_policy, out):
     for n, metric in enumerate(metrics):
         ax = axes[n // cols][n % cols]
         ax.bar(range(len(policies)), [mean(by_policy[p].get(metric, [0])) for p in policies],
-               color=[f"C{i}" for i in range(len(policies))])
+               color=[colour(p) for p in policies])
         ax.set_title(metric, fontsize=8)
         ax.set_xticks(range(len(policies)))
         ax.set_xticklabels(policies, rotation=45, ha="right", fontsize=7)

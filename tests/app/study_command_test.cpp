@@ -114,7 +114,7 @@ TEST(RunMetrics, TheWalksMetricsNameTheRunAndCountItsFrames) {
 }
 
 TEST(StudyPlots, MadeAsPngAndSvgFromTheCsv) {
-  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "python3-matplotlib is not installed (scripts/setup.sh installs it)";
   const auto out = fresh_dir("study_plots");
   ASSERT_EQ(run_labansim(study(out, "--jobs 2")), 0);
@@ -123,7 +123,7 @@ TEST(StudyPlots, MadeAsPngAndSvgFromTheCsv) {
   for (std::size_t at; (at = csv.find("case5_elbow_and_forearm")) != std::string::npos;)
     csv.replace(at, 23, "renamed_in_the_csv_only");
   std::ofstream(out / "study.csv", std::ios::binary) << csv;
-  ASSERT_EQ(std::system(("python3 " + kSource + "/tools/study_plots.py " + out.string()).c_str()), 0);
+  ASSERT_EQ(std::system((kSource + "/tools/study_plots.py " + out.string()).c_str()), 0);
   for (const char* name : {"pose_difference", "metrics_renamed_in_the_csv_only", "metrics_case2_elbow_then_wrist"}) {
     for (const char* ext : {".png", ".svg"}) {
       const fs::path p = out / "plots" / (std::string(name) + ext);
