@@ -113,7 +113,7 @@ void MetricsCollector::add_events(std::span<const exporters::OrderedEvent> event
       if (k->status == "failed") ++contacts_failed_;
       if (k->status == "maintained") ++contacts_maintained_;
       if (k->status == "made" || k->status == "failed" || k->status == "maintained")
-        worst_contact_.offer(k->distance, e.figure + " " + k->point + " - " + k->with, when);
+        worst_contact_.offer(k->distance, k->point + " - " + k->with, when);  // places named with their figure
     }
   }
 }

@@ -106,7 +106,11 @@ TEST(RunMetrics, TheWalksMetricsNameTheRunAndCountItsFrames) {
   for (const auto& x : j["metrics"]) m[x["name"]] = std::stod(x["value"].get<std::string>());
   EXPECT_EQ(m.size(), 15u);
   EXPECT_EQ(m["frames_count"], 51);  // 2 s at 25 frames per second, both ends
-  EXPECT_EQ(m["instructions_finished_count"], 6);  // two per wrist, two steps
+  // The report's count: the wrists' four and the six the steps dispatch to ankles and feet.
+  EXPECT_EQ(m["instructions_finished_count"], 10);
+  EXPECT_NE(slurp(out / "walk.report.txt").find("summary: started 12, finished 10, limit 21"),
+            std::string::npos);
+  EXPECT_EQ(m["limits_hit_count"], 21);
   EXPECT_EQ(m["contacts_failed_count"], 0);
   EXPECT_GT(m["cycles_count"], 50);
   EXPECT_GT(m["peak_angular_acceleration_rad_s2"], 0);

@@ -61,6 +61,7 @@ const DirectionCheck kDirections[] = {
     {"case3_two_scopes_one_wrist_left.score", J::left_wrist, J::left_elbow, {kS, 0, -kS}},
     {"case4_elbow_and_wrist_from_clavicle.score", J::right_elbow, J::right_shoulder, {1, 0, 0}},
     {"case4_elbow_and_wrist_from_clavicle_left.score", J::left_elbow, J::left_shoulder, {1, 0, 0}},
+    {"case4_elbow_and_wrist_from_clavicle_side.score", J::right_elbow, J::right_shoulder, {1, 0, 0}},
     {"case5_elbow_and_forearm.score", J::right_wrist, J::right_elbow, {1, 0, 0}},
     {"case5_elbow_and_forearm_left.score", J::left_wrist, J::left_elbow, {1, 0, 0}},
     {"case6_both_wrists_from_hip.score", J::right_wrist, J::center_hip, {kS, 0, kS}},
