@@ -32,7 +32,10 @@ int serve_scores(ServeCommand& o) {
   o.server.root = o.root;
   o.server.report = [](const network::SimulationResult& r) {
     std::ostringstream out;
-    exporters::write_report(out, exporters::frames_of(r.figures, r.seconds_per_unit), events_of(r));
+    exporters::ReportOptions options;
+    options.policy = "paper";  // the policy every served run uses (serve/run_job.cpp)
+    exporters::write_report(out, exporters::frames_of(r.figures, r.seconds_per_unit), events_of(r),
+                            options);
     return out.str();
   };
   boost::asio::io_context io;

@@ -146,12 +146,21 @@ TEST(Trace, EveryFlowGoesFromASendSliceToItsReceiptSlice) {
   }
 }
 
+TEST(Trace, OtherDataNamesThePolicyWhenGiven) {
+  const auto records = sample_records();
+  std::ostringstream plain, named;
+  write_trace(plain, records, TraceOptions{1e6, ""});
+  write_trace(named, records, TraceOptions{1e6, "random seed=7"});
+  EXPECT_FALSE(json::parse(plain.str())["otherData"].contains("policy"));
+  EXPECT_EQ(json::parse(named.str())["otherData"]["policy"], "random seed=7");
+}
+
 TEST(Trace, TheTimeUnitIsAnOptionAndTheOutputDeterministic) {
   const auto records = sample_records();
   std::ostringstream a;
   std::ostringstream b;
-  write_trace(a, records, TraceOptions{1000.0});
-  write_trace(b, records, TraceOptions{1000.0});
+  write_trace(a, records, TraceOptions{1000.0, ""});
+  write_trace(b, records, TraceOptions{1000.0, ""});
   EXPECT_EQ(a.str(), b.str());
   const json t = json::parse(a.str());
   for (const json& e : t["traceEvents"]) {
