@@ -117,7 +117,7 @@ messages::ProgressReport ProgressionProcessor::progress(const messages::Progress
   paths_.lay(t, port);
   positions_.check(t, report.events);
   pass_on_.adopt_turns(t, port);
-  if (steps_.land_due(t)) support_.stop_steering();
+  if (steps_.land_due(t, port)) support_.stop_steering();
   jumps_.land_due(t);
   support_.update(t, port);
   // §6: in advance, the swings the active sign implies and the instructions passed on; then

@@ -42,7 +42,7 @@ void Steps::begin(JointName ankle, SwingState sw, actors::BodyPort& port) {
   swinging_[ankle] = sw;
 }
 
-bool Steps::land_due(const Rational& t) {
+bool Steps::land_due(const Rational& t, actors::BodyPort& port) {
   bool landed = false;
   for (auto it = swinging_.begin(); it != swinging_.end();) {
     if (it->second.end > t) {
@@ -54,6 +54,15 @@ bool Steps::land_due(const Rational& t) {
       f.planted = true;
       f.spot = it->second.p1;
       f.frame = body::rotation_about(Vec3(0, 0, 1), it->second.yaw) * it->second.f1;
+      // A dispatched swing that came down flat is planted as it landed: its processors reach
+      // the landing spot and the foot's direction, not its twist about its own axis (which the
+      // leg carries: a pelvis drawn by a held hand turns it), and a supporting foot stays where
+      // it touched the floor (chosen; docs/progression.md, "Dispatching").
+      if (it->second.dispatched && it->second.rise <= 0 &&
+          floor_points(port, f.leg.foot).size() == port.segment(f.leg.foot).surface.size()) {
+        f.spot = port.position(it->first);
+        f.frame = port.cross(f.leg.foot);
+      }
       f.rise = it->second.rise;
       f.crossed = it->second.cross;
       landed = true;
@@ -117,6 +126,15 @@ void Steps::place_swinging_leg(double u, JointName ankle, const Foot& f, SwingSt
   }
   if (u >= 1 && in_front) {
     place_planted(port, f.leg, p, frame, true, true);
+  } else if (u >= 1 && sw.rise > 0 && !sw.cross) {
+    // On the ball of the foot (high level, a step backward), the foot lands as it will stand
+    // from the next cycle on (Stance::place_planted_foot: its heel lifted about the toe sphere,
+    // by its rise or the least more that the leg can take), so that the toe sphere stays.
+    Foot landing = f;
+    landing.spot = sw.p1;
+    landing.frame = body::rotation_about(Vec3(0, 0, 1), sw.yaw) * sw.f1;
+    landing.rise = sw.rise;
+    stance_.place_planted_foot(port, landing);
   } else if (u >= 1 && sw.cross && sw.rise > 0 &&
              stance_.behind_the_others(ankle, sw.p1, sw.forward)) {
     // Crossing behind, the foot lands as it will stand: pivoting on the ball of the foot

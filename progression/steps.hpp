@@ -49,8 +49,9 @@ class Steps {
   /// pose as it is.
   void begin(body::JointName ankle, SwingState sw, actors::BodyPort& port);
   /// The swings ended by t leave the air; those that land plant their foot at p1, turned by
-  /// their yaw, with their rise and crossing. True when one landed.
-  bool land_due(const Rational& t);
+  /// their yaw, with their rise and crossing; a dispatched one whose foot came down flat (every
+  /// sphere on the floor) where its foot is. True when one landed.
+  bool land_due(const Rational& t, actors::BodyPort& port);
   /// §6.1 each cycle: the planted legs placed (Stance::place_planted_feet) and every swing this
   /// processor moves put where it is at t; nothing while the body is in the air (Jumps).
   void place_feet(const Rational& t, actors::BodyPort& port);

@@ -168,6 +168,18 @@ void SwingPlanner::shape(const Swing& s, const Foot& f, const Mat3& stance, cons
   // side goes round it, across first; moved here, with the hips sinking as for a cross.
   sw.uncross = !sw.cross && !ps && stance_.on_other_side(s.joint, stance);
   if (sw.uncross) sw.dispatched = false;
+  // Labanotation practice (Hutchinson; the paper is silent): a step backward lands on the ball
+  // of the foot and the weight then lowers onto the whole foot (a straight step here: side,
+  // cross and uncrossing steps have their own landings). Chosen: at least half the high
+  // level's rise, more where the leg reaching back from where the hip will be needs it
+  // (reaching_rise); the heel lowers over its sign (support_levels.hpp), and the landing is
+  // placed as the foot will stand (Steps), so that its toe sphere does not move after it.
+  if (!ps && !sw.cross && !sw.uncross && !sw.side && glm::dot(delta, stance[0]) < -1e-9) {
+    Foot landing = f;
+    landing.spot = sw.p1;
+    landing.frame = sw.f1;
+    sw.rise = std::max({sw.rise, 0.5 * context_.options.high_rise, reaching_rise(landing, hip_end)});
+  }
   // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
   // landing orientation hits the ankle's stop function at the second landing of
   // high_walk.score (the end-of-foot processor reports the limit, 4.7 cm not done), the

@@ -101,13 +101,22 @@ TEST(LedRun, WalkBackwardMovesItBackward) {
   const body::Vec3 moved = cog(last(f)) - cog(f.poses.front());
   EXPECT_LT(moved.x, -0.4);
   EXPECT_LT(std::abs(moved.y), 0.1);
-  // Not met (the progression processor's, docs/frontends.md "What is measured"): the first
-  // backward step of the right foot lands on its toe (its end below the floor the frame
-  // before) and its heel sphere then moves 31 mm in the frame after the landing. No other.
-  const auto s = slides(f);
-  ASSERT_EQ(s.size(), 1u);
-  EXPECT_EQ(s[0].time, 28);
-  EXPECT_NEAR(s[0].metres, 0.0314, 0.0005);
+  // Each step lands on the ball of the foot (Hutchinson), its toe sphere on the floor and its
+  // heel more than 2 cm up, and its toe sphere keeps its place as the heel lowers.
+  expect_no_slide(f);
+  int balls = 0;
+  for (std::size_t k = 1; k < f.poses.size(); ++k) {
+    for (auto [foot, name] : {std::pair{body::SegmentName::left_foot, "left_ankle"},
+                              std::pair{body::SegmentName::right_foot, "right_ankle"}}) {
+      if (testing::supports(f.poses[k - 1], name) || !testing::supports(f.poses[k], name)) continue;
+      const testing::PoseGeometry g{f.standard, f.poses[k]};
+      const std::size_t toe = g.spheres(foot) - 1;
+      EXPECT_NEAR(g.sphere(foot, toe).z - g.radius(foot, toe), 0.0, 1e-3) << name;
+      EXPECT_GT(g.sphere(foot, 0).z - g.radius(foot, 0), 0.02) << name;
+      ++balls;
+    }
+  }
+  EXPECT_EQ(balls, 3);  // the right, left and right foot's landings (the first step is in place)
 }
 
 TEST(LedRun, SideStepsMoveItSideways) {
@@ -226,13 +235,7 @@ TEST(LedRun, TwoStavesAreTwoFiguresWhoseHandsJoin) {
     const body::Vec3 moved = cog(last(f)) - cog(f.poses.front());
     EXPECT_GT(moved.x, 0.5) << f.name;
   }
-  // Not met by a hair (docs/frontends.md "What is measured"): while the hands are held, one
-  // landing of the first figure's right foot slides 1.12 mm. No other slide of either figure.
-  const auto first = slides(r.result.figures[0]);
-  ASSERT_EQ(first.size(), 1u);
-  EXPECT_EQ(first[0].time, 74);
-  EXPECT_LT(first[0].metres, 0.0012);
-  expect_no_slide(r.result.figures[1]);
+  for (const auto& f : r.result.figures) expect_no_slide(f);
   // The hold is made and kept until the release.
   bool made = false, maintained = false;
   for (const auto& c : r.result.figures.front().contacts) {
@@ -241,6 +244,37 @@ TEST(LedRun, TwoStavesAreTwoFiguresWhoseHandsJoin) {
   }
   EXPECT_TRUE(made);
   EXPECT_TRUE(maintained);
+}
+
+/// The turning scores' feet turn on the spot: their floor centres are compared.
+bool turns_on_the_spot(const std::string& name) {
+  return name == "pivot_quarter.lbn" || name == "turn_half.lbn" || name == "spot_turn.lbn";
+}
+
+class EveryLedScore : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryLedScore, NoSupportingFootSlidesMoreThanAMillimetre) {
+  const LedRunResult r = run_led(GetParam());
+  if (GetParam() == "facing_start.lbn") {
+    // Not met (docs/frontends.md "What is measured"): the starting facing, a quarter turn of
+    // the whole body standing in the starting position's 2 pixels, swivels the feet off their
+    // spots (213 mm at 1) and leaves a stance whose feet slide up to 13 mm until the second
+    // step has landed (31). Asserted as measured, so that a change shows: nothing after 31.
+    const auto s = slides(r.result.figures.front());
+    ASSERT_FALSE(s.empty());
+    EXPECT_EQ(s.front().time, 1);
+    for (const Slide& x : s) EXPECT_LE(x.time, 31) << x.metres;
+    return;
+  }
+  for (const auto& f : r.result.figures) expect_no_slide(f, turns_on_the_spot(GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(LedRun, EveryLedScore,
+                         ::testing::ValuesIn(fe_testing::files_in(fe_testing::led_examples(), ".lbn")),
+                         [](const auto& info) { return fe_testing::test_name(info.param); });
+
+TEST(LedRun, ThereAreSixteenScores) {
+  EXPECT_EQ(fe_testing::files_in(fe_testing::led_examples(), ".lbn").size(), 16u);
 }
 
 }  // namespace
