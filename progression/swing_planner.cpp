@@ -178,7 +178,8 @@ void SwingPlanner::shape(const Swing& s, const Foot& f, const Mat3& stance, cons
     Foot landing = f;
     landing.spot = sw.p1;
     landing.frame = sw.f1;
-    sw.rise = std::max({sw.rise, 0.5 * context_.options.high_rise, reaching_rise(landing, hip_end)});
+    sw.rise =
+        std::max({sw.rise, 0.5 * context_.options.high_rise, reaching_rise(landing, hip_end)});
   }
   // A landing on the ball of the foot (high level) is moved here too: dispatched, the foot's
   // landing orientation hits the ankle's stop function at the second landing of

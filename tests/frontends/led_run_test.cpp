@@ -270,7 +270,8 @@ TEST_P(EveryLedScore, NoSupportingFootSlidesMoreThanAMillimetre) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LedRun, EveryLedScore,
-                         ::testing::ValuesIn(fe_testing::files_in(fe_testing::led_examples(), ".lbn")),
+                         ::testing::ValuesIn(fe_testing::files_in(fe_testing::led_examples(),
+                                                                  ".lbn")),
                          [](const auto& info) { return fe_testing::test_name(info.param); });
 
 TEST(LedRun, ThereAreSixteenScores) {
