@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include "messages/codec.hpp"
+
 namespace labansim::actors {
 namespace {
 
@@ -45,8 +47,17 @@ void Router::send(Letter&& l) {
     ++count_;
     l->position = next_position(l->conversation);
     if (record_) {
-      record_data_.sent_.push_back(Record::Sent{l->conversation, l->position, l->from, l->to,
-                                                recorded_payload(l->message, record_data_.lists_)});
+      const Conversation& c = l->conversation;
+      if (pending_.empty()) oldest_cycle_ = c.cycle;
+      oldest_cycle_ = std::min(oldest_cycle_, c.cycle);
+      offsets_.push_back(static_cast<std::uint32_t>(fields_.size()));
+      messages::encode(l->message, fields_);
+      pending_.push_back(RecordedMessage{
+          c, l->position, l->from, l->to, static_cast<std::uint8_t>(l->message.index()), 0, {}});
+      if (c.cycle > newest_cycle_) {
+        newest_cycle_ = c.cycle;
+        if (newest_cycle_ >= 2 && oldest_cycle_ <= newest_cycle_ - 2) flush(newest_cycle_ - 2);
+      }
     }
   }
   if (gate_ != nullptr) return gate_->hold(std::move(l));
@@ -64,59 +75,66 @@ Letter Router::take(messages::ActorId self, std::optional<messages::ActorId> fro
   const std::uint64_t order = ++taken_[self];
   if (record_) {
     const Conversation& c = l->conversation;
-    record_data_.received_.push_back(Record::Received{c.cycle, c.step, c.slot, l->position, order});
+    receipts_.push_back(Receipt{c.cycle, c.step, c.slot, l->position, order});
   }
   return l;
 }
 
 Record Router::take_record() {
   MaybeLock lock(mutex_, concurrent_);
-  return std::move(record_data_);
+  if (record_) flush(~std::uint64_t{0});
+  if (sink_ != nullptr) sink_->finish();
+  return std::move(own_);
 }
 
-std::vector<RecordEntry> Record::entries() const {
+void Router::flush(std::uint64_t through) {
   using Key = std::tuple<std::uint64_t, CycleStep, std::uint32_t, std::uint32_t>;
-  std::vector<std::size_t> order(sent_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  const auto key = [&](std::size_t i) {
-    const Sent& s = sent_[i];
-    return Key{s.conversation.cycle, s.conversation.step, s.conversation.slot, s.position};
+  const auto key = [](const RecordedMessage& m) {
+    return Key{m.conversation.cycle, m.conversation.step, m.conversation.slot, m.position};
   };
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
-  std::vector<std::pair<Key, std::uint64_t>> receipts;
-  receipts.reserve(received_.size());
-  for (std::size_t i = 0; i < received_.size(); ++i) {
-    const Received& r = received_[i];
-    receipts.emplace_back(Key{r.cycle, r.step, r.slot, r.position}, r.order);
+  const auto receipt_key = [](const Receipt& r) {
+    return Key{r.cycle, r.step, r.slot, r.position};
+  };
+  const auto fields_of = [this](std::size_t i) {
+    const std::size_t end = i + 1 < offsets_.size() ? offsets_[i + 1] : fields_.size();
+    return std::string_view(fields_).substr(offsets_[i], end - offsets_[i]);
+  };
+  // The messages of the cycles up to `through`, in the key's order, with their receipts.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    if (pending_[i].conversation.cycle <= through) order.push_back(i);
   }
-  std::sort(receipts.begin(), receipts.end());
-  std::vector<RecordEntry> out;
-  out.reserve(order.size());
-  // Sequences: each send, then its receipt when it was taken.
-  std::uint64_t sequence = 0;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return key(pending_[a]) < key(pending_[b]); });
+  std::sort(receipts_.begin(), receipts_.end(),
+            [&](const Receipt& a, const Receipt& b) { return receipt_key(a) < receipt_key(b); });
+  flushed_.clear();
+  std::size_t r = 0;
   for (std::size_t i : order) {
-    const Sent& s = sent_[i];
-    RecordEntry r;
-    r.sequence = ++sequence;
-    r.time = s.conversation.time;
-    r.cycle = s.conversation.cycle;
-    r.step = s.conversation.step;
-    r.slot = s.conversation.slot;
-    r.position = s.position;
-    r.from = s.from;
-    r.to = s.to;
-    r.type = std::string(recorded_type(s.payload));
-    r.payload = recorded_json(s.payload, lists_);
-    const auto it = std::lower_bound(receipts.begin(), receipts.end(),
-                                     std::pair<Key, std::uint64_t>{key(i), 0});
-    if (it != receipts.end() && it->first == key(i)) {
-      r.receipt_order = it->second;
-      r.receipt_sequence = ++sequence;
-    }
-    out.push_back(std::move(r));
+    RecordedMessage m = pending_[i];
+    m.fields = fields_of(i);
+    while (r < receipts_.size() && receipt_key(receipts_[r]) < key(m)) ++r;
+    if (r < receipts_.size() && receipt_key(receipts_[r]) == key(m))
+      m.receipt_order = receipts_[r].order;
+    flushed_.push_back(m);
   }
-  return out;
+  if (sink_ != nullptr) sink_->write(flushed_, through);
+  if (keep_) own_.write(flushed_, through);
+  // Keep the later cycles' messages and receipts.
+  std::size_t kept = 0;
+  std::string fields;
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    if (pending_[i].conversation.cycle <= through) continue;
+    const std::string_view f = fields_of(i);
+    pending_[kept] = pending_[i];
+    offsets_[kept++] = static_cast<std::uint32_t>(fields.size());
+    fields.append(f);
+  }
+  pending_.resize(kept);
+  offsets_.resize(kept);
+  fields_.swap(fields);
+  std::erase_if(receipts_, [&](const Receipt& x) { return x.cycle <= through; });
+  oldest_cycle_ = through + 1;
 }
 
 std::size_t Router::message_count() const {

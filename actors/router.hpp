@@ -9,8 +9,10 @@
 // group, in execution order); within a slot messages alternate strictly, so their order is fixed
 // whatever the threads do.
 //
-// The record keeps compact typed entries (recorded_payload.hpp); payloads are formatted as
-// JSON only when `record()` is asked for, after the run.
+// The record keeps every field of every message in the codec's binary form (messages/codec.hpp),
+// cycle by cycle: the messages of a cycle are put in the key's order and handed to the record's
+// sink (actors/record_sink.hpp) once two later cycles have begun (no conversation outlives its
+// cycle), so that the router holds about two cycles of the record whatever the run's length.
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -21,92 +23,10 @@
 #include <vector>
 
 #include "actors/mailbox.hpp"
-#include "actors/recorded_payload.hpp"
+#include "actors/record_sink.hpp"
 #include "messages/network.hpp"
 
 namespace labansim::actors {
-
-/// One recorded message, formatted.
-struct RecordEntry {
-  std::uint64_t sequence = 0;  // rank in the deterministic order, from 1
-  messages::Rational time{0};
-  std::uint64_t cycle = 0;
-  CycleStep step = CycleStep::start;
-  std::uint32_t slot = 0;
-  std::uint32_t position = 0;  // within the slot
-  messages::ActorId from = 0;
-  messages::ActorId to = 0;
-  std::string type;
-  std::string payload;
-  /// The receiver took the message from its mailbox: the rank of that receipt among
-  /// everything the receiver took (its logical order, from 1), and the receipt's own rank in
-  /// the record's order (sequences of sends and receipts interleave: a receipt follows its
-  /// send). nullopt: never taken (e.g. a Stop to a processor that had already returned).
-  std::optional<std::uint64_t> receipt_order;
-  std::optional<std::uint64_t> receipt_sequence;
-};
-
-/// An append-only sequence in fixed chunks: growing it never copies what it holds (a vector
-/// of the record's size doubled and copied tens of megabytes, most of recording's cost).
-template <typename T>
-class Chunked {
- public:
-  Chunked() = default;
-  Chunked(Chunked&&) noexcept = default;
-  Chunked& operator=(Chunked&&) noexcept = default;
-  Chunked(const Chunked& other) { *this = other; }
-  Chunked& operator=(const Chunked& other) {
-    if (this == &other) return *this;
-    chunks_.clear();
-    size_ = 0;
-    for (std::size_t i = 0; i < other.size(); ++i) push_back(T(other[i]));
-    return *this;
-  }
-  void push_back(T&& t) {
-    if (size_ % kChunk == 0) chunks_.push_back(std::make_unique<T[]>(kChunk));
-    chunks_.back()[size_ % kChunk] = std::move(t);
-    ++size_;
-  }
-  const T& operator[](std::size_t i) const { return chunks_[i / kChunk][i % kChunk]; }
-  std::size_t size() const { return size_; }
-
- private:
-  static constexpr std::size_t kChunk = 4096;
-  std::vector<std::unique_ptr<T[]>> chunks_;
-  std::size_t size_ = 0;
-};
-
-/// The routing point's record: compact typed entries of every send and every receipt,
-/// formatted only when `entries()` is asked for.
-class Record {
- public:
-  /// The record in its deterministic order, sequence numbers assigned, payloads formatted.
-  std::vector<RecordEntry> entries() const;
-  /// Sends recorded.
-  std::size_t size() const { return sent_.size(); }
-  /// Receipts recorded.
-  std::size_t receipts() const { return received_.size(); }
-
- private:
-  friend class Router;
-  struct Sent {
-    Conversation conversation;
-    std::uint32_t position = 0;
-    messages::ActorId from = 0;
-    messages::ActorId to = 0;
-    RecordedPayload payload;
-  };
-  struct Received {
-    std::uint64_t cycle = 0;
-    CycleStep step = CycleStep::start;
-    std::uint32_t slot = 0;
-    std::uint32_t position = 0;
-    std::uint64_t order = 0;  // the receiver's logical order
-  };
-  Chunked<Sent> sent_;
-  Chunked<Received> received_;
-  RecordedLists lists_;
-};
 
 /// Holds the letters of a router between their send and their delivery, so that a test can
 /// run a network one message at a time (network/stepping.hpp, after CAF's deterministic test
@@ -150,7 +70,14 @@ class Router {
   /// The next letter of `self`'s mailbox (waits for it), its receipt recorded: the oldest one
   /// from `from`, or from anyone. The receiver gives it back by dropping it, or replies in it.
   Letter take(messages::ActorId self, std::optional<messages::ActorId> from = std::nullopt);
-  /// The record so far, moved out (call when the actors are done).
+  /// The record goes to `sink` too (set before the first message; the sink must outlive the
+  /// router's use of it); `keep`: the router's own Record keeps it as well.
+  void set_record_sink(RecordSink* sink, bool keep) {
+    sink_ = sink;
+    keep_ = keep;
+  }
+  /// Hands every message still held to the sink and finishes it (call when the actors are
+  /// done); the router's own Record, moved out (empty when the record went to a sink).
   Record take_record();
   std::size_t message_count() const;
 
@@ -177,7 +104,26 @@ class Router {
   bool concurrent_;
   Gate* gate_ = nullptr;
   mutable std::mutex mutex_;
-  Record record_data_;
+  // The record: the messages of the cycles not yet handed to the sink, their fields in
+  // `fields_`, and the receipts of those cycles (key, receiver's order).
+  struct Receipt {
+    std::uint64_t cycle;
+    CycleStep step;
+    std::uint32_t slot;
+    std::uint32_t position;
+    std::uint64_t order;
+  };
+  void flush(std::uint64_t through);
+  Record own_;
+  RecordSink* sink_ = nullptr;
+  bool keep_ = true;
+  std::vector<RecordedMessage> pending_;
+  std::vector<RecordedMessage> flushed_;
+  std::vector<std::uint32_t> offsets_;  // of each pending message's fields in fields_
+  std::string fields_;
+  std::vector<Receipt> receipts_;
+  std::uint64_t newest_cycle_ = 0;
+  std::uint64_t oldest_cycle_ = 0;
   // Next position per (step, slot), valid for the cycle it names.
   static constexpr std::size_t kSteps = 8;
   std::array<std::vector<Counter>, kSteps> counters_;

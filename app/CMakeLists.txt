@@ -9,3 +9,4 @@ foreach(lib labansim_messages labansim_notation labansim_frontends labansim_acto
     target_link_libraries(labansim PRIVATE ${lib})
   endif()
 endforeach()
+target_compile_definitions(labansim PRIVATE LABANSIM_VERSION="${PROJECT_VERSION}")

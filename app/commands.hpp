@@ -10,5 +10,8 @@ void register_body_command(CLI::App& app, int& exit_code);
 void register_notation_commands(CLI::App& app, int& exit_code);
 void register_run_command(CLI::App& app, int& exit_code);
 void register_convert_command(CLI::App& app, int& exit_code);
+void register_record_command(CLI::App& app, int& exit_code);
+void register_replay_command(CLI::App& app, int& exit_code);
+void register_verify_command(CLI::App& app, int& exit_code);
 
 }  // namespace labansim::app

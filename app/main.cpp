@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   labansim::app::register_notation_commands(app, exit_code);
   labansim::app::register_run_command(app, exit_code);
   labansim::app::register_convert_command(app, exit_code);
+  labansim::app::register_record_command(app, exit_code);
+  labansim::app::register_replay_command(app, exit_code);
+  labansim::app::register_verify_command(app, exit_code);
   std::vector<char*> args(argv, argv + argc);
   static char default_job[] = "body";
   if (argc == 1) args.push_back(default_job);

@@ -12,6 +12,9 @@
 #include "actors/register_engine.hpp"
 #include "app/commands.hpp"
 #include "app/progress_bar.hpp"
+#include "app/record_output.hpp"
+#include "app/run.hpp"
+#include "app/trace_output.hpp"
 #include "exporters/atomic_file.hpp"
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
@@ -28,18 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using messages::Rational;
 
-struct RunOptions {
-  std::string score;
-  double rate = 0;  // 0: the score's
-  std::string out = "out";
-  std::string frames, bvh, report, trace;
-  int threads = 1;
-  std::string policy = "paper";
-  std::string easing = "identity";
-  std::string shape_paths = "linear";
-  std::string progress = "auto";
-  double bpm = 0;  // 0: LINTEL's (LED scores)
-};
 
 std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r) {
   using K = messages::InstructionEvent::Kind;
@@ -116,56 +107,6 @@ std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r
   return out;
 }
 
-std::string actor_name(messages::ActorId id) {
-  if (id == messages::kMonitor) return "monitor";
-  if (id == messages::kProgression) return "progression";
-  return std::string(body::name(body::joint_at(id - 1)));
-}
-
-// The routers' records, figure by figure within each cycle: every send, and its receipt as
-// the receiver's mailbox gave it (the routing point records both).
-std::vector<exporters::MessageRecord> records_of(const network::SimulationResult& r) {
-  struct Item {
-    std::uint64_t cycle;
-    std::size_t figure;
-    const actors::RecordEntry* entry;
-  };
-  std::vector<std::vector<actors::RecordEntry>> entries;
-  for (const auto& fig : r.figures) entries.push_back(fig.record.entries());
-  std::vector<Item> items;
-  for (std::size_t f = 0; f < r.figures.size(); ++f) {
-    for (const auto& e : entries[f]) items.push_back({e.cycle, f, &e});
-  }
-  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-    return std::tie(a.cycle, a.figure, a.entry->sequence) <
-           std::tie(b.cycle, b.figure, b.entry->sequence);
-  });
-  std::vector<exporters::MessageRecord> out;
-  std::uint64_t seq = 0;
-  for (const Item& it : items) {
-    const auto& e = *it.entry;
-    exporters::MessageRecord sent;
-    sent.sequence = seq++;
-    sent.phase = exporters::MessagePhase::sent;
-    sent.message = sent.sequence;
-    sent.time = e.time;
-    sent.cycle = e.cycle;
-    sent.sender = {r.figures[it.figure].name, actor_name(e.from)};
-    sent.receiver = {r.figures[it.figure].name, actor_name(e.to)};
-    sent.type = e.type;
-    sent.payload = e.payload;
-    const bool taken = e.receipt_order.has_value();
-    out.push_back(std::move(sent));
-    if (!taken) continue;
-    exporters::MessageRecord receipt = out.back();
-    receipt.sequence = seq++;
-    receipt.phase = exporters::MessagePhase::handled;
-    receipt.receipt_order = *e.receipt_order;
-    out.push_back(std::move(receipt));
-  }
-  return out;
-}
-
 /// The run's output files, each an AtomicFile: opened before the simulation, committed together.
 /// Destroyed uncommitted (any error), the temporaries go, and so does an output folder that this
 /// run created and left empty.
@@ -180,6 +121,8 @@ class Outputs {
     bvh.clear();
     report.reset();
     trace.reset();
+    record.reset();
+    scratch_record.reset();
     std::error_code ec;
     if (!created_.empty() && fs::is_empty(created_, ec)) fs::remove(created_, ec);
   }
@@ -206,7 +149,13 @@ class Outputs {
       bvh.push_back(std::make_unique<exporters::AtomicFile>(
           exporters::bvh_path_for(path(o_.bvh, stem + ".bvh"), fig.name, program.figures.size())));
     report = std::make_unique<exporters::AtomicFile>(path(o_.report, stem + ".report.txt"));
-    trace = std::make_unique<exporters::AtomicFile>(path(o_.trace, stem + ".trace.json"));
+    if (!o_.trace.empty()) trace = std::make_unique<exporters::AtomicFile>(o_.trace);
+    if (!o_.record.empty()) record = std::make_unique<exporters::AtomicFile>(o_.record);
+    // The trace is written from a record: a temporary one, never committed, when none is asked.
+    if (!o_.trace.empty() && !record)
+      scratch_record = std::make_unique<exporters::AtomicFile>(o_.trace + ".record");
+    if (scratch_record && !scratch_record->ok()) std::cerr << scratch_record->commit().error().render();
+    if (scratch_record && !scratch_record->ok()) return false;
     bool ok = true;
     for (exporters::AtomicFile* f : all()) {
       if (f->ok()) continue;
@@ -235,7 +184,9 @@ class Outputs {
     return true;
   }
 
-  std::unique_ptr<exporters::AtomicFile> frames, report, trace;
+  std::unique_ptr<exporters::AtomicFile> frames, report, trace, record, scratch_record;
+  /// The record the run writes (asked for, or the trace's), or nullptr.
+  exporters::AtomicFile* record_file() { return record ? record.get() : scratch_record.get(); }
   std::vector<std::unique_ptr<exporters::AtomicFile>> bvh;
 
  private:
@@ -243,7 +194,8 @@ class Outputs {
     std::vector<exporters::AtomicFile*> v{frames.get()};
     for (auto& b : bvh) v.push_back(b.get());
     v.push_back(report.get());
-    v.push_back(trace.get());
+    if (trace) v.push_back(trace.get());
+    if (record) v.push_back(record.get());
     return v;
   }
 
@@ -252,15 +204,22 @@ class Outputs {
   bool committed_ = false;
 };
 
-int run(const RunOptions& o) {
-  std::ifstream in(o.score, std::ios::binary);
-  if (!in) {
-    std::cerr << o.score << ": error: cannot read the score\n";
-    return 2;
+}  // namespace
+
+std::variant<PreparedRun, int> prepare_run(const RunOptions& o) {
+  std::string text;
+  if (o.score_text) {
+    text = *o.score_text;
+  } else {
+    std::ifstream in(o.score, std::ios::binary);
+    if (!in) {
+      std::cerr << o.score << ": error: cannot read the score\n";
+      return 2;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
   frontends::ReadOptions read_options;
   if (o.bpm > 0) read_options.bpm = messages::make_rational(std::llround(o.bpm * 1000), 1000);
   auto reading = frontends::read_program(o.score, text, read_options);
@@ -282,39 +241,61 @@ int run(const RunOptions& o) {
       o.shape_paths == "cubic" ? actors::ShapePaths::cubic : actors::ShapePaths::linear;
   network::SimulationOptions options;
   options.threads = o.threads;
+  options.record = false;
   if (o.rate > 0) {
     auto rate = messages::make_rational(static_cast<__int128>(std::llround(o.rate * 1000)), 1000);
     options.frame_rate = rate;
   }
+  const std::string dir = fs::path(o.score).parent_path().string();
+  return PreparedRun{text, std::move(program).value(),
+                     [interp, exec] { return std::make_shared<actors::RegisterEngine>(interp, exec); },
+                     std::shared_ptr<const monitor::PriorityPolicy>(std::move(policy)), options, dir};
+}
+
+Result<network::SimulationResult> simulate(PreparedRun& p, int&) {
+  return network::simulate(p.program, p.dir, p.options, p.make_engine, p.policy);
+}
+
+int run(const RunOptions& o, const Simulate& simulate) {
+  auto prepared = prepare_run(o);
+  if (const int* code = std::get_if<int>(&prepared)) return *code;
+  PreparedRun& p = std::get<PreparedRun>(prepared);
+  network::SimulationOptions& options = p.options;
+  const std::string& text = p.text;
+  const messages::Program& program = p.program;
   // Every output is opened (as a temporary beside its target) before the simulation, so that
   // a path that cannot be written fails at once, and committed together after every one of
   // them was written: an error leaves no output file (docs/cli.md, "Output files").
   Outputs outputs(o);
-  if (!outputs.open(program.value())) return 2;
-  const std::string dir = fs::path(o.score).parent_path().string();
+  if (!outputs.open(program)) return 2;
   ProgressBar bar(std::cerr,
                   o.progress == "always"  ? ProgressMode::always
                   : o.progress == "never" ? ProgressMode::never
                                           : ProgressMode::automatic,
-                  isatty(fileno(stderr)) != 0, messages::score_end(program.value()));
+                  isatty(fileno(stderr)) != 0, messages::score_end(program));
   options.progress = [&bar](const Rational& now) { bar.update(now); };
+  std::unique_ptr<actors::RecordWriter> recorder;
+  if (outputs.record_file()) {
+    auto header = record_header({o.score, text, o.rate, o.bpm, o.policy, o.easing, o.shape_paths,
+                                 o.threads}, program);
+    if (!header) return std::cerr << header.error().render(), 2;
+    recorder = attach_record(outputs.record_file()->stream(), header.value(), options);
+  }
   // The frames file is written as the simulation produces the frames.
   std::vector<std::string> names;
-  for (const auto& fig : program.value().figures) names.push_back(fig.name);
-  const Rational per_unit = program.value().settings.seconds_per_time_unit.value_or(Rational(1));
+  for (const auto& fig : program.figures) names.push_back(fig.name);
+  const Rational per_unit = program.settings.seconds_per_time_unit.value_or(Rational(1));
   std::size_t frame_count = 0;
   options.frames = [&](std::span<const messages::PoseRecord* const> poses) {
     exporters::write_frame(outputs.frames->stream(), exporters::frame_of(names, poses, per_unit));
     ++frame_count;
   };
-  auto result = network::simulate(
-      program.value(), dir, options,
-      [&] { return std::make_shared<actors::RegisterEngine>(interp, exec); },
-      std::shared_ptr<const monitor::PriorityPolicy>(std::move(policy)));
+  int error_exit = 2;
+  auto result = simulate(p, error_exit);
   bar.finish();
   if (!result) {
     std::cerr << result.error().render();
-    return 2;
+    return error_exit;
   }
   const auto& r = result.value();
   const auto frames = exporters::frames_of(r.figures, r.seconds_per_unit);
@@ -326,16 +307,16 @@ int run(const RunOptions& o) {
                          fig.poses, fps);
   }
   exporters::write_report(outputs.report->stream(), frames, events_of(r));
-  exporters::TraceOptions topt;
-  topt.microseconds_per_time_unit = 1e6 * messages::to_double(r.seconds_per_unit);
-  exporters::write_trace(outputs.trace->stream(), records_of(r), topt);
+  if (outputs.trace) {
+    outputs.record_file()->stream().flush();
+    auto t = write_trace_of_record(outputs.record_file()->temporary().string(), outputs.trace->stream());
+    if (!t) return std::cerr << t.error().render(), 2;
+  }
   if (!outputs.commit()) return 2;
   std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << frame_count
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
   return 0;
 }
-
-}  // namespace
 
 void register_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
@@ -352,7 +333,8 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Frames file (JSON Lines; default OUT/<score>.frames.jsonl)");
   cmd->add_option("--bvh", o->bvh, "BVH file (default OUT/<score>.bvh; one per figure)");
   cmd->add_option("--report", o->report, "Report file (default OUT/<score>.report.txt)");
-  cmd->add_option("--trace", o->trace, "Chrome trace-event file (default OUT/<score>.trace.json)");
+  cmd->add_option("--trace", o->trace, "Chrome trace-event file (default: none)");
+  cmd->add_option("--record", o->record, "Lossless message record (docs/record.md; default: none)");
   cmd->add_option("--threads", o->threads, "OS threads for the processor fibers")
       ->check(CLI::Range(1, 64));
   std::vector<std::string> names;
@@ -367,7 +349,7 @@ void register_run_command(CLI::App& app, int& exit_code) {
                   "Progress bar on stderr: auto (when stderr is a terminal and the run is long), "
                   "always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}));
-  cmd->callback([o, &exit_code] { exit_code = run(*o); });
+  cmd->callback([o, &exit_code] { exit_code = run(*o, simulate); });
 }
 
 }  // namespace labansim::app

@@ -50,3 +50,16 @@ foreach(reader gesture led)
     nlohmann_json::nlohmann_json labansim_warnings)
   set_target_properties(${reader}_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endforeach()
+
+# The record reader (docs/record.md "Fuzzing"): the codec, the file reader and what they use.
+add_executable(record_fuzzer record_fuzzer.cpp ${PROJECT_SOURCE_DIR}/support/diagnostic.cpp
+  ${PROJECT_SOURCE_DIR}/actors/record_file.cpp ${PROJECT_SOURCE_DIR}/actors/record_sink.cpp)
+file(GLOB LABANSIM_FUZZ_RECORD ${PROJECT_SOURCE_DIR}/body/*.cpp ${PROJECT_SOURCE_DIR}/messages/*.cpp)
+target_sources(record_fuzzer PRIVATE ${LABANSIM_FUZZ_RECORD})
+target_include_directories(record_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(record_fuzzer PRIVATE GLM_FORCE_XYZW_ONLY)
+target_compile_options(record_fuzzer PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
+  -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+target_link_options(record_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(record_fuzzer PRIVATE Boost::headers glm::glm xxhash labansim_warnings)
+set_target_properties(record_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -343,7 +343,5 @@ using NetworkMessage =
 
 /// The message's type name, for the record ("BeginCycle", ...).
 std::string_view type_name(const NetworkMessage& m);
-/// A short JSON object describing the payload, for the record and the trace.
-std::string payload_json(const NetworkMessage& m);
 
 }  // namespace labansim::messages

@@ -1,5 +1,7 @@
 #include "network/figure_network.hpp"
 
+#include <algorithm>
+
 #include "monitor/progression_hooks.hpp"
 #include "monitor/scheduler.hpp"
 
@@ -61,14 +63,25 @@ std::vector<std::function<void()>> FigureNetwork::actors(monitor::Clock& clock,
                                                          std::uint64_t max_cycles) {
   std::vector<std::function<void()>> group;
   actors::Router* router = router_.get();
-  for (auto& p : processors_) {
-    actors::JointProcessor* proc = p.get();
-    group.push_back([proc, router] { proc->run(*router); });
+  for (messages::ActorId id : actor_ids()) {
+    if (id == messages::kMonitor) continue;
+    const auto stand_in = std::find_if(replaced_.begin(), replaced_.end(),
+                                       [id](const auto& r) { return r.first == id; });
+    if (stand_in != replaced_.end()) {
+      group.push_back(stand_in->second);
+    } else {
+      group.push_back([this, id, router] { run_alone(id, *router); });
+    }
   }
-  progression::ProgressionProcessor* prog = progression_.get();
-  group.push_back([prog, router] { prog->run(*router); });
   group.push_back([this, &clock, max_cycles] { run_ = monitor_->run(clock, max_cycles); });
   return group;
+}
+
+void FigureNetwork::run_alone(messages::ActorId id, actors::Router& router) {
+  if (id == progression_->id()) return progression_->run(router);
+  for (auto& p : processors_) {
+    if (p->id() == id) return p->run(router);
+  }
 }
 
 std::vector<messages::ActorId> FigureNetwork::actor_ids() const {

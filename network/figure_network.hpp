@@ -53,7 +53,8 @@ struct FigureResult {
   std::vector<monitor::TimedEvent> events;
   /// Contacts made and broken (the support ledger's), with their times.
   std::vector<messages::GeneratedContact> contact_notes;
-  /// The routing point's record (formatted by `record.entries()`).
+  /// The routing point's record (formatted by `record.entries()`; empty when it went to a
+  /// sink, SimulationOptions::record_sinks).
   actors::Record record;
   std::uint64_t messages = 0;
   /// §5.2: the contacts this figure's monitor judged (made, maintained, broken, failed).
@@ -74,6 +75,14 @@ class FigureNetwork {
   /// processor's, then the monitor's run under `clock` (at most `max_cycles`, 0: no bound).
   /// They are to run on one OS thread; the network must outlive them.
   std::vector<std::function<void()>> actors(monitor::Clock& clock, std::uint64_t max_cycles);
+  /// From now on `actors()` runs `body` instead of actor `id` (a joint processor or the
+  /// progression processor): a replay's stand-in (network/replay.hpp).
+  void replace_actor(messages::ActorId id, std::function<void()> body) {
+    replaced_.emplace_back(id, std::move(body));
+  }
+  /// Runs actor `id` (a joint processor or the progression processor) on the calling thread,
+  /// with `router` as its routing point, until it takes a Stop.
+  void run_alone(messages::ActorId id, actors::Router& router);
   /// The actor of each of `actors()`, in the same order.
   std::vector<messages::ActorId> actor_ids() const;
   /// Room for the poses of `frames` output frames.
@@ -83,6 +92,8 @@ class FigureNetwork {
     monitor_->set_pose_sink(std::move(sink), keep);
   }
   const monitor::Monitor& monitor() const { return *monitor_; }
+  /// The figure's name in the score.
+  const std::string& name() const { return name_; }
   actors::Router& router() { return *router_; }
   /// The run's results, moved out once every fiber has returned.
   FigureResult take_result();
@@ -97,6 +108,7 @@ class FigureNetwork {
   std::unique_ptr<monitor::ContactProcessor> contacts_;
   std::unique_ptr<monitor::Monitor> monitor_;
   monitor::MonitorRun run_;
+  std::vector<std::pair<messages::ActorId, std::function<void()>>> replaced_;
 };
 
 }  // namespace labansim::network

@@ -77,6 +77,8 @@ Result<ScoreNetworks> build_networks(
   for (std::size_t f = 0; f < program.figures.size(); ++f) {
     n.figures.push_back(
         std::make_unique<FigureNetwork>(program.figures[f], f, std::move(bodies[f]), setup));
+    if (f < options.record_sinks.size())
+      n.figures.back()->router().set_record_sink(options.record_sinks[f], options.keep_record);
     if (options.keep_poses)
       n.figures.back()->reserve_frames(expected_frames(setup.end, setup.frame_step));
   }
@@ -90,7 +92,10 @@ Result<SimulationResult> simulate(
     std::shared_ptr<const monitor::PriorityPolicy> policy) {
   auto built = build_networks(program, score_dir, options, make_engine, std::move(policy));
   if (!built) return failure(built.error());
-  ScoreNetworks& n = built.value();
+  return run_networks(built.value(), options);
+}
+
+SimulationResult run_networks(ScoreNetworks& n, const SimulationOptions& options) {
   SharedClock clock(n.figures.size(), n.setup.frame_step, options.progress);
   std::optional<FrameAssembler> assembler;
   if (options.frames) assembler.emplace(n.figures.size(), options.frames);

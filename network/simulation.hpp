@@ -27,6 +27,10 @@ struct SimulationOptions {
   std::optional<messages::Rational> frame_rate;
   /// Keep the message record (for the trace and replays).
   bool record = true;
+  /// Where each figure's record goes as the run makes it (score order), with `record`.
+  std::vector<actors::RecordSink*> record_sinks;
+  /// With `record`: each figure's result keeps its record too (FigureResult::record).
+  bool keep_record = true;
   /// Upper bound on cycles (a guard against runaway scores), 0: none.
   std::uint64_t max_cycles = 10'000'000;
   /// Called once per cycle with the clock's new time (for a progress display). Never reaches
@@ -69,6 +73,8 @@ Result<ScoreNetworks> build_networks(
     const std::function<std::shared_ptr<actors::InstructionEngine>()>& make_engine,
     std::shared_ptr<const monitor::PriorityPolicy> policy);
 
+/// Runs networks built by build_networks with `options` (as simulate does).
+SimulationResult run_networks(ScoreNetworks& n, const SimulationOptions& options);
 /// Runs the program. `make_engine` makes each joint processor's engine (it interprets and
 /// executes the processor's instructions); `policy` orders the pairs (§5.1). Errors: a body
 /// file that cannot be read (with its diagnostics).

@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 # The paper's §2.4 walk (Figure 2.10): frames, BVH, report and trace into out/.
-build/labansim run examples/walk.score --out out "$@"
+build/labansim run examples/walk.score --out out --trace out/walk.trace.json "$@"

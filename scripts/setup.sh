@@ -9,7 +9,7 @@ set -euo pipefail
 packages=(
   cmake g++ ninja-build pkg-config
   libboost-dev libboost-fiber-dev libboost-context-dev
-  libglm-dev libspdlog-dev libfmt-dev
+  libglm-dev libspdlog-dev libfmt-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
 )

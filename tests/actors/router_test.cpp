@@ -1,5 +1,6 @@
 // The routing point alone: mailboxes keep their order on one thread and across threads, and
-// the record holds every send and its receipt in the key's order, payloads as payload_json.
+// the record holds every send and its receipt in the key's order, payloads as the codec's JSON
+// (messages/codec.hpp).
 #include "actors/router.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <boost/fiber/all.hpp>
 
 #include "actors/runtime.hpp"
+#include "messages/codec.hpp"
 
 namespace labansim::actors {
 namespace {
@@ -18,6 +20,12 @@ messages::Query query(body::JointName j) {
   q.kind = messages::Query::Kind::position;
   q.joint = j;
   return q;
+}
+
+std::string json(const messages::NetworkMessage& m) {
+  std::string out;
+  messages::append_json(m, out);
+  return out;
 }
 
 Conversation conversation(std::uint32_t slot) {
@@ -78,12 +86,12 @@ TEST(Router, OneThreadMailboxesKeepTheirOrderAndTheRecordHasEveryReceipt) {
     EXPECT_EQ(*entries[k].receipt_order, k + 1);
     messages::Query q;
     q.joint = body::joint_at(static_cast<int>(k));
-    EXPECT_EQ(entries[k].payload, messages::payload_json(q));
+    EXPECT_EQ(entries[k].payload, json(q));
     EXPECT_EQ(entries[10 + k].type, "QueryReply");
     EXPECT_EQ(*entries[10 + k].receipt_order, k + 1);
     messages::QueryReply r;
     r.vector = body::Vec3(static_cast<double>(k), 0, 0);
-    EXPECT_EQ(entries[10 + k].payload, messages::payload_json(r));
+    EXPECT_EQ(entries[10 + k].payload, json(r));
   }
 }
 
@@ -103,32 +111,29 @@ TEST(Router, ChannelMailboxesOnTwoThreadsGiveTheSameRecordAsOneThread) {
   }
 }
 
-TEST(RecordedPayload, EveryTypeFormatsAsPayloadJson) {
-  RecordedLists lists;
-  messages::CycleReport report;
-  report.active.resize(2);
-  report.active[0].id = 5;
-  report.active[1].id = 9;
-  report.shortest_delay = Rational(1, 50);
-  messages::Execute execute{{3, 4}, Rational(1, 25)};
-  messages::ExecuteDone done;
-  done.events.resize(3);
-  messages::Mutation m;
-  m.kind = messages::Mutation::Kind::bend;
-  m.joint = body::JointName::left_elbow;
-  m.other = body::JointName::left_wrist;
-  m.vector = body::Vec3(0.1, -0.2, 0.3);
-  m.amount = 0.25;
-  messages::MutationReply mr;
-  mr.result.completed = false;
-  mr.result.residual = 0.125;
-  for (const messages::NetworkMessage& msg :
-       std::vector<messages::NetworkMessage>{messages::BeginCycle{Rational(2), Rational(1, 3)},
-                                             report, execute, done, m, mr, messages::Stop{}}) {
-    const RecordedPayload p = recorded_payload(msg, lists);
-    EXPECT_EQ(recorded_type(p), messages::type_name(msg));
-    EXPECT_EQ(recorded_json(p, lists), messages::payload_json(msg));
+TEST(Router, TheRecordIsHandedOverCycleByCycleInTheKeysOrder) {
+  // Sends of cycles 0, 1, 2, 3 in one slot; the sink gets cycle c once cycle c + 2 began.
+  struct Sink : RecordSink {
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> calls;  // (through, messages)
+    std::vector<std::uint64_t> cycles;
+    void write(std::span<const RecordedMessage> m, std::uint64_t through) override {
+      calls.emplace_back(through, m.size());
+      for (const auto& x : m) cycles.push_back(x.conversation.cycle);
+    }
+  } sink;
+  Router router(2, /*record=*/true, /*concurrent=*/false);
+  router.set_record_sink(&sink, /*keep=*/false);
+  for (std::uint64_t c = 0; c < 4; ++c) {
+    for (std::uint32_t slot : {1u, 0u}) {  // arrival order is not the key's
+      router.send(1, messages::kMonitor, Conversation{Rational(c), c, CycleStep::execute, slot},
+                  query(body::JointName::left_wrist));
+    }
   }
+  ASSERT_EQ(sink.calls.size(), 2u);
+  EXPECT_EQ(sink.calls[0], (std::pair<std::uint64_t, std::uint64_t>{0, 2}));
+  EXPECT_EQ(sink.calls[1], (std::pair<std::uint64_t, std::uint64_t>{1, 2}));
+  EXPECT_EQ(router.take_record().size(), 0u);  // nothing kept in the router
+  EXPECT_EQ(sink.cycles, (std::vector<std::uint64_t>{0, 0, 1, 1, 2, 2, 3, 3}));
 }
 
 }  // namespace

@@ -73,7 +73,7 @@ TEST(RunProgress, OnStderrOnlyWhenAskedAndTheOutputsAreUnchanged) {
   const std::string never =
       stderr_of("run " + kWalk + " --progress never", labansim::test::fresh_dir("lp_never"));
   EXPECT_EQ(never.find('['), std::string::npos) << never;
-  for (const char* f : {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json"}) {
+  for (const char* f : {"walk.frames.jsonl", "walk.bvh", "walk.report.txt"}) {
     std::ifstream a(always_dir / f, std::ios::binary), b(auto_dir / f, std::ios::binary);
     std::stringstream sa, sb;
     sa << a.rdbuf();

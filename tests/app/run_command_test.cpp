@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -41,7 +42,9 @@ TEST(RunCommand, AKneelsKneeIsNamedAsAKneeInTheReport) {
 
 TEST(RunCommand, TheWalkWritesEveryOutput) {
   const fs::path out = fresh_dir("walk");
-  ASSERT_EQ(run("run " + kWalk + " --out " + out.string()), 0);
+  ASSERT_EQ(run("run " + kWalk + " --out " + out.string() + " --trace " +
+                (out / "walk.trace.json").string()),
+            0);
   for (const char* f : {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json"}) {
     EXPECT_GT(fs::file_size(out / f), 100u) << f;
   }
@@ -65,17 +68,28 @@ TEST(RunCommand, TheWalkWritesEveryOutput) {
   }
 }
 
+TEST(RunCommand, NoTraceAndNoRecordUnlessAsked) {
+  const fs::path out = fresh_dir("defaults");
+  ASSERT_EQ(run("run " + kWalk + " --out " + out.string()), 0);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"walk.bvh", "walk.frames.jsonl", "walk.report.txt"}));
+}
+
 TEST(RunCommand, ByteIdenticalForOneTwoAndFourThreadsAndReruns) {
-  std::string golden[4];
+  std::string golden[5];
   for (int rerun = 0; rerun < 2; ++rerun) {
     for (int threads : {1, 2, 4}) {
       const fs::path out = fresh_dir("threads" + std::to_string(threads));
       ASSERT_EQ(
-          run("run " + kWalk + " --threads " + std::to_string(threads) + " --out " + out.string()),
+          run("run " + kWalk + " --threads " + std::to_string(threads) + " --out " + out.string() +
+              " --trace " + (out / "walk.trace.json").string() + " --record " +
+              (out / "walk.lsr").string()),
           0);
       int k = 0;
       for (const char* f :
-           {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json"}) {
+           {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json", "walk.lsr"}) {
         const std::string bytes = slurp(out / f);
         if (golden[k].empty()) golden[k] = bytes;
         EXPECT_EQ(bytes, golden[k]) << f << " with " << threads << " threads";
@@ -87,7 +101,9 @@ TEST(RunCommand, ByteIdenticalForOneTwoAndFourThreadsAndReruns) {
 
 TEST(RunCommand, TheTracesFlowsPairEverySendWithItsRecordedReceipt) {
   const fs::path out = fresh_dir("flows");
-  ASSERT_EQ(run("run " + kWalk + " --out " + out.string()), 0);
+  ASSERT_EQ(run("run " + kWalk + " --out " + out.string() + " --trace " +
+                (out / "walk.trace.json").string()),
+            0);
   const auto trace = nlohmann::json::parse(slurp(out / "walk.trace.json"));
   std::map<int, std::string> thread_name;         // tid -> actor
   std::map<std::uint64_t, std::string> sent_to;   // message -> receiver "figure/actor"
@@ -98,11 +114,11 @@ TEST(RunCommand, TheTracesFlowsPairEverySendWithItsRecordedReceipt) {
     const std::string ph = e["ph"].get<std::string>();
     const int tid = e["tid"].get<int>();
     if (ph == "M" && e["name"] == "thread_name") thread_name[tid] = e["args"]["name"];
-    if (ph == "X" && e["cat"] == "sent") {
+    if (ph == "X" && e["args"]["phase"] == "sent") {
       const auto m = e["args"]["message"].get<std::uint64_t>();
       EXPECT_TRUE(sent_to.emplace(m, e["args"]["to"].get<std::string>()).second);
     }
-    if (ph == "X" && e["cat"] == "handled") {
+    if (ph == "X" && e["args"]["phase"] == "handled") {
       const auto m = e["args"]["message"].get<std::uint64_t>();
       ASSERT_TRUE(sent_to.count(m)) << "a receipt before its send: " << m;
       EXPECT_TRUE(handled_on.emplace(m, tid).second) << "two receipts of " << m;

@@ -84,7 +84,8 @@ TEST(Trace, ASlicePerRecordOnItsActorsTrackOnTheSimulationTimeAxis) {
   for (std::size_t i = 0; i < slices.size(); ++i) {
     const json& s = slices[i];
     EXPECT_EQ(s["args"]["sequence"], records[i].sequence);
-    EXPECT_EQ(s["cat"], records[i].phase == MessagePhase::sent ? "sent" : "handled");
+    EXPECT_EQ(s["args"]["phase"], records[i].phase == MessagePhase::sent ? "sent" : "handled");
+    EXPECT_EQ(s["cat"], "message");
     EXPECT_GT(s["dur"].get<double>(), 0);
     if (i > 0) {
       EXPECT_GE(s["ts"].get<double>(),
@@ -137,9 +138,21 @@ TEST(Trace, EveryFlowGoesFromASendSliceToItsReceiptSlice) {
     }
     return false;
   };
+  // Each flow point has its slice's ts, pid, tid and category (DevTools' trace engine binds
+  // a flow to such a slice only).
+  auto at_a_slice_start = [&](const json& e) {
+    for (const json& x : t["traceEvents"]) {
+      if (x["ph"] == "X" && x["ts"] == e["ts"] && x["pid"] == e["pid"] && x["tid"] == e["tid"] &&
+          x["cat"] == e["cat"])
+        return true;
+    }
+    return false;
+  };
   for (const auto& [id, s] : starts) {
     ASSERT_TRUE(finishes.count(id)) << id;
     const json& f = finishes.at(id);
+    EXPECT_TRUE(at_a_slice_start(s)) << s.dump();
+    EXPECT_TRUE(at_a_slice_start(f)) << f.dump();
     EXPECT_LT(s["ts"].get<double>(), f["ts"].get<double>());
     EXPECT_TRUE(inside_a_slice(s)) << s.dump();
     EXPECT_TRUE(inside_a_slice(f)) << f.dump();
@@ -159,6 +172,17 @@ TEST(Trace, TheTimeUnitIsAnOptionAndTheOutputDeterministic) {
       EXPECT_DOUBLE_EQ(e["ts"].get<double>(), 40.0);
     }
   }
+}
+
+TEST(Trace, TheRunsOptionsGoIntoItsMetadata) {
+  std::ostringstream out;
+  TraceOptions o;
+  o.metadata = {{"policy", "\"paper\""}, {"threads", "2"}};
+  write_trace(out, sample_records(), o);
+  const json t = json::parse(out.str());
+  EXPECT_EQ(t["otherData"]["policy"], "paper");
+  EXPECT_EQ(t["otherData"]["threads"], 2);
+  EXPECT_EQ(t["otherData"]["generator"], "labansim");
 }
 
 TEST(Trace, AnEmptyRecordIsAValidTrace) {

@@ -1,3 +1,3 @@
 labansim_add_test(messages_tests
-  SOURCES rational_test.cpp stream_test.cpp
+  SOURCES codec_test.cpp rational_test.cpp stream_test.cpp
   LIBS labansim_messages)

@@ -106,7 +106,7 @@ TEST(StepAnswer, SamePosesWithAndWithoutAndFewerMessages) {
   // With answers: every Execute of a direction step carries one, and no step asks for it.
   std::size_t answered = 0, asked = 0, unanswered_asked = 0;
   for (const auto& e : a.record.entries()) {
-    answered += e.type == "Execute" && e.payload.find("\"answer\"") != std::string::npos;
+    answered += e.type == "Execute" && e.payload.find("\"answer\":{") != std::string::npos;
     asked += e.type == "Query" && e.payload.find("resolve_with_position") != std::string::npos;
   }
   for (const auto& e : b.record.entries())

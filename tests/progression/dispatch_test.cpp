@@ -44,7 +44,7 @@ TEST(Dispatch, TheSwingGoesToTheAnkleProcessorInAdvanceThroughTheMonitor) {
   ASSERT_EQ(ankle.size(), 1u);
   EXPECT_EQ(ankle[0].from, messages::kMonitor);  // never directly
   EXPECT_NE(ankle[0].payload.find("\"start\":\"1/2\""), std::string::npos) << ankle[0].payload;
-  EXPECT_NE(ankle[0].payload.find("\"instruction\":\"direction 1/2\""), std::string::npos);
+  EXPECT_NE(ankle[0].payload.find("\"instruction\":{\"DirectionSign\":{\"duration\":\"1/2\""), std::string::npos);
   EXPECT_LT(ankle[0].time, Rational(1, 2));  // sent before its start: at 0, with the contacts
   EXPECT_TRUE(ankle[0].receipt_order.has_value());
   // The foot's orientation goes with it to the end-of-foot processor; the freed left foot's
@@ -58,8 +58,15 @@ TEST(Dispatch, TheSwingGoesToTheAnkleProcessorInAdvanceThroughTheMonitor) {
   bool reported = false;
   for (const auto& e : f.record.entries()) {
     if (e.sequence >= ankle[0].sequence) break;
-    if (e.type == "ProgressReport" && e.payload.find("\"dispatches\":3") != std::string::npos)
-      reported = true;
+    if (e.type != "ProgressReport") continue;
+    // Its dispatches: three objects, each beginning with its processor.
+    const auto at = e.payload.find("\"dispatches\":[");
+    std::size_t n = 0;
+    for (auto k = e.payload.find("{\"processor\":", at); at != std::string::npos &&
+                                                         k != std::string::npos;
+         k = e.payload.find("{\"processor\":", k + 1))
+      ++n;
+    if (n == 3) reported = true;
   }
   EXPECT_TRUE(reported);
 }
@@ -105,7 +112,7 @@ TEST(Dispatch, AFacingSignOfASupportJointTurnsThatFoot) {
   const auto& f = r.figures[0];
   const auto facing = dispatches_to(f, JointName::right_ankle);
   ASSERT_EQ(facing.size(), 1u);
-  EXPECT_NE(facing[0].payload.find("\"instruction\":\"facing 1\""), std::string::npos);
+  EXPECT_NE(facing[0].payload.find("\"instruction\":{\"FacingSign\":{\"duration\":\"1\""), std::string::npos);
   EXPECT_NE(facing[0].payload.find("\"start\":\"0\""), std::string::npos);
   const auto& first = f.poses.front();
   const auto& end = f.poses.back();
@@ -133,7 +140,7 @@ TEST(Dispatch, AWholeBodyRevolutionIntroducesRevolutionSignsToTheSupports) {
   for (JointName a : {JointName::left_ankle, JointName::right_ankle}) {
     const auto d = dispatches_to(f, a);
     ASSERT_EQ(d.size(), 1u) << body::name(a);
-    EXPECT_NE(d[0].payload.find("\"instruction\":\"revolution 2\""), std::string::npos);
+    EXPECT_NE(d[0].payload.find("\"instruction\":{\"RevolutionSign\":{\"duration\":\"2\""), std::string::npos);
     EXPECT_NE(d[0].payload.find("\"start\":\"0\""), std::string::npos);
   }
   // Each foot turns a quarter clockwise with the body, half of it by 1, each about its ankle.
