@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <tuple>
 
+#include <spdlog/spdlog.h>
+
 #include "messages/codec.hpp"
 
 namespace labansim::actors {
@@ -25,6 +27,21 @@ class MaybeLock {
   std::mutex* m_;
 };
 
+// `trace` level: every message, as it is sent (docs/cli.md "Logs").
+void log_message(const Envelope& l) {
+  const auto actor = [](messages::ActorId id) -> std::string {
+    if (id == messages::kMonitor) return "monitor";
+    if (id == messages::kProgression) return "progression";
+    return std::string(body::name(body::joint_at(id - 1)));
+  };
+  std::string fields;
+  messages::append_json(l.message, fields);
+  spdlog::trace("cycle {} (time {}) step {} slot {} position {}: {} -> {} {} {}",
+                l.conversation.cycle, messages::to_string(l.conversation.time),
+                static_cast<int>(l.conversation.step), l.conversation.slot, l.position,
+                actor(l.from), actor(l.to), messages::type_name(l.message), fields);
+}
+
 }  // namespace
 
 Router::Router(std::size_t actors, bool record, bool concurrent)
@@ -37,6 +54,7 @@ void Router::send(Letter&& l) {
   if (!concurrent_ && !record_) {  // one thread, no record: count, rank, deliver
     ++count_;
     l->position = next_position(l->conversation);
+    if (spdlog::should_log(spdlog::level::trace)) log_message(*l);
     if (gate_ != nullptr) return gate_->hold(std::move(l));
     Mailbox& to = *mailboxes_[l->to];
     to.push(std::move(l));
@@ -46,6 +64,7 @@ void Router::send(Letter&& l) {
     MaybeLock lock(mutex_, concurrent_);
     ++count_;
     l->position = next_position(l->conversation);
+    if (spdlog::should_log(spdlog::level::trace)) log_message(*l);
     if (record_) {
       const Conversation& c = l->conversation;
       if (pending_.empty()) oldest_cycle_ = c.cycle;

@@ -3,7 +3,7 @@
 file(GLOB LABANSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(labansim ${LABANSIM_APP_SOURCES})
 set_target_properties(labansim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_link_libraries(labansim PRIVATE labansim_body CLI11::CLI11 labansim_warnings)
+target_link_libraries(labansim PRIVATE labansim_body CLI11::CLI11 spdlog::spdlog labansim_warnings)
 foreach(lib labansim_messages labansim_notation labansim_frontends labansim_actors labansim_monitor labansim_network labansim_exporters)
   if(TARGET ${lib})
     target_link_libraries(labansim PRIVATE ${lib})

@@ -9,6 +9,8 @@
 
 #include <unistd.h>
 
+#include <spdlog/spdlog.h>
+
 #include "actors/register_engine.hpp"
 #include "app/commands.hpp"
 #include "app/progress_bar.hpp"
@@ -260,6 +262,8 @@ int run(const RunOptions& o, const Simulate& simulate) {
   auto prepared = prepare_run(o);
   if (const int* code = std::get_if<int>(&prepared)) return *code;
   PreparedRun& p = std::get<PreparedRun>(prepared);
+  spdlog::info("{}: score read, {} figure(s), the score ends at {}", o.score, p.program.figures.size(),
+               messages::to_string(messages::score_end(p.program)));
   network::SimulationOptions& options = p.options;
   const std::string& text = p.text;
   const messages::Program& program = p.program;
@@ -298,6 +302,8 @@ int run(const RunOptions& o, const Simulate& simulate) {
     return error_exit;
   }
   const auto& r = result.value();
+  spdlog::info("{}: {} cycles, {} frames, the last processor dormant at {}", o.score, r.cycles,
+               frame_count, messages::to_string(r.end_time));
   const auto frames = exporters::frames_of(r.figures, r.seconds_per_unit);
   const double fps = messages::to_double(r.frame_rate);
   if (outputs.bvh.size() != r.figures.size()) return 2;  // one network per figure of the score
@@ -313,6 +319,8 @@ int run(const RunOptions& o, const Simulate& simulate) {
     if (!t) return std::cerr << t.error().render(), 2;
   }
   if (!outputs.commit()) return 2;
+  spdlog::info("{}: outputs written in {}{}{}", o.score, o.out, o.trace.empty() ? "" : ", trace " + o.trace,
+               o.record.empty() ? "" : ", record " + o.record);
   std::cerr << "labansim: " << o.score << ": " << r.cycles << " cycles, " << frame_count
             << " frames, " << r.figures.size() << " figure(s), outputs in " << o.out << "\n";
   return 0;

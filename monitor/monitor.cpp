@@ -5,6 +5,8 @@
 #include "actors/body_port.hpp"
 #include "monitor/contact_processor.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace labansim::monitor {
 
 using messages::NetworkMessage;
@@ -146,7 +148,12 @@ void Monitor::converse_stop(messages::ActorId to) {
 }
 
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
-  for (const auto& e : events) events_.push_back({time, e});
+  for (const auto& e : events) {
+    events_.push_back({time, e});
+    if (e.kind == messages::InstructionEvent::Kind::limit && spdlog::should_log(spdlog::level::debug))
+      spdlog::debug("{}: {}: limit of {} {}: {} (left {:.6f})", figure_, messages::to_string(time),
+                    body::name(e.processor), e.instruction, e.detail, e.residual);
+  }
 }
 
 std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rational& elapsed) {

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include <spdlog/spdlog.h>
+
 namespace labansim::monitor {
 namespace {
 
@@ -26,6 +28,31 @@ struct Entry {
   std::uint32_t position = kKeptId;
   std::uint32_t id = 0;
 };
+
+// §5.1 at debug level: the order a policy gave, group by group, with why each stands there
+// and the heuristics' joints.
+void log_order(const PriorityPolicy& policy, const ExecutionOrder& order,
+               const PriorityContext& context) {
+  static constexpr const char* kStanding[] = {"overlapping maximal", "isolated maximal",
+                                              "contained", "by depth"};
+  std::string text;
+  for (const auto& g : order.groups) {
+    text += text.empty() ? "" : "; ";
+    text += std::string(body::name(g.processor)) + " (";
+    for (std::size_t i = 0; i < g.ids.size(); ++i)
+      text += (i ? "," : "") + std::to_string(g.ids[i]);
+    text += ") " + std::string(kStanding[static_cast<int>(g.standing)]);
+  }
+  std::string supports, passive;
+  for (int j = 0; j < body::kJointCount; ++j) {
+    if (context.supporting_joints.test(static_cast<std::size_t>(j)))
+      supports += (supports.empty() ? "" : ",") + std::string(body::name(body::joint_at(j)));
+    if (context.passive_contact_points.test(static_cast<std::size_t>(j)))
+      passive += (passive.empty() ? "" : ",") + std::string(body::name(body::joint_at(j)));
+  }
+  spdlog::debug("priority ({}): {}; root {}; heuristic 1 supports [{}]; heuristic 2 passive [{}]",
+                policy.name(), text, body::name(context.rooting.root()), supports, passive);
+}
 
 }  // namespace
 
@@ -62,6 +89,11 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
           for (const Entry& e : g)
             ids.push_back(e.position == kKeptId ? e.id : pairs[e.position].id);
         }
+        if (spdlog::should_log(spdlog::level::debug))
+          spdlog::debug(
+              "priority ({}): the last order, by position (same pairs, root and "
+              "heuristics' joints)",
+              policy->name());
         return out;
       }
     }
@@ -78,6 +110,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
     }
     const PriorityContext context{db.rooting(), now.supporting_joints, now.passive_contact_points};
     const ExecutionOrder order = policy->order(scoped, context);
+    if (spdlog::should_log(spdlog::level::debug)) log_order(*policy, order, context);
     cache->order.clear();
     for (const auto& g : order.groups) {
       messages::PairIds ids;

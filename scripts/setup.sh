@@ -37,7 +37,7 @@ if ((${#missing[@]} > 0)); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The BVH read-back test's three.js (tests/exporters/package.json, version pinned by its lock
+# The read-back tests' npm modules, three.js and DevTools' trace engine (tests/exporters/package.json, versions pinned by its lock
 # file) goes into the build tree, <build dir>/node/node_modules, where the test looks for it.
 # npm ci runs only when it is missing or the lock file changed.
 if [[ "${1:-}" == "--test" ]]; then

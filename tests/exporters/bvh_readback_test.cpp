@@ -16,40 +16,17 @@
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
 #include "motion.hpp"
+#include "node_support.hpp"
 
 namespace labansim::exporters {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int status = -1;
-  std::string output;
-};
-
-CommandRun run(const std::string& command) {
-  CommandRun r;
-  FILE* p = ::popen(command.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = ::pclose(p);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
-
-/// Where scripts/setup.sh --test put three.js: $LABANSIM_NODE_DIR if set, else this build
-/// tree's node/, else the default build tree's (sanitize.sh's build-asan shares build/'s).
-std::vector<fs::path> node_dirs() {
-  std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("LABANSIM_NODE_DIR")) dirs.emplace_back(env);
-  dirs.emplace_back(LABANSIM_NODE_DIR);
-  dirs.emplace_back(fs::path(LABANSIM_SOURCE_DIR) / "build" / "node");
-  return dirs;
-}
+using testing::CommandRun;
+using testing::node_dirs;
+using testing::quoted;
+using testing::run;
 
 TEST(BvhReadBack, ThreeJsBvhLoaderReproducesEveryJointOfEveryFrame) {
   const fs::path script = fs::path(LABANSIM_EXPORTERS_TEST_DIR) / "bvh_readback.mjs";
