@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <tuple>
 
-#include <spdlog/spdlog.h>
-
+#include "actors/log.hpp"
 #include "messages/codec.hpp"
 
 namespace labansim::actors {
@@ -36,10 +35,13 @@ void log_message(const Envelope& l) {
   };
   std::string fields;
   messages::append_json(l.message, fields);
-  spdlog::trace("cycle {} (time {}) step {} slot {} position {}: {} -> {} {} {}",
-                l.conversation.cycle, messages::to_string(l.conversation.time),
-                static_cast<int>(l.conversation.step), l.conversation.slot, l.position,
-                actor(l.from), actor(l.to), messages::type_name(l.message), fields);
+  log::write(log::Level::trace,
+             "cycle " + std::to_string(l.conversation.cycle) + " (time " +
+                 messages::to_string(l.conversation.time) + ") step " +
+                 std::to_string(static_cast<int>(l.conversation.step)) + " slot " +
+                 std::to_string(l.conversation.slot) + " position " + std::to_string(l.position) +
+                 ": " + actor(l.from) + " -> " + actor(l.to) + " " +
+                 std::string(messages::type_name(l.message)) + " " + fields);
 }
 
 }  // namespace
@@ -54,7 +56,7 @@ void Router::send(Letter&& l) {
   if (!concurrent_ && !record_) {  // one thread, no record: count, rank, deliver
     ++count_;
     l->position = next_position(l->conversation);
-    if (spdlog::should_log(spdlog::level::trace)) log_message(*l);
+    if (log::enabled(log::Level::trace)) log_message(*l);
     if (gate_ != nullptr) return gate_->hold(std::move(l));
     Mailbox& to = *mailboxes_[l->to];
     to.push(std::move(l));
@@ -64,7 +66,7 @@ void Router::send(Letter&& l) {
     MaybeLock lock(mutex_, concurrent_);
     ++count_;
     l->position = next_position(l->conversation);
-    if (spdlog::should_log(spdlog::level::trace)) log_message(*l);
+    if (log::enabled(log::Level::trace)) log_message(*l);
     if (record_) {
       const Conversation& c = l->conversation;
       if (pending_.empty()) oldest_cycle_ = c.cycle;

@@ -7,7 +7,7 @@
 #include "monitor/contact_processor.hpp"
 #include "monitor/monitor.hpp"
 
-#include <spdlog/spdlog.h>
+#include "actors/log.hpp"
 
 namespace labansim::monitor {
 
@@ -20,10 +20,13 @@ void ContactProcessor::record(const State& s, Status status, const Rational& t, 
   if (!s.owner) return;  // judged by every figure it touches, reported by contact 1's
   records_.push_back({status, t, s.c.block.id, s.c.name_1, s.c.name_2, d, s.c.block.lower_limit,
                       s.c.block.upper_limit, 0.0, std::nullopt});
-  if (spdlog::should_log(spdlog::level::debug))
-    spdlog::debug("{}: contact {} {} with {}: {} at distance {:.6f} m (limits {:.6f}..{:.6f})",
-                  messages::to_string(t), s.c.block.id, s.c.name_1, s.c.name_2, name(status), d,
-                  s.c.block.lower_limit, s.c.block.upper_limit);
+  if (actors::log::enabled(actors::log::Level::debug))
+    actors::log::write(actors::log::Level::debug,
+                       messages::to_string(t) + ": contact " + std::to_string(s.c.block.id) +
+                           " " + s.c.name_1 + " with " + s.c.name_2 + ": " +
+                           std::string(name(status)) + " at distance " + std::to_string(d) +
+                           " m (limits " + std::to_string(s.c.block.lower_limit) + ".." +
+                           std::to_string(s.c.block.upper_limit) + ")");
 }
 
 void ContactProcessor::judge(Monitor& m, State& s, const Rational& end) {

@@ -5,7 +5,7 @@
 #include "actors/body_port.hpp"
 #include "monitor/contact_processor.hpp"
 
-#include <spdlog/spdlog.h>
+#include "actors/log.hpp"
 
 namespace labansim::monitor {
 
@@ -150,9 +150,12 @@ void Monitor::converse_stop(messages::ActorId to) {
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
   for (const auto& e : events) {
     events_.push_back({time, e});
-    if (e.kind == messages::InstructionEvent::Kind::limit && spdlog::should_log(spdlog::level::debug))
-      spdlog::debug("{}: {}: limit of {} {}: {} (left {:.6f})", figure_, messages::to_string(time),
-                    body::name(e.processor), e.instruction, e.detail, e.residual);
+    if (e.kind == messages::InstructionEvent::Kind::limit &&
+        actors::log::enabled(actors::log::Level::debug))
+      actors::log::write(actors::log::Level::debug,
+                         figure_ + ": " + messages::to_string(time) + ": limit of " +
+                             std::string(body::name(e.processor)) + " " + e.instruction + ": " +
+                             e.detail + " (left " + std::to_string(e.residual) + ")");
   }
 }
 

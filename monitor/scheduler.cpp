@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include <spdlog/spdlog.h>
+#include "actors/log.hpp"
 
 namespace labansim::monitor {
 namespace {
@@ -50,8 +50,11 @@ void log_order(const PriorityPolicy& policy, const ExecutionOrder& order,
     if (context.passive_contact_points.test(static_cast<std::size_t>(j)))
       passive += (passive.empty() ? "" : ",") + std::string(body::name(body::joint_at(j)));
   }
-  spdlog::debug("priority ({}): {}; root {}; heuristic 1 supports [{}]; heuristic 2 passive [{}]",
-                policy.name(), text, body::name(context.rooting.root()), supports, passive);
+  actors::log::write(actors::log::Level::debug,
+                     "priority (" + std::string(policy.name()) + "): " + text + "; root " +
+                         std::string(body::name(context.rooting.root())) +
+                         "; heuristic 1 supports [" + supports + "]; heuristic 2 passive [" +
+                         passive + "]");
 }
 
 }  // namespace
@@ -89,11 +92,11 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
           for (const Entry& e : g)
             ids.push_back(e.position == kKeptId ? e.id : pairs[e.position].id);
         }
-        if (spdlog::should_log(spdlog::level::debug))
-          spdlog::debug(
-              "priority ({}): the last order, by position (same pairs, root and "
-              "heuristics' joints)",
-              policy->name());
+        if (actors::log::enabled(actors::log::Level::debug))
+          actors::log::write(actors::log::Level::debug,
+                             "priority (" + std::string(policy->name()) +
+                                 "): the last order, by position (same pairs, root and "
+                                 "heuristics' joints)");
         return out;
       }
     }
@@ -110,7 +113,7 @@ Scheduler make_scheduler(std::shared_ptr<const PriorityPolicy> policy,
     }
     const PriorityContext context{db.rooting(), now.supporting_joints, now.passive_contact_points};
     const ExecutionOrder order = policy->order(scoped, context);
-    if (spdlog::should_log(spdlog::level::debug)) log_order(*policy, order, context);
+    if (actors::log::enabled(actors::log::Level::debug)) log_order(*policy, order, context);
     cache->order.clear();
     for (const auto& g : order.groups) {
       messages::PairIds ids;

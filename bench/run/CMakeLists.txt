@@ -6,4 +6,4 @@ set_target_properties(record_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT
 target_compile_definitions(record_bench PRIVATE LABANSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LABANSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(record_bench PRIVATE labansim_network labansim_exporters labansim_frontends
-  CLI11::CLI11 benchmark::benchmark labansim_warnings)
+  CLI11::CLI11 spdlog::spdlog benchmark::benchmark labansim_warnings)

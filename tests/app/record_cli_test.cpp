@@ -148,9 +148,9 @@ TEST(PerturbedRecord, ReplayStopsAtTheChangedReply) {
       0);
   using labansim::messages::processor_actor;
   const auto wrist = processor_actor(labansim::body::JointName::left_wrist);
-  // The 40th QueryReply from the monitor to the left wrist: its vector's x (first byte).
+  // The 11th QueryReply from the monitor to the left wrist: its vector's x (first byte).
   const Located at = locate(record, labansim::messages::kMonitor, wrist,
-                            labansim::messages::type_index("QueryReply"), 40);
+                            labansim::messages::type_index("QueryReply"), 10);
   const std::string bad = (dir / "bad.lsr").string();
   perturb(at, bad, 0);
   const auto ran = labansim("replay " + bad + " --out " + (dir / "replay").string(), dir);
@@ -221,7 +221,7 @@ TEST(BadRecord, EachIsRefusedWithWhatWasExpectedAndNoOutput) {
   std::string other = bytes;
   other[8] = 2;
   refused("record print " + write("v2.lsr", other), dir,
-          "a record of another format version (expected version 1, found version 2)");
+          "a record of another format version at byte 8 (expected version 1, found version 2)");
   refused("record print " + score("walk"), dir, "not a labansim record");
   refused("verify " + score("hand_clap") + " --against " + record, dir,
           "the score's hash does not match the record's");
@@ -235,7 +235,7 @@ TEST(RecordPrint, JsonLinesFilteredByActorCycleAndType) {
   const fs::path dir = fresh_dir("record_print");
   const std::string record = walk_record(dir);
   const fs::path out = dir / "print.jsonl";
-  ASSERT_EQ(labansim("record print " + record + " --actor left_wrist --cycle 3..4 --type Query",
+  ASSERT_EQ(labansim("record print " + record + " --actor left_wrist --cycle 3..4 --type Mutation",
                      dir, out.string())
                 .code,
             0);
@@ -247,13 +247,15 @@ TEST(RecordPrint, JsonLinesFilteredByActorCycleAndType) {
   for (; std::getline(lines, line); ++n) {
     EXPECT_NE(line.find("\"to\":\"monitor\""), std::string::npos) << line;
     EXPECT_NE(line.find("\"from\":\"left_wrist\""), std::string::npos) << line;
-    EXPECT_NE(line.find("\"type\":\"Query\""), std::string::npos) << line;
+    EXPECT_NE(line.find("\"type\":\"Mutation\""), std::string::npos) << line;
     EXPECT_TRUE(line.find("\"cycle\":3,") != std::string::npos ||
                 line.find("\"cycle\":4,") != std::string::npos)
         << line;
-    EXPECT_NE(line.find("\"fields\":{\"kind\":"), std::string::npos) << line;
+    EXPECT_NE(line.find("\"fields\":{\"primitive\":\"MOVE\",\"joint\":\"left_wrist\""),
+              std::string::npos)
+        << line;
   }
-  EXPECT_GT(n, 0u);
+  EXPECT_EQ(n, 2u);  // one MOVE a cycle
 }
 
 // Golden records (after Box2D's determinism hash): the hash of the messages of the walk's and
@@ -266,7 +268,7 @@ TEST(GoldenRecord, TheWalkAndTheHandClap) {
   const fs::path dir = fresh_dir("golden");
   fs::create_directories(dir);
   for (const auto& [name, golden] :
-       {std::pair<std::string, std::string>{"walk", "WALK_GOLDEN"}, {"hand_clap", "CLAP_GOLDEN"}}) {
+       {std::pair<std::string, std::string>{"walk", "23cb39ebc787b928"}, {"hand_clap", "59fae752c925e393"}}) {
     const std::string record = (dir / (name + ".lsr")).string();
     ASSERT_EQ(
         labansim("run " + score(name) + " --out " + dir.string() + " --record " + record, dir).code,

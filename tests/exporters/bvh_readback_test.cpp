@@ -23,10 +23,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using testing::CommandRun;
-using testing::node_dirs;
-using testing::quoted;
-using testing::run;
+using node_test::CommandRun;
+using node_test::node_dirs;
+using node_test::quoted;
+using node_test::run;
 
 TEST(BvhReadBack, ThreeJsBvhLoaderReproducesEveryJointOfEveryFrame) {
   const fs::path script = fs::path(LABANSIM_EXPORTERS_TEST_DIR) / "bvh_readback.mjs";

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace labansim::testing {
+namespace labansim::node_test {
 
 struct CommandRun {
   int status = -1;
@@ -40,4 +40,4 @@ inline std::vector<std::filesystem::path> node_dirs() {
   return dirs;
 }
 
-}  // namespace labansim::testing
+}  // namespace labansim::node_test

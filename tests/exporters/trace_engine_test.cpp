@@ -15,12 +15,12 @@ namespace labansim::exporters {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::quoted;
-using testing::run;
+using node_test::quoted;
+using node_test::run;
 
 TEST(TraceEngine, DevToolsBuildsEveryFlowOfTheWalksTrace) {
   fs::path modules;
-  for (const fs::path& dir : testing::node_dirs()) {
+  for (const fs::path& dir : node_test::node_dirs()) {
     if (fs::exists(dir / "node_modules" / "@paulirish" / "trace_engine" / "analyze-trace.mjs")) {
       modules = dir / "node_modules";
       break;

@@ -163,8 +163,8 @@ TEST(Trace, TheTimeUnitIsAnOptionAndTheOutputDeterministic) {
   const auto records = sample_records();
   std::ostringstream a;
   std::ostringstream b;
-  write_trace(a, records, TraceOptions{1000.0});
-  write_trace(b, records, TraceOptions{1000.0});
+  write_trace(a, records, TraceOptions{1000.0, {}});
+  write_trace(b, records, TraceOptions{1000.0, {}});
   EXPECT_EQ(a.str(), b.str());
   const json t = json::parse(a.str());
   for (const json& e : t["traceEvents"]) {
