@@ -13,5 +13,7 @@ void register_convert_command(CLI::App& app, int& exit_code);
 void register_record_command(CLI::App& app, int& exit_code);
 void register_replay_command(CLI::App& app, int& exit_code);
 void register_verify_command(CLI::App& app, int& exit_code);
+void register_serve_command(CLI::App& app, int& exit_code);
+void register_render_command(CLI::App& app, int& exit_code);
 
 }  // namespace labansim::app

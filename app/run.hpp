@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "actors/engine.hpp"
+#include "app/budget.hpp"
 #include "messages/program.hpp"
 #include "monitor/priority.hpp"
 #include "network/simulation.hpp"
@@ -24,12 +25,14 @@ struct RunOptions {
   double rate = 0;  // 0: the score's
   std::string out = "out";
   std::string frames, bvh, report, trace, record;  // trace, record: only when given
+  std::string gltf;                                // empty: none
   int threads = 1;
   std::string policy = "paper";
   std::string easing = "identity";
   std::string shape_paths = "linear";
   std::string progress = "auto";
   double bpm = 0;  // 0: LINTEL's (LED scores)
+  Limits limits;
 };
 
 /// A run ready to simulate: the score's text and program, its engines, its policy, the
@@ -42,8 +45,9 @@ struct PreparedRun {
   network::SimulationOptions options;
   std::string dir;
 };
-/// Reads the score (its warnings on stderr) and prepares its run; else the exit code, the
-/// diagnostics printed (1: invalid score, 2: unreadable).
+/// Reads the score (its warnings on stderr), refuses a score with no figure or over its budget
+/// (app/budget.hpp) and prepares its run; else the exit code, the diagnostics printed (1: an
+/// invalid score, a file over the input limit, a run over its budget; 2: unreadable).
 std::variant<PreparedRun, int> prepare_run(const RunOptions& o);
 /// How a run simulates: the result, or the diagnostics and (in `error_exit`, 2 unless set) the
 /// exit code.

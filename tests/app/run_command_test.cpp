@@ -4,6 +4,7 @@
 
 #include "tests/app/cli_support.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -68,13 +69,42 @@ TEST(RunCommand, TheWalkWritesEveryOutput) {
   }
 }
 
-TEST(RunCommand, NoTraceAndNoRecordUnlessAsked) {
-  const fs::path out = fresh_dir("defaults");
-  ASSERT_EQ(run("run " + kWalk + " --out " + out.string()), 0);
+TEST(RunCommand, NoTraceAndNoRecordUnlessAskedAndTheOtherOutputsTheSame) {
+  const fs::path plain = fresh_dir("no_trace"), traced = fresh_dir("with_trace");
+  ASSERT_EQ(run("run " + kWalk + " --out " + plain.string()), 0);
+  ASSERT_EQ(run("run " + kWalk + " --out " + traced.string() + " --trace " +
+                (traced / "walk.trace.json").string() + " --record " +
+                (traced / "walk.lsr").string()),
+            0);
   std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(plain)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"walk.bvh", "walk.frames.jsonl", "walk.report.txt"}));
+  for (const auto& n : names) EXPECT_EQ(slurp(plain / n), slurp(traced / n)) << n;
+}
+
+// What a run's output says of its thread count: the trace's metadata and the record's header
+// name the `--threads` given (docs/record.md), so those are masked; the rest must not differ.
+std::string without_thread_count(const std::string& file, std::string bytes) {
+  if (file.ends_with(".trace.json")) {
+    const std::size_t at = bytes.find("\"threads\":");
+    if (at != std::string::npos) {
+      const std::size_t end = bytes.find_first_not_of("0123456789", at + 10);
+      bytes.replace(at, end - at, "\"threads\":N");
+    }
+  }
+  if (file.ends_with(".lsr") && bytes.size() > 12) {
+    // The magic and version (12 bytes), the header's varint length, the header: the messages
+    // follow.
+    std::size_t at = 12, length = 0;
+    for (int shift = 0; at < bytes.size(); shift += 7) {
+      const auto b = static_cast<unsigned char>(bytes[at++]);
+      length |= static_cast<std::size_t>(b & 0x7f) << shift;
+      if (b < 0x80) break;
+    }
+    bytes.erase(0, std::min(bytes.size(), at + length));
+  }
+  return bytes;
 }
 
 TEST(RunCommand, ByteIdenticalForOneTwoAndFourThreadsAndReruns) {
@@ -90,9 +120,11 @@ TEST(RunCommand, ByteIdenticalForOneTwoAndFourThreadsAndReruns) {
       int k = 0;
       for (const char* f :
            {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json", "walk.lsr"}) {
-        const std::string bytes = slurp(out / f);
+        const std::string bytes = without_thread_count(f, slurp(out / f));
+        EXPECT_GT(bytes.size(), 1000u) << f;
         if (golden[k].empty()) golden[k] = bytes;
-        EXPECT_EQ(bytes, golden[k]) << f << " with " << threads << " threads";
+        // Not EXPECT_EQ: gtest's diff of two traces of 20 MB takes minutes.
+        EXPECT_TRUE(bytes == golden[k]) << f << " with " << threads << " threads";
         ++k;
       }
     }
