@@ -133,7 +133,9 @@ void RecordWriter::add(std::size_t figure, std::span<const RecordedMessage> mess
     queue.push_back(std::move(b));
     i += n;
   }
-  through_[figure] = std::max(through_[figure], through);
+  // Cycles handed over: through + 1 (0 before the first hand-over), saturating at the end.
+  const std::uint64_t handed = through == ~std::uint64_t{0} ? through : through + 1;
+  through_[figure] = std::max(through_[figure], handed);
   drain();
 }
 
@@ -153,14 +155,14 @@ void RecordWriter::finish(std::size_t figure) {
   out_.flush();
 }
 
-// Writes the queued blocks every figure has passed, in (cycle, figure) order.
+// Writes the queued blocks of the cycles every figure has handed over, in (cycle, figure) order.
 void RecordWriter::drain() {
-  const std::uint64_t passed = *std::min_element(through_.begin(), through_.end());
+  const std::uint64_t handed = *std::min_element(through_.begin(), through_.end());
   std::vector<std::size_t> next(queued_.size(), 0);
   for (;;) {
     std::size_t best = queued_.size();
     for (std::size_t f = 0; f < queued_.size(); ++f) {
-      if (next[f] == queued_[f].size() || queued_[f][next[f]].cycle > passed) continue;
+      if (next[f] == queued_[f].size() || queued_[f][next[f]].cycle >= handed) continue;
       if (best == queued_.size() || queued_[f][next[f]].cycle < queued_[best][next[best]].cycle)
         best = f;
     }
