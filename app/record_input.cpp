@@ -35,6 +35,7 @@ Result<LoadedRecord> load_record(const std::string& path) {
       list.push_back(network::ScriptedMessage{m, std::string(m.fields), false});
     }
   }
+  for (auto& scripts : r.scripts) scripts.finish();
   return r;
 }
 

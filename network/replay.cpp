@@ -83,12 +83,11 @@ class StandIn {
         continue;
       }
       actors::Letter l = router_.take(self_);
-      const RecordedMessage computed = recorded_of(*l, scratch);
-      if (auto d = compare(s.message(), computed, figure_)) {
-        divergence_ = std::move(d);
-        return close(std::move(l));
-      }
+      // The first divergence of the run stays the one reported (another stand-in's may come
+      // first: then this message, even a Stop, is the monitor's answer to a closing reply).
+      if (!divergence_) divergence_ = compare(s.message(), recorded_of(*l, scratch), figure_);
       if (std::holds_alternative<messages::Stop>(l->message)) return;
+      if (divergence_) return close(std::move(l));
       if (is_request(l->message)) open_.emplace(*l);
     }
     close(nullptr);
@@ -193,6 +192,53 @@ class ActorGate final : public actors::Gate {
   std::map<std::tuple<std::uint64_t, actors::CycleStep, std::uint32_t>, std::uint32_t> positions_;
 };
 
+// One actor's messages, in the record's order, put into the actor's own order (ActorScripts).
+std::vector<ScriptedMessage> in_own_order(std::vector<ScriptedMessage> script) {
+  using Key = std::tuple<std::uint64_t, actors::CycleStep, std::uint32_t>;
+  const auto key = [](const ScriptedMessage& s) {
+    const auto& c = s.head.conversation;
+    return Key{c.cycle, c.step, c.slot};
+  };
+  std::vector<std::size_t> takes;
+  for (std::size_t i = 0; i < script.size(); ++i)
+    if (script[i].taken) takes.push_back(i);
+  std::stable_sort(takes.begin(), takes.end(), [&](std::size_t a, std::size_t b) {
+    return script[a].head.receipt_order < script[b].head.receipt_order;
+  });
+  // Each send's anchor: the rank (in receipt order) of the take it follows, + 1 (0: none).
+  std::vector<std::size_t> rank_of(script.size(), 0);
+  std::map<Key, std::vector<std::size_t>> taken_in;  // conversation -> its takes, by position
+  for (std::size_t r = 0; r < takes.size(); ++r) {
+    rank_of[takes[r]] = r + 1;
+    taken_in[key(script[takes[r]])].push_back(takes[r]);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> sends;  // (anchor, index in the record)
+  std::size_t previous_take = 0;
+  for (std::size_t i = 0; i < script.size(); ++i) {
+    if (script[i].taken) {
+      previous_take = rank_of[i];
+      continue;
+    }
+    std::size_t anchor = previous_take;
+    if (const auto c = taken_in.find(key(script[i])); c != taken_in.end()) {
+      for (std::size_t t : c->second)
+        if (script[t].head.position < script[i].head.position) anchor = rank_of[t];
+    }
+    sends.emplace_back(anchor, i);
+  }
+  std::stable_sort(sends.begin(), sends.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<ScriptedMessage> out;
+  out.reserve(script.size());
+  std::size_t s = 0;
+  for (std::size_t r = 0; r <= takes.size(); ++r) {
+    if (r > 0) out.push_back(std::move(script[takes[r - 1]]));
+    for (; s < sends.size() && sends[s].first == r; ++s)
+      out.push_back(std::move(script[sends[s].second]));
+  }
+  return out;
+}
+
 }  // namespace
 
 ActorScripts::ActorScripts() : scripts_(messages::kActorCount) {}
@@ -204,6 +250,10 @@ void ActorScripts::add(const RecordedMessage& m) {
     auto& s = scripts_[taken ? m.to : m.from];
     s.push_back(ScriptedMessage{m, std::string(m.fields), taken});
   }
+}
+
+void ActorScripts::finish() {
+  for (auto& script : scripts_) script = in_own_order(std::move(script));
 }
 
 RecordedMessage recorded_of(const actors::Envelope& l, std::string& scratch) {

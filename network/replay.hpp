@@ -27,13 +27,19 @@ struct ScriptedMessage {
   }
 };
 
-/// One figure's record by actor: what each actor sent and took, in its own order (the record's
-/// order restricted to it, a receipt in its send's place).
+/// One figure's record by actor: what each actor sent and took, in its own order. An actor
+/// took its messages in their receipt order (which may differ from the record's key order: a
+/// contact's AttachContact of step 1 can be taken after the cycle's BeginCycle of step 2); each
+/// message it sent follows the last message of the same conversation it took before it (the one
+/// it answers), or, opening a conversation, the message it took just before it in the record's
+/// order.
 class ActorScripts {
  public:
   ActorScripts();
   /// Appends a message of the record (in the record's order).
   void add(const actors::RecordedMessage& m);
+  /// Puts every actor's messages into its own order (above); call once, after the last add.
+  void finish();
   const std::vector<ScriptedMessage>& of(messages::ActorId id) const { return scripts_[id]; }
   std::size_t messages() const { return messages_; }
 

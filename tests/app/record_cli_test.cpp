@@ -34,10 +34,15 @@ Ran labansim(const std::string& args, const fs::path& dir, const std::string& ou
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
 }
 
+// Every example score: examples/*.score and the LED scores examples/led/*.lbn, as paths
+// under examples/.
 std::vector<std::string> examples() {
   std::vector<std::string> out;
-  for (const auto& e : fs::directory_iterator(fs::path(LABANSIM_SOURCE_DIR) / "examples"))
-    if (e.path().extension() == ".score") out.push_back(e.path().stem().string());
+  const fs::path root = fs::path(LABANSIM_SOURCE_DIR) / "examples";
+  for (const auto& e : fs::directory_iterator(root))
+    if (e.path().extension() == ".score") out.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(root / "led"))
+    if (e.path().extension() == ".lbn") out.push_back("led/" + e.path().filename().string());
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -46,14 +51,22 @@ std::string score(const std::string& name) {
   return std::string(LABANSIM_SOURCE_DIR) + "/examples/" + name + ".score";
 }
 
+// An example's test name: "walk", "led_two_figures".
+std::string name_of(const std::string& example) {
+  std::string n = fs::path(example).stem().string();
+  if (example.rfind("led/", 0) == 0) n = "led_" + n;
+  return n;
+}
+
 class EveryExample : public testing::TestWithParam<std::string> {};
 
 TEST_P(EveryExample, ReplayGivesTheRunsOutputsAndVerifyPasses) {
-  const std::string name = GetParam();
+  const std::string name = name_of(GetParam());
+  const std::string example = std::string(LABANSIM_SOURCE_DIR) + "/examples/" + GetParam();
   const fs::path dir = fresh_dir("rec_" + name);
   fs::create_directories(dir);
   const std::string record = (dir / (name + ".lsr")).string();
-  auto ran = labansim("run " + score(name) + " --progress never --out " + (dir / "run").string() +
+  auto ran = labansim("run " + example + " --progress never --out " + (dir / "run").string() +
                           " --record " + record,
                       dir);
   ASSERT_EQ(ran.code, 0) << ran.err;
@@ -67,12 +80,12 @@ TEST_P(EveryExample, ReplayGivesTheRunsOutputsAndVerifyPasses) {
     ++files;
   }
   EXPECT_GE(files, 3u);
-  ran = labansim("verify " + score(name) + " --threads 1 2 4 --runs 3 --against " + record, dir);
+  ran = labansim("verify " + example + " --threads 1 2 4 --runs 3 --against " + record, dir);
   EXPECT_EQ(ran.code, 0) << ran.err;
 }
 
 INSTANTIATE_TEST_SUITE_P(Record, EveryExample, testing::ValuesIn(examples()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& info) { return name_of(info.param); });
 
 std::vector<std::string> actors() {
   std::vector<std::string> out{"progression"};
