@@ -4,6 +4,8 @@
 #include <tuple>
 
 #include "actors/log.hpp"
+#include "actors/step_name.hpp"
+#include "messages/actor_name.hpp"
 #include "messages/codec.hpp"
 
 namespace labansim::actors {
@@ -28,19 +30,14 @@ class MaybeLock {
 
 // `trace` level: every message, as it is sent (docs/cli.md "Logs").
 void log_message(const Envelope& l) {
-  const auto actor = [](messages::ActorId id) -> std::string {
-    if (id == messages::kMonitor) return "monitor";
-    if (id == messages::kProgression) return "progression";
-    return std::string(body::name(body::joint_at(id - 1)));
-  };
   std::string fields;
   messages::append_json(l.message, fields);
   log::write(log::Level::trace,
              "cycle " + std::to_string(l.conversation.cycle) + " (time " +
                  messages::to_string(l.conversation.time) + ") step " +
-                 std::to_string(static_cast<int>(l.conversation.step)) + " slot " +
+                 std::string(step_name(l.conversation.step)) + " slot " +
                  std::to_string(l.conversation.slot) + " position " + std::to_string(l.position) +
-                 ": " + actor(l.from) + " -> " + actor(l.to) + " " +
+                 ": " + messages::actor_name(l.from) + " -> " + messages::actor_name(l.to) + " " +
                  std::string(messages::type_name(l.message)) + " " + fields);
 }
 

@@ -6,8 +6,10 @@
 #include <memory>
 
 #include "actors/record_file.hpp"
+#include "actors/step_name.hpp"
 #include "app/commands.hpp"
 #include "app/record_output.hpp"
+#include "messages/actor_name.hpp"
 #include "messages/codec.hpp"
 #include "messages/codec_archives.hpp"
 
@@ -56,10 +58,10 @@ void print_line(std::ostream& out, const actors::RecordHeader& h, const actors::
   w.string(h.figures[b.figure].name);
   line += ",\"cycle\":" + std::to_string(b.cycle) + ",\"time\":\"" +
           messages::to_string(m.conversation.time) + "\",\"step\":\"" +
-          std::string(step_name(m.conversation.step)) +
+          std::string(actors::step_name(m.conversation.step)) +
           "\",\"slot\":" + std::to_string(m.conversation.slot) +
-          ",\"position\":" + std::to_string(m.position) + ",\"from\":\"" + actor_name(m.from) +
-          "\",\"to\":\"" + actor_name(m.to) + "\",\"type\":\"" +
+          ",\"position\":" + std::to_string(m.position) + ",\"from\":\"" + messages::actor_name(m.from) +
+          "\",\"to\":\"" + messages::actor_name(m.to) + "\",\"type\":\"" +
           std::string(messages::type_name(message)) + "\",\"receipt_order\":" +
           (m.receipt_order ? std::to_string(m.receipt_order) : std::string("null")) +
           ",\"fields\":";
@@ -71,7 +73,7 @@ void print_line(std::ostream& out, const actors::RecordHeader& h, const actors::
 int print(const PrintOptions& o) {
   std::optional<messages::ActorId> actor;
   if (!o.actor.empty()) {
-    actor = actor_named(o.actor);
+    actor = messages::actor_named(o.actor);
     if (!actor)
       return fail(o.record, "unknown actor", "monitor, progression or a joint's name", o.actor);
   }

@@ -56,24 +56,4 @@ std::unique_ptr<actors::RecordWriter> attach_record(std::ostream& out,
   return writer;
 }
 
-std::string actor_name(messages::ActorId id) {
-  if (id == messages::kMonitor) return "monitor";
-  if (id == messages::kProgression) return "progression";
-  return std::string(body::name(body::joint_at(id - 1)));
-}
-
-std::optional<messages::ActorId> actor_named(std::string_view name) {
-  if (name == "monitor") return messages::kMonitor;
-  if (name == "progression") return messages::kProgression;
-  const auto j = body::joint_from_name(name);
-  if (!j || body::index(*j) >= body::kBodyJointCount) return std::nullopt;
-  return messages::processor_actor(*j);
-}
-
-std::string_view step_name(actors::CycleStep s) {
-  static constexpr std::string_view k[] = {"start",   "contacts", "interrogate", "progression",
-                                           "execute", "balance",  "stop"};
-  return k[static_cast<int>(s)];
-}
-
 }  // namespace labansim::app

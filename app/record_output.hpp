@@ -35,12 +35,4 @@ std::unique_ptr<actors::RecordWriter> attach_record(std::ostream& out,
                                                     const actors::RecordHeader& header,
                                                     network::SimulationOptions& options);
 
-/// An actor's name in the record and on the command line: "monitor", "progression" or the
-/// joint processor's joint.
-std::string actor_name(messages::ActorId id);
-/// The actor named `name` (actor_name's inverse).
-std::optional<messages::ActorId> actor_named(std::string_view name);
-/// A cycle step's name ("start", "contacts", "interrogate", ...).
-std::string_view step_name(actors::CycleStep s);
-
 }  // namespace labansim::app

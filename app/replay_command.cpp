@@ -7,7 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/record_input.hpp"
-#include "app/record_output.hpp"
+#include "messages/actor_name.hpp"
 
 namespace labansim::app {
 namespace {
@@ -34,7 +34,7 @@ Result<PreparedRun> prepared(const LoadedRecord& r, const RunOptions& o) {
 }
 
 int replay_one(const LoadedRecord& r, const ReplayOptions& o) {
-  const auto id = actor_named(o.actor);
+  const auto id = messages::actor_named(o.actor);
   if (!id || *id == messages::kMonitor) {
     std::cerr
         << record_error(r.path, "unknown actor", "progression or a joint's name", o.actor).render();

@@ -1,9 +1,9 @@
 #include "app/trace_output.hpp"
 
 #include "actors/record_file.hpp"
-#include "app/record_output.hpp"
 #include "exporters/json_text.hpp"
 #include "exporters/trace.hpp"
+#include "messages/actor_name.hpp"
 #include "messages/codec.hpp"
 
 namespace labansim::app {
@@ -54,8 +54,8 @@ Result<void> write_trace_of_record(const std::string& record, std::ostream& out)
       sent.message = sent.sequence;
       sent.time = m.conversation.time;
       sent.cycle = m.conversation.cycle;
-      sent.sender = {figure, actor_name(m.from)};
-      sent.receiver = {figure, actor_name(m.to)};
+      sent.sender = {figure, messages::actor_name(m.from)};
+      sent.receiver = {figure, messages::actor_name(m.to)};
       sent.type = std::string(messages::type_name(decoded.value()));
       messages::append_json(decoded.value(), sent.payload);
       if (m.receipt_order == 0) {

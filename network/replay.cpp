@@ -4,6 +4,8 @@
 #include <tuple>
 
 #include "actors/router.hpp"
+#include "actors/step_name.hpp"
+#include "messages/actor_name.hpp"
 #include "messages/codec.hpp"
 
 namespace labansim::network {
@@ -12,19 +14,11 @@ namespace {
 using actors::RecordedMessage;
 using messages::ActorId;
 
-std::string actor_text(ActorId id) {
-  if (id == messages::kMonitor) return "monitor";
-  if (id == messages::kProgression) return "progression";
-  return std::string(body::name(body::joint_at(id - 1)));
-}
-
 std::string place_text(const RecordedMessage& m) {
-  static constexpr const char* steps[] = {"start",   "contacts", "interrogate", "progression",
-                                          "execute", "balance",  "stop"};
   return "cycle " + std::to_string(m.conversation.cycle) + " step " +
-         steps[static_cast<int>(m.conversation.step)] + " slot " +
+         std::string(actors::step_name(m.conversation.step)) + " slot " +
          std::to_string(m.conversation.slot) + " position " + std::to_string(m.position) + " " +
-         actor_text(m.from) + " -> " + actor_text(m.to) + " " +
+         messages::actor_name(m.from) + " -> " + messages::actor_name(m.to) + " " +
          std::string(messages::type_name(messages::decode(m.fields, m.type, nullptr).value()));
 }
 
@@ -113,7 +107,7 @@ class StandIn {
                        computed.to,
                        std::string(messages::type_name(l->message)),
                        "",
-                       "nothing (the record has no more messages to " + actor_text(self_) + ")",
+                       "nothing (the record has no more messages to " + messages::actor_name(self_) + ")",
                        place_text(computed)};
       }
       if (is_request(l->message)) reply(*l);
@@ -158,7 +152,7 @@ class ActorGate final : public actors::Gate {
           figure_, computed.conversation, computed.position, computed.from, computed.to,
           std::string(messages::type_name(l->message)), "",
           next_ == script_.size()
-              ? "nothing (the record has no more messages from " + actor_text(self_) + ")"
+              ? "nothing (the record has no more messages from " + messages::actor_name(self_) + ")"
               : "it takes " + place_text(script_[next_].message()),
           place_text(computed)}};
     }
@@ -299,14 +293,12 @@ std::optional<Divergence> compare(const RecordedMessage& recorded, const Recorde
 }
 
 std::string describe(const Divergence& d) {
-  static constexpr const char* steps[] = {"start",   "contacts", "interrogate", "progression",
-                                          "execute", "balance",  "stop"};
   std::string out =
       (d.figure.empty() ? std::string() : "figure " + d.figure + ", ") + "cycle " +
       std::to_string(d.conversation.cycle) + " (time " + messages::to_string(d.conversation.time) +
-      "), step " + steps[static_cast<int>(d.conversation.step)] + ", slot " +
+      "), step " + std::string(actors::step_name(d.conversation.step)) + ", slot " +
       std::to_string(d.conversation.slot) + ", position " + std::to_string(d.position) + ": " +
-      actor_text(d.from) + " -> " + actor_text(d.to) + " " + d.type;
+      messages::actor_name(d.from) + " -> " + messages::actor_name(d.to) + " " + d.type;
   if (!d.field.empty()) out += ": field " + d.field;
   return out + ": recorded " + d.recorded + ", computed " + d.computed;
 }

@@ -4,13 +4,15 @@
 # the repository (examples/, fuzz/corpus/); what a run finds goes into a temporary folder, and a
 # crash's input into build-fuzz/. Without clang it says so and exits 0 (scripts/test.sh calls
 # it; docs/language.md "Fuzzing").
-#   scripts/fuzz.sh [SECONDS] [TARGET...]   TARGET: score gesture led (default all three)
+# The record reader's seed is the record of examples/led/head_tilt.lbn (43 KB) made by build/labansim (or
+# $LABANSIM_BINARY) when it is built, else libFuzzer starts from nothing.
+#   scripts/fuzz.sh [SECONDS] [TARGET...]   TARGET: score gesture led record (default all four)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(score gesture led)
+[[ ${#targets[@]} -gt 0 ]] || targets=(score gesture led record)
 if ! command -v clang++ >/dev/null 2>&1; then
   echo "fuzz.sh: clang++ not found: the fuzz targets are not built (scripts/setup.sh --test installs it)"
   exit 0
@@ -35,13 +37,26 @@ for t in "${targets[@]}"; do
     score) seeds=(examples fuzz/corpus/score) ;;
     gesture) seeds=(fuzz/corpus/gesture) ;;
     led) seeds=(examples/led) ;;
+    record)
+      seeds=()
+      mkdir -p "$work/record-seed"
+      if [[ -x ${LABANSIM_BINARY:-build/labansim} ]] &&
+        "${LABANSIM_BINARY:-build/labansim}" run examples/led/head_tilt.lbn --out "$work/record-out" \
+          --record "$work/record-seed/head_tilt.lsr" --progress never >/dev/null 2>&1; then
+        seeds=("$work/record-seed")
+      fi ;;
     *) echo "fuzz.sh: unknown target $t" >&2; exit 2 ;;
   esac
   mkdir -p "$work/$t"
   # Seeds are copied so that the corpus folder libFuzzer writes to is the temporary one.
-  find "${seeds[@]}" -maxdepth 1 -type f ! -name '*.md' -exec cp {} "$work/$t/" \;
+  [[ ${#seeds[@]} -eq 0 ]] ||
+    find "${seeds[@]}" -maxdepth 1 -type f ! -name '*.md' -exec cp {} "$work/$t/" \;
+  max_len=8192
+  [[ $t == record ]] && max_len=65536  # the seed whole
+  dict=()
+  [[ -f fuzz/$t.dict ]] && dict=("-dict=fuzz/$t.dict")
   echo "fuzz.sh: ${t}_fuzzer for ${per_target} s"
-  "$build_dir/${t}_fuzzer" "$work/$t" "-dict=fuzz/$t.dict" -seed=1 -max_len=8192 -timeout=10 \
+  "$build_dir/${t}_fuzzer" "$work/$t" "${dict[@]}" -seed=1 -max_len="$max_len" -timeout=10 \
     -rss_limit_mb=2048 -max_total_time="$per_target" -print_final_stats=1 \
     "-artifact_prefix=$build_dir/${t}-" 2>"$work/$t.log" || {
       tail -n 60 "$work/$t.log" >&2

@@ -7,6 +7,7 @@
 #include "exporters/frames.hpp"
 #include "exporters/number_format.hpp"
 #include "frontends/read_program.hpp"
+#include "messages/actor_name.hpp"
 #include "monitor/priority.hpp"
 #include "network/simulation.hpp"
 
@@ -43,12 +44,6 @@ Json segments_json() {
   return out;
 }
 
-std::string actor_name(messages::ActorId id) {
-  if (id == messages::kMonitor) return "monitor";
-  if (id == messages::kProgression) return "progression";
-  return std::string(body::name(body::joint_at(id - 1)));
-}
-
 /// The timeline of a run (see run_job.hpp): lanes and types numbered in order of appearance.
 Json timeline_of(const network::SimulationResult& r, std::size_t limit) {
   std::map<std::string, int> lanes, types;
@@ -62,8 +57,8 @@ Json timeline_of(const network::SimulationResult& r, std::size_t limit) {
   for (const auto& fig : r.figures) {
     for (const auto& e : fig.record.entries()) {
       if (messages.size() >= limit) break;
-      const int from = number(lanes, lane_names, fig.name + " " + actor_name(e.from));
-      const int to = number(lanes, lane_names, fig.name + " " + actor_name(e.to));
+      const int from = number(lanes, lane_names, fig.name + " " + messages::actor_name(e.from));
+      const int to = number(lanes, lane_names, fig.name + " " + messages::actor_name(e.to));
       messages.push_back(Json::array({e.cycle, from, to, number(types, type_names, e.type)}));
       cycle_s.emplace(e.cycle, messages::to_double(e.time * r.seconds_per_unit));
     }

@@ -152,53 +152,6 @@ std::string place(const labansim::actors::RecordedMessage& m) {
          labansim::messages::to_string(m.conversation.time) + ")";
 }
 
-TEST(PerturbedRecord, ReplayStopsAtTheChangedReply) {
-  const fs::path dir = fresh_dir("perturbed");
-  fs::create_directories(dir);
-  const std::string record = (dir / "walk.lsr").string();
-  ASSERT_EQ(
-      labansim("run " + score("walk") + " --out " + dir.string() + " --record " + record, dir).code,
-      0);
-  using labansim::messages::processor_actor;
-  const auto wrist = processor_actor(labansim::body::JointName::left_wrist);
-  // The 11th QueryReply from the monitor to the left wrist: its vector's x (first byte).
-  const Located at = locate(record, labansim::messages::kMonitor, wrist,
-                            labansim::messages::type_index("QueryReply"), 10);
-  const std::string bad = (dir / "bad.lsr").string();
-  perturb(at, bad, 0);
-  const auto ran = labansim("replay " + bad + " --out " + (dir / "replay").string(), dir);
-  EXPECT_EQ(ran.code, 1);
-  EXPECT_NE(ran.err.find(place(at.message) + ", step "), std::string::npos) << ran.err;
-  EXPECT_NE(ran.err.find("position " + std::to_string(at.message.position) +
-                         ": monitor -> left_wrist QueryReply: field vector"),
-            std::string::npos)
-      << ran.err;
-  EXPECT_FALSE(fs::exists(dir / "replay")) << "no partial output";
-}
-
-TEST(PerturbedRecord, ReplayActorStopsAtTheChangedMutation) {
-  const fs::path dir = fresh_dir("perturbed_actor");
-  fs::create_directories(dir);
-  const std::string record = (dir / "walk.lsr").string();
-  ASSERT_EQ(
-      labansim("run " + score("walk") + " --out " + dir.string() + " --record " + record, dir).code,
-      0);
-  using labansim::messages::processor_actor;
-  const auto wrist = processor_actor(labansim::body::JointName::left_wrist);
-  // The 10th Mutation the left wrist sends: the vector's x, after kind, joint and other.
-  const Located at = locate(record, wrist, labansim::messages::kMonitor,
-                            labansim::messages::type_index("Mutation"), 10);
-  const std::string bad = (dir / "bad.lsr").string();
-  perturb(at, bad, 3);
-  const auto ran = labansim("replay " + bad + " --actor left_wrist", dir);
-  EXPECT_EQ(ran.code, 1);
-  EXPECT_NE(ran.err.find(place(at.message) + ", step "), std::string::npos) << ran.err;
-  EXPECT_NE(ran.err.find("position " + std::to_string(at.message.position) +
-                         ": left_wrist -> monitor Mutation: field vector"),
-            std::string::npos)
-      << ran.err;
-}
-
 // A fresh record of the walk in `dir`.
 std::string walk_record(const fs::path& dir) {
   fs::create_directories(dir);
@@ -207,6 +160,43 @@ std::string walk_record(const fs::path& dir) {
       labansim("run " + score("walk") + " --out " + dir.string() + " --record " + record, dir).code,
       0);
   return record;
+}
+
+// The replay `ran` stopped at exactly the message `at` (`what`: its ends, type and field).
+void caught_at(const Ran& ran, const Located& at, const std::string& what) {
+  EXPECT_EQ(ran.code, 1);
+  EXPECT_NE(ran.err.find(place(at.message) + ", step "), std::string::npos) << ran.err;
+  EXPECT_NE(ran.err.find("position " + std::to_string(at.message.position) + ": " + what),
+            std::string::npos)
+      << ran.err;
+}
+
+const auto kLeftWrist =
+    labansim::messages::processor_actor(labansim::body::JointName::left_wrist);
+
+TEST(PerturbedRecord, ReplayStopsAtTheChangedReply) {
+  const fs::path dir = fresh_dir("perturbed");
+  const std::string record = walk_record(dir);
+  // The 11th QueryReply from the monitor to the left wrist: its vector's x (first byte).
+  const Located at = locate(record, labansim::messages::kMonitor, kLeftWrist,
+                            labansim::messages::type_index("QueryReply"), 10);
+  const std::string bad = (dir / "bad.lsr").string();
+  perturb(at, bad, 0);
+  const auto ran = labansim("replay " + bad + " --out " + (dir / "replay").string(), dir);
+  caught_at(ran, at, "monitor -> left_wrist QueryReply: field vector");
+  EXPECT_FALSE(fs::exists(dir / "replay")) << "no partial output";
+}
+
+TEST(PerturbedRecord, ReplayActorStopsAtTheChangedMutation) {
+  const fs::path dir = fresh_dir("perturbed_actor");
+  const std::string record = walk_record(dir);
+  // The 10th Mutation the left wrist sends: the vector's x, after kind, joint and other.
+  const Located at = locate(record, kLeftWrist, labansim::messages::kMonitor,
+                            labansim::messages::type_index("Mutation"), 10);
+  const std::string bad = (dir / "bad.lsr").string();
+  perturb(at, bad, 3);
+  caught_at(labansim("replay " + bad + " --actor left_wrist", dir), at,
+            "left_wrist -> monitor Mutation: field vector");
 }
 
 // Runs `args`; expects exit 1, nothing on stdout and `message` on stderr.

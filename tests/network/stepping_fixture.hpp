@@ -9,16 +9,13 @@
 #include <string>
 
 #include "body/skeleton.hpp"
+#include "messages/actor_name.hpp"
 #include "messages/network.hpp"
 #include "network/stepping.hpp"
 
 namespace labansim::network::testing {
 
-inline std::string actor_name(messages::ActorId id) {
-  if (id == messages::kMonitor) return "monitor";
-  if (id == messages::kProgression) return "progression";
-  return std::string(body::name(body::joint_at(static_cast<int>(id) - 1)));
-}
+using messages::actor_name;
 
 /// "Type from -> to (step s, slot n)" of a held message.
 inline std::string describe(const actors::Envelope& e) {
