@@ -34,3 +34,12 @@ foreach(target score gesture led)
   target_link_libraries(${target}_fuzzer PRIVATE labansim_fuzz_objects)
   set_target_properties(${target}_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endforeach()
+
+# The record reader (docs/record.md "Fuzzing"): the record file's reader on the objects above.
+add_executable(record_fuzzer record_fuzzer.cpp ${PROJECT_SOURCE_DIR}/actors/record_file.cpp
+  ${PROJECT_SOURCE_DIR}/actors/record_sink.cpp)
+target_include_directories(record_fuzzer PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(record_fuzzer PRIVATE ${LABANSIM_FUZZ_FLAGS} -fsanitize=fuzzer)
+target_link_options(record_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(record_fuzzer PRIVATE labansim_fuzz_objects xxhash)
+set_target_properties(record_fuzzer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

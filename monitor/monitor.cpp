@@ -5,6 +5,8 @@
 #include "actors/body_port.hpp"
 #include "monitor/contact_processor.hpp"
 
+#include "actors/log.hpp"
+
 namespace labansim::monitor {
 
 using messages::NetworkMessage;
@@ -146,7 +148,15 @@ void Monitor::converse_stop(messages::ActorId to) {
 }
 
 void Monitor::note(const std::vector<messages::InstructionEvent>& events, const Rational& time) {
-  for (const auto& e : events) events_.push_back({time, e});
+  for (const auto& e : events) {
+    events_.push_back({time, e});
+    if (e.kind == messages::InstructionEvent::Kind::limit &&
+        actors::log::enabled(actors::log::Level::debug))
+      actors::log::write(actors::log::Level::debug,
+                         figure_ + ": " + messages::to_string(time) + ": limit of " +
+                             std::string(body::name(e.processor)) + " " + e.instruction + ": " +
+                             e.detail + " (left " + std::to_string(e.residual) + ")");
+  }
 }
 
 std::optional<Rational> Monitor::begin_cycle(const Rational& time, const Rational& elapsed) {

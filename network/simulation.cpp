@@ -77,6 +77,8 @@ Result<ScoreNetworks> build_networks(
   for (std::size_t f = 0; f < program.figures.size(); ++f) {
     n.figures.push_back(
         std::make_unique<FigureNetwork>(program.figures[f], f, std::move(bodies[f]), setup));
+    if (f < options.record_sinks.size())
+      n.figures.back()->router().set_record_sink(options.record_sinks[f], options.keep_record);
     if (options.keep_poses)
       n.figures.back()->reserve_frames(expected_frames(setup.end, setup.frame_step));
   }
@@ -90,7 +92,10 @@ Result<SimulationResult> simulate(
     std::shared_ptr<const monitor::PriorityPolicy> policy) {
   auto built = build_networks(program, score_dir, options, make_engine, std::move(policy));
   if (!built) return failure(built.error());
-  ScoreNetworks& n = built.value();
+  return run_networks(built.value(), options);
+}
+
+SimulationResult run_networks(ScoreNetworks& n, const SimulationOptions& options) {
   std::vector<std::size_t> thread_of;
   for (std::size_t f = 0; f < n.figures.size(); ++f)
     thread_of.push_back(actors::thread_of_group(f, n.figures.size(), options.threads));

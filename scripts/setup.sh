@@ -13,7 +13,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 packages=(
   cmake g++ ninja-build pkg-config
   libboost-dev libboost-fiber-dev libboost-context-dev
-  libglm-dev libspdlog-dev libfmt-dev
+  libglm-dev libspdlog-dev libfmt-dev libxxhash-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
   librsvg2-dev
@@ -45,7 +45,7 @@ if ((${#missing[@]} > 0)); then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# The BVH read-back test's three.js (tests/exporters/package.json, version pinned by its lock
+# The read-back tests' npm modules, three.js and DevTools' trace engine (tests/exporters/package.json, versions pinned by its lock
 # file) goes into the build tree, <build dir>/node/node_modules, where the test looks for it.
 # npm ci runs only when it is missing or the lock file changed.
 if [[ "${1:-}" == "--test" ]]; then

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -68,11 +69,12 @@ TEST(RunCommand, TheWalkWritesEveryOutput) {
   }
 }
 
-TEST(RunCommand, NoTraceUnlessAskedAndTheOtherOutputsTheSame) {
+TEST(RunCommand, NoTraceAndNoRecordUnlessAskedAndTheOtherOutputsTheSame) {
   const fs::path plain = fresh_dir("no_trace"), traced = fresh_dir("with_trace");
   ASSERT_EQ(run("run " + kWalk + " --out " + plain.string()), 0);
   ASSERT_EQ(run("run " + kWalk + " --out " + traced.string() + " --trace " +
-                (traced / "walk.trace.json").string()),
+                (traced / "walk.trace.json").string() + " --record " +
+                (traced / "walk.lsr").string()),
             0);
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(plain)) names.push_back(e.path().filename().string());
@@ -81,21 +83,48 @@ TEST(RunCommand, NoTraceUnlessAskedAndTheOtherOutputsTheSame) {
   for (const auto& n : names) EXPECT_EQ(slurp(plain / n), slurp(traced / n)) << n;
 }
 
+// What a run's output says of its thread count: the trace's metadata and the record's header
+// name the `--threads` given (docs/record.md), so those are masked; the rest must not differ.
+std::string without_thread_count(const std::string& file, std::string bytes) {
+  if (file.ends_with(".trace.json")) {
+    const std::size_t at = bytes.find("\"threads\":");
+    if (at != std::string::npos) {
+      const std::size_t end = bytes.find_first_not_of("0123456789", at + 10);
+      bytes.replace(at, end - at, "\"threads\":N");
+    }
+  }
+  if (file.ends_with(".lsr") && bytes.size() > 12) {
+    // The magic and version (12 bytes), the header's varint length, the header: the messages
+    // follow.
+    std::size_t at = 12, length = 0;
+    for (int shift = 0; at < bytes.size(); shift += 7) {
+      const auto b = static_cast<unsigned char>(bytes[at++]);
+      length |= static_cast<std::size_t>(b & 0x7f) << shift;
+      if (b < 0x80) break;
+    }
+    bytes.erase(0, std::min(bytes.size(), at + length));
+  }
+  return bytes;
+}
+
 TEST(RunCommand, ByteIdenticalForOneTwoAndFourThreadsAndReruns) {
-  std::string golden[4];
+  std::string golden[5];
   for (int rerun = 0; rerun < 2; ++rerun) {
     for (int threads : {1, 2, 4}) {
       const fs::path out = fresh_dir("threads" + std::to_string(threads));
       ASSERT_EQ(
           run("run " + kWalk + " --threads " + std::to_string(threads) + " --out " + out.string() +
-              " --trace " + (out / "walk.trace.json").string()),
+              " --trace " + (out / "walk.trace.json").string() + " --record " +
+              (out / "walk.lsr").string()),
           0);
       int k = 0;
       for (const char* f :
-           {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json"}) {
-        const std::string bytes = slurp(out / f);
+           {"walk.frames.jsonl", "walk.bvh", "walk.report.txt", "walk.trace.json", "walk.lsr"}) {
+        const std::string bytes = without_thread_count(f, slurp(out / f));
+        EXPECT_GT(bytes.size(), 1000u) << f;
         if (golden[k].empty()) golden[k] = bytes;
-        EXPECT_EQ(bytes, golden[k]) << f << " with " << threads << " threads";
+        // Not EXPECT_EQ: gtest's diff of two traces of 20 MB takes minutes.
+        EXPECT_TRUE(bytes == golden[k]) << f << " with " << threads << " threads";
         ++k;
       }
     }
@@ -117,11 +146,11 @@ TEST(RunCommand, TheTracesFlowsPairEverySendWithItsRecordedReceipt) {
     const std::string ph = e["ph"].get<std::string>();
     const int tid = e["tid"].get<int>();
     if (ph == "M" && e["name"] == "thread_name") thread_name[tid] = e["args"]["name"];
-    if (ph == "X" && e["cat"] == "sent") {
+    if (ph == "X" && e["args"]["phase"] == "sent") {
       const auto m = e["args"]["message"].get<std::uint64_t>();
       EXPECT_TRUE(sent_to.emplace(m, e["args"]["to"].get<std::string>()).second);
     }
-    if (ph == "X" && e["cat"] == "handled") {
+    if (ph == "X" && e["args"]["phase"] == "handled") {
       const auto m = e["args"]["message"].get<std::uint64_t>();
       ASSERT_TRUE(sent_to.count(m)) << "a receipt before its send: " << m;
       EXPECT_TRUE(handled_on.emplace(m, tid).second) << "two receipts of " << m;

@@ -84,7 +84,8 @@ TEST(Trace, ASlicePerRecordOnItsActorsTrackOnTheSimulationTimeAxis) {
   for (std::size_t i = 0; i < slices.size(); ++i) {
     const json& s = slices[i];
     EXPECT_EQ(s["args"]["sequence"], records[i].sequence);
-    EXPECT_EQ(s["cat"], records[i].phase == MessagePhase::sent ? "sent" : "handled");
+    EXPECT_EQ(s["args"]["phase"], records[i].phase == MessagePhase::sent ? "sent" : "handled");
+    EXPECT_EQ(s["cat"], "message");
     EXPECT_GT(s["dur"].get<double>(), 0);
     if (i > 0) {
       EXPECT_GE(s["ts"].get<double>(),
@@ -137,30 +138,33 @@ TEST(Trace, EveryFlowGoesFromASendSliceToItsReceiptSlice) {
     }
     return false;
   };
+  // Each flow point has its slice's ts, pid, tid and category (DevTools' trace engine binds
+  // a flow to such a slice only).
+  auto at_a_slice_start = [&](const json& e) {
+    for (const json& x : t["traceEvents"]) {
+      if (x["ph"] == "X" && x["ts"] == e["ts"] && x["pid"] == e["pid"] && x["tid"] == e["tid"] &&
+          x["cat"] == e["cat"])
+        return true;
+    }
+    return false;
+  };
   for (const auto& [id, s] : starts) {
     ASSERT_TRUE(finishes.count(id)) << id;
     const json& f = finishes.at(id);
+    EXPECT_TRUE(at_a_slice_start(s)) << s.dump();
+    EXPECT_TRUE(at_a_slice_start(f)) << f.dump();
     EXPECT_LT(s["ts"].get<double>(), f["ts"].get<double>());
     EXPECT_TRUE(inside_a_slice(s)) << s.dump();
     EXPECT_TRUE(inside_a_slice(f)) << f.dump();
   }
 }
 
-TEST(Trace, OtherDataNamesThePolicyWhenGiven) {
-  const auto records = sample_records();
-  std::ostringstream plain, named;
-  write_trace(plain, records, TraceOptions{1e6, ""});
-  write_trace(named, records, TraceOptions{1e6, "random seed=7"});
-  EXPECT_FALSE(json::parse(plain.str())["otherData"].contains("policy"));
-  EXPECT_EQ(json::parse(named.str())["otherData"]["policy"], "random seed=7");
-}
-
 TEST(Trace, TheTimeUnitIsAnOptionAndTheOutputDeterministic) {
   const auto records = sample_records();
   std::ostringstream a;
   std::ostringstream b;
-  write_trace(a, records, TraceOptions{1000.0, ""});
-  write_trace(b, records, TraceOptions{1000.0, ""});
+  write_trace(a, records, TraceOptions{1000.0, {}});
+  write_trace(b, records, TraceOptions{1000.0, {}});
   EXPECT_EQ(a.str(), b.str());
   const json t = json::parse(a.str());
   for (const json& e : t["traceEvents"]) {
@@ -168,6 +172,17 @@ TEST(Trace, TheTimeUnitIsAnOptionAndTheOutputDeterministic) {
       EXPECT_DOUBLE_EQ(e["ts"].get<double>(), 40.0);
     }
   }
+}
+
+TEST(Trace, TheRunsOptionsGoIntoItsMetadata) {
+  std::ostringstream out;
+  TraceOptions o;
+  o.metadata = {{"policy", "\"paper\""}, {"threads", "2"}};
+  write_trace(out, sample_records(), o);
+  const json t = json::parse(out.str());
+  EXPECT_EQ(t["otherData"]["policy"], "paper");
+  EXPECT_EQ(t["otherData"]["threads"], 2);
+  EXPECT_EQ(t["otherData"]["generator"], "labansim");
 }
 
 TEST(Trace, AnEmptyRecordIsAValidTrace) {
