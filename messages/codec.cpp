@@ -217,7 +217,7 @@ namespace {
 template <std::size_t... I>
 NetworkMessage decode_as(codec::BinaryReader& r, std::uint8_t type, std::index_sequence<I...>) {
   NetworkMessage m;
-  ((type == I ? (r.get(m.emplace<I>()), true) : false) || ...);
+  (void)((type == I ? (r.get(m.emplace<I>()), true) : false) || ...);
   return m;
 }
 
@@ -305,7 +305,7 @@ std::uint8_t type_index(std::string_view name) {
   NetworkMessage m;
   for (std::uint8_t i = 0; i < kMessageTypes; ++i) {
     [&]<std::size_t... I>(std::index_sequence<I...>) {
-      ((i == I ? (m.emplace<I>(), true) : false) || ...);
+      (void)((i == I ? (m.emplace<I>(), true) : false) || ...);
     }
     (std::make_index_sequence<kMessageTypes>{});
     if (type_name(m) == name) return i;

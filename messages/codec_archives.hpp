@@ -183,7 +183,7 @@ class BinaryWriter {
       if (v) put(*v);
     } else if constexpr (is_variant<T>::value) {
       varint(v.index());
-      std::visit([this](const auto& x) { put(x); }, v);
+      std::visit([&](const auto& x) { put(x); }, v);
     } else if constexpr (Sequence<T>) {
       varint(v.size());
       for (const auto& x : v) put(x);
@@ -318,7 +318,7 @@ class BinaryReader {
   }
   template <class V, std::size_t... I>
   void emplace(V& v, std::uint64_t i, std::index_sequence<I...>) {
-    ((i == I ? (get(v.template emplace<I>()), true) : false) || ...);
+    (void)((i == I ? (get(v.template emplace<I>()), true) : false) || ...);
   }
 
   std::string_view bytes_;
