@@ -8,20 +8,32 @@ namespace labansim::actors {
 // comparison operators: always compare with a Rational.
 const messages::Rational kZero(0);
 
-ProgramCounters::ProgramCounters(const messages::Stream& stream) : stream_(stream) {
+ProgramCounters::ProgramCounters(const messages::Stream& stream) : elements_(&stream.elements) {
   dormant_ = !open_next_element();
+}
+
+ProgramCounters::ProgramCounters(const messages::Concurrency& only) : only_(&only) {
+  dormant_ = !open_next_element();
+}
+
+void ProgramCounters::open(const messages::Concurrency& c) {
+  for (const auto& s : c.substreams) {
+    if (!s.instructions.empty()) counters_.push_back({messages::Rational(0), &s, 0});
+  }
 }
 
 bool ProgramCounters::open_next_element() {
   counters_.clear();
-  while (element_ < stream_.elements.size()) {
-    const auto& el = stream_.elements[element_++];
+  if (only_) {
+    if (element_++ == 0) open(*only_);
+    return !counters_.empty();
+  }
+  while (element_ < elements_->size()) {
+    const auto& el = (*elements_)[element_++];
     if (const auto* sub = std::get_if<messages::Substream>(&el)) {
       if (!sub->instructions.empty()) counters_.push_back({messages::Rational(0), sub, 0});
     } else {
-      for (const auto& s : std::get<messages::Concurrency>(el).substreams) {
-        if (!s.instructions.empty()) counters_.push_back({messages::Rational(0), &s, 0});
-      }
+      open(std::get<messages::Concurrency>(el));
     }
     if (!counters_.empty()) return true;
   }

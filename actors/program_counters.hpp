@@ -16,6 +16,9 @@ class ProgramCounters {
  public:
   /// The stream must outlive the counters.
   explicit ProgramCounters(const messages::Stream& stream);
+  /// The counters of a stream of one concurrency (§6: a progression instruction's action),
+  /// read in place: `only` must outlive the counters.
+  explicit ProgramCounters(const messages::Concurrency& only);
 
   /// Subtracts a simulation interval from every delay (§4.1: "every program counter delay is
   /// then decremented by the simulation interval"). The interval never exceeds the shortest
@@ -35,8 +38,10 @@ class ProgramCounters {
     std::size_t next = 0;
   };
   bool open_next_element();
+  void open(const messages::Concurrency& c);
 
-  const messages::Stream& stream_;
+  const std::vector<messages::StreamElement>* elements_ = nullptr;
+  const messages::Concurrency* only_ = nullptr;  // the stream of one concurrency
   std::size_t element_ = 0;
   std::vector<Counter> counters_;
   bool dormant_ = false;

@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstdlib>
 #include <new>
+#include <string>
+#include <string_view>
 #include <stdexcept>
 #include <system_error>
 
@@ -18,6 +20,23 @@ namespace {
 // that met a noexcept function on its way) is then named for what it was.
 std::atomic<bool> allocation_failed{false};
 
+constexpr std::string_view kNoMemory = "out of memory (std::bad_alloc) ";
+constexpr std::string_view kNoMemoryAdvice =
+    ": the run needed more memory than the system gave; lower the frame rate or shorten the "
+    "score (docs/cli.md, \"Limits\")";
+
+bool is_bad_alloc(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const std::bad_alloc&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+void write_err(std::string_view text) { (void)!::write(STDERR_FILENO, text.data(), text.size()); }
+
 void on_allocation_failure() {
   allocation_failed.store(true);
   std::set_new_handler(nullptr);  // operator new retries once more, then throws std::bad_alloc
@@ -28,21 +47,27 @@ void on_allocation_failure() {
   const bool no_memory = errno == ENOMEM || allocation_failed.load();
   // The files first: whatever else fails below, nothing is left behind.
   exporters::remove_temporaries_now();
+  const std::exception_ptr error = std::current_exception();
+  if (error ? is_bad_alloc(error) : no_memory) {
+    // Written without allocating: the memory may be gone.
+    for (const std::string_view part : {std::string_view("labansim: error: "), kNoMemory,
+                                        std::string_view("while running"), kNoMemoryAdvice,
+                                        std::string_view("; no output written\n")})
+      write_err(part);
+    std::_Exit(kFatalExit);
+  }
   try {
-    const std::exception_ptr error = std::current_exception();
     const std::string text =
         "labansim: error: " +
         (error ? fatal_message(error, "while running")
-         : no_memory
-             ? fatal_message(std::make_exception_ptr(std::bad_alloc()), "while running")
-             : std::string("stopped by std::terminate") +
-                   (std::uncaught_exceptions() > 0 ? " (an exception met a running fiber or thread)"
-                                                   : "")) +
+               : std::string("stopped by std::terminate") +
+                     (std::uncaught_exceptions() > 0
+                          ? " (an exception met a running fiber or thread)"
+                          : "")) +
         "; no output written\n";
-    (void)!::write(STDERR_FILENO, text.data(), text.size());
+    write_err(text);
   } catch (...) {  // no memory left even for the message
-    static constexpr char kShort[] = "labansim: error: out of memory; no output written\n";
-    (void)!::write(STDERR_FILENO, kShort, sizeof kShort - 1);
+    write_err("labansim: error: out of memory; no output written\n");
   }
   std::_Exit(kFatalExit);
 }
@@ -58,9 +83,7 @@ std::string fatal_message(std::exception_ptr error, const std::string& while_doi
   try {
     std::rethrow_exception(error);
   } catch (const std::bad_alloc&) {
-    return "out of memory (std::bad_alloc) " + while_doing +
-           ": the run needed more memory than the system gave; lower the frame rate or "
-           "shorten the score (docs/cli.md, \"Limits\")";
+    return std::string(kNoMemory) + while_doing + std::string(kNoMemoryAdvice);
   } catch (const std::system_error& e) {
     return "a system call failed " + while_doing + ": " + e.what();
   } catch (const std::length_error& e) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "actors/record_file.hpp"
 #include "actors/register_engine.hpp"
 #include "app/input_file.hpp"
 #include "app/run.hpp"
@@ -68,7 +69,7 @@ std::variant<PreparedRun, int> prepare_run(const RunOptions& o) {
   options.frame_rate = rate_of(o);
   const std::string dir = fs::path(o.score).parent_path().string();
   return PreparedRun{
-      text, std::move(program),
+      text, actors::text_hash(text), std::move(program),
       [interp, exec] { return std::make_shared<actors::RegisterEngine>(interp, exec); },
       std::shared_ptr<const monitor::PriorityPolicy>(monitor::make_policy(o.policy, monitor::PolicyParameters{o.seed})), options,
       dir};

@@ -56,10 +56,10 @@ RunOptions options_of(const actors::RecordHeader& h, const std::string& out) {
 
 Result<void> check_run(const LoadedRecord& r, const PreparedRun& p) {
   const auto& h = r.header;
-  if (actors::text_hash(p.text) != h.score_hash)
+  if (p.text_hash != h.score_hash)
     return failure(record_error(r.path, "the score's hash does not match the record's",
                                 "score hash " + std::to_string(h.score_hash),
-                                "hash " + std::to_string(actors::text_hash(p.text))));
+                                "hash " + std::to_string(p.text_hash)));
   if (p.program.figures.size() != h.figures.size())
     return failure(record_error(r.path, "the score's figures are not the record's",
                                 std::to_string(h.figures.size()) + " figures",

@@ -41,7 +41,10 @@ struct RunOptions {
 /// A run ready to simulate: the score's text and program, its engines, its policy, the
 /// simulation's options and the score's folder (body files are found from it).
 struct PreparedRun {
+  /// The score's text: for the record's header; `run` releases it before the simulation
+  /// (its hash stays, for replay's check).
   std::string text;
+  std::uint64_t text_hash = 0;
   messages::Program program;
   std::function<std::shared_ptr<actors::InstructionEngine>()> make_engine;
   std::shared_ptr<const monitor::PriorityPolicy> policy;

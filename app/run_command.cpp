@@ -94,6 +94,7 @@ int run(const RunOptions& o, const Simulate& simulate) {
   options.keep_poses = gltf.has_value();  // glTF is written whole from the kept poses
   auto recorder = recorder_of(o, p, outputs);
   if (!recorder) return std::cerr << recorder.error().render(), 2;
+  std::string().swap(p.text);  // in the record's header now; a long run's memory (issue 23)
   int error_exit = 2;
   auto result = simulate(p, error_exit);
   bar.finish();

@@ -85,6 +85,7 @@ Result<Reading> read_program(std::string_view path, std::string_view text,
     auto p = notation::read_score(text, path);
     if (!p) return failure(std::move(p).error());
     r.program = std::move(p).value();
+    messages::compact(r.program);
     return r;
   }
   if (r.format == Format::gesture) {
@@ -110,6 +111,7 @@ Result<Reading> read_program(std::string_view path, std::string_view text,
     }
     return failure(std::move(out));
   }
+  messages::compact(r.program);
   return r;
 }
 

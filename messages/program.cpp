@@ -16,4 +16,27 @@ Rational score_end(const Program& program) {
   return end;
 }
 
+namespace {
+
+void compact(Substream& s) { s.instructions.shrink_to_fit(); }
+
+void compact(Concurrency& c) {
+  for (auto& s : c.substreams) compact(s);
+  c.substreams.shrink_to_fit();
+}
+
+}  // namespace
+
+void compact(Program& program) {
+  for (auto& fig : program.figures) {
+    for (auto& js : fig.streams) {
+      for (auto& el : js.stream.elements) std::visit([](auto& e) { compact(e); }, el);
+      js.stream.elements.shrink_to_fit();
+    }
+    fig.streams.shrink_to_fit();
+    for (auto& p : fig.progression.instructions) compact(p.action);
+    fig.progression.instructions.shrink_to_fit();
+  }
+}
+
 }  // namespace labansim::messages

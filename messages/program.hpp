@@ -105,4 +105,9 @@ struct Program {
 /// then). 0 for a score with nothing in it.
 Rational score_end(const Program& program);
 
+/// Gives back the spare capacity of the program's streams (their vectors grew as they were
+/// read): a long score's program is held for the whole run (issue 23). Pointers into the
+/// program are invalidated.
+void compact(Program& program);
+
 }  // namespace labansim::messages

@@ -23,6 +23,7 @@ std::vector<std::size_t> DueCursor::take(const Rational& t) {
 TimeSet::TimeSet(std::vector<Rational> times) : times_(std::move(times)) {
   std::sort(times_.begin(), times_.end());
   times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
+  times_.shrink_to_fit();
 }
 
 std::optional<Rational> TimeSet::after(const Rational& t) const {

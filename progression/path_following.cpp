@@ -17,7 +17,6 @@ PathFollowing::PathFollowing(const ProgressionContext& context, const Stance& st
 
 void PathFollowing::lay(const Rational& t, actors::BodyPort& port) {
   if (laid_.size() != context_.whole_body.size()) laid_.assign(context_.whole_body.size(), false);
-  if (steps_.size() != context_.plan.signs.size()) steps_.assign(context_.plan.signs.size(), {});
   for (std::size_t i = 0; i < context_.whole_body.size(); ++i) {
     const auto* shape = std::get_if<messages::ShapeDescription>(context_.whole_body[i].first);
     const Rational start = context_.whole_body[i].second;
@@ -51,7 +50,7 @@ std::vector<std::size_t> PathFollowing::lay_steps(std::size_t index, const Mat3&
     if (sg.start < p.start || sg.start >= p.end || !context_.sign_at(k) ||
         !stance_.feet().count(sg.joint))
       continue;
-    if (steps_[k] || (previous_start && *previous_start == sg.start)) continue;
+    if (steps_.count(k) || (previous_start && *previous_start == sg.start)) continue;
     previous_start = sg.start;
     const Vec3 delta = context_.displacement_of(*context_.sign_at(k), port);
     const double length = glm::length(delta);
@@ -86,9 +85,9 @@ void PathFollowing::face_steps(const std::vector<std::size_t>& chain, const Mat3
   // The facing is the step's at its midpoint and turns steadily between midpoints (chosen).
   double begin = yaw_of(flat(stance[0]));
   for (std::size_t j = 0; j < chain.size(); ++j) {
-    PathStep& ps = *steps_[chain[j]];
+    PathStep& ps = steps_.at(chain[j]);
     ps.yaw_begin = begin;
-    ps.yaw_end = j + 1 < chain.size() ? (ps.yaw + steps_[chain[j + 1]]->yaw) / 2 : ps.yaw;
+    ps.yaw_end = j + 1 < chain.size() ? (ps.yaw + steps_.at(chain[j + 1]).yaw) / 2 : ps.yaw;
     begin = ps.yaw_end;
   }
 }
@@ -104,7 +103,8 @@ double PathFollowing::rise_at(const PathStep& ps, double w) const {
 }
 
 const PathStep* PathFollowing::step(std::size_t sign) const {
-  return sign < steps_.size() && steps_[sign] ? &*steps_[sign] : nullptr;
+  const auto ps = steps_.find(sign);
+  return ps != steps_.end() ? &ps->second : nullptr;
 }
 
 void PathFollowing::follow(const Rational& t, const Rational& t1, actors::BodyPort& port,

@@ -4,6 +4,7 @@
 // signs under each as steps whose midpoints lie on it (Figure 6.1), and each cycle the body's
 // facing and rise along the path (docs/progression.md, "Shape paths", "Paths that rise").
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -61,7 +62,7 @@ class PathFollowing {
   const Stance& stance_;
   const SupportLevels& levels_;
   std::vector<LaidPath> paths_;
-  std::vector<std::optional<PathStep>> steps_;  // parallel to the plan's signs
+  std::map<std::size_t, PathStep> steps_;  // by plan sign: the steps a path laid
   std::vector<bool> laid_;                      // parallel to the whole body's instructions
   double rise_ = 0;
   double turn_ = 0;

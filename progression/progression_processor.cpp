@@ -28,13 +28,11 @@ JointName agent_joint(const messages::Agent& a) {
 ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& stream,
                                            ProgressionOptions options)
     : context_(stream, options) {
-  for (const auto& pi : context_.stream.instructions) {
-    actions_.push_back(messages::Stream{{pi.action}});
-    starts_.push_back(pi.start);
-  }
-  for (std::size_t i = 0; i < actions_.size(); ++i)
-    counters_.push_back(std::make_unique<actors::ProgramCounters>(actions_[i]));
-  opening_ = DueCursor(starts_);
+  // Each instruction's counters are made when it opens (begin_cycle) and dropped when they
+  // are dormant; its action is read in place (the stream outlives the processor).
+  std::vector<Rational> starts;
+  for (const auto& pi : context_.stream.instructions) starts.push_back(pi.start);
+  opening_ = DueCursor(starts);
   // §6.1 a generated contact is issued at the start of the last support sign that begins
   // before it (plan_queries.hpp).
   std::vector<Rational> issues;
@@ -43,7 +41,7 @@ ProgressionProcessor::ProgressionProcessor(const messages::ProgressionStream& st
   // The times the processor needs a cycle boundary at: an instruction's start or end, a
   // generated contact, the end of a swing, the phases of a position shape (§6.1); the
   // counters' delays come on top.
-  std::vector<Rational> times = starts_;
+  std::vector<Rational> times = std::move(starts);
   for (const auto& sg : context_.plan.signs) times.push_back(sg.end);
   for (const auto& [i, t] : context_.whole_body) times.push_back(t + messages::duration_of(*i));
   for (const auto& pv : context_.pivots) times.push_back(pv.start + pv.sign->duration);
@@ -74,12 +72,13 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
   std::vector<std::size_t> live;
   live.reserve(live_.size() + opened.size());
   for (const std::size_t i : live_) {
-    if (b.elapsed > kZero) counters_[i]->advance(b.elapsed);
+    if (b.elapsed > kZero) counters_.at(i).advance(b.elapsed);
   }
   std::merge(live_.begin(), live_.end(), opened.begin(), opened.end(), std::back_inserter(live));
   live_.clear();
+  for (const std::size_t i : opened) counters_.emplace(i, context_.stream.instructions[i].action);
   for (const std::size_t i : live) {
-    auto& c = *counters_[i];
+    auto& c = counters_.at(i);
     const JointName agent = agent_joint(context_.stream.instructions[i].agent);
     for (const messages::Instruction* in : c.fetch()) {
       report.events.push_back({messages::InstructionEvent::Kind::started,
@@ -90,13 +89,16 @@ messages::CycleReport ProgressionProcessor::begin_cycle(const messages::BeginCyc
                                {},
                                0});
     }
-    if (!c.dormant()) live_.push_back(i);
+    if (!c.dormant())
+      live_.push_back(i);
+    else
+      counters_.erase(i);
   }
   // The next time the processor needs a cycle boundary (the constructor's times), and the
   // counters' delays.
   if (const auto next = boundaries_.after(b.time)) report.shortest_delay = *next - b.time;
   for (const std::size_t i : live_) {
-    const auto d = counters_[i]->shortest_delay();
+    const auto d = counters_.at(i).shortest_delay();
     if (d && (!report.shortest_delay || *d < *report.shortest_delay)) report.shortest_delay = d;
   }
   report.dormant = dormant();
@@ -195,7 +197,7 @@ void ProgressionProcessor::begin_swing(const Swing& s, actors::BodyPort& port) {
   // The swing was planned in advance (swing_dispatch.hpp): dispatched to the leg's processors,
   // whose foot it is until it lands, or moved by this processor (steps.hpp).
   const std::size_t i = static_cast<std::size_t>(&s - context_.plan.swings.data());
-  if (const SwingState* sw = dispatch_.planned(i)) steps_.begin(s.joint, *sw, port);
+  if (const auto sw = dispatch_.take_planned(i)) steps_.begin(s.joint, *sw, port);
 }
 
 messages::NetworkMessage ProgressionProcessor::handle(const messages::NetworkMessage& in,

@@ -19,6 +19,7 @@
 // the collaborators it needs by reference, made in the order below (docs/progression.md,
 // "The processor's parts").
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -120,10 +121,9 @@ class ProgressionProcessor {
 
   // §6 the progression registers: what the processor dispatched, with the originals.
   ProgressionRegisters registers_;
-  // §6 one set of program counters per instruction of the stream, opened at its start.
-  std::vector<std::unique_ptr<actors::ProgramCounters>> counters_;
-  std::vector<messages::Stream> actions_;
-  std::vector<Rational> starts_;
+  // §6 one set of program counters per instruction of the stream, opened at its start: the
+  // live ones, by instruction (made when it opens, dropped when dormant).
+  std::map<std::size_t, actors::ProgramCounters> counters_;
   DueCursor opening_;               // the counters by their instruction's start
   std::vector<std::size_t> live_;   // the counters opened and not dormant, in index order
   DueCursor issuing_;               // the plan's generated contacts by their issue time

@@ -56,9 +56,12 @@ std::vector<std::size_t> SwingDispatch::begin_due(const Rational& t) {
   return due;
 }
 
-const SwingState* SwingDispatch::planned(std::size_t i) const {
+std::optional<SwingState> SwingDispatch::take_planned(std::size_t i) {
   const auto p = planned_.find(i);
-  return p != planned_.end() ? &p->second : nullptr;
+  if (p == planned_.end()) return std::nullopt;
+  SwingState sw = p->second;
+  planned_.erase(p);
+  return sw;
 }
 
 void SwingDispatch::turn_landings(const Vec3& centre, const Mat3& q) {

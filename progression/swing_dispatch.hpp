@@ -7,6 +7,7 @@
 // (docs/progression.md, "Dispatching"). The swings they cannot foresee are left to Steps.
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "actors/body_port.hpp"
@@ -37,8 +38,9 @@ class SwingDispatch {
                     std::vector<InterpretedInstruction>& interpreted);
   /// The swings of the plan that lift by t and have not begun, in plan order, marked begun.
   std::vector<std::size_t> begin_due(const Rational& t);
-  /// The planned swing of plan index i; null when it was not planned.
-  const SwingState* planned(std::size_t i) const;
+  /// The planned swing of plan index i, forgotten here (it begins: steps.hpp keeps it);
+  /// nullopt when it was not planned.
+  std::optional<SwingState> take_planned(std::size_t i);
   /// The landings of the planned swings not begun yet turned by q about the vertical through
   /// `centre` (a turn the step takes).
   void turn_landings(const Vec3& centre, const Mat3& q);

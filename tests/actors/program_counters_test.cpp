@@ -81,5 +81,37 @@ TEST(ProgramCounters, SmallerIntervalsThanDelaysKeepExactStarts) {
   EXPECT_EQ(times, expected);
 }
 
+/// The (time, summary) of every fetch until dormant.
+std::vector<std::pair<Rational, std::string>> run_out(ProgramCounters pc) {
+  std::vector<std::pair<Rational, std::string>> out;
+  Rational t(0);
+  for (int guard = 0; guard < 1000 && !pc.dormant(); ++guard) {
+    for (const auto* i : pc.fetch()) out.emplace_back(t, messages::summary(*i));
+    const auto d = pc.shortest_delay();
+    if (!d) break;
+    pc.advance(*d);
+    t += *d;
+  }
+  return out;
+}
+
+TEST(ProgramCounters, AConcurrencyReadInPlaceRunsAsTheStreamOfItAlone) {
+  // §6 a progression instruction's action: its counters read the concurrency itself.
+  const auto program = read_example("figure_2_9.score");
+  int concurrencies = 0;
+  for (const auto& el : program.figures.at(0).streams.at(0).stream.elements) {
+    const auto* c = std::get_if<messages::Concurrency>(&el);
+    if (!c) continue;
+    ++concurrencies;
+    const messages::Stream alone{{*c}};
+    const auto in_place = run_out(ProgramCounters(*c));
+    EXPECT_FALSE(in_place.empty());
+    EXPECT_EQ(in_place, run_out(ProgramCounters(alone)));
+  }
+  EXPECT_GE(concurrencies, 1);
+  const messages::Concurrency empty;
+  EXPECT_TRUE(ProgramCounters(empty).dormant());
+}
+
 }  // namespace
 }  // namespace labansim::actors
