@@ -103,12 +103,10 @@ void Compiler::starting_facing(Figure& f, int k, int eighths) {
   f.facing_line = s.line;
   notes_[static_cast<std::size_t>(k)].used = true;
   if (eighths % 8 == 0) return;  // the figure starts facing forward
-  const Rational lead(score_.double_bar_y - score_.start_y);
-  if (!progress(f, std::nullopt, Rational(0),
-                vertical_turn(lead, JointName::center_hip, true, Rational(eighths, 8),
-                              messages::RevolutionOrigin::absolute))) {
-    skip(k, "the whole body has a turn in the starting position already");
-  }
+  // Labanotation's starting facing: where the figure faces before anything moves, not a turn
+  // in the starting position (which would swivel the standing feet off their spots).
+  f.program.facing = messages::StartingFacing{messages::RevolutionSense::clockwise,
+                                              Rational(((eighths % 8) + 8) % 8, 8)};
 }
 
 void Compiler::compile_facing(int k) {

@@ -29,6 +29,16 @@ struct JointStream {
   bool operator==(const JointStream&) const = default;
 };
 
+/// Where a figure faces at the start (Labanotation's starting facing, a facing pin in the
+/// starting position): turned `magnitude` of a whole turn in `sense` about the vertical, as
+/// seen from above, from the room's forward.
+struct StartingFacing {
+  RevolutionSense sense = RevolutionSense::clockwise;
+  Rational magnitude{0};
+
+  bool operator==(const StartingFacing&) const = default;
+};
+
 /// The programs of one named figure (a person of the score).
 struct FigureProgram {
   /// The figure's name, by which contact signs designate the person.
@@ -41,6 +51,8 @@ struct FigureProgram {
   std::optional<std::string> body_file;
   /// §3: the root of the body tree (any body joint); nullopt: center hip.
   std::optional<JointName> root;
+  /// The facing the figure starts with; nullopt: the room's forward.
+  std::optional<StartingFacing> facing;
   /// One stream per joint processor, in written order (the validator rejects duplicates).
   std::vector<JointStream> streams;
   /// §6: support instructions.

@@ -1,8 +1,10 @@
 #include "network/figure_body.hpp"
 
 #include <filesystem>
+#include <numbers>
 
 #include "body/body_file.hpp"
+#include "body/primitives.hpp"
 
 namespace labansim::network {
 
@@ -20,6 +22,15 @@ Result<body::BodyDataBase> make_body(const messages::FigureProgram& figure,
   if (figure.mass) o.mass = messages::to_double(*figure.mass);
   auto db = body::BodyDataBase::standard(o);
   if (figure.root) db.reroot(*figure.root);
+  if (figure.facing && figure.facing->magnitude != messages::Rational(0)) {
+    // The starting facing (docs/language.md): the whole body and its stance turned about the
+    // vertical through the centre of gravity before the first cycle, as ROTATE of the centre
+    // of gravity does (a rigid turn: no limit can stop it).
+    const double turns = messages::to_double(figure.facing->magnitude);
+    const double sense = figure.facing->sense == messages::RevolutionSense::clockwise ? -1 : 1;
+    body::rotate(db, body::JointName::center_of_gravity, body::Vec3(0, 0, 1),
+                 sense * turns * 2 * std::numbers::pi, body::JointName::center_of_gravity);
+  }
   return db;
 }
 

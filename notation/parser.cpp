@@ -208,12 +208,12 @@ m::FigureProgram Parser::figure(std::size_t index) {
   m::FigureProgram f;
   mark("name", peek().offset);
   f.name = name("a figure name");
-  std::array<bool, 4> seen{};
+  std::array<bool, 5> seen{};
   block("the figure", [&] { figure_item(f, seen); });
   return f;
 }
 
-void Parser::figure_item(m::FigureProgram& f, std::array<bool, 4>& seen) {
+void Parser::figure_item(m::FigureProgram& f, std::array<bool, 5>& seen) {
   const Token& t = peek();
   auto once = [&](std::size_t i, std::string_view what) {
     if (seen[i]) error(t, std::string(what) + " is set twice", "one setting");
@@ -237,6 +237,14 @@ void Parser::figure_item(m::FigureProgram& f, std::array<bool, 4>& seen) {
     once(3, "the root");
     mark("root", peek().offset);
     f.root = joint("the root joint");
+  } else if (accept("facing")) {
+    once(4, "the starting facing");
+    mark("facing", peek().offset);
+    m::StartingFacing sf;
+    sf.sense = one_of<m::RevolutionSense>(words::kSense, "expected the sense of the starting facing",
+                                          "'clockwise' or 'counterclockwise'");
+    sf.magnitude = rational("the starting facing's part of a turn");
+    f.facing = sf;
   } else if (accept("stream")) {
     auto scope = enter("stream", f.streams.size());
     mark(t.offset);
@@ -259,7 +267,7 @@ void Parser::figure_item(m::FigureProgram& f, std::array<bool, 4>& seen) {
     for (auto& cs : more.signs) f.contacts.signs.push_back(std::move(cs));
   } else {
     fail(t, "expected a figure setting, a stream, a progression or contacts block",
-         "'height', 'mass', 'body', 'root', 'stream', 'progression', 'contacts' or '}'");
+         "'height', 'mass', 'body', 'root', 'facing', 'stream', 'progression', 'contacts' or '}'");
   }
 }
 

@@ -91,7 +91,7 @@ class Parser {
   // --- blocks (parser.cpp)
   void top_level(m::Program& program);
   m::FigureProgram figure(std::size_t index);
-  void figure_item(m::FigureProgram& f, std::array<bool, 4>& seen);
+  void figure_item(m::FigureProgram& f, std::array<bool, 5>& seen);
   m::Stream stream_body();
   m::Substream substream_block();
   m::Concurrency concurrency_body();

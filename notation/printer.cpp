@@ -67,6 +67,11 @@ class Printer {
     if (f.mass) line("mass " + print(*f.mass)), group = true;
     if (f.body_file) line("body " + quote(*f.body_file)), group = true;
     if (f.root) line("root " + words::joint_words(*f.root)), group = true;
+    if (f.facing) {
+      line("facing " + std::string(word(words::kSense, f.facing->sense)) + ' ' +
+           print(f.facing->magnitude));
+      group = true;
+    }
     auto separate = [&] {
       if (group) out_ += '\n';
       group = true;

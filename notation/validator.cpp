@@ -152,6 +152,10 @@ void Validator::figure(const m::FigureProgram& f, const std::string& path) {
            print(*f.mass));
   }
   if (f.body_file) text_field(*f.body_file, path, "the body file name");
+  if (f.facing && (f.facing->magnitude < m::Rational(0) || f.facing->magnitude > m::Rational(1))) {
+    report(path + "/facing", "the starting facing is out of range",
+           "a part of a turn from 0 to 1", print(f.facing->magnitude));
+  }
   std::optional<body::Rooting> rooting;
   if (f.root && *f.root == body::JointName::center_of_gravity) {
     report(path + "/root", "the root must be a body joint, not the center of gravity",

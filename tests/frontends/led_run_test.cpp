@@ -171,6 +171,8 @@ TEST(LedRun, ASpotTurnTurnsAQuarterClockwiseOnTheRightFoot) {
 TEST(LedRun, TheStartingFacingTurnsTheWalk) {
   const LedRunResult r = run_led("facing_start.lbn");
   const auto& f = r.result.figures.front();
+  // A starting facing, not a turn: the figure faces the room's right in the first frame.
+  EXPECT_NEAR(testing::wrapped(heading_degrees(f.poses.front())), -90, 1);
   EXPECT_NEAR(testing::wrapped(heading_degrees(last(f))), -90, 1);
   const body::Vec3 moved = cog(last(f)) - cog(f.poses.front());
   EXPECT_LT(moved.y, -0.2);  // toward the room's right
@@ -255,17 +257,6 @@ class EveryLedScore : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryLedScore, NoSupportingFootSlidesMoreThanAMillimetre) {
   const LedRunResult r = run_led(GetParam());
-  if (GetParam() == "facing_start.lbn") {
-    // Not met (docs/frontends.md "What is measured"): the starting facing, a quarter turn of
-    // the whole body standing in the starting position's 2 pixels, swivels the feet off their
-    // spots (213 mm at 1) and leaves a stance whose feet slide up to 13 mm until the second
-    // step has landed (31). Asserted as measured, so that a change shows: nothing after 31.
-    const auto s = slides(r.result.figures.front());
-    ASSERT_FALSE(s.empty());
-    EXPECT_EQ(s.front().time, 1);
-    for (const Slide& x : s) EXPECT_LE(x.time, 31) << x.metres;
-    return;
-  }
   for (const auto& f : r.result.figures) expect_no_slide(f, turns_on_the_spot(GetParam()));
 }
 

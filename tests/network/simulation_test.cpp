@@ -3,6 +3,8 @@
 // equal for 1, 2 and 4 threads and over reruns.
 #include "network/simulation.hpp"
 
+#include "network/figure_body.hpp"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -110,6 +112,35 @@ SimulationResult run(int threads) {
       monitor::make_policy("paper"));
   EXPECT_TRUE(r);
   return r.value();
+}
+
+TEST(FigureBody, AStartingFacingTurnsTheBodyAndItsStanceRigidly) {
+  // docs/language.md `facing`: a quarter turn clockwise seen from above faces the room's
+  // right; every joint turned about the vertical through the centre of gravity.
+  messages::FigureProgram plain;
+  plain.name = "a";
+  messages::FigureProgram turned = plain;
+  turned.facing = messages::StartingFacing{messages::RevolutionSense::clockwise, Rational(1, 4)};
+  const auto a = make_body(plain, "");
+  const auto b = make_body(turned, "");
+  ASSERT_TRUE(a && b);
+  const body::Vec3 c = a.value().center_of_gravity();
+  EXPECT_NEAR(glm::length(b.value().center_of_gravity() - c), 0, 1e-9);
+  // Clockwise from above: (x, y) goes to (y, -x).
+  auto turned_point = [&](const body::Vec3& p) {
+    const body::Vec3 d = p - c;
+    return c + body::Vec3(d.y, -d.x, d.z);
+  };
+  for (const auto j : {body::JointName::left_ankle, body::JointName::right_wrist,
+                       body::JointName::head}) {
+    const body::Vec3 want = turned_point(a.value().position(j));
+    EXPECT_NEAR(glm::length(b.value().position(j) - want), 0, 1e-9) << body::name(j);
+  }
+  const body::Vec3 forward = a.value().stance()[0];
+  EXPECT_NEAR(glm::length(b.value().stance()[0] - body::Vec3(forward.y, -forward.x, forward.z)),
+              0, 1e-9);
+  turned.facing->magnitude = Rational(0);
+  EXPECT_EQ(make_body(turned, "").value().pose().root_position, a.value().pose().root_position);
 }
 
 TEST(Simulation, OneClockForEveryFigureAndFramesAtTheFixedRate) {

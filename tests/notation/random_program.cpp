@@ -286,6 +286,11 @@ class Generator {
     if (coin()) f.mass = rational();
     if (coin()) f.body_file = text();
     if (coin()) f.root = joint();
+    if (coin()) {
+      f.facing = m::StartingFacing{coin() ? m::RevolutionSense::clockwise
+                                          : m::RevolutionSense::counterclockwise,
+                                   m::Rational(static_cast<std::int64_t>(below(9)), 8)};
+    }
     for (auto n = below(4); n > 0; --n) {
       m::JointStream js;
       js.joint = joint();
