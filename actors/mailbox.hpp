@@ -66,6 +66,9 @@ struct Envelope {
   /// Rank within the conversation, assigned by the router when it accepts the message.
   std::uint32_t position = 0;
   messages::NetworkMessage message;
+  /// Its place among the messages the router recorded (recorded runs only): how its receipt
+  /// finds it.
+  std::uint64_t serial = 0;
 };
 
 /// `m` from `from` to `to` in `conversation`.

@@ -113,6 +113,9 @@ void RecordWriter::add(std::size_t figure, std::span<const RecordedMessage> mess
            messages[i + n].conversation.time == first.conversation.time)
       ++n;
     Block b{first.conversation.cycle, {}};
+    std::size_t size = 32;  // the head, then at most 24 bytes a message besides its fields
+    for (std::size_t k = i; k < i + n; ++k) size += 24 + messages[k].fields.size();
+    b.bytes.reserve(size);
     messages::codec::BinaryWriter w(b.bytes);
     w.put(figure);
     w.put(first.conversation.cycle);

@@ -70,6 +70,8 @@ void Router::send(Letter&& l) {
       oldest_cycle_ = std::min(oldest_cycle_, c.cycle);
       offsets_.push_back(static_cast<std::uint32_t>(fields_.size()));
       messages::encode(l->message, fields_);
+      l->serial = next_serial_;
+      serials_.push_back(next_serial_++);
       pending_.push_back(RecordedMessage{
           c, l->position, l->from, l->to, static_cast<std::uint8_t>(l->message.index()), 0, {}});
       if (c.cycle > newest_cycle_) {
@@ -92,8 +94,11 @@ Letter Router::take(messages::ActorId self, std::optional<messages::ActorId> fro
   MaybeLock lock(mutex_, concurrent_);
   const std::uint64_t order = ++taken_[self];
   if (record_) {
-    const Conversation& c = l->conversation;
-    receipts_.push_back(Receipt{c.cycle, c.step, c.slot, l->position, order});
+    // A message taken after its cycle was handed to the sink keeps receipt order 0 (never
+    // seen: the sink gets a cycle two cycles later).
+    const auto at = std::lower_bound(serials_.begin(), serials_.end(), l->serial);
+    if (at != serials_.end() && *at == l->serial)
+      pending_[static_cast<std::size_t>(at - serials_.begin())].receipt_order = order;
   }
   return l;
 }
@@ -110,48 +115,43 @@ void Router::flush(std::uint64_t through) {
   const auto key = [](const RecordedMessage& m) {
     return Key{m.conversation.cycle, m.conversation.step, m.conversation.slot, m.position};
   };
-  const auto receipt_key = [](const Receipt& r) {
-    return Key{r.cycle, r.step, r.slot, r.position};
-  };
   const auto fields_of = [this](std::size_t i) {
     const std::size_t end = i + 1 < offsets_.size() ? offsets_[i + 1] : fields_.size();
     return std::string_view(fields_).substr(offsets_[i], end - offsets_[i]);
   };
-  // The messages of the cycles up to `through`, in the key's order, with their receipts.
+  // The messages of the cycles up to `through`, in the key's order.
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < pending_.size(); ++i) {
     if (pending_[i].conversation.cycle <= through) order.push_back(i);
   }
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return key(pending_[a]) < key(pending_[b]); });
-  std::sort(receipts_.begin(), receipts_.end(),
-            [&](const Receipt& a, const Receipt& b) { return receipt_key(a) < receipt_key(b); });
+  const auto by_key = [&](std::size_t a, std::size_t b) {
+    return key(pending_[a]) < key(pending_[b]);
+  };
+  if (!std::is_sorted(order.begin(), order.end(), by_key))
+    std::sort(order.begin(), order.end(), by_key);
   flushed_.clear();
-  std::size_t r = 0;
   for (std::size_t i : order) {
-    RecordedMessage m = pending_[i];
-    m.fields = fields_of(i);
-    while (r < receipts_.size() && receipt_key(receipts_[r]) < key(m)) ++r;
-    if (r < receipts_.size() && receipt_key(receipts_[r]) == key(m))
-      m.receipt_order = receipts_[r].order;
-    flushed_.push_back(m);
+    flushed_.push_back(pending_[i]);
+    flushed_.back().fields = fields_of(i);
   }
   if (sink_ != nullptr) sink_->write(flushed_, through);
   if (keep_) own_.write(flushed_, through);
-  // Keep the later cycles' messages and receipts.
+  // Keep the later cycles' messages.
   std::size_t kept = 0;
-  std::string fields;
+  std::string& fields = spare_fields_;
+  fields.clear();
   for (std::size_t i = 0; i < pending_.size(); ++i) {
     if (pending_[i].conversation.cycle <= through) continue;
     const std::string_view f = fields_of(i);
     pending_[kept] = pending_[i];
+    serials_[kept] = serials_[i];
     offsets_[kept++] = static_cast<std::uint32_t>(fields.size());
     fields.append(f);
   }
   pending_.resize(kept);
+  serials_.resize(kept);
   offsets_.resize(kept);
   fields_.swap(fields);
-  std::erase_if(receipts_, [&](const Receipt& x) { return x.cycle <= through; });
   oldest_cycle_ = through + 1;
 }
 

@@ -104,15 +104,8 @@ class Router {
   bool concurrent_;
   Gate* gate_ = nullptr;
   mutable std::mutex mutex_;
-  // The record: the messages of the cycles not yet handed to the sink, their fields in
-  // `fields_`, and the receipts of those cycles (key, receiver's order).
-  struct Receipt {
-    std::uint64_t cycle;
-    CycleStep step;
-    std::uint32_t slot;
-    std::uint32_t position;
-    std::uint64_t order;
-  };
+  // The record: the messages of the cycles not yet handed to the sink (each with its receipt
+  // order once taken), their fields in `fields_`, their serials (ascending).
   void flush(std::uint64_t through);
   Record own_;
   RecordSink* sink_ = nullptr;
@@ -121,7 +114,9 @@ class Router {
   std::vector<RecordedMessage> flushed_;
   std::vector<std::uint32_t> offsets_;  // of each pending message's fields in fields_
   std::string fields_;
-  std::vector<Receipt> receipts_;
+  std::string spare_fields_;  // fields_'s next buffer, reused
+  std::vector<std::uint64_t> serials_;
+  std::uint64_t next_serial_ = 0;
   std::uint64_t newest_cycle_ = 0;
   std::uint64_t oldest_cycle_ = 0;
   // Next position per (step, slot), valid for the cycle it names.

@@ -171,10 +171,12 @@ class BinaryWriter {
     } else if constexpr (std::is_same_v<T, Rational>) {
       put(v.numerator());
       put(v.denominator());
-    } else if constexpr (std::is_same_v<T, body::Vec3>) {
-      for (int i = 0; i < 3; ++i) put(v[i]);
-    } else if constexpr (std::is_same_v<T, body::Mat3>) {
-      for (int c = 0; c < 3; ++c) put(v[c]);
+    } else if constexpr (std::is_same_v<T, body::Vec3> || std::is_same_v<T, body::Mat3>) {
+      // The doubles in their order (a matrix by columns), each as put(double) writes it.
+      static_assert(sizeof(T) == sizeof(double) * (std::is_same_v<T, body::Vec3> ? 3 : 9));
+      char b[sizeof(T)];
+      std::memcpy(b, &v, sizeof(T));
+      out_.append(b, sizeof(T));
     } else if constexpr (std::is_same_v<T, std::string>) {
       varint(v.size());
       out_.append(v);
