@@ -65,19 +65,22 @@ bool write_atomically(const fs::path& path, const std::string& text) {
   return static_cast<bool>(written);
 }
 
-/// Gathers `runs` from `dir` and writes OUT/study.csv and OUT/study.md, both or neither;
+/// Gathers `runs` from `dir` and writes OUT/study.csv, OUT/study.md and OUT/pose_curves.csv,
+/// all or none;
 /// reports the failed runs. Exit status: 0, 1 when a run failed, 2 when a table cannot be
 /// written.
 int gather_and_write(const std::string& dir, const std::vector<study::StudyRun>& runs,
                      const fs::path& out) {
   const study::StudyTables tables = study::gather(dir, runs);
-  exporters::AtomicFile csv(out / "study.csv"), md(out / "study.md");
-  for (auto* f : {&csv, &md}) {
+  exporters::AtomicFile csv(out / "study.csv"), md(out / "study.md"),
+      curves(out / "pose_curves.csv");
+  for (auto* f : {&csv, &md, &curves}) {
     if (!f->ok()) return std::cerr << f->commit().error().render(), 2;
   }
   csv.stream() << tables.csv;
   md.stream() << tables.markdown;
-  for (auto* f : {&csv, &md}) {
+  curves.stream() << tables.curves;
+  for (auto* f : {&csv, &md, &curves}) {
     if (auto c = f->commit(); !c) return std::cerr << c.error().render(), 2;
   }
   for (const auto& f : tables.failed) {

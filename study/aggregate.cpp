@@ -59,6 +59,20 @@ std::vector<PoseFrame> read_frames(const fs::path& folder) {
   return frames;
 }
 
+// The largest joint distance of each frame the two runs share, in frame order.
+std::vector<PoseDifference> curve(const std::vector<PoseFrame>& a, const std::vector<PoseFrame>& b) {
+  std::vector<PoseDifference> out;
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    PoseDifference d{0, "", a[i].time};
+    for (std::size_t k = 0; k < a[i].joints.size() && k < b[i].joints.size(); ++k) {
+      const double dist = glm::length(a[i].joints[k].second - b[i].joints[k].second);
+      if (dist > d.metres) d = {dist, a[i].joints[k].first, a[i].time};
+    }
+    out.push_back(d);
+  }
+  return out;
+}
+
 PoseDifference difference(const std::vector<PoseFrame>& a, const std::vector<PoseFrame>& b) {
   PoseDifference d;
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
@@ -96,11 +110,17 @@ StudyTables gather(const std::string& study_dir, const std::vector<StudyRun>& ru
   std::map<std::string, const RunResult*> paper;
   for (const auto& r : results)
     if (r.run.policy == "paper") paper.emplace(r.run.score, &r);
+  out.curves = "score,policy,seed,time,metres\n";
   for (auto& r : results) {
     const auto p = paper.find(r.run.score);
     if (p == paper.end()) continue;
     const PoseDifference d = difference(poses[p->second->run.folder], poses[r.run.folder]);
     r.metrics.push_back({"pose_difference_from_paper_m", d.metres, d.where, d.when});
+    if (r.run.policy == "paper") continue;
+    const std::string head = csv_field(r.run.score) + "," + csv_field(r.run.policy) + "," +
+                             (r.run.seed ? std::to_string(*r.run.seed) : "") + ",";
+    for (const auto& c : curve(poses[p->second->run.folder], poses[r.run.folder]))
+      out.curves += head + csv_field(c.when) + "," + exporters::number_text(c.metres, 9) + "\n";
   }
   std::vector<ScoreDifference> largest;
   for (std::size_t i = 0; i < results.size(); ++i) {

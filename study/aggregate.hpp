@@ -15,6 +15,10 @@ namespace labansim::study {
 struct StudyTables {
   std::string csv;
   std::string markdown;
+  /// pose_curves.csv: per run other than `paper` and per frame, the largest distance between a
+  /// joint of this run and the same joint of its score's `paper` run (metres):
+  /// `score,policy,seed,time,metres`, runs in plan order, frames in time order.
+  std::string curves;
   /// The runs whose folder holds no readable metrics.json (a score that failed to read, a
   /// run that stopped), in plan order.
   std::vector<StudyRun> failed;

@@ -19,13 +19,6 @@ int better(const std::string& metric) {
   return neither.count(metric) ? 0 : -1;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
 // A column of a score's table: one policy, its runs' metrics averaged over their seeds.
 struct Column {
   std::string label;
@@ -84,6 +77,13 @@ std::string score_table(const std::vector<RunResult>& results, const std::string
 
 std::string label_of(const StudyRun& run) {
   return run.policy + (run.seed ? " seed=" + std::to_string(*run.seed) : "");
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
 }
 
 std::string csv_table(const std::vector<RunResult>& results) {

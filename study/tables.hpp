@@ -30,6 +30,9 @@ struct ScoreDifference {
 /// "paper", "random seed=3": how the tables name a run.
 std::string label_of(const StudyRun& run);
 
+/// A CSV field, quoted (RFC 4180) when it holds a comma, a quote or a line end.
+std::string csv_field(const std::string& s);
+
 /// Tidy CSV: a header line "score,policy,seed,metric,value,where,when", then one row per run
 /// and metric in run order, values with 9 decimals, fields quoted (RFC 4180) when they hold
 /// a comma, a quote or a line end.

@@ -1,13 +1,18 @@
 #!/usr/bin/python3
 """Plots of a study (docs/study.md) from its tidy table, STUDY_DIR/study.csv alone.
 
-    tools/study_plots.py STUDY_DIR [--first paper --second distal-first]
+    tools/study_plots.py STUDY_DIR [--against POLICY]
 
 Writes into STUDY_DIR/plots/, each as PNG and SVG:
   pose_difference.{png,svg}   per score, each policy's largest pose difference from `paper`
                               (metres; pose_difference_from_paper_m), grouped bars
   metrics_<score>.{png,svg}   per score, one panel per metric whose value differs between
                               policies, a bar per policy (policies with seeds: mean over seeds)
+  pose_curve_<score>.{png,svg}  per score, from STUDY_DIR/pose_curves.csv when the study wrote
+                              it: over the score's time, the largest distance of a joint from
+                              the same joint under `paper` (cm), a line per policy, or for
+                              POLICY alone with --against (the two chosen policies: paper and
+                              POLICY); policies with seeds: mean over seeds
 The SVGs carry no date and fixed ids (svg.hashsalt), so that a rerun gives the same files.
 Needs python3-matplotlib (scripts/setup.sh), hence /usr/bin/python3: Debian's interpreter, which a
 PATH python3 (pyenv, a venv) may not be.
@@ -16,6 +21,7 @@ import csv
 import os
 import sys
 from collections import OrderedDict
+from fractions import Fraction
 
 import matplotlib
 
@@ -107,9 +113,48 @@ def metric_bars(score, by_policy, out):
     save(fig, out, "metrics_" + short(score))
 
 
+def read_curves(path):
+    """{score: {policy: {time: [metres over seeds]}}}, in the CSV's order; None without the file."""
+    if not os.path.exists(path):
+        return None
+    curves = OrderedDict()
+    with open(path, newline="") as f:
+        rows = csv.DictReader(f)
+        expected = ["score", "policy", "seed", "time", "metres"]
+        if rows.fieldnames != expected:
+            sys.exit(f"{path}:1:1: error: not a pose-curve table\n  expected the header {','.join(expected)}")
+        for row in rows:
+            by_time = curves.setdefault(row["score"], OrderedDict()).setdefault(row["policy"], OrderedDict())
+            by_time.setdefault(Fraction(row["time"]), []).append(float(row["metres"]))
+    return curves
+
+
+def pose_curve(score, by_policy, against, out):
+    fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    for policy, by_time in by_policy.items():
+        if against and policy != against:
+            continue
+        times = list(by_time)
+        ax.plot([float(t) for t in times], [mean(by_time[t]) * 100 for t in times], label=policy,
+                color=colour(policy), linewidth=1.2)
+    ax.set_xlabel("time (units of the score)")
+    ax.set_ylabel("largest joint distance from paper (cm)")
+    ax.set_title(short(score) + (f": {against} against paper" if against else ": each policy against paper"),
+                 fontsize=9)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save(fig, out, "pose_curve_" + short(score))
+
+
 def main(argv):
-    if len(argv) != 2:
-        sys.exit("usage: tools/study_plots.py STUDY_DIR")
+    against = None
+    if len(argv) == 4 and argv[2] == "--against":
+        against = argv[3]
+        if against == "paper" or (against not in POLICIES):
+            sys.exit(f"tools/study_plots.py: error: --against takes a policy other than paper: one of "
+                     f"{', '.join(POLICIES[1:])}; found '{against}'")
+    elif len(argv) != 2:
+        sys.exit("usage: tools/study_plots.py STUDY_DIR [--against POLICY]")
     table = read(os.path.join(argv[1], "study.csv"))
     if not table:
         sys.exit(f"{argv[1]}/study.csv: error: no runs in the table")
@@ -118,6 +163,11 @@ def main(argv):
     pose_difference(table, out)
     for score, by_policy in table.items():
         metric_bars(score, by_policy, out)
+    curves = read_curves(os.path.join(argv[1], "pose_curves.csv"))
+    for score, by_policy in (curves or {}).items():
+        if against and against not in by_policy:
+            continue
+        pose_curve(score, by_policy, against, out)
 
 
 if __name__ == "__main__":

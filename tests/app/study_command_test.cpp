@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +33,7 @@ TEST(StudyCommand, JobsOneAndTwoGiveTheSameTables) {
   const std::string csv = slurp(one / "study.csv");
   EXPECT_EQ(csv, slurp(two / "study.csv"));
   EXPECT_EQ(slurp(one / "study.md"), slurp(two / "study.md"));
+  EXPECT_EQ(slurp(one / "pose_curves.csv"), slurp(two / "pose_curves.csv"));
   // 2 scores x (3 policies + 2 seeds of random) runs, 15 metrics and the pose difference each.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5 * 16);
   EXPECT_EQ(csv.rfind("score,policy,seed,metric,value,where,when\n", 0), 0u);
@@ -56,6 +59,7 @@ TEST(StudyCommand, EmittedJobsRunByGnuParallelThenMergedGiveTheSameTables) {
   ASSERT_EQ(run_labansim("study --merge " + spread.string()), 0);
   EXPECT_EQ(slurp(local / "study.csv"), slurp(spread / "study.csv"));
   EXPECT_EQ(slurp(local / "study.md"), slurp(spread / "study.md"));
+  EXPECT_EQ(slurp(local / "pose_curves.csv"), slurp(spread / "pose_curves.csv"));
 }
 
 TEST(StudyCommand, BadInputIsRefusedWithoutATable) {
@@ -127,8 +131,14 @@ TEST(StudyPlots, MadeAsPngAndSvgFromTheCsv) {
   for (std::size_t at; (at = csv.find("case5_elbow_and_forearm")) != std::string::npos;)
     csv.replace(at, 23, "renamed_in_the_csv_only");
   std::ofstream(out / "study.csv", std::ios::binary) << csv;
+  std::string curves = slurp(out / "pose_curves.csv");
+  ASSERT_EQ(curves.rfind("score,policy,seed,time,metres\n", 0), 0u);
+  for (std::size_t at; (at = curves.find("case5_elbow_and_forearm")) != std::string::npos;)
+    curves.replace(at, 23, "renamed_in_the_csv_only");
+  std::ofstream(out / "pose_curves.csv", std::ios::binary) << curves;
   ASSERT_EQ(std::system((kSource + "/tools/study_plots.py " + out.string()).c_str()), 0);
-  for (const char* name : {"pose_difference", "metrics_renamed_in_the_csv_only", "metrics_case2_elbow_then_wrist"}) {
+  for (const char* name : {"pose_difference", "metrics_renamed_in_the_csv_only", "metrics_case2_elbow_then_wrist",
+                           "pose_curve_renamed_in_the_csv_only", "pose_curve_case2_elbow_then_wrist"}) {
     for (const char* ext : {".png", ".svg"}) {
       const fs::path p = out / "plots" / (std::string(name) + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
@@ -137,6 +147,47 @@ TEST(StudyPlots, MadeAsPngAndSvgFromTheCsv) {
   }
   EXPECT_NE(slurp(out / "plots" / "pose_difference.svg").find("renamed_in_the_csv_only"), std::string::npos);
   EXPECT_EQ(slurp(out / "plots" / "pose_difference.png").substr(1, 3), "PNG");
+  EXPECT_NE(slurp(out / "plots" / "pose_curve_renamed_in_the_csv_only.svg").find("renamed_in_the_csv_only"),
+            std::string::npos);
+  // --against: the two chosen policies; an unknown one is refused.
+  ASSERT_EQ(std::system((kSource + "/tools/study_plots.py " + out.string() + " --against distal-first").c_str()), 0);
+  EXPECT_NE(slurp(out / "plots" / "pose_curve_case2_elbow_then_wrist.svg").find("distal-first against paper"),
+            std::string::npos);
+  EXPECT_NE(std::system((kSource + "/tools/study_plots.py " + out.string() + " --against fastest 2>/dev/null").c_str()), 0);
+}
+
+TEST(StudyCommand, PoseCurvesHaveAFrameRowPerRunOtherThanPaperPeakingAtItsPoseDifference) {
+  const auto out = fresh_dir("study_curves");
+  ASSERT_EQ(run_labansim(study(out, "--jobs 1")), 0);
+  // "score,policy,seed" -> the run's frames and largest distance in pose_curves.csv, and its
+  // pose_difference_from_paper_m in study.csv.
+  std::map<std::string, std::pair<int, double>> curve;
+  std::map<std::string, double> metric;
+  std::istringstream curves(slurp(out / "pose_curves.csv")), table(slurp(out / "study.csv"));
+  std::string line;
+  std::getline(curves, line);
+  EXPECT_EQ(line, "score,policy,seed,time,metres");
+  while (std::getline(curves, line)) {
+    const auto c3 = line.find(',', line.find(',', line.find(',') + 1) + 1);
+    auto& [frames, largest] = curve[line.substr(0, c3)];
+    ++frames;
+    largest = std::max(largest, std::stod(line.substr(line.rfind(',') + 1)));
+  }
+  const std::string name = ",pose_difference_from_paper_m,";
+  while (std::getline(table, line)) {
+    const auto at = line.find(name);
+    if (at == std::string::npos || line.find(",paper,") != std::string::npos) continue;
+    const std::string rest = line.substr(at + name.size());
+    metric[line.substr(0, at)] = std::stod(rest.substr(0, rest.find(',')));
+  }
+  // distal-first, round-robin and random with two seeds, on each of the two scores.
+  EXPECT_EQ(curve.size(), 8u);
+  ASSERT_EQ(metric.size(), curve.size());
+  for (const auto& [run, c] : curve) {
+    EXPECT_GT(c.first, 10) << run;
+    ASSERT_TRUE(metric.count(run)) << run;
+    EXPECT_NEAR(c.second, metric[run], 1e-8) << run;
+  }
 }
 
 }  // namespace
