@@ -115,7 +115,7 @@ int run(const RunOptions& o, const Simulate& simulate) {
   if (metrics_file) {
     metrics_file->stream() << study::metrics_json(
         {{"score", o.score}, {"policy", o.policy}, {"parameters", p.policy->parameters()}},
-        metrics.metrics());
+        metrics.metrics(), metrics.first_actors());
     if (auto c = metrics_file->commit(); !c) return std::cerr << c.error().render(), 2;
   }
   spdlog::info("{}: outputs written in {}{}{}", o.score, o.out,

@@ -47,7 +47,7 @@ std::vector<exporters::ReportEvent> events_of(const network::SimulationResult& r
       for (auto& e : events.collisions(f, p)) all.push_back(std::move(e));
     }
     for (auto& e :
-         events.reported(f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes}))
+         events.reported(f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes, {}}))
       all.push_back(std::move(e));
   }
   std::stable_sort(all.begin(), all.end(), exporters::before);

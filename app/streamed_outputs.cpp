@@ -48,8 +48,10 @@ bool StreamedOutputs::open(const std::string& score_dir) {
 
 void StreamedOutputs::attach(network::SimulationOptions& options) {
   options.events = [this](std::span<network::FigureEvents> figures) {
-    for (std::size_t f = 0; f < figures.size(); ++f)
+    for (std::size_t f = 0; f < figures.size(); ++f) {
       add_events(report_events_->reported(f, figures[f]));
+      add_first_actors(f, figures[f].first_actors);
+    }
   };
   options.frames = [this](std::span<const messages::PoseRecord* const> poses) {
     const exporters::Frame frame = exporters::frame_of(names_, poses, per_unit_);
@@ -67,7 +69,8 @@ bool StreamedOutputs::finish(const network::SimulationResult& r, const std::stri
   for (std::size_t f = 0; f < r.figures.size(); ++f) {
     const auto& fig = r.figures[f];
     add_events(report_events_->reported(
-        f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes}));
+        f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes, {}}));
+    add_first_actors(f, fig.first_actors);
   }
   if (metrics_) metrics_->set_cycles(r.cycles);
   report_.close(outputs_.report->spool());
@@ -91,6 +94,14 @@ bool StreamedOutputs::finish(const network::SimulationResult& r, const std::stri
 void StreamedOutputs::add_events(std::vector<exporters::OrderedEvent> events) {
   if (metrics_) metrics_->add_events(events);
   report_.add_events(std::move(events));
+}
+
+void StreamedOutputs::add_first_actors(std::size_t figure,
+                                       std::span<const monitor::FirstActor> actors) {
+  if (!metrics_) return;
+  for (const auto& a : actors)
+    metrics_->add_first_actor(messages::to_string(a.time), names_[figure],
+                              std::string(body::name(a.processor)));
 }
 
 }  // namespace labansim::app

@@ -3,6 +3,7 @@
 // file, the BVH motion lines, the report's tables and events), so that the run keeps neither
 // frames nor events (docs/outputs.md).
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,7 @@ class StreamedOutputs {
 
  private:
   void add_events(std::vector<exporters::OrderedEvent> events);
+  void add_first_actors(std::size_t figure, std::span<const monitor::FirstActor> actors);
 
   Outputs& outputs_;
   const messages::Program& program_;

@@ -65,22 +65,23 @@ bool write_atomically(const fs::path& path, const std::string& text) {
   return static_cast<bool>(written);
 }
 
-/// Gathers `runs` from `dir` and writes OUT/study.csv, OUT/study.md and OUT/pose_curves.csv,
-/// all or none;
+/// Gathers `runs` from `dir` and writes OUT/study.csv, OUT/study.md, OUT/pose_curves.csv and
+/// OUT/first_actors.csv, all or none;
 /// reports the failed runs. Exit status: 0, 1 when a run failed, 2 when a table cannot be
 /// written.
 int gather_and_write(const std::string& dir, const std::vector<study::StudyRun>& runs,
                      const fs::path& out) {
   const study::StudyTables tables = study::gather(dir, runs);
   exporters::AtomicFile csv(out / "study.csv"), md(out / "study.md"),
-      curves(out / "pose_curves.csv");
-  for (auto* f : {&csv, &md, &curves}) {
+      curves(out / "pose_curves.csv"), firsts(out / "first_actors.csv");
+  for (auto* f : {&csv, &md, &curves, &firsts}) {
     if (!f->ok()) return std::cerr << f->commit().error().render(), 2;
   }
   csv.stream() << tables.csv;
   md.stream() << tables.markdown;
   curves.stream() << tables.curves;
-  for (auto* f : {&csv, &md, &curves}) {
+  firsts.stream() << tables.first_actors;
+  for (auto* f : {&csv, &md, &curves, &firsts}) {
     if (auto c = f->commit(); !c) return std::cerr << c.error().render(), 2;
   }
   for (const auto& f : tables.failed) {

@@ -195,6 +195,14 @@ void Monitor::run_cycle(const Rational& interval, bool frame) {
   slot_ = actors::slots::kFirstContact;
   if (hooks_.contacts) hooks_.contacts(*this, time_);  // step 1
   auto order = scheduler_(pairs_, db_);                // step 2, second half
+  if (!order.empty() && !order.front().empty()) {
+    const std::uint32_t first = order.front().front();
+    for (const auto& p : pairs_) {
+      if (p.id != first) continue;
+      first_actors_.push_back({time_, p.processor});
+      break;
+    }
+  }
   // MOVE's plans live for one step (body/data_base.hpp begin_step).
   db_.begin_step();
   if (hooks_.progression) hooks_.progression(*this, time_, interval);  // step 3

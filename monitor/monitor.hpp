@@ -55,6 +55,13 @@ struct TimedEvent {
   messages::InstructionEvent event;
 };
 
+/// §2.3 step 2: the processor the cycle's priority order served first (docs/metrics.md's
+/// timeline of who acted first).
+struct FirstActor {
+  messages::Rational time{0};
+  body::JointName processor = body::JointName::center_hip;
+};
+
 /// What a monitor's run leaves besides its records: where its clock stopped.
 struct MonitorRun {
   /// The time of the last cycle's end (the run's end for this figure).
@@ -136,6 +143,10 @@ class Monitor {
   std::vector<messages::GeneratedContact> take_contact_notes() {
     return std::exchange(contact_notes_, {});
   }
+  /// Each cycle's first processor so far (a cycle with pairs to execute), moved out as the
+  /// events are.
+  const std::vector<FirstActor>& first_actors() const { return first_actors_; }
+  std::vector<FirstActor> take_first_actors() { return std::exchange(first_actors_, {}); }
   std::uint64_t cycles() const { return cycle_; }
   const messages::Rational& time() const { return time_; }
 
@@ -182,6 +193,7 @@ class Monitor {
   bool keep_poses_ = true;
   std::vector<TimedEvent> events_;
   std::vector<messages::GeneratedContact> contact_notes_;
+  std::vector<FirstActor> first_actors_;
 };
 
 }  // namespace labansim::monitor

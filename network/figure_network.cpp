@@ -94,14 +94,16 @@ std::vector<messages::ActorId> FigureNetwork::actor_ids() const {
 }
 
 FigureEvents FigureNetwork::take_events() {
-  return {monitor_->take_events(), contacts_->take_records(), monitor_->take_contact_notes()};
+  return {monitor_->take_events(), contacts_->take_records(), monitor_->take_contact_notes(),
+          monitor_->take_first_actors()};
 }
 
 FigureResult FigureNetwork::take_result() {
-  FigureResult r{name_, standard_, {}, {}, {}, {}, 0, {}, run_};
+  FigureResult r{name_, standard_, {}, {}, {}, {}, 0, {}, {}, run_};
   r.poses = monitor_->take_poses();
   r.events = monitor_->events();
   r.contact_notes = monitor_->contact_notes();
+  r.first_actors = monitor_->first_actors();
   r.record = router_->take_record();
   r.messages = router_->message_count();
   r.contacts = contacts_->records();

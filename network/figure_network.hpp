@@ -60,6 +60,8 @@ struct FigureResult {
   std::uint64_t messages = 0;
   /// §5.2: the contacts this figure's monitor judged (made, maintained, broken, failed).
   std::vector<monitor::ContactRecord> contacts;
+  /// Each cycle's first processor (after the last frame when the events went to a sink).
+  std::vector<monitor::FirstActor> first_actors;
   /// The monitor's run: its last time and its cycles.
   monitor::MonitorRun run;
 };

@@ -28,6 +28,7 @@ struct FigureEvents {
   std::vector<monitor::TimedEvent> events;
   std::vector<monitor::ContactRecord> contacts;
   std::vector<messages::GeneratedContact> contact_notes;
+  std::vector<monitor::FirstActor> first_actors;
 };
 
 /// Gets what every figure reported up to one output frame, in score order, before the frame

@@ -88,6 +88,7 @@ PoseDifference difference(const std::vector<PoseFrame>& a, const std::vector<Pos
 
 StudyTables gather(const std::string& study_dir, const std::vector<StudyRun>& runs) {
   StudyTables out;
+  out.first_actors = "score,policy,seed,time,figure,processor\n";
   std::vector<RunResult> results;
   std::map<std::string, std::vector<PoseFrame>> poses;  // by folder
   for (const auto& run : runs) {
@@ -104,6 +105,17 @@ StudyTables gather(const std::string& study_dir, const std::vector<StudyRun>& ru
                            m["where"].get<std::string>(), m["when"].get<std::string>()});
     }
     poses[run.folder] = read_frames(folder);
+    if (j.contains("first_actors") && j["first_actors"].is_array()) {
+      const std::string head = csv_field(run.score) + "," + csv_field(run.policy) + "," +
+                               (run.seed ? std::to_string(*run.seed) : "") + ",";
+      for (const auto& a : j["first_actors"]) {
+        if (!a.is_object() || !a.contains("time") || !a.contains("figure") || !a.contains("processor"))
+          continue;
+        out.first_actors += head + csv_field(a["time"].get<std::string>()) + "," +
+                            csv_field(a["figure"].get<std::string>()) + "," +
+                            csv_field(a["processor"].get<std::string>()) + "\n";
+      }
+    }
     results.push_back(std::move(r));
   }
   // Each run against its score's `paper` run, and the largest difference of any two runs.

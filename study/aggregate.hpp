@@ -19,6 +19,9 @@ struct StudyTables {
   /// joint of this run and the same joint of its score's `paper` run (metres):
   /// `score,policy,seed,time,metres`, runs in plan order, frames in time order.
   std::string curves;
+  /// first_actors.csv: per run and per cycle with pairs to execute, the processor the priority
+  /// order served first: `score,policy,seed,time,figure,processor`, runs in plan order.
+  std::string first_actors;
   /// The runs whose folder holds no readable metrics.json (a score that failed to read, a
   /// run that stopped), in plan order.
   std::vector<StudyRun> failed;

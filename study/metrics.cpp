@@ -143,7 +143,8 @@ std::vector<Metric> MetricsCollector::metrics() const {
 }
 
 std::string metrics_json(const std::map<std::string, std::string>& header,
-                         std::span<const Metric> metrics) {
+                         std::span<const Metric> metrics,
+                         std::span<const MetricsCollector::FirstActor> first_actors) {
   // Numbers as text with 9 decimals (the frames' resolution), so that the file is the same on
   // every machine; ordered_json keeps the fields in the order written.
   nlohmann::ordered_json j;
@@ -156,6 +157,11 @@ std::string metrics_json(const std::map<std::string, std::string>& header,
                     {"when", m.when}});
   }
   j["metrics"] = std::move(list);
+  // The timeline of who acted first (docs/metrics.md): one entry per cycle with pairs.
+  nlohmann::ordered_json firsts = nlohmann::ordered_json::array();
+  for (const auto& a : first_actors)
+    firsts.push_back({{"time", a.time}, {"figure", a.figure}, {"processor", a.processor}});
+  j["first_actors"] = std::move(firsts);
   return j.dump(1) + "\n";
 }
 

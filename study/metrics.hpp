@@ -32,6 +32,15 @@ class MetricsCollector {
   void add_events(std::span<const exporters::OrderedEvent> events);
   /// The run's cycle count and, when the message record was kept, its message count.
   void set_cycles(std::uint64_t cycles) { cycles_ = cycles; }
+  /// §2.3 step 2: the processor a cycle's priority order served first, in cycle order (the
+  /// figures' cycles interleaved as their frames come).
+  void add_first_actor(std::string time, std::string figure, std::string processor) {
+    first_actors_.push_back({std::move(time), std::move(figure), std::move(processor)});
+  }
+  struct FirstActor {
+    std::string time, figure, processor;
+  };
+  const std::vector<FirstActor>& first_actors() const { return first_actors_; }
 
   std::vector<Metric> metrics() const;
 
@@ -57,12 +66,14 @@ class MetricsCollector {
   std::uint64_t contacts_made_ = 0, contacts_failed_ = 0, contacts_maintained_ = 0;
   Extreme deepest_collision_, worst_contact_, peak_angular_acceleration_, balance_distance_;
   double unbalanced_seconds_ = 0, slip_m_ = 0;
+  std::vector<FirstActor> first_actors_;
 };
 
 /// The metrics as a JSON object, {"metrics": [{"name", "value", "where", "when"}...]} with the
 /// run's header fields first (`header`: score, policy, parameters), numbers written as the
 /// outputs write them (docs/outputs.md "Numbers").
 std::string metrics_json(const std::map<std::string, std::string>& header,
-                         std::span<const Metric> metrics);
+                         std::span<const Metric> metrics,
+                         std::span<const MetricsCollector::FirstActor> first_actors = {});
 
 }  // namespace labansim::study

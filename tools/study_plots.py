@@ -13,6 +13,9 @@ Writes into STUDY_DIR/plots/, each as PNG and SVG:
                               the same joint under `paper` (cm), a line per policy, or for
                               POLICY alone with --against (the two chosen policies: paper and
                               POLICY); policies with seeds: mean over seeds
+  first_actor_<score>.{png,svg}  per score, from STUDY_DIR/first_actors.csv when the study
+                              wrote it: a timeline per run (policy, and seed) of which
+                              processor its priority order served first each cycle
 The SVGs carry no date and fixed ids (svg.hashsalt), so that a rerun gives the same files.
 Needs python3-matplotlib (scripts/setup.sh), hence /usr/bin/python3: Debian's interpreter, which a
 PATH python3 (pyenv, a venv) may not be.
@@ -146,6 +149,52 @@ def pose_curve(score, by_policy, against, out):
     save(fig, out, "pose_curve_" + short(score))
 
 
+def read_first_actors(path):
+    """{score: {run label: [(time, processor)]}}, in the CSV's order; None without the file."""
+    if not os.path.exists(path):
+        return None
+    table = OrderedDict()
+    with open(path, newline="") as f:
+        rows = csv.DictReader(f)
+        expected = ["score", "policy", "seed", "time", "figure", "processor"]
+        if rows.fieldnames != expected:
+            sys.exit(f"{path}:1:1: error: not a first-actor table\n  expected the header {','.join(expected)}")
+        for row in rows:
+            label = row["policy"] + (f" seed={row['seed']}" if row["seed"] else "")
+            runs = table.setdefault(row["score"], OrderedDict())
+            runs.setdefault(label, []).append((Fraction(row["time"]), row["figure"], row["processor"]))
+    return table
+
+
+def first_actor_timeline(score, runs, out):
+    figures = {fig for entries in runs.values() for _, fig, _ in entries}
+    def name(fig, processor):
+        return f"{fig} {processor}" if len(figures) > 1 else processor
+    processors = []
+    for entries in runs.values():
+        for _, fig, proc in entries:
+            if name(fig, proc) not in processors:
+                processors.append(name(fig, proc))
+    labels = list(runs)
+    fig, ax = plt.subplots(figsize=(6.8, 0.45 * len(labels) + 1.6))
+    for k, processor in enumerate(processors):
+        xs, ys = [], []
+        for row, label in enumerate(labels):
+            for time, figure, proc in runs[label]:
+                if name(figure, proc) == processor:
+                    xs.append(float(time))
+                    ys.append(row)
+        ax.scatter(xs, ys, s=14, marker="s", color=f"C{k % 10}", label=processor)
+    ax.set_yticks(range(len(labels)))
+    ax.set_yticklabels(labels, fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlabel("time (units of the score)")
+    ax.set_title(short(score) + ": the processor served first each cycle", fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1), borderaxespad=0)
+    fig.tight_layout()
+    save(fig, out, "first_actor_" + short(score))
+
+
 def main(argv):
     against = None
     if len(argv) == 4 and argv[2] == "--against":
@@ -168,6 +217,9 @@ def main(argv):
         if against and against not in by_policy:
             continue
         pose_curve(score, by_policy, against, out)
+    firsts = read_first_actors(os.path.join(argv[1], "first_actors.csv"))
+    for score, runs in (firsts or {}).items():
+        first_actor_timeline(score, runs, out)
 
 
 if __name__ == "__main__":

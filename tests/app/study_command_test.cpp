@@ -34,6 +34,7 @@ TEST(StudyCommand, JobsOneAndTwoGiveTheSameTables) {
   EXPECT_EQ(csv, slurp(two / "study.csv"));
   EXPECT_EQ(slurp(one / "study.md"), slurp(two / "study.md"));
   EXPECT_EQ(slurp(one / "pose_curves.csv"), slurp(two / "pose_curves.csv"));
+  EXPECT_EQ(slurp(one / "first_actors.csv"), slurp(two / "first_actors.csv"));
   // 2 scores x (3 policies + 2 seeds of random) runs, 15 metrics and the pose difference each.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5 * 16);
   EXPECT_EQ(csv.rfind("score,policy,seed,metric,value,where,when\n", 0), 0u);
@@ -60,6 +61,7 @@ TEST(StudyCommand, EmittedJobsRunByGnuParallelThenMergedGiveTheSameTables) {
   EXPECT_EQ(slurp(local / "study.csv"), slurp(spread / "study.csv"));
   EXPECT_EQ(slurp(local / "study.md"), slurp(spread / "study.md"));
   EXPECT_EQ(slurp(local / "pose_curves.csv"), slurp(spread / "pose_curves.csv"));
+  EXPECT_EQ(slurp(local / "first_actors.csv"), slurp(spread / "first_actors.csv"));
 }
 
 TEST(StudyCommand, BadInputIsRefusedWithoutATable) {
@@ -118,6 +120,12 @@ TEST(RunMetrics, TheWalksMetricsNameTheRunAndCountItsFrames) {
   EXPECT_EQ(m["contacts_failed_count"], 0);
   EXPECT_GT(m["cycles_count"], 50);
   EXPECT_GT(m["peak_angular_acceleration_rad_s2"], 0);
+  // Who acted first: one entry per cycle with pairs, in time order.
+  ASSERT_TRUE(j["first_actors"].is_array());
+  EXPECT_GT(j["first_actors"].size(), 10u);
+  EXPECT_LE(j["first_actors"].size(), static_cast<std::size_t>(m["cycles_count"]));
+  EXPECT_EQ(j["first_actors"][0]["time"], "0");
+  EXPECT_EQ(j["first_actors"][0]["figure"], "walker");
   EXPECT_NE(slurp(out / "walk.report.txt").find("labansim report\npolicy: paper\n"), std::string::npos);
 }
 
@@ -136,9 +144,15 @@ TEST(StudyPlots, MadeAsPngAndSvgFromTheCsv) {
   for (std::size_t at; (at = curves.find("case5_elbow_and_forearm")) != std::string::npos;)
     curves.replace(at, 23, "renamed_in_the_csv_only");
   std::ofstream(out / "pose_curves.csv", std::ios::binary) << curves;
+  std::string firsts = slurp(out / "first_actors.csv");
+  ASSERT_EQ(firsts.rfind("score,policy,seed,time,figure,processor\n", 0), 0u);
+  for (std::size_t at; (at = firsts.find("case5_elbow_and_forearm")) != std::string::npos;)
+    firsts.replace(at, 23, "renamed_in_the_csv_only");
+  std::ofstream(out / "first_actors.csv", std::ios::binary) << firsts;
   ASSERT_EQ(std::system((kSource + "/tools/study_plots.py " + out.string()).c_str()), 0);
   for (const char* name : {"pose_difference", "metrics_renamed_in_the_csv_only", "metrics_case2_elbow_then_wrist",
-                           "pose_curve_renamed_in_the_csv_only", "pose_curve_case2_elbow_then_wrist"}) {
+                           "pose_curve_renamed_in_the_csv_only", "pose_curve_case2_elbow_then_wrist",
+                           "first_actor_renamed_in_the_csv_only", "first_actor_case2_elbow_then_wrist"}) {
     for (const char* ext : {".png", ".svg"}) {
       const fs::path p = out / "plots" / (std::string(name) + ext);
       ASSERT_TRUE(fs::exists(p)) << p;
@@ -154,6 +168,31 @@ TEST(StudyPlots, MadeAsPngAndSvgFromTheCsv) {
   EXPECT_NE(slurp(out / "plots" / "pose_curve_case2_elbow_then_wrist.svg").find("distal-first against paper"),
             std::string::npos);
   EXPECT_NE(std::system((kSource + "/tools/study_plots.py " + out.string() + " --against fastest 2>/dev/null").c_str()), 0);
+}
+
+TEST(StudyCommand, TheFirstActorsAreWhatEachPolicyServesFirst) {
+  // case2: the right elbow's pair and the right wrist's, both from the shoulder (§5.1 case 2):
+  // the paper's order serves the elbow first every cycle, distal-first the wrist, round-robin
+  // alternates.
+  const auto out = fresh_dir("study_firsts");
+  ASSERT_EQ(run_labansim(study(out, "--jobs 1")), 0);
+  std::map<std::string, std::map<std::string, int>> firsts;  // policy -> processor -> cycles
+  std::istringstream in(slurp(out / "first_actors.csv"));
+  std::string line;
+  std::getline(in, line);
+  const std::string score = kSource + "/examples/conflicts/case2_elbow_then_wrist.score,";
+  while (std::getline(in, line)) {
+    if (line.rfind(score, 0) != 0) continue;
+    const std::string rest = line.substr(score.size());
+    const std::string policy = rest.substr(0, rest.find(','));
+    ++firsts[policy][line.substr(line.rfind(',') + 1)];
+  }
+  EXPECT_GT(firsts["paper"]["right_elbow"], 40);
+  EXPECT_EQ(firsts["paper"].size(), 1u);
+  EXPECT_GT(firsts["distal-first"]["right_wrist"], 40);
+  EXPECT_EQ(firsts["distal-first"].size(), 1u);
+  EXPECT_GT(firsts["round-robin"]["right_elbow"], 15);
+  EXPECT_GT(firsts["round-robin"]["right_wrist"], 15);
 }
 
 TEST(StudyCommand, PoseCurvesHaveAFrameRowPerRunOtherThanPaperPeakingAtItsPoseDifference) {
