@@ -72,7 +72,12 @@ bool StreamedOutputs::finish(const network::SimulationResult& r, const std::stri
         f, network::FigureEvents{fig.events, fig.contacts, fig.contact_notes, {}}));
     add_first_actors(f, fig.first_actors);
   }
-  if (metrics_) metrics_->set_cycles(r.cycles);
+  if (metrics_) {
+    metrics_->set_cycles(r.cycles);
+    std::uint64_t messages = 0;
+    for (const auto& fig : r.figures) messages += fig.messages;
+    metrics_->set_messages(messages);
+  }
   report_.close(outputs_.report->spool());
   if (report_.late_events() > 0) {
     std::cerr << "labansim: internal error: " << report_.late_events()

@@ -126,6 +126,7 @@ std::vector<Metric> MetricsCollector::metrics() const {
     return Metric{name, x.value, x.where, x.when};
   };
   return {count("cycles_count", cycles_),
+          count("messages_count", messages_),
           count("frames_count", frames_),
           count("instructions_finished_count", finished_),
           count("instructions_cut_short_count", cut_short_),

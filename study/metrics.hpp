@@ -32,6 +32,8 @@ class MetricsCollector {
   void add_events(std::span<const exporters::OrderedEvent> events);
   /// The run's cycle count and, when the message record was kept, its message count.
   void set_cycles(std::uint64_t cycles) { cycles_ = cycles; }
+  /// The messages every figure's routing point passed (sends; docs/record.md).
+  void set_messages(std::uint64_t messages) { messages_ = messages; }
   /// §2.3 step 2: the processor a cycle's priority order served first, in cycle order (the
   /// figures' cycles interleaved as their frames come).
   void add_first_actor(std::string time, std::string figure, std::string processor) {
@@ -61,7 +63,7 @@ class MetricsCollector {
   void add_figure(const exporters::Frame& frame, const exporters::Frame::Figure& figure);
 
   std::map<std::string, FigureState> figures_;
-  std::uint64_t cycles_ = 0, frames_ = 0;
+  std::uint64_t cycles_ = 0, messages_ = 0, frames_ = 0;
   std::uint64_t finished_ = 0, cut_short_ = 0, limits_ = 0, collisions_ = 0;
   std::uint64_t contacts_made_ = 0, contacts_failed_ = 0, contacts_maintained_ = 0;
   Extreme deepest_collision_, worst_contact_, peak_angular_acceleration_, balance_distance_;

@@ -13,7 +13,7 @@ namespace {
 int better(const std::string& metric) {
   static const std::set<std::string> higher{"instructions_finished_count", "contacts_made_count",
                                             "contacts_maintained_count"};
-  static const std::set<std::string> neither{"cycles_count", "frames_count",
+  static const std::set<std::string> neither{"cycles_count", "messages_count", "frames_count",
                                              "pose_difference_from_paper_m"};
   if (higher.count(metric)) return 1;
   return neither.count(metric) ? 0 : -1;

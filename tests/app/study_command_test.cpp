@@ -3,6 +3,7 @@
 // plots made from the CSV.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -35,8 +36,8 @@ TEST(StudyCommand, JobsOneAndTwoGiveTheSameTables) {
   EXPECT_EQ(slurp(one / "study.md"), slurp(two / "study.md"));
   EXPECT_EQ(slurp(one / "pose_curves.csv"), slurp(two / "pose_curves.csv"));
   EXPECT_EQ(slurp(one / "first_actors.csv"), slurp(two / "first_actors.csv"));
-  // 2 scores x (3 policies + 2 seeds of random) runs, 15 metrics and the pose difference each.
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5 * 16);
+  // 2 scores x (3 policies + 2 seeds of random) runs, 16 metrics and the pose difference each.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 5 * 17);
   EXPECT_EQ(csv.rfind("score,policy,seed,metric,value,where,when\n", 0), 0u);
   EXPECT_NE(csv.find(",random,2,pose_difference_from_paper_m,"), std::string::npos);
   const std::string md = slurp(one / "study.md");
@@ -110,7 +111,7 @@ TEST(RunMetrics, TheWalksMetricsNameTheRunAndCountItsFrames) {
   EXPECT_EQ(j["parameters"], "");
   std::map<std::string, double> m;
   for (const auto& x : j["metrics"]) m[x["name"]] = std::stod(x["value"].get<std::string>());
-  EXPECT_EQ(m.size(), 15u);
+  EXPECT_EQ(m.size(), 16u);
   EXPECT_EQ(m["frames_count"], 51);  // 2 s at 25 frames per second, both ends
   // The report's count: the wrists' four and the six the steps dispatch to ankles and feet.
   EXPECT_EQ(m["instructions_finished_count"], 10);
@@ -119,6 +120,18 @@ TEST(RunMetrics, TheWalksMetricsNameTheRunAndCountItsFrames) {
   EXPECT_EQ(m["limits_hit_count"], 21);
   EXPECT_EQ(m["contacts_failed_count"], 0);
   EXPECT_GT(m["cycles_count"], 50);
+  // Every cycle's conversations: at least the BeginCycle and CycleReport of the live
+  // processors and the progression processor's, and its queries.
+  EXPECT_GT(m["messages_count"], 20 * m["cycles_count"]);
+  // The same count as the run's record: `record print` gives a header line, then a message a line.
+  ASSERT_EQ(run_labansim("run " + kSource + "/examples/walk.score --out " + out.string() +
+                         " --record " + (out / "r.lsr").string() + " --progress never"),
+            0);
+  ASSERT_EQ(std::system((std::string(LABANSIM_BINARY) + " record print " + (out / "r.lsr").string() +
+                         " > " + (out / "r.jsonl").string()).c_str()),
+            0);
+  const std::string lines = slurp(out / "r.jsonl");
+  EXPECT_EQ(static_cast<double>(std::count(lines.begin(), lines.end(), '\n') - 1), m["messages_count"]);
   EXPECT_GT(m["peak_angular_acceleration_rad_s2"], 0);
   // Who acted first: one entry per cycle with pairs, in time order.
   ASSERT_TRUE(j["first_actors"].is_array());
