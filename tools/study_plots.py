@@ -36,18 +36,22 @@ plt.rcParams["font.size"] = 9
 plt.rcParams["svg.fonttype"] = "none"  # text stays text: readable, and searchable by the test
 
 
+def rows_of(path, expected, what):
+    """The rows of the CSV at `path` as dicts, after checking its header is `expected`."""
+    with open(path, newline="") as f:
+        rows = csv.DictReader(f)
+        if rows.fieldnames != expected:
+            sys.exit(f"{path}:1:1: error: not {what}\n  expected the header {','.join(expected)}")
+        return list(rows)
+
+
 def read(path):
     """{score: {policy: {metric: [values over seeds]}}}, in the CSV's order."""
     table = OrderedDict()
-    with open(path, newline="") as f:
-        rows = csv.DictReader(f)
-        expected = ["score", "policy", "seed", "metric", "value", "where", "when"]
-        if rows.fieldnames != expected:
-            sys.exit(f"{path}:1:1: error: not a study table\n  expected the header {','.join(expected)}")
-        for row in rows:
-            by_policy = table.setdefault(row["score"], OrderedDict())
-            by_metric = by_policy.setdefault(row["policy"], OrderedDict())
-            by_metric.setdefault(row["metric"], []).append(float(row["value"]))
+    for row in rows_of(path, ["score", "policy", "seed", "metric", "value", "where", "when"], "a study table"):
+        by_policy = table.setdefault(row["score"], OrderedDict())
+        by_metric = by_policy.setdefault(row["policy"], OrderedDict())
+        by_metric.setdefault(row["metric"], []).append(float(row["value"]))
     return table
 
 
@@ -121,14 +125,9 @@ def read_curves(path):
     if not os.path.exists(path):
         return None
     curves = OrderedDict()
-    with open(path, newline="") as f:
-        rows = csv.DictReader(f)
-        expected = ["score", "policy", "seed", "time", "metres"]
-        if rows.fieldnames != expected:
-            sys.exit(f"{path}:1:1: error: not a pose-curve table\n  expected the header {','.join(expected)}")
-        for row in rows:
-            by_time = curves.setdefault(row["score"], OrderedDict()).setdefault(row["policy"], OrderedDict())
-            by_time.setdefault(Fraction(row["time"]), []).append(float(row["metres"]))
+    for row in rows_of(path, ["score", "policy", "seed", "time", "metres"], "a pose-curve table"):
+        by_time = curves.setdefault(row["score"], OrderedDict()).setdefault(row["policy"], OrderedDict())
+        by_time.setdefault(Fraction(row["time"]), []).append(float(row["metres"]))
     return curves
 
 
@@ -154,15 +153,10 @@ def read_first_actors(path):
     if not os.path.exists(path):
         return None
     table = OrderedDict()
-    with open(path, newline="") as f:
-        rows = csv.DictReader(f)
-        expected = ["score", "policy", "seed", "time", "figure", "processor"]
-        if rows.fieldnames != expected:
-            sys.exit(f"{path}:1:1: error: not a first-actor table\n  expected the header {','.join(expected)}")
-        for row in rows:
-            label = row["policy"] + (f" seed={row['seed']}" if row["seed"] else "")
-            runs = table.setdefault(row["score"], OrderedDict())
-            runs.setdefault(label, []).append((Fraction(row["time"]), row["figure"], row["processor"]))
+    for row in rows_of(path, ["score", "policy", "seed", "time", "figure", "processor"], "a first-actor table"):
+        label = row["policy"] + (f" seed={row['seed']}" if row["seed"] else "")
+        runs = table.setdefault(row["score"], OrderedDict())
+        runs.setdefault(label, []).append((Fraction(row["time"]), row["figure"], row["processor"]))
     return table
 
 

@@ -16,6 +16,7 @@
 #include "exporters/bvh.hpp"
 #include "exporters/frames.hpp"
 #include "motion.hpp"
+#include "../command_support.hpp"
 #include "node_support.hpp"
 
 namespace labansim::exporters {
@@ -23,14 +24,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using node_test::CommandRun;
+using labansim::test::CommandRun;
 using node_test::node_dirs;
-using node_test::quoted;
-using node_test::run;
+using labansim::test::quoted;
+using labansim::test::run_command;
 
 TEST(BvhReadBack, ThreeJsBvhLoaderReproducesEveryJointOfEveryFrame) {
   const fs::path script = fs::path(LABANSIM_EXPORTERS_TEST_DIR) / "bvh_readback.mjs";
-  ASSERT_EQ(run("node --version >/dev/null 2>&1").status, 0)
+  ASSERT_EQ(run_command("node --version >/dev/null 2>&1").status, 0)
       << "node is not on PATH; the BVH read-back test needs it: run scripts/setup.sh --test";
   fs::path modules;
   std::string looked;
@@ -55,7 +56,7 @@ TEST(BvhReadBack, ThreeJsBvhLoaderReproducesEveryJointOfEveryFrame) {
   ASSERT_TRUE(write_bvh_file(bvh, testing::rest_pose(), motion.poses, testing::kRate));
   ASSERT_TRUE(write_frames_file(jsonl, motion.frames));
 
-  const CommandRun r = run("node " + quoted(script) + " " + quoted(modules) + " " + quoted(bvh) +
+  const CommandRun r = run_command("node " + quoted(script) + " " + quoted(modules) + " " + quoted(bvh) +
                            " " + quoted(jsonl) + " dancer 0.0001 2>&1");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto line = r.output.rfind("{\"frames\"");

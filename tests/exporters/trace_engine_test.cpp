@@ -9,14 +9,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../command_support.hpp"
 #include "node_support.hpp"
 
 namespace labansim::exporters {
 namespace {
 
 namespace fs = std::filesystem;
-using node_test::quoted;
-using node_test::run;
+using labansim::test::quoted;
+using labansim::test::run_command;
 
 TEST(TraceEngine, DevToolsBuildsEveryFlowOfTheWalksTrace) {
   fs::path modules;
@@ -31,7 +32,7 @@ TEST(TraceEngine, DevToolsBuildsEveryFlowOfTheWalksTrace) {
   const fs::path dir = fs::path(::testing::TempDir()) / "labansim_trace_engine";
   fs::create_directories(dir);
   const fs::path trace = dir / "walk.trace.json";
-  ASSERT_EQ(run(std::string(LABANSIM_BINARY) + " run " + LABANSIM_SOURCE_DIR +
+  ASSERT_EQ(run_command(std::string(LABANSIM_BINARY) + " run " + LABANSIM_SOURCE_DIR +
                 "/examples/walk.score --progress never --out " + quoted(dir) + " --trace " +
                 quoted(trace) + " 2>&1")
                 .status,
@@ -44,7 +45,7 @@ TEST(TraceEngine, DevToolsBuildsEveryFlowOfTheWalksTrace) {
   std::size_t starts = 0;
   for (const auto& e : json["traceEvents"]) starts += e["ph"] == "s";
   ASSERT_GT(starts, 20000u);
-  const auto r = run("node " + quoted(fs::path(LABANSIM_EXPORTERS_TEST_DIR) / "trace_engine.mjs") +
+  const auto r = run_command("node " + quoted(fs::path(LABANSIM_EXPORTERS_TEST_DIR) / "trace_engine.mjs") +
                      " " + quoted(modules) + " " + quoted(trace) + " 2>&1");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto line = r.output.rfind("{\"flows\"");

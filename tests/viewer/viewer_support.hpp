@@ -1,5 +1,5 @@
 #pragma once
-// What the viewer's tests share: running a command and reading its output, and finding the
+// What the viewer's tests share besides ../command_support.hpp: finding the
 // npm packages scripts/setup.sh --test installs from tests/viewer/package.json into
 // <build dir>/node-viewer (the validator, three.js, puppeteer-core).
 #include <signal.h>
@@ -15,28 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "../command_support.hpp"
+
 namespace labansim::test {
-
-struct CommandRun {
-  /// The exit code; -1 when the command could not run or was killed.
-  int status = -1;
-  /// Its standard output (and standard error, when the command redirects it there).
-  std::string output;
-};
-
-inline CommandRun run_command(const std::string& command) {
-  CommandRun r;
-  FILE* p = ::popen(command.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
-  const int status = ::pclose(p);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 /// The node_modules holding `marker` (a path inside it): $LABANSIM_VIEWER_NODE_DIR if set,
 /// else this build tree's node-viewer/, else the default build tree's; empty when none has it.
